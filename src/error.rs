@@ -1,0 +1,108 @@
+//! The error type of the crate.
+
+use core::fmt;
+
+/// Why an input was rejected. Every variant names the degree of freedom (`dof`, counted
+/// from 0) and, where it applies, the input field (as spelled in [`crate::Input`]).
+///
+/// On an error the generator's state is untouched: the next valid input continues from the
+/// trajectory it had.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Error {
+    /// A number is NaN or infinite.
+    NonFinite {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        field: &'static str,
+    },
+    /// The control cycle time is not a positive finite number.
+    InvalidCycleTime,
+    /// A maximum limit (`max_velocity`, `max_acceleration`, `max_jerk`) is not positive.
+    NonPositiveLimit {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        field: &'static str,
+    },
+    /// A minimum limit (`min_velocity`, `min_acceleration`) is not negative.
+    NonNegativeMinLimit {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        field: &'static str,
+    },
+    /// A value lies outside the numerically supported range: magnitudes above
+    /// [`crate::MAX_MAGNITUDE`] anywhere, or a limit below [`crate::MIN_LIMIT`]. Beyond it the
+    /// solver's polynomial coefficients could overflow or lose the accuracy it guarantees.
+    MagnitudeOutOfRange {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        field: &'static str,
+    },
+    /// The target velocity or acceleration lies beyond its limit.
+    TargetBeyondLimits {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        field: &'static str,
+    },
+    /// The target state cannot be reached without crossing a limit: arriving with the target
+    /// acceleration means arriving from a velocity beyond the velocity limit
+    /// (|target_velocity − a·|a|/(2·max_jerk)| beyond the limit, `a` the target acceleration).
+    TargetUnreachable {
+        /// Degree of freedom.
+        dof: usize,
+    },
+    /// The current state lies beyond the limits (|v| or |a| over its limit, or braking the
+    /// acceleration to zero would carry the velocity over its limit). Trajectories from such
+    /// states need the upstream X.001–X.009 decision tree, not yet part of this version.
+    StateBeyondLimits {
+        /// Degree of freedom.
+        dof: usize,
+    },
+    /// The solver found no profile: a numerical failure that tests have not produced; please
+    /// report the input.
+    NoProfile {
+        /// Degree of freedom.
+        dof: usize,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::NonFinite { dof, field } => write!(f, "dof {dof}: {field} is not finite"),
+            Error::InvalidCycleTime => write!(f, "cycle time must be positive and finite"),
+            Error::NonPositiveLimit { dof, field } => {
+                write!(f, "dof {dof}: {field} must be positive")
+            }
+            Error::NonNegativeMinLimit { dof, field } => {
+                write!(f, "dof {dof}: {field} must be negative")
+            }
+            Error::MagnitudeOutOfRange { dof, field } => write!(
+                f,
+                "dof {dof}: {field} is outside the supported range (|x| <= {:e}, limits >= {:e})",
+                crate::tolerance::MAX_MAGNITUDE,
+                crate::tolerance::MIN_LIMIT
+            ),
+            Error::TargetBeyondLimits { dof, field } => {
+                write!(f, "dof {dof}: {field} lies beyond its limit")
+            }
+            Error::TargetUnreachable { dof } => write!(
+                f,
+                "dof {dof}: the target acceleration cannot be reached without crossing the velocity limit"
+            ),
+            Error::StateBeyondLimits { dof } => {
+                write!(f, "dof {dof}: the current state lies beyond the limits")
+            }
+            Error::NoProfile { dof } => {
+                write!(f, "dof {dof}: no profile found (numerical failure)")
+            }
+        }
+    }
+}
+
+impl core::error::Error for Error {}

@@ -1,0 +1,127 @@
+//! The generator: validation → per-DOF profiles → trajectory, and the cycle-by-cycle
+//! `step` that caches the trajectory while the input stays consistent with it.
+
+use crate::error::Error;
+use crate::input::{Input, Synchronization};
+use crate::output::{Output, Status};
+use crate::profile::Profile;
+use crate::step1;
+use crate::trajectory::Trajectory;
+use crate::validate;
+
+/// The cached trajectory and what it was calculated for.
+#[derive(Clone, Copy, Debug)]
+struct Cache<const N: usize> {
+    /// The input of the calculation, with `current_*` replaced each cycle by the state the
+    /// generator last returned: the input a caller in closed loop sends next.
+    expected: Input<N>,
+    trajectory: Trajectory<N>,
+    /// Time along the trajectory of the last returned state [s].
+    time: f64,
+}
+
+/// On-line trajectory generator for `N` degrees of freedom.
+///
+/// Call [`Otg::step`] once per control cycle. The call is memoryless in effect: it returns
+/// the same as a fresh calculation from the given input would, and only skips the work when
+/// the input is exactly the previous one with the current state replaced by the previous
+/// output.
+#[derive(Clone, Copy, Debug)]
+pub struct Otg<const N: usize> {
+    cycle_time: f64,
+    cache: Option<Cache<N>>,
+}
+
+impl<const N: usize> Otg<N> {
+    /// A generator for the control cycle `cycle_time` [s]. An invalid cycle time (not
+    /// positive and finite) is reported by every [`Otg::step`] as
+    /// [`Error::InvalidCycleTime`].
+    #[must_use]
+    pub const fn new(cycle_time: f64) -> Self {
+        Self { cycle_time, cache: None }
+    }
+
+    /// The control cycle time [s].
+    #[must_use]
+    pub const fn cycle_time(&self) -> f64 {
+        self.cycle_time
+    }
+
+    /// Forgets the cached trajectory: the next [`Otg::step`] calculates anew.
+    pub fn reset(&mut self) {
+        self.cache = None;
+    }
+
+    /// The cached trajectory, if any.
+    #[must_use]
+    pub fn trajectory(&self) -> Option<&Trajectory<N>> {
+        self.cache.as_ref().map(|c| &c.trajectory)
+    }
+
+    /// Calculates the trajectory from `input`'s current state to its target (offline use;
+    /// the generator is not changed).
+    ///
+    /// # Errors
+    /// Any [`Error`] describing an invalid input: non-finite or out-of-range numbers,
+    /// limits of the wrong sign, a target beyond the limits or unreachable, or a current
+    /// state beyond the limits ([`Error::StateBeyondLimits`]).
+    pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
+        calculate(input)
+    }
+
+    /// Advances one control cycle: returns the state `cycle_time` after the input's current
+    /// state on the time-optimal trajectory to the target.
+    ///
+    /// # Errors
+    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`]. On an error the generator
+    /// keeps its cached trajectory unchanged.
+    pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
+        if !(self.cycle_time.is_finite() && self.cycle_time > 0.0) {
+            return Err(Error::InvalidCycleTime);
+        }
+        let (trajectory, time, new_calculation) = match &self.cache {
+            Some(c) if c.expected == *input => (c.trajectory, c.time + self.cycle_time, false),
+            _ => (calculate(input)?, self.cycle_time, true),
+        };
+        let s = trajectory.at_time(time);
+        let mut expected = *input;
+        expected.current_position = s.position;
+        expected.current_velocity = s.velocity;
+        expected.current_acceleration = s.acceleration;
+        self.cache = Some(Cache { expected, trajectory, time });
+        let duration = trajectory.duration();
+        Ok(Output {
+            new_position: s.position,
+            new_velocity: s.velocity,
+            new_acceleration: s.acceleration,
+            new_jerk: s.jerk,
+            status: if time >= duration { Status::Finished } else { Status::Working },
+            new_calculation,
+            duration,
+            time,
+        })
+    }
+}
+
+/// Validation of every DOF, then one profile per DOF.
+fn calculate<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, Error> {
+    let mut problems = [None; N];
+    for (i, slot) in problems.iter_mut().enumerate() {
+        *slot = Some(validate::dof(input, i)?);
+    }
+    let mut profiles = [Profile::idle(0.0, 0.0, 0.0); N];
+    let mut duration: f64 = 0.0;
+    for (i, (slot, pr)) in profiles.iter_mut().zip(problems.iter()).enumerate() {
+        let Some(pr) = pr else { return Err(Error::NoProfile { dof: i }) };
+        if !validate::state_inside(pr) {
+            return Err(Error::StateBeyondLimits { dof: i });
+        }
+        let prof = match input.synchronization {
+            Synchronization::None => step1::min_time(pr),
+        };
+        let Some(prof) = prof else { return Err(Error::NoProfile { dof: i }) };
+        duration = duration.max(prof.duration());
+        *slot = prof;
+    }
+    Ok(Trajectory { profiles, duration })
+}

@@ -1,0 +1,33 @@
+//! What [`crate::Otg::step`] returns each cycle.
+
+/// Whether the motion is still under way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Status {
+    /// The trajectory has not ended at the new state.
+    Working,
+    /// The new state is the target: the trajectory has ended.
+    Finished,
+}
+
+/// The state for the next control cycle, and facts about the trajectory it lies on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Output<const N: usize> {
+    /// Position one cycle later [unit].
+    pub new_position: [f64; N],
+    /// Velocity one cycle later [unit/s].
+    pub new_velocity: [f64; N],
+    /// Acceleration one cycle later [unit/s²].
+    pub new_acceleration: [f64; N],
+    /// Jerk in force at the new state [unit/s³].
+    pub new_jerk: [f64; N],
+    /// Whether the motion has ended.
+    pub status: Status,
+    /// Whether this call calculated a new trajectory (otherwise it advanced along the cached
+    /// one).
+    pub new_calculation: bool,
+    /// Duration of the trajectory [s], from its start.
+    pub duration: f64,
+    /// Time since the trajectory started, at the new state [s].
+    pub time: f64,
+}

@@ -1,0 +1,314 @@
+//! The motion of one degree of freedom: a sequence of constant-jerk segments, with the
+//! name of the profile family it belongs to.
+
+use crate::tolerance;
+
+/// Most segments a profile can hold: the seven of a basic profile, plus room for the
+/// intermediate segments the X.001–X.009 tree may place before it (at most five).
+pub const MAX_SEGMENTS: usize = 12;
+
+/// Name of the acceleration profile that moves a DOF to its target, in the vocabulary of
+/// Kröger's decision trees: the first acceleration lobe (`Pos`/`Neg`, a `Tri`angle or a
+/// `Trap`ezoid that reaches the acceleration limit), an optional velocity plateau
+/// (`Zero`: zero acceleration at the velocity limit), then the second lobe of the opposite
+/// sign. A seven-segment profile with jerk (+J, 0, −J, 0, −J, 0, +J) is `PosTrapZeroNegTrap`
+/// when all its zero-jerk segments have positive length.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+#[allow(missing_docs)] // the names are the documentation; see the enum's description
+pub enum ProfileKind {
+    /// Already at the target: no motion.
+    Idle,
+    PosTriNegTri,
+    PosTrapNegTri,
+    PosTriNegTrap,
+    PosTrapNegTrap,
+    PosTriZeroNegTri,
+    PosTrapZeroNegTri,
+    PosTriZeroNegTrap,
+    PosTrapZeroNegTrap,
+    NegTriPosTri,
+    NegTrapPosTri,
+    NegTriPosTrap,
+    NegTrapPosTrap,
+    NegTriZeroPosTri,
+    NegTrapZeroPosTri,
+    NegTriZeroPosTrap,
+    NegTrapZeroPosTrap,
+}
+
+impl ProfileKind {
+    /// The kind of a profile with the given first-lobe sign (`up`: positive), and which of
+    /// its plateaus (first acceleration limit, velocity limit, second acceleration limit)
+    /// have positive length.
+    #[must_use]
+    pub(crate) const fn from_shape(up: bool, acc0: bool, vel: bool, acc1: bool) -> Self {
+        use ProfileKind::*;
+        match (up, acc0, vel, acc1) {
+            (true, false, false, false) => PosTriNegTri,
+            (true, true, false, false) => PosTrapNegTri,
+            (true, false, false, true) => PosTriNegTrap,
+            (true, true, false, true) => PosTrapNegTrap,
+            (true, false, true, false) => PosTriZeroNegTri,
+            (true, true, true, false) => PosTrapZeroNegTri,
+            (true, false, true, true) => PosTriZeroNegTrap,
+            (true, true, true, true) => PosTrapZeroNegTrap,
+            (false, false, false, false) => NegTriPosTri,
+            (false, true, false, false) => NegTrapPosTri,
+            (false, false, false, true) => NegTriPosTrap,
+            (false, true, false, true) => NegTrapPosTrap,
+            (false, false, true, false) => NegTriZeroPosTri,
+            (false, true, true, false) => NegTrapZeroPosTri,
+            (false, false, true, true) => NegTriZeroPosTrap,
+            (false, true, true, true) => NegTrapZeroPosTrap,
+        }
+    }
+
+    /// The name, as printed by the CLI.
+    #[must_use]
+    pub const fn as_str(self) -> &'static str {
+        use ProfileKind::*;
+        match self {
+            Idle => "Idle",
+            PosTriNegTri => "PosTriNegTri",
+            PosTrapNegTri => "PosTrapNegTri",
+            PosTriNegTrap => "PosTriNegTrap",
+            PosTrapNegTrap => "PosTrapNegTrap",
+            PosTriZeroNegTri => "PosTriZeroNegTri",
+            PosTrapZeroNegTri => "PosTrapZeroNegTri",
+            PosTriZeroNegTrap => "PosTriZeroNegTrap",
+            PosTrapZeroNegTrap => "PosTrapZeroNegTrap",
+            NegTriPosTri => "NegTriPosTri",
+            NegTrapPosTri => "NegTrapPosTri",
+            NegTriPosTrap => "NegTriPosTrap",
+            NegTrapPosTrap => "NegTrapPosTrap",
+            NegTriZeroPosTri => "NegTriZeroPosTri",
+            NegTrapZeroPosTri => "NegTrapZeroPosTri",
+            NegTriZeroPosTrap => "NegTriZeroPosTrap",
+            NegTrapZeroPosTrap => "NegTrapZeroPosTrap",
+        }
+    }
+}
+
+impl core::fmt::Display for ProfileKind {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The state of one DOF at an instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct DofState {
+    /// Position [unit].
+    pub position: f64,
+    /// Velocity [unit/s].
+    pub velocity: f64,
+    /// Acceleration [unit/s²].
+    pub acceleration: f64,
+    /// Jerk of the segment in force at that instant [unit/s³].
+    pub jerk: f64,
+}
+
+/// One constant-jerk segment of a profile, with the state at its start.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Segment {
+    /// Duration [s] (may be zero).
+    pub duration: f64,
+    /// Jerk [unit/s³].
+    pub jerk: f64,
+    /// Position at the start of the segment [unit].
+    pub position: f64,
+    /// Velocity at the start of the segment [unit/s].
+    pub velocity: f64,
+    /// Acceleration at the start of the segment [unit/s²].
+    pub acceleration: f64,
+}
+
+/// Advances the state (p, v, a) by `t` under constant jerk `j`.
+#[inline]
+#[must_use]
+pub(crate) fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f64) {
+    (
+        p + t * (v + t * (0.5 * a + t * (j / 6.0))),
+        v + t * (a + t * (0.5 * j)),
+        a + t * j,
+    )
+}
+
+/// The trajectory of one DOF: up to [`MAX_SEGMENTS`] constant-jerk segments. After its end
+/// the DOF keeps the end state's acceleration (zero jerk).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Profile {
+    len: usize,
+    #[cfg_attr(feature = "serde", serde(skip, default = "zero_segments"))]
+    segments: [Segment; MAX_SEGMENTS],
+    end: DofState,
+    duration: f64,
+    kind: ProfileKind,
+}
+
+#[cfg(feature = "serde")]
+fn zero_segments() -> [Segment; MAX_SEGMENTS] {
+    [Segment::default(); MAX_SEGMENTS]
+}
+
+/// Limits of one DOF in the form the checks use.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounds {
+    pub vmax: f64,
+    pub vmin: f64,
+    pub amax: f64,
+    pub amin: f64,
+}
+
+impl Profile {
+    /// A profile that stays at `(p, v, a)`: no segments.
+    #[must_use]
+    pub(crate) const fn idle(p: f64, v: f64, a: f64) -> Self {
+        Self {
+            len: 0,
+            segments: [Segment { duration: 0.0, jerk: 0.0, position: 0.0, velocity: 0.0, acceleration: 0.0 };
+                MAX_SEGMENTS],
+            end: DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 },
+            duration: 0.0,
+            kind: ProfileKind::Idle,
+        }
+    }
+
+    /// Builds a profile from the start state and (duration, jerk) pairs by integration.
+    /// Durations must be non-negative; at most [`MAX_SEGMENTS`] are used.
+    ///
+    /// A zero-jerk segment whose start acceleration is within rounding of zero or of an
+    /// acceleration limit starts exactly there (see [`tolerance::SNAP_ACCELERATION`]): over a
+    /// long plateau, a residual acceleration of 1e-19 would otherwise integrate into a
+    /// visible position error.
+    #[must_use]
+    pub(crate) fn from_segments(
+        p: f64,
+        v: f64,
+        a: f64,
+        segments: impl IntoIterator<Item = (f64, f64)>,
+        kind: ProfileKind,
+        bounds: &Bounds,
+    ) -> Self {
+        let mut prof = Self::idle(p, v, a);
+        prof.kind = kind;
+        let (mut p, mut v, mut a) = (p, v, a);
+        let mut total = 0.0;
+        let snap = tolerance::SNAP_ACCELERATION * (bounds.amax - bounds.amin);
+        for (slot, (t, j)) in prof.segments.iter_mut().zip(segments) {
+            if j == 0.0 {
+                for level in [0.0, bounds.amax, bounds.amin] {
+                    if crate::math::abs(a - level) <= snap {
+                        a = level;
+                    }
+                }
+            }
+            *slot = Segment { duration: t, jerk: j, position: p, velocity: v, acceleration: a };
+            (p, v, a) = integrate(p, v, a, j, t);
+            total += t;
+            prof.len += 1;
+        }
+        prof.end = DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 };
+        prof.duration = total;
+        prof
+    }
+
+    /// Whether the profile ends at the target (within the end tolerances) and stays inside
+    /// the bounds throughout.
+    #[must_use]
+    pub(crate) fn is_valid(&self, pf: f64, vf: f64, af: f64, b: &Bounds) -> bool {
+        let vscale = (b.vmax - b.vmin).max(crate::math::abs(vf));
+        let ascale = b.amax - b.amin;
+        let vtol = tolerance::LIMIT * vscale;
+        let atol = tolerance::LIMIT * ascale;
+        let mut pscale = crate::math::abs(pf);
+        let in_v = |v: f64| v <= b.vmax + vtol && v >= b.vmin - vtol;
+        let in_a = |a: f64| a <= b.amax + atol && a >= b.amin - atol;
+        for s in self.segments() {
+            // Position scale: a bound on the excursion inside the segment, not only its ends
+            // (a long hold can swing far and come back).
+            let t = s.duration;
+            pscale = pscale.max(
+                crate::math::abs(s.position)
+                    + t * (crate::math::abs(s.velocity)
+                        + t * (0.5 * crate::math::abs(s.acceleration) + t * crate::math::abs(s.jerk) / 6.0)),
+            );
+            // State at the start of every segment after the first (the first is the caller's
+            // current state, checked by validation), and any velocity extremum inside.
+            let a_end = s.acceleration + s.jerk * s.duration;
+            if !in_a(a_end) {
+                return false;
+            }
+            if s.jerk != 0.0 && (s.acceleration < 0.0) != (a_end < 0.0) {
+                let v_ext = s.velocity - s.acceleration * s.acceleration / (2.0 * s.jerk);
+                if !in_v(v_ext) {
+                    return false;
+                }
+            }
+        }
+        let e = &self.end;
+        pscale = pscale.max(crate::math::abs(e.position));
+        if !in_v(e.velocity) {
+            return false;
+        }
+        crate::math::abs(e.position - pf) <= tolerance::END_POSITION * pscale
+            && crate::math::abs(e.velocity - vf) <= tolerance::END_VELOCITY * vscale
+            && crate::math::abs(e.acceleration - af) <= tolerance::END_ACCELERATION * ascale
+    }
+
+    /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::is_valid`] has shown it
+    /// is within rounding of it: a finished motion rests exactly on its target.
+    pub(crate) fn snap_end(&mut self, pf: f64, vf: f64, af: f64) {
+        self.end = DofState { position: pf, velocity: vf, acceleration: af, jerk: 0.0 };
+    }
+
+    /// Duration of the profile [s].
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The profile family, by name.
+    #[must_use]
+    pub fn kind(&self) -> ProfileKind {
+        self.kind
+    }
+
+    /// The segments, in order (zero-length ones included: their positions in the sequence
+    /// carry the family's structure).
+    #[must_use]
+    pub fn segments(&self) -> &[Segment] {
+        self.segments.get(..self.len).unwrap_or(&[])
+    }
+
+    /// The state at the end of the profile (exactly the target).
+    #[must_use]
+    pub fn end_state(&self) -> DofState {
+        self.end
+    }
+
+    /// The state at time `t` [s] after the start. Before 0 it is the start state; after the
+    /// end, the end state advanced at constant acceleration.
+    #[must_use]
+    pub fn at_time(&self, t: f64) -> DofState {
+        let mut start = 0.0;
+        for s in self.segments() {
+            let end = start + s.duration;
+            if t < end {
+                let tau = (t - start).max(0.0);
+                let (p, v, a) = integrate(s.position, s.velocity, s.acceleration, s.jerk, tau);
+                return DofState { position: p, velocity: v, acceleration: a, jerk: s.jerk };
+            }
+            start = end;
+        }
+        let tau = (t - self.duration).max(0.0);
+        let e = &self.end;
+        let (p, v, a) = integrate(e.position, e.velocity, e.acceleration, 0.0, tau);
+        DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 }
+    }
+}

@@ -1,0 +1,236 @@
+//! Real roots of polynomials of degree at most four, restricted to an interval.
+//!
+//! The method is exact in structure and bounded in cost: the critical points of the
+//! polynomial (the roots of its derivative, found the same way one degree lower) split the
+//! interval into pieces on which the polynomial is monotone; each piece holds at most one
+//! root, which a safeguarded Newton iteration (bisection whenever Newton leaves the
+//! bracket) finds in at most [`MAX_ITERATIONS`] steps. A critical point at which the
+//! polynomial is zero up to rounding is a double root and is reported as such. No root in
+//! the interval is missed, whatever the conditioning; close pairs of roots are separated by
+//! their critical point.
+
+use crate::math::abs;
+use crate::tolerance;
+
+/// Highest degree handled; coefficient arrays have `MAX_DEGREE + 1` entries.
+pub(crate) const MAX_DEGREE: usize = 4;
+
+/// Iteration cap of the safeguarded Newton search on one monotone piece. Bisection alone
+/// halves the bracket each step, and 2^-64 of any bracket is below one ulp of its ends;
+/// Newton normally converges in under ten.
+pub(crate) const MAX_ITERATIONS: usize = 64;
+
+/// Up to `MAX_DEGREE` roots, ascending.
+pub(crate) type Roots = heapless::Vec<f64, MAX_DEGREE>;
+
+/// Horner evaluation of `c[0] + c[1] x + … + c[n] x^n` and of the sum of the magnitudes of
+/// its terms (the scale against which a value counts as zero).
+#[inline]
+fn eval(c: &[f64; MAX_DEGREE + 1], n: usize, x: f64) -> (f64, f64) {
+    let mut v = 0.0;
+    let mut m = 0.0;
+    let ax = abs(x);
+    for k in (0..=n).rev() {
+        let ck = c.get(k).copied().unwrap_or(0.0);
+        v = v * x + ck;
+        m = m * ax + abs(ck);
+    }
+    (v, m)
+}
+
+#[inline]
+fn eval_with_derivative(c: &[f64; MAX_DEGREE + 1], n: usize, x: f64) -> (f64, f64) {
+    let mut v = 0.0;
+    let mut d = 0.0;
+    for k in (0..=n).rev() {
+        d = d * x + v;
+        v = v * x + c.get(k).copied().unwrap_or(0.0);
+    }
+    (v, d)
+}
+
+/// Derivative coefficients (ascending) of a polynomial of degree `n`.
+fn derivative(c: &[f64; MAX_DEGREE + 1], n: usize) -> [f64; MAX_DEGREE + 1] {
+    let mut d = [0.0; MAX_DEGREE + 1];
+    for (k, slot) in d.iter_mut().enumerate().take(n) {
+        *slot = c.get(k + 1).copied().unwrap_or(0.0) * (k + 1) as f64;
+    }
+    d
+}
+
+/// The root of a polynomial that is monotone on `[lo, hi]` with `f(lo)` and `f(hi)` of
+/// opposite signs. Returns the iterate with the smallest |f| seen.
+fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+    let rising = f_lo < 0.0;
+    let mut x = 0.5 * (lo + hi);
+    let mut best = (f64::INFINITY, x);
+    for _ in 0..MAX_ITERATIONS {
+        let (f, df) = eval_with_derivative(c, n, x);
+        if abs(f) < best.0 {
+            best = (abs(f), x);
+        }
+        if f == 0.0 {
+            return x;
+        }
+        if (f < 0.0) == rising {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - f / df;
+        // Newton inside the bracket (ends included: it may land exactly on a root that an
+        // earlier iterate bounded), bisection otherwise.
+        let next = if newton >= lo && newton <= hi { newton } else { 0.5 * (lo + hi) };
+        #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
+        if next == x || !(hi > lo) {
+            break;
+        }
+        x = next;
+    }
+    best.1
+}
+
+/// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`.
+fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Roots) {
+    if n == 0 {
+        return;
+    }
+    // Critical points split [lo, hi] into monotone pieces.
+    let mut crit = Roots::new();
+    if n >= 2 {
+        let d = derivative(c, n);
+        roots_rec(&d, n - 1, lo, hi, &mut crit);
+    }
+    let mut x0 = lo;
+    let (mut f0, m0) = eval(c, n, x0);
+    if abs(f0) <= tolerance::DOUBLE_ROOT * m0 {
+        let _ = out.push(x0);
+        f0 = 0.0;
+    }
+    let mut points = crit.iter().copied().chain(core::iter::once(hi));
+    for _ in 0..=MAX_DEGREE {
+        let Some(x1) = points.next() else { break };
+        if !(x1 > x0) {
+            continue;
+        }
+        let (mut f1, m1) = eval(c, n, x1);
+        let f1_zero = abs(f1) <= tolerance::DOUBLE_ROOT * m1;
+        if f0 != 0.0 && !f1_zero && (f0 < 0.0) != (f1 < 0.0) {
+            let _ = out.push(refine(c, n, x0, x1, f0));
+        }
+        if f1_zero {
+            if out.last().is_none_or(|&r| r < x1) {
+                let _ = out.push(x1);
+            }
+            f1 = 0.0;
+        }
+        x0 = x1;
+        f0 = f1;
+    }
+}
+
+/// The real roots in `[lo, hi]` of `c[0] + c[1] x + … + c[4] x^4`, ascending. Leading
+/// coefficients may be zero (the degree drops).
+#[must_use]
+pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
+    let mut out = Roots::new();
+    if !(hi >= lo) || !lo.is_finite() || !hi.is_finite() {
+        return out;
+    }
+    // Effective degree: strip exact zeros only (small leading coefficients are real).
+    let mut n = MAX_DEGREE;
+    while n > 0 && c.get(n).copied().unwrap_or(0.0) == 0.0 {
+        n -= 1;
+    }
+    if n == 0 {
+        return out;
+    }
+    roots_rec(&c, n, lo, hi, &mut out);
+    out
+}
+
+/// Cauchy's bound: every real root of the polynomial lies in `[-b, b]`.
+#[must_use]
+pub(crate) fn cauchy_bound(c: &[f64; MAX_DEGREE + 1]) -> f64 {
+    let mut n = MAX_DEGREE;
+    while n > 0 && c.get(n).copied().unwrap_or(0.0) == 0.0 {
+        n -= 1;
+    }
+    let lead = abs(c.get(n).copied().unwrap_or(1.0));
+    let mut m: f64 = 0.0;
+    for k in 0..n {
+        m = m.max(abs(c.get(k).copied().unwrap_or(0.0)) / lead);
+    }
+    1.0 + m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn from_roots(r: &[f64]) -> [f64; 5] {
+        // (x - r0)(x - r1)...
+        let mut c = [0.0; 5];
+        c[0] = 1.0;
+        let mut deg = 0;
+        for &ri in r {
+            let mut next = [0.0; 5];
+            for k in 0..=deg {
+                next[k + 1] += c[k];
+                next[k] -= ri * c[k];
+            }
+            c = next;
+            deg += 1;
+        }
+        c
+    }
+
+    #[test]
+    fn finds_distinct_roots() {
+        let c = from_roots(&[-2.0, -0.5, 1.0, 3.0]);
+        let r = roots_in(c, -10.0, 10.0);
+        assert_eq!(r.len(), 4);
+        for (got, want) in r.iter().zip([-2.0, -0.5, 1.0, 3.0]) {
+            assert!((got - want).abs() < 1e-14, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn respects_interval() {
+        let c = from_roots(&[-2.0, -0.5, 1.0, 3.0]);
+        let r = roots_in(c, 0.0, 2.0);
+        assert_eq!(r.as_slice().len(), 1);
+        assert!((r[0] - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn finds_double_root() {
+        let c = from_roots(&[0.7, 0.7, -1.0]);
+        let r = roots_in(c, -5.0, 5.0);
+        assert!(r.iter().any(|x| (x - 0.7).abs() < 1e-7), "{r:?}");
+        assert!(r.iter().any(|x| (x + 1.0).abs() < 1e-14), "{r:?}");
+    }
+
+    #[test]
+    fn degree_drop() {
+        // 2x - 1 with zero higher coefficients
+        let r = roots_in([-1.0, 2.0, 0.0, 0.0, 0.0], -1.0, 1.0);
+        assert_eq!(r.len(), 1);
+        assert!((r[0] - 0.5).abs() < 1e-16);
+    }
+
+    #[test]
+    fn close_roots_are_separated() {
+        let c = from_roots(&[1.0, 1.0 + 1e-6, 5.0, -3.0]);
+        let r = roots_in(c, 0.0, 2.0);
+        assert_eq!(r.len(), 2, "{r:?}");
+    }
+
+    #[test]
+    fn root_on_interval_end() {
+        let c = from_roots(&[0.0, 2.0]);
+        let r = roots_in(c, 0.0, 1.0);
+        assert_eq!(r.len(), 1);
+        assert!(r[0].abs() < 1e-300);
+    }
+}

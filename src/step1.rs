@@ -1,0 +1,352 @@
+//! Step 1 for one DOF: the time-optimal profile from a state inside the limits to a valid
+//! target.
+//!
+//! # Method
+//! Work in normalized units, in which the jerk limit and the maximum acceleration are 1
+//! (time unit `amax/J`, velocity unit `amax²/J`, position unit `amax³/J²`), and in an
+//! *orientation*: "up" as given, "down" with all signs mirrored (limits swapped), so that
+//! one piece of code treats both directions.
+//!
+//! In an orientation, every time-optimal profile has the jerk pattern
+//! (+J, 0, −J, 0, −J, 0, +J): an acceleration lobe up (a triangle, or a trapezoid held at
+//! the maximum acceleration `A`), an optional plateau at the maximum velocity `V` (zero
+//! acceleration), and a lobe down (held at the minimum acceleration `Am` if it reaches it)
+//! ending on a +J ramp to the target acceleration. Pontryagin's principle allows at most
+//! two jerk switches on unconstrained arcs; the holds and the plateau are the constrained
+//! arcs. The families, and the one equation each needs:
+//!
+//! | family | free variables | equation |
+//! |---|---|---|
+//! | plateau (`…Zero…`) | none | closed form: both lobes are fixed by `V` |
+//! | `PosTrapNegTrap` | hold times h1, h2 | quadratic in h1 |
+//! | `PosTrapNegTri` | hold h1, trough a2 | quartic in a2 |
+//! | `PosTriNegTrap` | peak a1, hold h2 | quartic in a1 |
+//! | `PosTriNegTri` | peak a1, trough a2 | quartic in a1 (resultant) |
+//!
+//! The velocity equation is linear in the hold times and in the squares of the
+//! acceleration levels; eliminating it leaves one polynomial per family whose real roots,
+//! in the interval the variable must lie in, are the candidates. Each candidate is built
+//! in real units by integration and kept if it ends on the target and stays inside the
+//! limits; the shortest one wins.
+//!
+//! # Decision tree
+//! Whether the optimal profile has a velocity plateau is decided first: the plateau
+//! profile is closed form, and when it is valid no profile without plateau in that
+//! orientation can be faster (a plateau profile is reached only when the displacement
+//! exceeds the largest one any plateau-free profile below `V` covers). The other families
+//! are then solved in the order of increasing cost, both orientations, and every valid
+//! candidate competes (the order only decides the work).
+
+use crate::math::sqrt_pos;
+use crate::profile::{Bounds, Profile, ProfileKind};
+use crate::roots::{self, roots_in};
+use crate::tolerance;
+
+/// One DOF's problem in real units, inside the limits.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DofProblem {
+    pub p0: f64,
+    pub v0: f64,
+    pub a0: f64,
+    pub pf: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub bounds: Bounds,
+    pub jmax: f64,
+}
+
+/// The problem in normalized units and one orientation (J = 1).
+#[derive(Clone, Copy, Debug)]
+struct Oriented {
+    up: bool,
+    v0: f64,
+    a0: f64,
+    d: f64,
+    vf: f64,
+    af: f64,
+    vmax: f64,
+    amax: f64,
+    amin: f64,
+}
+
+/// Jerk pattern of the seven segments, in units of the oriented jerk.
+const PATTERN: [f64; 7] = [1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0];
+
+/// Which plateaus a family has (for the name), by segment index 1 (acc0), 3 (vel), 5 (acc1).
+fn kind_of(up: bool, t: &[f64; 7]) -> ProfileKind {
+    ProfileKind::from_shape(up, t[1] > 0.0, t[3] > 0.0, t[5] > 0.0)
+}
+
+/// Normalization of a DOF problem: time, velocity and position units.
+#[derive(Clone, Copy, Debug)]
+struct Units {
+    t: f64,
+    v: f64,
+    p: f64,
+}
+
+impl DofProblem {
+    fn units(&self) -> Units {
+        let t = self.bounds.amax / self.jmax;
+        let v = self.bounds.amax * t;
+        Units { t, v, p: v * t }
+    }
+
+    fn oriented(&self, u: &Units, up: bool) -> Oriented {
+        let s = if up { 1.0 } else { -1.0 };
+        let b = &self.bounds;
+        let (vmax, amax, amin) = if up {
+            (b.vmax, b.amax, b.amin)
+        } else {
+            (-b.vmin, -b.amin, -b.amax)
+        };
+        Oriented {
+            up,
+            v0: s * self.v0 / u.v,
+            a0: s * self.a0 / b.amax,
+            d: s * (self.pf - self.p0) / u.p,
+            vf: s * self.vf / u.v,
+            af: s * self.af / b.amax,
+            vmax: vmax / u.v,
+            amax: amax / b.amax,
+            amin: amin / b.amax,
+        }
+    }
+}
+
+/// Keeps the shortest valid candidate.
+struct Best<'a> {
+    problem: &'a DofProblem,
+    units: Units,
+    best: Option<Profile>,
+}
+
+impl Best<'_> {
+    /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
+    /// keeps it if valid and shorter than the best so far.
+    fn offer(&mut self, up: bool, mut t: [f64; 7]) {
+        for ti in t.iter_mut() {
+            if !(*ti >= -tolerance::NEGATIVE_DURATION) {
+                return; // negative or NaN
+            }
+            *ti = ti.max(0.0);
+        }
+        let pr = self.problem;
+        let j = if up { pr.jmax } else { -pr.jmax };
+        let kind = kind_of(up, &t);
+        let ts = self.units.t;
+        let prof = Profile::from_segments(
+            pr.p0,
+            pr.v0,
+            pr.a0,
+            t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
+            kind,
+            &pr.bounds,
+        );
+        if let Some(b) = &self.best {
+            if !(prof.duration() < b.duration()) {
+                return;
+            }
+        }
+        if prof.is_valid(pr.pf, pr.vf, pr.af, &pr.bounds) {
+            self.best = Some(prof);
+        }
+    }
+}
+
+/// Position reached from (0, v, a) through the normalized segments `range` of `t`, with
+/// the seven-segment jerk pattern (J = 1).
+fn travel(v: f64, a: f64, range: core::ops::Range<usize>, t: &[f64; 7]) -> f64 {
+    let (mut p, mut v, mut a) = (0.0, v, a);
+    for k in range {
+        let (Some(&ti), Some(&j)) = (t.get(k), PATTERN.get(k)) else { break };
+        (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
+    }
+    p
+}
+
+/// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form.
+fn plateau(o: &Oriented) -> [f64; 7] {
+    let (a_up, a_dn) = (o.amax, o.amin);
+    // Rise from (v0, a0) to (V, 0): peak ap with ap² = (V − v0) + a0²/2.
+    let peak = sqrt_pos(o.vmax - o.v0 + 0.5 * o.a0 * o.a0);
+    let (t1, h1, t3) = if peak > a_up {
+        (a_up - o.a0, (o.vmax - o.v0 - a_up * a_up + 0.5 * o.a0 * o.a0) / a_up, a_up)
+    } else {
+        (peak - o.a0, 0.0, peak)
+    };
+    // Fall from (V, 0) to (vf, af): trough am with am² = (V − vf) + af²/2.
+    let trough = -sqrt_pos(o.vmax - o.vf + 0.5 * o.af * o.af);
+    let (t5, h2, t7) = if trough < a_dn {
+        (-a_dn, (o.vf - o.vmax + a_dn * a_dn - 0.5 * o.af * o.af) / a_dn, o.af - a_dn)
+    } else {
+        (-trough, 0.0, o.af - trough)
+    };
+    let mut t = [t1, h1, t3, 0.0, t5, h2, t7];
+    let rise = travel(o.v0, o.a0, 0..3, &t);
+    let fall = travel(o.vmax, 0.0, 4..7, &t);
+    t[3] = (o.d - rise - fall) / o.vmax;
+    t
+}
+
+/// Interval slack for roots, in normalized acceleration units.
+fn slack(o: &Oriented) -> f64 {
+    tolerance::ROOT_INTERVAL * (o.amax - o.amin)
+}
+
+/// `PosTrapNegTrap` without plateau: peak held at A for h1, trough held at Am for h2.
+fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
+    let (a, am, a0, af, v0, vf, d) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf, o.d);
+    let (a2, a3, a4) = (a * a, a * a * a, a * a * a * a);
+    let q2 = a * (a - am);
+    let q1 = (a - am) * (2.0 * a2 - a * am - a0 * a0 + 2.0 * v0);
+    let q0 = (12.0 * a4 - 24.0 * a3 * am + 12.0 * a2 * am * am - 12.0 * a2 * a0 * a0
+        + 24.0 * a2 * v0
+        + 24.0 * a * am * a0 * a0
+        - 48.0 * a * am * v0
+        - 6.0 * am * am * a0 * a0
+        - 6.0 * am * am * af * af
+        + 12.0 * am * am * v0
+        + 12.0 * am * am * vf
+        - 8.0 * am * a0 * a0 * a0
+        + 24.0 * am * a0 * v0
+        + 8.0 * am * af * af * af
+        - 24.0 * am * af * vf
+        + 24.0 * am * d
+        + 3.0 * (a0 * a0 * a0 * a0)
+        - 12.0 * a0 * a0 * v0
+        - 3.0 * (af * af * af * af)
+        + 12.0 * af * af * vf
+        + 12.0 * v0 * v0
+        - 12.0 * vf * vf)
+        / 12.0;
+    let c = [q0, q1, q2, 0.0, 0.0];
+    let hi = roots::cauchy_bound(&c);
+    for h1 in roots_in(c, -slack(o), hi) {
+        let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
+        best.offer(o.up, [a - a0, h1, a - am, 0.0, 0.0, h2, af - am]);
+    }
+}
+
+/// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
+fn acc0(o: &Oriented, best: &mut Best<'_>) {
+    let (a, a0, af, v0, vf, d) = (o.amax, o.a0, o.af, o.v0, o.vf, o.d);
+    let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0 + vf * vf
+        + (2.0 / 3.0) * a * a0 * a0 * a0
+        - (2.0 / 3.0) * a * af * af * af
+        - 2.0 * a * d
+        - 0.5 * a * a * a0 * a0
+        - 0.5 * a * a * af * af
+        + a * a * v0
+        + a * a * vf
+        + a0 * a0 * v0
+        - af * af * vf
+        - 2.0 * a * a0 * v0
+        + 2.0 * a * af * vf;
+    let c = [c0, 2.0 * a * af * af - 4.0 * a * vf, a * a - af * af + 2.0 * vf, -2.0 * a, 1.0];
+    let s = slack(o);
+    for a2 in roots_in(c, o.amin - s, a.min(af) + s) {
+        let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
+        best.offer(o.up, [a - a0, h1, a - a2, 0.0, 0.0, 0.0, af - a2]);
+    }
+}
+
+/// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
+fn acc1(o: &Oriented, best: &mut Best<'_>) {
+    let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
+    let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0 - vf * vf
+        - (2.0 / 3.0) * am * a0 * a0 * a0
+        + (2.0 / 3.0) * am * af * af * af
+        + 2.0 * am * d
+        - 0.5 * am * am * a0 * a0
+        - 0.5 * am * am * af * af
+        + am * am * v0
+        + am * am * vf
+        - a0 * a0 * v0
+        + af * af * vf
+        + 2.0 * am * a0 * v0
+        - 2.0 * am * af * vf;
+    let c = [c0, 2.0 * am * a0 * a0 - 4.0 * am * v0, am * am - a0 * a0 + 2.0 * v0, -2.0 * am, 1.0];
+    let s = slack(o);
+    for a1 in roots_in(c, a0.max(am) - s, o.amax + s) {
+        let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
+        best.offer(o.up, [a1 - a0, 0.0, a1 - am, 0.0, 0.0, h2, af - am]);
+    }
+}
+
+/// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
+/// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
+fn none(o: &Oriented, best: &mut Best<'_>) {
+    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
+    let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
+    let (a02, af2) = (a0 * a0, af * af);
+    let (a03, af3) = (a02 * a0, af2 * af);
+    let c0 = 17.0 * a03 * a03 + 9.0 * a02 * a02 * af2 - 102.0 * a02 * a02 * v0
+        - 18.0 * a02 * a02 * vf
+        - 16.0 * a03 * af3
+        + 48.0 * a03 * af * vf
+        - 48.0 * a03 * d
+        - 9.0 * a02 * af2 * af2
+        - 36.0 * a02 * af2 * v0
+        + 36.0 * a02 * af2 * vf
+        + 180.0 * a02 * v0 * v0
+        + 72.0 * a02 * v0 * vf
+        - 36.0 * a02 * vf * vf
+        + 48.0 * a0 * af3 * v0
+        - 144.0 * a0 * af * v0 * vf
+        + 144.0 * a0 * d * v0
+        - af3 * af3
+        + 18.0 * af2 * af2 * v0
+        + 6.0 * af2 * af2 * vf
+        + 48.0 * af3 * d
+        + 36.0 * af2 * v0 * v0
+        - 72.0 * af2 * v0 * vf
+        - 36.0 * af2 * vf * vf
+        - 144.0 * af * d * vf
+        + 72.0 * d * d
+        - 72.0 * v0 * v0 * v0
+        - 72.0 * v0 * v0 * vf
+        + 72.0 * v0 * vf * vf
+        + 72.0 * vf * vf * vf;
+    let c = [c0, -48.0 * (2.0 * v0 - a02) * r, 18.0 * q * q, -48.0 * r, 36.0 * q];
+    let s = slack(o);
+    // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
+    let k = v0 - vf - 0.5 * a02 + 0.5 * af2;
+    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
+        let m = sqrt_pos(a1 * a1 + k);
+        for a2 in [-m, m] {
+            if a2 >= o.amin - s && a2 <= a1.min(af) + s {
+                best.offer(o.up, [a1 - a0, 0.0, a1 - a2, 0.0, 0.0, 0.0, af - a2]);
+            }
+        }
+    }
+}
+
+/// The time-optimal profile of one DOF whose state is inside the limits, or `None` if no
+/// candidate passed the checks (a numerical failure).
+#[must_use]
+pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
+    // Exactly at the target: no motion.
+    #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
+    if pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
+        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
+    }
+    let units = pr.units();
+    let mut best = Best { problem: pr, units, best: None };
+    let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
+    // Decision 1: a velocity plateau (closed form) in either orientation.
+    for o in &orient {
+        best.offer(o.up, plateau(o));
+    }
+    // Decision 2: plateau-free families, cheapest first.
+    for o in &orient {
+        acc0_acc1(o, &mut best);
+        acc0(o, &mut best);
+        acc1(o, &mut best);
+        none(o, &mut best);
+    }
+    let mut p = best.best?;
+    p.snap_end(pr.pf, pr.vf, pr.af);
+    Some(p)
+}

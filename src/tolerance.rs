@@ -1,0 +1,66 @@
+//! Every numerical tolerance of the crate, in one place, with the reason for its value.
+//!
+//! All tolerances are *relative*: each is multiplied by the natural scale of the quantity
+//! it bounds (the limit it guards, or the extent of the motion), so that the crate behaves
+//! the same in millimetres and in metres.
+
+/// Accepted mismatch between the integrated end position of a candidate profile and the
+/// target, relative to the position scale of the motion (largest |position| visited or
+/// travelled). The quartic coefficients of the plateau-free families cancel: a root exact
+/// for the polynomial still leaves position errors of some 1e-11 of the motion's scale
+/// (seen in the reference data). 1e-9 accepts those while staying an order below the 1e-8
+/// the tests demand.
+pub(crate) const END_POSITION: f64 = 1e-9;
+
+/// Accepted mismatch of the integrated end velocity, relative to the velocity scale
+/// (the width of the velocity range, or |v| where larger). Same reasoning as
+/// [`END_POSITION`].
+pub(crate) const END_VELOCITY: f64 = 1e-9;
+
+/// Accepted mismatch of the integrated end acceleration, relative to the width of the
+/// acceleration range. The last segment's duration is computed from the acceleration it
+/// must reach, so this error is pure rounding; 1e-10 is generous.
+pub(crate) const END_ACCELERATION: f64 = 1e-10;
+
+/// How far a candidate profile may exceed a velocity or acceleration limit, relative to
+/// the limit range, and still count as inside it. Profiles that run along a limit compute
+/// it by integration, which rounds a few ulp either way; 1e-11 is far above that rounding
+/// (about 1e-15) and far below anything a drive could notice.
+pub(crate) const LIMIT: f64 = 1e-11;
+
+/// A current state this close to a limit (relative to the limit range) counts as inside.
+/// A controller feeds our own output back; that output may sit a rounding error beyond a
+/// limit it runs along, and must not be reported as a state beyond the limits.
+pub(crate) const STATE_ON_LIMIT: f64 = 1e-11;
+
+/// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
+/// an acceleration limit, relative to the acceleration range, starts exactly there. The
+/// acceleration at the end of a jerk ramp carries rounding of about 1e-16; a plateau is
+/// meant to be exact, and over a plateau of 1e5 s a residual of 1e-19 integrates to
+/// position errors of 1e-9. Far below any meaningful acceleration difference.
+pub(crate) const SNAP_ACCELERATION: f64 = 1e-12;
+
+/// Segment durations computed this much below zero (relative to the time unit of the DOF)
+/// are rounding of an exact zero and are clamped to zero; anything more negative rejects
+/// the candidate.
+pub(crate) const NEGATIVE_DURATION: f64 = 1e-11;
+
+/// Slack when a polynomial root is tested against the interval its variable must lie in
+/// (relative to the acceleration range, in normalized units): roots on an interval end
+/// are common (a segment of zero length) and must not be lost to rounding.
+pub(crate) const ROOT_INTERVAL: f64 = 1e-9;
+
+/// A polynomial value at a critical point this small relative to the magnitude of its
+/// terms is a double root (a tangency), reported as a root. Twice the rounding error of a
+/// Horner evaluation of a quartic is about 1e-15; 1e-13 catches near-tangencies that
+/// rounding has lifted off zero.
+pub(crate) const DOUBLE_ROOT: f64 = 1e-13;
+
+/// Largest magnitude accepted in any input field. Beyond it the sixth powers that the
+/// quartic coefficients contain approach the range of `f64` in the normalized units
+/// (1e12 in a value, 1e-12 in a limit: 1e72 for a normalized displacement, squared 1e144),
+/// and the relative accuracy of the result can no longer be guaranteed.
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
+/// Smallest limit accepted (see [`MAX_MAGNITUDE`]).
+pub const MIN_LIMIT: f64 = 1e-12;

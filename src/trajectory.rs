@@ -1,0 +1,66 @@
+//! A calculated trajectory of all DOFs, and its evaluation at any time.
+
+use crate::profile::{DofState, Profile};
+
+/// The state of every DOF at an instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State<const N: usize> {
+    /// Position of each DOF [unit].
+    pub position: [f64; N],
+    /// Velocity of each DOF [unit/s].
+    pub velocity: [f64; N],
+    /// Acceleration of each DOF [unit/s²].
+    pub acceleration: [f64; N],
+    /// Jerk in force at that instant [unit/s³].
+    pub jerk: [f64; N],
+}
+
+/// A trajectory for `N` DOFs: one [`Profile`] per DOF, all starting at time 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trajectory<const N: usize> {
+    pub(crate) profiles: [Profile; N],
+    pub(crate) duration: f64,
+}
+
+impl<const N: usize> Trajectory<N> {
+    /// Duration until every DOF has reached its target [s].
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Duration of DOF `dof`'s own profile [s], `None` if `dof >= N`.
+    #[must_use]
+    pub fn dof_duration(&self, dof: usize) -> Option<f64> {
+        self.profiles.get(dof).map(Profile::duration)
+    }
+
+    /// The profile of every DOF.
+    #[must_use]
+    pub fn profiles(&self) -> &[Profile; N] {
+        &self.profiles
+    }
+
+    /// The state of every DOF at time `t` [s] after the start (see [`Profile::at_time`]
+    /// for times outside the profile).
+    #[must_use]
+    pub fn at_time(&self, t: f64) -> State<N> {
+        let mut s = State { position: [0.0; N], velocity: [0.0; N], acceleration: [0.0; N], jerk: [0.0; N] };
+        for (i, prof) in self.profiles.iter().enumerate() {
+            let DofState { position, velocity, acceleration, jerk } = prof.at_time(t);
+            if let Some(x) = s.position.get_mut(i) {
+                *x = position;
+            }
+            if let Some(x) = s.velocity.get_mut(i) {
+                *x = velocity;
+            }
+            if let Some(x) = s.acceleration.get_mut(i) {
+                *x = acceleration;
+            }
+            if let Some(x) = s.jerk.get_mut(i) {
+                *x = jerk;
+            }
+        }
+        s
+    }
+}

@@ -1,0 +1,94 @@
+//! Input validation: the first stage of every calculation. What passes is finite, inside
+//! the supported magnitudes, with positive maximum and negative minimum limits, and a target
+//! that can be reached inside the limits.
+
+use crate::error::Error;
+use crate::input::Input;
+use crate::math::abs;
+use crate::profile::Bounds;
+use crate::step1::DofProblem;
+use crate::tolerance;
+
+fn finite(dof: usize, field: &'static str, x: f64) -> Result<f64, Error> {
+    if !x.is_finite() {
+        return Err(Error::NonFinite { dof, field });
+    }
+    if abs(x) > tolerance::MAX_MAGNITUDE {
+        return Err(Error::MagnitudeOutOfRange { dof, field });
+    }
+    Ok(x)
+}
+
+fn limit(dof: usize, field: &'static str, x: f64, sign: f64) -> Result<f64, Error> {
+    let x = finite(dof, field, x)?;
+    if !(x * sign > 0.0) {
+        return Err(if sign > 0.0 {
+            Error::NonPositiveLimit { dof, field }
+        } else {
+            Error::NonNegativeMinLimit { dof, field }
+        });
+    }
+    if abs(x) < tolerance::MIN_LIMIT {
+        return Err(Error::MagnitudeOutOfRange { dof, field });
+    }
+    Ok(x)
+}
+
+/// Braking velocity: the velocity at which the acceleration reaches zero when it is driven
+/// there at full jerk `j`.
+#[must_use]
+pub(crate) fn braking_velocity(v: f64, a: f64, j: f64) -> f64 {
+    v + a * abs(a) / (2.0 * j)
+}
+
+/// Checks one DOF and returns its problem (the current state not yet checked against the
+/// limits: see [`state_inside`]).
+pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProblem, Error> {
+    let get = |a: &[f64; N]| a.get(i).copied().unwrap_or(f64::NAN);
+    let p0 = finite(i, "current_position", get(&input.current_position))?;
+    let v0 = finite(i, "current_velocity", get(&input.current_velocity))?;
+    let a0 = finite(i, "current_acceleration", get(&input.current_acceleration))?;
+    let pf = finite(i, "target_position", get(&input.target_position))?;
+    let vf = finite(i, "target_velocity", get(&input.target_velocity))?;
+    let af = finite(i, "target_acceleration", get(&input.target_acceleration))?;
+    let vmax = limit(i, "max_velocity", get(&input.max_velocity), 1.0)?;
+    let amax = limit(i, "max_acceleration", get(&input.max_acceleration), 1.0)?;
+    let jmax = limit(i, "max_jerk", get(&input.max_jerk), 1.0)?;
+    let vmin = match &input.min_velocity {
+        Some(m) => limit(i, "min_velocity", get(m), -1.0)?,
+        None => -vmax,
+    };
+    let amin = match &input.min_acceleration {
+        Some(m) => limit(i, "min_acceleration", get(m), -1.0)?,
+        None => -amax,
+    };
+    if vf > vmax || vf < vmin {
+        return Err(Error::TargetBeyondLimits { dof: i, field: "target_velocity" });
+    }
+    if af > amax || af < amin {
+        return Err(Error::TargetBeyondLimits { dof: i, field: "target_acceleration" });
+    }
+    // Arriving with acceleration af means coming from the velocity vf − af·|af|/(2J).
+    let bf = vf - af * abs(af) / (2.0 * jmax);
+    if bf > vmax || bf < vmin {
+        return Err(Error::TargetUnreachable { dof: i });
+    }
+    Ok(DofProblem { p0, v0, a0, pf, vf, af, bounds: Bounds { vmax, vmin, amax, amin }, jmax })
+}
+
+/// Whether the current state is inside the limits (eqs. 10 and 11 of Kröger 2012): |v| and
+/// |a| within their limits, and braking the acceleration to zero keeps v within its limit.
+/// States within [`tolerance::STATE_ON_LIMIT`] of a limit count as inside.
+#[must_use]
+pub(crate) fn state_inside(pr: &DofProblem) -> bool {
+    let b = &pr.bounds;
+    let vt = tolerance::STATE_ON_LIMIT * (b.vmax - b.vmin);
+    let at = tolerance::STATE_ON_LIMIT * (b.amax - b.amin);
+    let bv = braking_velocity(pr.v0, pr.a0, pr.jmax);
+    pr.v0 <= b.vmax + vt
+        && pr.v0 >= b.vmin - vt
+        && pr.a0 <= b.amax + at
+        && pr.a0 >= b.amin - at
+        && bv <= b.vmax + vt
+        && bv >= b.vmin - vt
+}
