@@ -218,10 +218,12 @@ impl Profile {
         prof
     }
 
-    /// Whether the profile ends at the target (within the end tolerances) and stays inside
-    /// the bounds throughout.
+    /// `None` if the profile leaves the bounds anywhere; otherwise its end-state error: the
+    /// largest of the position, velocity and acceleration mismatches with the target, each
+    /// relative to its scale and divided by its tolerance ([`tolerance::END_POSITION`] …),
+    /// so that a value up to 1 is acceptable.
     #[must_use]
-    pub(crate) fn is_valid(&self, pf: f64, vf: f64, af: f64, b: &Bounds) -> bool {
+    pub(crate) fn end_error(&self, pf: f64, vf: f64, af: f64, b: &Bounds) -> Option<f64> {
         let vscale = (b.vmax - b.vmin).max(crate::math::abs(vf));
         let ascale = b.amax - b.amin;
         let vtol = tolerance::LIMIT * vscale;
@@ -238,30 +240,33 @@ impl Profile {
                     + t * (crate::math::abs(s.velocity)
                         + t * (0.5 * crate::math::abs(s.acceleration) + t * crate::math::abs(s.jerk) / 6.0)),
             );
-            // State at the start of every segment after the first (the first is the caller's
-            // current state, checked by validation), and any velocity extremum inside.
+            // The state at the end of every segment, and any velocity extremum inside (the
+            // start of the first is the caller's state, checked by validation).
             let a_end = s.acceleration + s.jerk * s.duration;
             if !in_a(a_end) {
-                return false;
+                return None;
             }
             if s.jerk != 0.0 && (s.acceleration < 0.0) != (a_end < 0.0) {
                 let v_ext = s.velocity - s.acceleration * s.acceleration / (2.0 * s.jerk);
                 if !in_v(v_ext) {
-                    return false;
+                    return None;
                 }
             }
         }
         let e = &self.end;
         pscale = pscale.max(crate::math::abs(e.position));
         if !in_v(e.velocity) {
-            return false;
+            return None;
         }
-        crate::math::abs(e.position - pf) <= tolerance::END_POSITION * pscale
-            && crate::math::abs(e.velocity - vf) <= tolerance::END_VELOCITY * vscale
-            && crate::math::abs(e.acceleration - af) <= tolerance::END_ACCELERATION * ascale
+        let ep = crate::math::abs(e.position - pf) / (tolerance::END_POSITION * pscale);
+        let ev = crate::math::abs(e.velocity - vf) / (tolerance::END_VELOCITY * vscale);
+        let ea = crate::math::abs(e.acceleration - af) / (tolerance::END_ACCELERATION * ascale);
+        // NaN-safe: a NaN error compares false and yields None below.
+        let err = ep.max(ev).max(ea);
+        if err <= f64::MAX { Some(err) } else { None }
     }
 
-    /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::is_valid`] has shown it
+    /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::end_error`] has shown it
     /// is within rounding of it: a finished motion rests exactly on its target.
     pub(crate) fn snap_end(&mut self, pf: f64, vf: f64, af: f64) {
         self.end = DofState { position: pf, velocity: vf, acceleration: af, jerk: 0.0 };

@@ -37,7 +37,7 @@
 //! are then solved in the order of increasing cost, both orientations, and every valid
 //! candidate competes (the order only decides the work).
 
-use crate::math::sqrt_pos;
+use crate::math::{abs, sqrt_pos};
 use crate::profile::{Bounds, Profile, ProfileKind};
 use crate::roots::{self, roots_in};
 use crate::tolerance;
@@ -114,11 +114,21 @@ impl DofProblem {
     }
 }
 
-/// Keeps the shortest valid candidate.
+/// Keeps the shortest valid candidate, in two tiers: candidates that end on the target to
+/// rounding precision ([`tolerance::PRECISE_END`]) win over those that merely meet the end
+/// tolerances. Near a tangency a root that did not polish can pass the tolerances with a
+/// duration slightly off the true one; a precise candidate is then the true optimum.
 struct Best<'a> {
     problem: &'a DofProblem,
     units: Units,
-    best: Option<Profile>,
+    precise: Option<Profile>,
+    loose: Option<Profile>,
+}
+
+impl Best<'_> {
+    fn result(self) -> Option<Profile> {
+        self.precise.or(self.loose)
+    }
 }
 
 impl Best<'_> {
@@ -143,13 +153,15 @@ impl Best<'_> {
             kind,
             &pr.bounds,
         );
-        if let Some(b) = &self.best {
-            if !(prof.duration() < b.duration()) {
-                return;
-            }
+        let shorter = |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
+        if !shorter(&self.precise) {
+            return;
         }
-        if prof.is_valid(pr.pf, pr.vf, pr.af, &pr.bounds) {
-            self.best = Some(prof);
+        let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else { return };
+        if err <= tolerance::PRECISE_END {
+            self.precise = Some(prof);
+        } else if err <= 1.0 && shorter(&self.loose) {
+            self.loose = Some(prof);
         }
     }
 }
@@ -163,6 +175,98 @@ fn travel(v: f64, a: f64, range: core::ops::Range<usize>, t: &[f64; 7]) -> f64 {
         (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
     }
     p
+}
+
+/// A plateau-free family: segment durations affine in two free variables,
+/// `t = base + x·dx + y·dy` (normalized).
+#[derive(Clone, Copy, Debug)]
+struct Affine {
+    base: [f64; 7],
+    dx: [f64; 7],
+    dy: [f64; 7],
+}
+
+impl Affine {
+    fn at(&self, x: f64, y: f64) -> [f64; 7] {
+        let mut t = self.base;
+        for ((ti, dx), dy) in t.iter_mut().zip(self.dx).zip(self.dy) {
+            *ti += x * dx + y * dy;
+        }
+        t
+    }
+}
+
+/// Iteration cap of the Newton polish of a root pair. Quadratic convergence from a root of
+/// the eliminated polynomial reaches machine precision in one or two steps; the cap only
+/// stops a pathological case.
+pub(crate) const POLISH_ITERATIONS: usize = 6;
+
+/// Step halvings tried per polish iteration before giving up (a step of 1/16 that still
+/// does not reduce the residual means the residual is at rounding level).
+pub(crate) const POLISH_HALVINGS: usize = 5;
+
+/// End velocity and position residuals of normalized durations `t` (J = 1), and their
+/// derivatives with respect to each segment duration: lengthening segment k by δ shifts
+/// the end state by (v_k, a_k, j_k)·δ at its end, which the remaining time R propagates to
+/// Δv = (a_k + j_k R)δ and Δp = (v_k + a_k R + j_k R²/2)δ.
+fn residual(o: &Oriented, t: &[f64; 7]) -> (f64, f64, [f64; 7], [f64; 7]) {
+    let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+    let mut ends = [(0.0, 0.0); 7];
+    for ((&ti, &j), e) in t.iter().zip(PATTERN.iter()).zip(ends.iter_mut()) {
+        (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
+        *e = (v, a);
+    }
+    let (mut dv, mut dp) = ([0.0; 7], [0.0; 7]);
+    let mut rem = 0.0;
+    for k in (0..7).rev() {
+        let (Some(&(vk, ak)), Some(&j), Some(&tk)) = (ends.get(k), PATTERN.get(k), t.get(k)) else {
+            continue;
+        };
+        if let (Some(x), Some(y)) = (dv.get_mut(k), dp.get_mut(k)) {
+            *x = ak + j * rem;
+            *y = vk + ak * rem + 0.5 * j * rem * rem;
+        }
+        rem += tk;
+    }
+    (v - o.vf, p - o.d, dv, dp)
+}
+
+/// Newton polish of (x, y) on the exact end-state equations: the eliminated polynomial's
+/// root can be off by cancellation in its coefficients (and the second variable, recovered
+/// from the first, more so); two steps on the unreduced system restore full precision.
+fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
+    let dot = |a: &[f64; 7], b: &[f64; 7]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
+    let (rv, rp, dv, dp) = residual(o, &f.at(x, y));
+    let mut err = abs(rv) + abs(rp);
+    let (mut rv, mut rp, mut dv, mut dp) = (rv, rp, dv, dp);
+    for _ in 0..POLISH_ITERATIONS {
+        if err == 0.0 {
+            break;
+        }
+        let (j11, j12, j21, j22) = (dot(&dv, &f.dx), dot(&dv, &f.dy), dot(&dp, &f.dx), dot(&dp, &f.dy));
+        let det = j11 * j22 - j12 * j21;
+        if !(abs(det) > 0.0) {
+            break;
+        }
+        let sx = (j22 * rv - j12 * rp) / det;
+        let sy = (-j21 * rv + j11 * rp) / det;
+        // Damped: near a tangency the full step can overshoot; halve it until it helps.
+        let mut step = 1.0;
+        let mut accepted = None;
+        for _ in 0..POLISH_HALVINGS {
+            let (nx, ny) = (x - step * sx, y - step * sy);
+            let (nrv, nrp, ndv, ndp) = residual(o, &f.at(nx, ny));
+            let nerr = abs(nrv) + abs(nrp);
+            if nerr < err {
+                accepted = Some((nx, ny, nerr, nrv, nrp, ndv, ndp));
+                break;
+            }
+            step *= 0.5;
+        }
+        let Some((nx, ny, nerr, nrv, nrp, ndv, ndp)) = accepted else { break };
+        (x, y, err, rv, rp, dv, dp) = (nx, ny, nerr, nrv, nrp, ndv, ndp);
+    }
+    (x, y)
 }
 
 /// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form.
@@ -222,9 +326,15 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
         / 12.0;
     let c = [q0, q1, q2, 0.0, 0.0];
     let hi = roots::cauchy_bound(&c);
+    let fam = Affine {
+        base: [a - a0, 0.0, a - am, 0.0, 0.0, 0.0, af - am],
+        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    };
     for h1 in roots_in(c, -slack(o), hi) {
         let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-        best.offer(o.up, [a - a0, h1, a - am, 0.0, 0.0, h2, af - am]);
+        let (x, y) = polish(o, &fam, h1, h2);
+        best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -245,9 +355,15 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
         + 2.0 * a * af * vf;
     let c = [c0, 2.0 * a * af * af - 4.0 * a * vf, a * a - af * af + 2.0 * vf, -2.0 * a, 1.0];
     let s = slack(o);
+    let fam = Affine {
+        base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
+        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+    };
     for a2 in roots_in(c, o.amin - s, a.min(af) + s) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
-        best.offer(o.up, [a - a0, h1, a - a2, 0.0, 0.0, 0.0, af - a2]);
+        let (x, y) = polish(o, &fam, h1, a2);
+        best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -268,9 +384,15 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
         - 2.0 * am * af * vf;
     let c = [c0, 2.0 * am * a0 * a0 - 4.0 * am * v0, am * am - a0 * a0 + 2.0 * v0, -2.0 * am, 1.0];
     let s = slack(o);
+    let fam = Affine {
+        base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
+        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    };
     for a1 in roots_in(c, a0.max(am) - s, o.amax + s) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
-        best.offer(o.up, [a1 - a0, 0.0, a1 - am, 0.0, 0.0, h2, af - am]);
+        let (x, y) = polish(o, &fam, a1, h2);
+        best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -313,11 +435,17 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
     let s = slack(o);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a02 + 0.5 * af2;
+    let fam = Affine {
+        base: [-a0, 0.0, 0.0, 0.0, 0.0, 0.0, af],
+        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+    };
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
         let m = sqrt_pos(a1 * a1 + k);
         for a2 in [-m, m] {
             if a2 >= o.amin - s && a2 <= a1.min(af) + s {
-                best.offer(o.up, [a1 - a0, 0.0, a1 - a2, 0.0, 0.0, 0.0, af - a2]);
+                let (x, y) = polish(o, &fam, a1, a2);
+                best.offer(o.up, fam.at(x, y));
             }
         }
     }
@@ -333,7 +461,7 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         return Some(Profile::idle(pr.pf, pr.vf, pr.af));
     }
     let units = pr.units();
-    let mut best = Best { problem: pr, units, best: None };
+    let mut best = Best { problem: pr, units, precise: None, loose: None };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision 1: a velocity plateau (closed form) in either orientation.
     for o in &orient {
@@ -346,7 +474,7 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         acc1(o, &mut best);
         none(o, &mut best);
     }
-    let mut p = best.best?;
+    let mut p = best.result()?;
     p.snap_end(pr.pf, pr.vf, pr.af);
     Some(p)
 }

@@ -22,6 +22,11 @@ pub(crate) const END_VELOCITY: f64 = 1e-9;
 /// must reach, so this error is pure rounding; 1e-10 is generous.
 pub(crate) const END_ACCELERATION: f64 = 1e-10;
 
+/// End error, as a fraction of the end tolerances above, below which a candidate counts as
+/// exact (polished to rounding). 1e-3 of 1e-9 is 1e-12 of the motion's scale: a hundred
+/// times the rounding of the integration, a thousand times below a loosely converged root.
+pub(crate) const PRECISE_END: f64 = 1e-3;
+
 /// How far a candidate profile may exceed a velocity or acceleration limit, relative to
 /// the limit range, and still count as inside it. Profiles that run along a limit compute
 /// it by integration, which rounds a few ulp either way; 1e-11 is far above that rounding

@@ -214,14 +214,15 @@ class Sampler:
             return self.state(lim, -1, v_nonzero=True, a_nonzero=True)
         raise ValueError(ttype)
 
-    def state_on_limit(self, lim: Limits, direction: int) -> tuple[float, float]:
+    def state_on_limit(self, lim: Limits,
+                       direction: int) -> tuple[float, float] | None:
         """A valid state with v and/or a exactly on a limit.
 
         Modes: `v` (v = vmax or vmin, a drawn), `a` (a = amax or amin, v
         drawn inside the interval that keeps the braking velocity valid),
         `va` (both on a limit), `brake` (a on a limit and the braking
-        velocity exactly on a velocity limit).  Returns None if the drawn
-        mode is infeasible for these limits (caller redraws).
+        velocity exactly on a velocity limit).  Returns None if no valid
+        state was found in 100 tries (caller redraws the limits).
         """
         for _ in range(100):
             mode = self.choice(["v", "a", "va", "brake"])
@@ -327,10 +328,18 @@ def make_beyond_case(s: Sampler, kind: str) -> Case:
                 return x
 
     if kind == "overshoot":
+        # v0, a0 inside the limits, but ramping a0 to zero at full jerk
+        # carries v past a velocity limit.  Draw a0 first, then v0 from the
+        # interval of velocities that overshoot (plain rejection would almost
+        # never hit it when a0^2/(2 jmax) is small compared to vmax).
         while True:
-            v0 = s.scaled(s.fraction(allow_zero=False), lim.vmin, lim.vmax)
             a0 = s.scaled(s.fraction(allow_zero=False), lim.amin, lim.amax)
-            if not current_ok(v0, a0, lim):
+            shift = a0 * abs(a0) / (2.0 * lim.jmax)
+            if shift > 0:
+                v0 = s.uniform(max(lim.vmin, lim.vmax - shift), lim.vmax)
+            else:
+                v0 = s.uniform(lim.vmin, min(lim.vmax, lim.vmin - shift))
+            if lim.vmin <= v0 <= lim.vmax and not current_ok(v0, a0, lim):
                 break
     else:
         v0 = beyond(lim.vmin, lim.vmax) if kind in ("beyond_v", "beyond_va") \
