@@ -20,8 +20,12 @@ pub(crate) const MAX_DEGREE: usize = 4;
 /// Newton normally converges in under ten.
 pub(crate) const MAX_ITERATIONS: usize = 64;
 
-/// Up to `MAX_DEGREE` roots, ascending.
-pub(crate) type Roots = heapless::Vec<f64, MAX_DEGREE>;
+/// Most roots reported: each of the `MAX_DEGREE` monotone pieces gives at most one refined
+/// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point.
+pub(crate) const MAX_ROOTS: usize = 2 * MAX_DEGREE + 1;
+
+/// The roots found, in no particular order; a near-double root may appear more than once.
+pub(crate) type Roots = heapless::Vec<f64, MAX_ROOTS>;
 
 /// Horner evaluation of `c[0] + c[1] x + … + c[n] x^n` and of the sum of the magnitudes of
 /// its terms (the scale against which a value counts as zero).
@@ -90,7 +94,11 @@ fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f
     best.1
 }
 
-/// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`.
+/// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`: every
+/// sign change between consecutive critical points, refined, plus every critical point (or
+/// interval end) where the value is zero up to rounding (a double root, or a root pair
+/// closer than rounding can separate; both roots of a pair that does change sign are
+/// refined as well).
 fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Roots) {
     if n == 0 {
         return;
@@ -105,31 +113,26 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
     let (mut f0, m0) = eval(c, n, x0);
     if abs(f0) <= tolerance::DOUBLE_ROOT * m0 {
         let _ = out.push(x0);
-        f0 = 0.0;
     }
     let mut points = crit.iter().copied().chain(core::iter::once(hi));
-    for _ in 0..=MAX_DEGREE {
+    for _ in 0..=MAX_ROOTS {
         let Some(x1) = points.next() else { break };
         if !(x1 > x0) {
             continue;
         }
-        let (mut f1, m1) = eval(c, n, x1);
-        let f1_zero = abs(f1) <= tolerance::DOUBLE_ROOT * m1;
-        if f0 != 0.0 && !f1_zero && (f0 < 0.0) != (f1 < 0.0) {
+        let (f1, m1) = eval(c, n, x1);
+        if f0 != 0.0 && f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
             let _ = out.push(refine(c, n, x0, x1, f0));
         }
-        if f1_zero {
-            if out.last().is_none_or(|&r| r < x1) {
-                let _ = out.push(x1);
-            }
-            f1 = 0.0;
+        if abs(f1) <= tolerance::DOUBLE_ROOT * m1 {
+            let _ = out.push(x1);
         }
         x0 = x1;
         f0 = f1;
     }
 }
 
-/// The real roots in `[lo, hi]` of `c[0] + c[1] x + … + c[4] x^4`, ascending. Leading
+/// The real roots in `[lo, hi]` of `c[0] + c[1] x + … + c[4] x^4` (see [`roots_rec`]). Leading
 /// coefficients may be zero (the degree drops).
 #[must_use]
 pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
@@ -188,7 +191,8 @@ mod tests {
     #[test]
     fn finds_distinct_roots() {
         let c = from_roots(&[-2.0, -0.5, 1.0, 3.0]);
-        let r = roots_in(c, -10.0, 10.0);
+        let mut r = roots_in(c, -10.0, 10.0);
+        r.sort_unstable_by(f64::total_cmp);
         assert_eq!(r.len(), 4);
         for (got, want) in r.iter().zip([-2.0, -0.5, 1.0, 3.0]) {
             assert!((got - want).abs() < 1e-14, "{got} vs {want}");
@@ -223,7 +227,8 @@ mod tests {
     fn close_roots_are_separated() {
         let c = from_roots(&[1.0, 1.0 + 1e-6, 5.0, -3.0]);
         let r = roots_in(c, 0.0, 2.0);
-        assert_eq!(r.len(), 2, "{r:?}");
+        assert!(r.iter().any(|x| (x - 1.0).abs() < 1e-12), "{r:?}");
+        assert!(r.iter().any(|x| (x - 1.0 - 1e-6).abs() < 1e-12), "{r:?}");
     }
 
     #[test]
