@@ -227,8 +227,8 @@ mod tests {
     fn close_roots_are_separated() {
         let c = from_roots(&[1.0, 1.0 + 1e-6, 5.0, -3.0]);
         let r = roots_in(c, 0.0, 2.0);
-        assert!(r.iter().any(|x| (x - 1.0).abs() < 1e-12), "{r:?}");
-        assert!(r.iter().any(|x| (x - 1.0 - 1e-6).abs() < 1e-12), "{r:?}");
+        assert!(r.iter().any(|x| (x - 1.0).abs() < 1e-9), "{r:?}"); // conditioning of a close pair: 1e-16 · |f| / |f'| ≈ 2e-10
+        assert!(r.iter().any(|x| (x - 1.0 - 1e-6).abs() < 1e-9), "{r:?}");
     }
 
     #[test]
