@@ -20,6 +20,6 @@ pub use error::Error;
 pub use input::{Input, Synchronization};
 pub use otg::Otg;
 pub use output::{Output, Status};
-pub use profile::{DofState, MAX_SEGMENTS, Profile, ProfileKind, Segment};
+pub use profile::{DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment};
 pub use tolerance::{MAX_MAGNITUDE, MIN_LIMIT};
 pub use trajectory::{State, Trajectory};

@@ -97,6 +97,53 @@ impl core::fmt::Display for ProfileKind {
     }
 }
 
+/// A piece of the intermediate motion that the upstream X.001–X.009 decision tree places
+/// before the basic profile, to bring a state from beyond the limits (or from an inevitable
+/// overshoot) back inside them. Named as in Kröger (2012), in the tree's sign-switched frame
+/// (acceleration ≥ 0 when the piece starts): `Neg`/`Pos` a jerk ramp down or up at full
+/// jerk (`Lin`: the acceleration changes linearly), `Hld` a hold at the acceleration limit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum Intermediate {
+    /// One ramp at −J (X.002: acceleration down to its limit; X.003: down to zero).
+    NegLin,
+    /// One ramp at +J until the velocity is back inside its limit (X.006).
+    PosLin,
+    /// A ramp at +J and a ramp at −J: the velocity lands on its limit with zero
+    /// acceleration (X.006).
+    PosLinNegLin,
+    /// A ramp at +J to the acceleration limit, then a hold there until the velocity is back
+    /// inside (X.008).
+    PosLinHld,
+    /// Ramp up, hold, ramp down: the velocity lands on its limit with zero acceleration
+    /// (X.008).
+    PosLinHldNegLin,
+}
+
+impl Intermediate {
+    /// The name, as printed by the CLI.
+    #[must_use]
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Intermediate::NegLin => "NegLin",
+            Intermediate::PosLin => "PosLin",
+            Intermediate::PosLinNegLin => "PosLinNegLin",
+            Intermediate::PosLinHld => "PosLinHld",
+            Intermediate::PosLinHldNegLin => "PosLinHldNegLin",
+        }
+    }
+}
+
+impl core::fmt::Display for Intermediate {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Most intermediate pieces: X.002, X.003 and one of X.006/X.008.
+pub const MAX_INTERMEDIATE: usize = 3;
+
 /// The state of one DOF at an instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -149,6 +196,8 @@ pub struct Profile {
     end: DofState,
     duration: f64,
     kind: ProfileKind,
+    intermediate: [Intermediate; MAX_INTERMEDIATE],
+    n_intermediate: usize,
 }
 
 #[cfg(feature = "serde")]
@@ -176,6 +225,8 @@ impl Profile {
             end: DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 },
             duration: 0.0,
             kind: ProfileKind::Idle,
+            intermediate: [Intermediate::NegLin; MAX_INTERMEDIATE],
+            n_intermediate: 0,
         }
     }
 
@@ -282,6 +333,14 @@ impl Profile {
     #[must_use]
     pub fn kind(&self) -> ProfileKind {
         self.kind
+    }
+
+    /// The intermediate pieces placed before the basic profile by the X.001–X.009 tree, in
+    /// order (empty for a state inside the limits). Their segments come first in
+    /// [`Profile::segments`].
+    #[must_use]
+    pub fn intermediate(&self) -> &[Intermediate] {
+        self.intermediate.get(..self.n_intermediate).unwrap_or(&[])
     }
 
     /// The segments, in order (zero-length ones included: their positions in the sequence
