@@ -56,13 +56,6 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
     },
-    /// The current state lies beyond the limits (|v| or |a| over its limit, or braking the
-    /// acceleration to zero would carry the velocity over its limit). Trajectories from such
-    /// states need the upstream X.001–X.009 decision tree, not yet part of this version.
-    StateBeyondLimits {
-        /// Degree of freedom.
-        dof: usize,
-    },
     /// The solver found no profile: a numerical failure that tests have not produced; please
     /// report the input.
     NoProfile {
@@ -95,9 +88,6 @@ impl fmt::Display for Error {
                 f,
                 "dof {dof}: the target acceleration cannot be reached without crossing the velocity limit"
             ),
-            Error::StateBeyondLimits { dof } => {
-                write!(f, "dof {dof}: the current state lies beyond the limits")
-            }
             Error::NoProfile { dof } => {
                 write!(f, "dof {dof}: no profile found (numerical failure)")
             }

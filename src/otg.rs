@@ -1,6 +1,7 @@
 //! The generator: validation → per-DOF profiles → trajectory, and the cycle-by-cycle
 //! `step` that caches the trajectory while the input stays consistent with it.
 
+use crate::brake;
 use crate::error::Error;
 use crate::input::{Input, Synchronization};
 use crate::output::{Output, Status};
@@ -63,8 +64,8 @@ impl<const N: usize> Otg<N> {
     ///
     /// # Errors
     /// Any [`Error`] describing an invalid input: non-finite or out-of-range numbers,
-    /// limits of the wrong sign, a target beyond the limits or unreachable, or a current
-    /// state beyond the limits ([`Error::StateBeyondLimits`]).
+    /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
+    /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
     pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
         calculate(input)
     }
@@ -103,6 +104,18 @@ impl<const N: usize> Otg<N> {
     }
 }
 
+/// The minimum-time profile of one DOF from any state: the X.001–X.009 tree first when the
+/// state is beyond the limits (or must overshoot them), then the basic tree.
+fn min_time(pr: &step1::DofProblem) -> Option<Profile> {
+    if validate::state_inside(pr) {
+        return step1::min_time(pr);
+    }
+    let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.bounds, pr.jmax);
+    let inner = step1::DofProblem { p0: br.p, v0: br.v, a0: br.a, ..*pr };
+    let main = step1::min_time(&inner)?;
+    Some(Profile::compose(pr.p0, pr.v0, pr.a0, &br.segments, &br.pieces, &main, &pr.bounds))
+}
+
 /// Validation of every DOF, then one profile per DOF.
 fn calculate<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, Error> {
     let mut problems = [None; N];
@@ -113,11 +126,8 @@ fn calculate<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, Error> {
     let mut duration: f64 = 0.0;
     for (i, (slot, pr)) in profiles.iter_mut().zip(problems.iter()).enumerate() {
         let Some(pr) = pr else { return Err(Error::NoProfile { dof: i }) };
-        if !validate::state_inside(pr) {
-            return Err(Error::StateBeyondLimits { dof: i });
-        }
         let prof = match input.synchronization {
-            Synchronization::None => step1::min_time(pr),
+            Synchronization::None => min_time(pr),
         };
         let Some(prof) = prof else { return Err(Error::NoProfile { dof: i }) };
         duration = duration.max(prof.duration());

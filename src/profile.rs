@@ -269,6 +269,36 @@ impl Profile {
         prof
     }
 
+    /// The profile that runs `brake` (intermediate segments of the X.001–X.009 tree, from
+    /// the state (p, v, a)) and then `main` (a basic profile from the state the brake ends
+    /// in, as the tree computed it). `main`'s segments are kept as they are, so the basic
+    /// profile stays exact; the junction carries only the rounding of integrating the brake
+    /// (relative 1e-16 of the largest velocity the brake passes through).
+    #[must_use]
+    pub(crate) fn compose(
+        p: f64,
+        v: f64,
+        a: f64,
+        brake: &[(f64, f64)],
+        pieces: &[Intermediate],
+        main: &Profile,
+        bounds: &Bounds,
+    ) -> Self {
+        let mut prof = Self::from_segments(p, v, a, brake.iter().copied(), main.kind, bounds);
+        let first = prof.len;
+        for (slot, seg) in prof.segments.iter_mut().skip(first).zip(main.segments()) {
+            *slot = *seg;
+            prof.len += 1;
+            prof.duration += seg.duration;
+        }
+        for (slot, &piece) in prof.intermediate.iter_mut().zip(pieces) {
+            *slot = piece;
+            prof.n_intermediate += 1;
+        }
+        prof.end = main.end;
+        prof
+    }
+
     /// `None` if the profile leaves the bounds anywhere; otherwise its end-state error: the
     /// largest of the position, velocity and acceleration mismatches with the target, each
     /// relative to its scale and divided by its tolerance ([`tolerance::END_POSITION`] …),

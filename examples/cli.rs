@@ -1,0 +1,365 @@
+//! JSON-lines front end to the generator, for driving it from other languages and checking
+//! it against other implementations (see `tools/check_cli.py`).
+//!
+//! Reads one input object per line on stdin and writes one output object per line on
+//! stdout, in the same order. Empty lines are skipped. A line that cannot be used (bad
+//! JSON, missing fields, wrong array lengths, an unsupported option, or an input the
+//! generator rejects) gets `{"status":"error","error":"..."}`; the program never stops on
+//! a bad line.
+//!
+//! ```text
+//! cargo run --release --example cli -- [--sample K] [--timing R] < inputs.jsonl
+//! ```
+//!
+//! Input (optional fields may be absent or `null`; `cycle_time` defaults to 0.001 s):
+//!
+//! ```text
+//! {"dofs":N, "current_position":[..], "current_velocity":[..], "current_acceleration":[..],
+//!  "target_position":[..], "target_velocity":[..], "target_acceleration":[..],
+//!  "max_velocity":[..], "max_acceleration":[..], "max_jerk":[..],
+//!  "min_velocity":[..]?, "min_acceleration":[..]?, "synchronization":"time"|"phase"|"none"?,
+//!  "cycle_time":s?, "minimum_duration":s?, "enabled":[bool..]?}
+//! ```
+//!
+//! Output:
+//!
+//! ```text
+//! {"status":"working"|"finished"|"error", "error":"..."?, "duration":s, "dof_durations":[..],
+//!  "profiles":[{"intermediate":[names], "main":"name"}, ..],
+//!  "new_position":[..], "new_velocity":[..], "new_acceleration":[..], "new_jerk":[..],
+//!  "samples":{"t":[..], "position":[[..]..], "velocity":.., "acceleration":.., "jerk":..}?,
+//!  "calc_ns":ns?}
+//! ```
+//!
+//! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
+//! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory.
+//! `--sample K` adds K+1 samples of [`otg::Trajectory::at_time`] evenly spaced from 0 to the
+//! duration (`position[i][k]` is DOF `i` at `t[k]`; the jerk is that of the segment starting
+//! at `t[k]`). `--timing R` adds `calc_ns`, the fastest of R full calculations
+//! ([`otg::Otg::calculate`], no cache) in nanoseconds. `dofs` may be 1 to 16.
+
+use std::hint::black_box;
+use std::io::{self, BufRead, BufReader, BufWriter, Write};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use otg::{Input, Otg, Status, Synchronization, Trajectory};
+use serde::{Deserialize, Serialize};
+
+/// Control cycle when the input gives none [s].
+const DEFAULT_CYCLE_TIME: f64 = 0.001;
+
+/// Largest number of DOFs the CLI dispatches to.
+const MAX_DOFS: usize = 16;
+
+/// One input line, before its arrays are checked against `dofs`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Request {
+    dofs: usize,
+    current_position: Vec<f64>,
+    current_velocity: Vec<f64>,
+    current_acceleration: Vec<f64>,
+    target_position: Vec<f64>,
+    target_velocity: Vec<f64>,
+    target_acceleration: Vec<f64>,
+    max_velocity: Vec<f64>,
+    max_acceleration: Vec<f64>,
+    max_jerk: Vec<f64>,
+    #[serde(default)]
+    min_velocity: Option<Vec<f64>>,
+    #[serde(default)]
+    min_acceleration: Option<Vec<f64>>,
+    #[serde(default)]
+    synchronization: Option<String>,
+    #[serde(default)]
+    cycle_time: Option<f64>,
+    #[serde(default)]
+    minimum_duration: Option<f64>,
+    #[serde(default)]
+    enabled: Option<Vec<bool>>,
+}
+
+#[derive(Serialize)]
+struct ProfileOut {
+    intermediate: Vec<&'static str>,
+    main: &'static str,
+}
+
+#[derive(Serialize)]
+struct Samples {
+    t: Vec<f64>,
+    position: Vec<Vec<f64>>,
+    velocity: Vec<Vec<f64>>,
+    acceleration: Vec<Vec<f64>>,
+    jerk: Vec<Vec<f64>>,
+}
+
+/// One successful output line.
+#[derive(Serialize)]
+struct Response {
+    status: &'static str,
+    duration: f64,
+    dof_durations: Vec<f64>,
+    profiles: Vec<ProfileOut>,
+    new_position: Vec<f64>,
+    new_velocity: Vec<f64>,
+    new_acceleration: Vec<f64>,
+    new_jerk: Vec<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    samples: Option<Samples>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    calc_ns: Option<u64>,
+}
+
+/// An output line for an input that could not be used.
+#[derive(Serialize)]
+struct ErrorResponse<'a> {
+    status: &'static str,
+    error: &'a str,
+}
+
+/// Command-line options.
+#[derive(Clone, Copy, Default)]
+struct Options {
+    /// Number of sample intervals (`--sample K`).
+    sample: Option<usize>,
+    /// Repetitions of the timed calculation (`--timing R`).
+    timing: Option<u32>,
+}
+
+const USAGE: &str = "usage: cli [--sample K] [--timing R] < inputs.jsonl > outputs.jsonl";
+
+fn parse_args() -> Result<Options, String> {
+    let mut opts = Options::default();
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        let mut count = |name: &str| -> Result<usize, String> {
+            let v = args.next().ok_or_else(|| format!("{name} needs a value"))?;
+            match v.parse::<usize>() {
+                Ok(n) if n >= 1 => Ok(n),
+                _ => Err(format!("{name}: expected a positive integer, got {v:?}")),
+            }
+        };
+        match arg.as_str() {
+            "--sample" => opts.sample = Some(count("--sample")?),
+            "--timing" => {
+                let r = count("--timing")?;
+                opts.timing =
+                    Some(u32::try_from(r).map_err(|_| "--timing: too large".to_string())?);
+            }
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                std::process::exit(0);
+            }
+            _ => return Err(format!("unknown argument {arg:?}")),
+        }
+    }
+    Ok(opts)
+}
+
+/// The one place that maps the input's `synchronization` onto the library's. An absent
+/// field means [`Synchronization::None`] for now (the only mode the library has).
+fn synchronization(name: Option<&str>) -> Result<Synchronization, String> {
+    match name {
+        None | Some("none") => Ok(Synchronization::None),
+        Some(mode @ ("time" | "phase")) => {
+            Err(format!("synchronization \"{mode}\" is not supported yet"))
+        }
+        Some(other) => Err(format!(
+            "unknown synchronization {other:?} (expected \"time\", \"phase\" or \"none\")"
+        )),
+    }
+}
+
+fn array<const N: usize>(field: &str, v: &[f64]) -> Result<[f64; N], String> {
+    v.try_into()
+        .map_err(|_| format!("{field} has {} elements, dofs is {N}", v.len()))
+}
+
+/// The library input for `N` DOFs, with the options the library does not have yet refused.
+fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
+    let mut inp = Input::<N>::new(
+        array("max_velocity", &r.max_velocity)?,
+        array("max_acceleration", &r.max_acceleration)?,
+        array("max_jerk", &r.max_jerk)?,
+    );
+    inp.current_position = array("current_position", &r.current_position)?;
+    inp.current_velocity = array("current_velocity", &r.current_velocity)?;
+    inp.current_acceleration = array("current_acceleration", &r.current_acceleration)?;
+    inp.target_position = array("target_position", &r.target_position)?;
+    inp.target_velocity = array("target_velocity", &r.target_velocity)?;
+    inp.target_acceleration = array("target_acceleration", &r.target_acceleration)?;
+    inp.min_velocity = r
+        .min_velocity
+        .as_deref()
+        .map(|v| array("min_velocity", v))
+        .transpose()?;
+    inp.min_acceleration = r
+        .min_acceleration
+        .as_deref()
+        .map(|v| array("min_acceleration", v))
+        .transpose()?;
+    if let Some(enabled) = &r.enabled {
+        if enabled.len() != N {
+            return Err(format!(
+                "enabled has {} elements, dofs is {N}",
+                enabled.len()
+            ));
+        }
+        if let Some(i) = enabled.iter().position(|e| !e) {
+            return Err(format!("enabled = false (dof {i}) is not supported yet"));
+        }
+    }
+    if r.minimum_duration.is_some() {
+        return Err("minimum_duration is not supported yet".to_string());
+    }
+    inp.synchronization = synchronization(r.synchronization.as_deref())?;
+    Ok(inp)
+}
+
+fn samples<const N: usize>(traj: &Trajectory<N>, k: usize) -> Samples {
+    let d = traj.duration();
+    let t: Vec<f64> = (0..=k)
+        .map(|i| {
+            if i == k {
+                d
+            } else {
+                d * (i as f64) / (k as f64)
+            }
+        })
+        .collect();
+    let empty = || vec![Vec::with_capacity(t.len()); N];
+    let mut s = Samples {
+        t: Vec::new(),
+        position: empty(),
+        velocity: empty(),
+        acceleration: empty(),
+        jerk: empty(),
+    };
+    for &ti in &t {
+        let st = traj.at_time(ti);
+        for i in 0..N {
+            s.position[i].push(st.position[i]);
+            s.velocity[i].push(st.velocity[i]);
+            s.acceleration[i].push(st.acceleration[i]);
+            s.jerk[i].push(st.jerk[i]);
+        }
+    }
+    s.t = t;
+    s
+}
+
+/// Fastest of `reps` full calculations [ns].
+fn time_calculation<const N: usize>(otg: &Otg<N>, inp: &Input<N>, reps: u32) -> u64 {
+    let mut best = u128::MAX;
+    for _ in 0..reps {
+        let start = Instant::now();
+        let r = black_box(otg).calculate(black_box(inp));
+        let ns = start.elapsed().as_nanos();
+        black_box(r).ok();
+        best = best.min(ns);
+    }
+    u64::try_from(best).unwrap_or(u64::MAX)
+}
+
+fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
+    let inp = input::<N>(r)?;
+    let mut otg = Otg::<N>::new(r.cycle_time.unwrap_or(DEFAULT_CYCLE_TIME));
+    let out = otg.step(&inp).map_err(|e| e.to_string())?;
+    let traj = *otg
+        .trajectory()
+        .ok_or("no trajectory after a successful step")?;
+    let calc_ns = opts.timing.map(|reps| time_calculation(&otg, &inp, reps));
+    Ok(Response {
+        status: match out.status {
+            Status::Working => "working",
+            Status::Finished => "finished",
+        },
+        duration: traj.duration(),
+        dof_durations: traj.profiles().iter().map(|p| p.duration()).collect(),
+        profiles: traj
+            .profiles()
+            .iter()
+            .map(|p| ProfileOut {
+                intermediate: p.intermediate().iter().map(|x| x.as_str()).collect(),
+                main: p.kind().as_str(),
+            })
+            .collect(),
+        new_position: out.new_position.to_vec(),
+        new_velocity: out.new_velocity.to_vec(),
+        new_acceleration: out.new_acceleration.to_vec(),
+        new_jerk: out.new_jerk.to_vec(),
+        samples: opts.sample.map(|k| samples(&traj, k)),
+        calc_ns,
+    })
+}
+
+/// Calls `run::<N>` for the request's `dofs`, N in 1..=16.
+macro_rules! dispatch {
+    ($r:expr, $opts:expr; $($n:literal)*) => {
+        match $r.dofs {
+            $($n => run::<$n>($r, $opts),)*
+            d => Err(format!("dofs must be 1 to {MAX_DOFS}, got {d}")),
+        }
+    };
+}
+
+/// The output line (without newline) for one input line.
+fn handle(line: &[u8], opts: Options) -> Vec<u8> {
+    let result = serde_json::from_slice::<Request>(line)
+        .map_err(|e| format!("bad input: {e}"))
+        .and_then(|r| dispatch!(&r, opts; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16));
+    let json = match result {
+        Ok(resp) => serde_json::to_vec(&resp),
+        Err(e) => serde_json::to_vec(&ErrorResponse {
+            status: "error",
+            error: &e,
+        }),
+    };
+    json.unwrap_or_else(|e| {
+        format!("{{\"status\":\"error\",\"error\":\"cannot serialize: {e}\"}}").into_bytes()
+    })
+}
+
+fn process(opts: Options) -> io::Result<()> {
+    let mut reader = BufReader::with_capacity(1 << 16, io::stdin().lock());
+    let mut writer = BufWriter::with_capacity(1 << 16, io::stdout().lock());
+    let mut line = Vec::new();
+    loop {
+        // Flush whenever the next read may block: a batch through a pipe is written in large
+        // chunks, an interactive caller gets each answer as soon as it is computed.
+        if reader.buffer().is_empty() {
+            writer.flush()?;
+        }
+        line.clear();
+        if reader.read_until(b'\n', &mut line)? == 0 {
+            break;
+        }
+        if line.trim_ascii().is_empty() {
+            continue;
+        }
+        writer.write_all(&handle(line.trim_ascii(), opts))?;
+        writer.write_all(b"\n")?;
+    }
+    writer.flush()
+}
+
+fn main() -> ExitCode {
+    let opts = match parse_args() {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("cli: {e}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match process(opts) {
+        Ok(()) => ExitCode::SUCCESS,
+        // The reader went away: nothing left to do.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cli: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
