@@ -136,3 +136,288 @@ pub fn check_trajectory<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) 
     }
     Ok(())
 }
+
+/// Limits of one DOF, in the form the tests use (`vmin`, `amin` negative).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    pub vmax: f64,
+    pub vmin: f64,
+    pub amax: f64,
+    pub amin: f64,
+    pub jmax: f64,
+}
+
+impl Limits {
+    /// Symmetric limits.
+    pub fn symmetric(vmax: f64, amax: f64, jmax: f64) -> Self {
+        Self { vmax, vmin: -vmax, amax, amin: -amax, jmax }
+    }
+
+    /// Whether the minimum limits differ from the negated maximum limits.
+    pub fn directional(&self) -> bool {
+        self.vmin != -self.vmax || self.amin != -self.amax
+    }
+
+    /// The limits of DOF `i` of `input`.
+    pub fn of<const N: usize>(input: &Input<N>, i: usize) -> Self {
+        let vmax = input.max_velocity[i];
+        let amax = input.max_acceleration[i];
+        Self {
+            vmax,
+            vmin: input.min_velocity.map_or(-vmax, |m| m[i]),
+            amax,
+            amin: input.min_acceleration.map_or(-amax, |m| m[i]),
+            jmax: input.max_jerk[i],
+        }
+    }
+}
+
+/// One DOF's problem: current state, target state and limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dof {
+    pub p0: f64,
+    pub v0: f64,
+    pub a0: f64,
+    pub pf: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub lim: Limits,
+}
+
+impl Dof {
+    /// The DOF `i` of `input`.
+    pub fn of<const N: usize>(input: &Input<N>, i: usize) -> Self {
+        Self {
+            p0: input.current_position[i],
+            v0: input.current_velocity[i],
+            a0: input.current_acceleration[i],
+            pf: input.target_position[i],
+            vf: input.target_velocity[i],
+            af: input.target_acceleration[i],
+            lim: Limits::of(input, i),
+        }
+    }
+}
+
+/// The input made of the DOFs `dofs`. `min_velocity` / `min_acceleration` are `None` when
+/// every DOF's limits are symmetric (so both code paths are exercised).
+pub fn input_of<const N: usize>(dofs: &[Dof; N]) -> Input<N> {
+    let mut input = Input::new(
+        dofs.map(|d| d.lim.vmax),
+        dofs.map(|d| d.lim.amax),
+        dofs.map(|d| d.lim.jmax),
+    );
+    input.current_position = dofs.map(|d| d.p0);
+    input.current_velocity = dofs.map(|d| d.v0);
+    input.current_acceleration = dofs.map(|d| d.a0);
+    input.target_position = dofs.map(|d| d.pf);
+    input.target_velocity = dofs.map(|d| d.vf);
+    input.target_acceleration = dofs.map(|d| d.af);
+    if dofs.iter().any(|d| d.lim.directional()) {
+        input.min_velocity = Some(dofs.map(|d| d.lim.vmin));
+        input.min_acceleration = Some(dofs.map(|d| d.lim.amin));
+    }
+    input
+}
+
+/// A one-DOF input.
+#[allow(clippy::too_many_arguments)]
+pub fn input1(p0: f64, v0: f64, a0: f64, pf: f64, vf: f64, af: f64, lim: Limits) -> Input<1> {
+    input_of(&[Dof { p0, v0, a0, pf, vf, af, lim }])
+}
+
+/// Braking velocity of a current state, with the library's formula.
+pub fn braking_velocity(v: f64, a: f64, j: f64) -> f64 {
+    v + a * a.abs() / (2.0 * j)
+}
+
+/// The velocity a target state (v, a) is reached from, with the library's formula.
+pub fn arrival_velocity(v: f64, a: f64, j: f64) -> f64 {
+    v - a * a.abs() / (2.0 * j)
+}
+
+/// Whether (v, a) is a current state inside the limits, exactly (no tolerance).
+pub fn current_inside(v: f64, a: f64, l: &Limits) -> bool {
+    let b = braking_velocity(v, a, l.jmax);
+    (l.vmin..=l.vmax).contains(&v) && (l.amin..=l.amax).contains(&a) && (l.vmin..=l.vmax).contains(&b)
+}
+
+/// Whether (v, a) is a valid target state, exactly as the library checks it.
+pub fn target_valid(v: f64, a: f64, l: &Limits) -> bool {
+    let b = arrival_velocity(v, a, l.jmax);
+    (l.vmin..=l.vmax).contains(&v) && (l.amin..=l.amax).contains(&a) && (l.vmin..=l.vmax).contains(&b)
+}
+
+/// Proptest strategies for the in-limit state space.
+pub mod strategies {
+    use super::{Dof, Limits, current_inside, target_valid};
+    use proptest::prelude::*;
+
+    /// Log-uniform in `[lo, hi]`, with the ends themselves drawn now and then.
+    pub fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+        prop_oneof![
+            1 => Just(lo),
+            1 => Just(hi),
+            18 => (lo.ln()..=hi.ln()).prop_map(move |x| x.exp().clamp(lo, hi)),
+        ]
+    }
+
+    /// A fraction in `[-1, 1]`, biased to the boundary values 0, 1 and -1.
+    pub fn fraction() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            2 => Just(0.0),
+            1 => Just(1.0),
+            1 => Just(-1.0),
+            6 => -1.0..=1.0f64,
+        ]
+    }
+
+    /// A non-zero fraction in `[-1, 1]`, biased to ±1.
+    pub fn nonzero_fraction() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            1 => Just(1.0),
+            1 => Just(-1.0),
+            6 => (-1.0..=1.0f64).prop_filter("non-zero", |x| *x != 0.0),
+        ]
+    }
+
+    /// Maps `u` in `[-1, 1]` onto `[lo, hi]`: onto `[lo, 0]` / `[0, hi]` by sign when the
+    /// interval contains 0 (so 0 maps to exactly 0), linearly otherwise; ±1 map exactly
+    /// onto the ends.
+    pub fn scaled(u: f64, lo: f64, hi: f64) -> f64 {
+        if u >= 1.0 {
+            hi
+        } else if u <= -1.0 {
+            lo
+        } else if lo <= 0.0 && hi >= 0.0 {
+            if u >= 0.0 { u * hi } else { -u * lo }
+        } else {
+            (lo + 0.5 * (u + 1.0) * (hi - lo)).clamp(lo, hi)
+        }
+    }
+
+    /// Limits with each of vmax, amax, jmax log-uniform in `[lo, hi]`; with `directional`,
+    /// vmin and amin are -vmax, -amax scaled by factors log-uniform in [0.1, 10].
+    pub fn limits(lo: f64, hi: f64) -> impl Strategy<Value = Limits> {
+        (
+            log_uniform(lo, hi),
+            log_uniform(lo, hi),
+            log_uniform(lo, hi),
+            prop::bool::weighted(0.3),
+            log_uniform(0.1, 10.0),
+            log_uniform(0.1, 10.0),
+        )
+            .prop_map(|(vmax, amax, jmax, directional, rv, ra)| {
+                let mut l = Limits::symmetric(vmax, amax, jmax);
+                if directional {
+                    l.vmin = -rv * vmax;
+                    l.amin = -ra * amax;
+                }
+                l
+            })
+    }
+
+    /// Moves `v` towards the middle of the velocity range by single ulps until `ok(v)`
+    /// (a value constructed exactly on a boundary may be a rounding error beyond it).
+    fn nudge(mut v: f64, l: &Limits, ok: impl Fn(f64) -> bool) -> f64 {
+        let mid = 0.5 * (l.vmax + l.vmin);
+        for _ in 0..64 {
+            if ok(v) {
+                return v;
+            }
+            v = if v > mid { v.next_down() } else { v.next_up() };
+        }
+        v
+    }
+
+    /// The state (v, a) from fractions `(uv, ua)`: `a` in the accelerations for which some
+    /// valid velocity exists, then `v` in the velocities that make the state valid, as a
+    /// current state (`current`) or as a target. ±1 give states exactly on a boundary:
+    /// the acceleration limit, the velocity limit, or the braking (arrival) velocity on the
+    /// velocity limit.
+    pub fn state(l: &Limits, uv: f64, ua: f64, current: bool) -> (f64, f64) {
+        // |a| beyond sqrt(2 J (vmax - vmin)) moves v by more than the velocity range.
+        let a_feas = (2.0 * l.jmax * (l.vmax - l.vmin)).sqrt();
+        let a = scaled(ua, l.amin.max(-a_feas), l.amax.min(a_feas));
+        let dir = if current { 1.0 } else { -1.0 };
+        let shift = dir * a * a.abs() / (2.0 * l.jmax);
+        let v_lo = l.vmin.max(l.vmin - shift);
+        let v_hi = l.vmax.min(l.vmax - shift).max(v_lo);
+        let v = scaled(uv, v_lo, v_hi);
+        let v = if current {
+            nudge(v, l, |v| current_inside(v, a, l))
+        } else {
+            nudge(v, l, |v| target_valid(v, a, l))
+        };
+        (v, a)
+    }
+
+    /// Target type (Kröger's naming of the target state).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum TargetType {
+        /// vf = af = 0.
+        III,
+        /// af = 0.
+        IV,
+        /// vf and af non-zero (up to rounding of the construction).
+        V,
+    }
+
+    pub fn target_type() -> impl Strategy<Value = TargetType> {
+        prop_oneof![Just(TargetType::III), Just(TargetType::IV), Just(TargetType::V)]
+    }
+
+    /// How the positions are drawn.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Positions {
+        /// p0 and pf independent, uniform in ±scale.
+        Independent,
+        /// pf = p0.
+        ZeroDisplacement,
+        /// |pf - p0| a tiny fraction (1e-12 .. 1e-4) of the scale.
+        Tiny,
+        /// The target state equals the current state exactly (when valid as a target).
+        AtTarget,
+    }
+
+    pub fn positions_mode() -> impl Strategy<Value = Positions> {
+        prop_oneof![
+            12 => Just(Positions::Independent),
+            2 => Just(Positions::ZeroDisplacement),
+            2 => Just(Positions::Tiny),
+            1 => Just(Positions::AtTarget),
+        ]
+    }
+
+    /// One DOF inside the limits: limits log-uniform in `[lim_lo, lim_hi]`, positions
+    /// with magnitude up to `p_max` (scale log-uniform in `[1e-3 p_max, p_max]`).
+    pub fn dof(lim_lo: f64, lim_hi: f64, p_max: f64) -> impl Strategy<Value = Dof> {
+        (
+            limits(lim_lo, lim_hi),
+            (fraction(), fraction()),
+            target_type(),
+            (nonzero_fraction(), nonzero_fraction(), fraction()),
+            positions_mode(),
+            (log_uniform(1e-3 * p_max, p_max), -1.0..=1.0f64, -1.0..=1.0f64),
+            (log_uniform(1e-12, 1e-4), prop::bool::ANY),
+        )
+            .prop_map(move |(lim, (uv0, ua0), tt, (uvf, uaf, uv4), pos, (scale, x0, xf), (tiny, sign))| {
+                let (v0, a0) = state(&lim, uv0, ua0, true);
+                let (mut vf, mut af) = match tt {
+                    TargetType::III => (0.0, 0.0),
+                    TargetType::IV => (scaled(uv4, lim.vmin, lim.vmax), 0.0),
+                    TargetType::V => state(&lim, uvf, uaf, false),
+                };
+                let p0 = x0 * scale;
+                let mut pf = match pos {
+                    Positions::Independent | Positions::AtTarget => xf * scale,
+                    Positions::ZeroDisplacement => p0,
+                    Positions::Tiny => p0 + if sign { 1.0 } else { -1.0 } * tiny * scale,
+                };
+                if pos == Positions::AtTarget && target_valid(v0, a0, &lim) {
+                    (pf, vf, af) = (p0, v0, a0);
+                }
+                Dof { p0, v0, a0, pf, vf, af, lim }
+            })
+    }
+}
