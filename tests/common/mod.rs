@@ -317,39 +317,36 @@ pub mod strategies {
             })
     }
 
-    /// Moves `v` towards the middle of the velocity range by single ulps until `ok(v)`
-    /// (a value constructed exactly on a boundary may be a rounding error beyond it).
-    fn nudge(mut v: f64, l: &Limits, ok: impl Fn(f64) -> bool) -> f64 {
-        let mid = 0.5 * (l.vmax + l.vmin);
-        for _ in 0..64 {
-            if ok(v) {
-                return v;
-            }
-            v = if v > mid { v.next_down() } else { v.next_up() };
-        }
-        v
-    }
-
     /// The state (v, a) from fractions `(uv, ua)`: `a` in the accelerations for which some
     /// valid velocity exists, then `v` in the velocities that make the state valid, as a
     /// current state (`current`) or as a target. ±1 give states exactly on a boundary:
     /// the acceleration limit, the velocity limit, or the braking (arrival) velocity on the
-    /// velocity limit.
+    /// velocity limit. A value constructed on a boundary may round beyond it; it is then
+    /// moved inside by a few ulps (of v, or failing that of a).
     pub fn state(l: &Limits, uv: f64, ua: f64, current: bool) -> (f64, f64) {
+        let ok = |v: f64, a: f64| if current { current_inside(v, a, l) } else { target_valid(v, a, l) };
         // |a| beyond sqrt(2 J (vmax - vmin)) moves v by more than the velocity range.
         let a_feas = (2.0 * l.jmax * (l.vmax - l.vmin)).sqrt();
-        let a = scaled(ua, l.amin.max(-a_feas), l.amax.min(a_feas));
+        let mut a = scaled(ua, l.amin.max(-a_feas), l.amax.min(a_feas));
         let dir = if current { 1.0 } else { -1.0 };
-        let shift = dir * a * a.abs() / (2.0 * l.jmax);
-        let v_lo = l.vmin.max(l.vmin - shift);
-        let v_hi = l.vmax.min(l.vmax - shift).max(v_lo);
-        let v = scaled(uv, v_lo, v_hi);
-        let v = if current {
-            nudge(v, l, |v| current_inside(v, a, l))
-        } else {
-            nudge(v, l, |v| target_valid(v, a, l))
-        };
-        (v, a)
+        for _ in 0..16 {
+            let shift = dir * a * a.abs() / (2.0 * l.jmax);
+            let v_lo = l.vmin.max(l.vmin - shift);
+            let v_hi = l.vmax.min(l.vmax - shift).max(v_lo);
+            let v = scaled(uv, v_lo, v_hi);
+            let (mut up, mut down) = (v, v);
+            for _ in 0..16 {
+                if ok(up, a) {
+                    return (up, a);
+                }
+                if ok(down, a) {
+                    return (down, a);
+                }
+                (up, down) = (up.next_up(), down.next_down());
+            }
+            a = if a > 0.0 { a.next_down() } else { a.next_up() };
+        }
+        panic!("no valid state near ({uv}, {ua}) for {l:?}");
     }
 
     /// Target type (Kröger's naming of the target state).
