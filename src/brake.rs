@@ -62,7 +62,12 @@ impl Walk {
         self.v = -self.v;
         self.a = -self.a;
         let b = self.b;
-        self.b = Bounds { vmax: -b.vmin, vmin: -b.vmax, amax: -b.amin, amin: -b.amax };
+        self.b = Bounds {
+            vmax: -b.vmin,
+            vmin: -b.vmax,
+            amax: -b.amin,
+            amin: -b.amax,
+        };
     }
 
     /// Velocity when the acceleration is brought from `a` ≥ 0 to zero at full jerk.
@@ -120,7 +125,11 @@ fn x_004(w: &mut Walk) {
 /// reaches its limit? Then X.006, otherwise X.007.
 fn x_005(w: &mut Walk) {
     let v_at_limit = w.v + (w.b.amax * w.b.amax - w.a * w.a) / (2.0 * w.j);
-    if v_at_limit >= w.b.vmin { x_006(w) } else { x_007(w) }
+    if v_at_limit >= w.b.vmin {
+        x_006(w)
+    } else {
+        x_007(w)
+    }
 }
 
 /// X.006: raising the acceleration until the velocity reaches its minimum ends at
@@ -197,7 +206,15 @@ fn x_009(w: &mut Walk) {
 /// inside the limits (eqs. 10 and 11), exactly on a limit where a piece ends on one.
 #[must_use]
 pub(crate) fn plan(p: f64, v: f64, a: f64, b: &Bounds, j: f64) -> Brake {
-    let mut w = Walk { sign: 1.0, p, v, a, b: *b, j, out: Brake::default() };
+    let mut w = Walk {
+        sign: 1.0,
+        p,
+        v,
+        a,
+        b: *b,
+        j,
+        out: Brake::default(),
+    };
     x_001(&mut w);
     w.out.p = w.p;
     w.out.v = w.v;

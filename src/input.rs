@@ -59,7 +59,11 @@ pub struct Input<const N: usize> {
 impl<const N: usize> Input<N> {
     /// An input at rest at position zero with target zero and the given symmetric limits.
     #[must_use]
-    pub const fn new(max_velocity: [f64; N], max_acceleration: [f64; N], max_jerk: [f64; N]) -> Self {
+    pub const fn new(
+        max_velocity: [f64; N],
+        max_acceleration: [f64; N],
+        max_jerk: [f64; N],
+    ) -> Self {
         Self {
             current_position: [0.0; N],
             current_velocity: [0.0; N],
@@ -93,7 +97,8 @@ mod serde_arrays {
         d: D,
     ) -> Result<[f64; N], D::Error> {
         let v: heapless::Vec<f64, N> = heapless::Vec::deserialize(d)?;
-        v.into_array().map_err(|_| D::Error::custom("wrong array length"))
+        v.into_array()
+            .map_err(|_| D::Error::custom("wrong array length"))
     }
 }
 

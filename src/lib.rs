@@ -1,7 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]
-#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 #![cfg_attr(not(test), deny(clippy::indexing_slicing))]
 
 mod brake;
@@ -21,6 +24,8 @@ pub use error::Error;
 pub use input::{Input, Synchronization};
 pub use otg::Otg;
 pub use output::{Output, Status};
-pub use profile::{DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment};
+pub use profile::{
+    DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment,
+};
 pub use tolerance::{MAX_MAGNITUDE, MIN_LIMIT};
 pub use trajectory::{State, Trajectory};

@@ -39,7 +39,10 @@ impl<const N: usize> Otg<N> {
     /// [`Error::InvalidCycleTime`].
     #[must_use]
     pub const fn new(cycle_time: f64) -> Self {
-        Self { cycle_time, cache: None }
+        Self {
+            cycle_time,
+            cache: None,
+        }
     }
 
     /// The control cycle time [s].
@@ -89,14 +92,22 @@ impl<const N: usize> Otg<N> {
         expected.current_position = s.position;
         expected.current_velocity = s.velocity;
         expected.current_acceleration = s.acceleration;
-        self.cache = Some(Cache { expected, trajectory, time });
+        self.cache = Some(Cache {
+            expected,
+            trajectory,
+            time,
+        });
         let duration = trajectory.duration();
         Ok(Output {
             new_position: s.position,
             new_velocity: s.velocity,
             new_acceleration: s.acceleration,
             new_jerk: s.jerk,
-            status: if time >= duration { Status::Finished } else { Status::Working },
+            status: if time >= duration {
+                Status::Finished
+            } else {
+                Status::Working
+            },
             new_calculation,
             duration,
             time,
@@ -111,9 +122,22 @@ fn min_time(pr: &step1::DofProblem) -> Option<Profile> {
         return step1::min_time(pr);
     }
     let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.bounds, pr.jmax);
-    let inner = step1::DofProblem { p0: br.p, v0: br.v, a0: br.a, ..*pr };
+    let inner = step1::DofProblem {
+        p0: br.p,
+        v0: br.v,
+        a0: br.a,
+        ..*pr
+    };
     let main = step1::min_time(&inner)?;
-    Some(Profile::compose(pr.p0, pr.v0, pr.a0, &br.segments, &br.pieces, &main, &pr.bounds))
+    Some(Profile::compose(
+        pr.p0,
+        pr.v0,
+        pr.a0,
+        &br.segments,
+        &br.pieces,
+        &main,
+        &pr.bounds,
+    ))
 }
 
 /// Validation of every DOF, then one profile per DOF.
@@ -125,11 +149,15 @@ fn calculate<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, Error> {
     let mut profiles = [Profile::idle(0.0, 0.0, 0.0); N];
     let mut duration: f64 = 0.0;
     for (i, (slot, pr)) in profiles.iter_mut().zip(problems.iter()).enumerate() {
-        let Some(pr) = pr else { return Err(Error::NoProfile { dof: i }) };
+        let Some(pr) = pr else {
+            return Err(Error::NoProfile { dof: i });
+        };
         let prof = match input.synchronization {
             Synchronization::None => min_time(pr),
         };
-        let Some(prof) = prof else { return Err(Error::NoProfile { dof: i }) };
+        let Some(prof) = prof else {
+            return Err(Error::NoProfile { dof: i });
+        };
         duration = duration.max(prof.duration());
         *slot = prof;
     }

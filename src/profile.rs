@@ -220,9 +220,19 @@ impl Profile {
     pub(crate) const fn idle(p: f64, v: f64, a: f64) -> Self {
         Self {
             len: 0,
-            segments: [Segment { duration: 0.0, jerk: 0.0, position: 0.0, velocity: 0.0, acceleration: 0.0 };
-                MAX_SEGMENTS],
-            end: DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 },
+            segments: [Segment {
+                duration: 0.0,
+                jerk: 0.0,
+                position: 0.0,
+                velocity: 0.0,
+                acceleration: 0.0,
+            }; MAX_SEGMENTS],
+            end: DofState {
+                position: p,
+                velocity: v,
+                acceleration: a,
+                jerk: 0.0,
+            },
             duration: 0.0,
             kind: ProfileKind::Idle,
             intermediate: [Intermediate::NegLin; MAX_INTERMEDIATE],
@@ -259,12 +269,23 @@ impl Profile {
                     }
                 }
             }
-            *slot = Segment { duration: t, jerk: j, position: p, velocity: v, acceleration: a };
+            *slot = Segment {
+                duration: t,
+                jerk: j,
+                position: p,
+                velocity: v,
+                acceleration: a,
+            };
             (p, v, a) = integrate(p, v, a, j, t);
             total += t;
             prof.len += 1;
         }
-        prof.end = DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 };
+        prof.end = DofState {
+            position: p,
+            velocity: v,
+            acceleration: a,
+            jerk: 0.0,
+        };
         prof.duration = total;
         prof
     }
@@ -319,7 +340,8 @@ impl Profile {
             pscale = pscale.max(
                 crate::math::abs(s.position)
                     + t * (crate::math::abs(s.velocity)
-                        + t * (0.5 * crate::math::abs(s.acceleration) + t * crate::math::abs(s.jerk) / 6.0)),
+                        + t * (0.5 * crate::math::abs(s.acceleration)
+                            + t * crate::math::abs(s.jerk) / 6.0)),
             );
             // The state at the end of every segment, and any velocity extremum inside (the
             // start of the first is the caller's state, checked by validation).
@@ -350,7 +372,12 @@ impl Profile {
     /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::end_error`] has shown it
     /// is within rounding of it: a finished motion rests exactly on its target.
     pub(crate) fn snap_end(&mut self, pf: f64, vf: f64, af: f64) {
-        self.end = DofState { position: pf, velocity: vf, acceleration: af, jerk: 0.0 };
+        self.end = DofState {
+            position: pf,
+            velocity: vf,
+            acceleration: af,
+            jerk: 0.0,
+        };
     }
 
     /// Duration of the profile [s].
@@ -396,13 +423,23 @@ impl Profile {
             if t < end {
                 let tau = (t - start).max(0.0);
                 let (p, v, a) = integrate(s.position, s.velocity, s.acceleration, s.jerk, tau);
-                return DofState { position: p, velocity: v, acceleration: a, jerk: s.jerk };
+                return DofState {
+                    position: p,
+                    velocity: v,
+                    acceleration: a,
+                    jerk: s.jerk,
+                };
             }
             start = end;
         }
         let tau = (t - self.duration).max(0.0);
         let e = &self.end;
         let (p, v, a) = integrate(e.position, e.velocity, e.acceleration, 0.0, tau);
-        DofState { position: p, velocity: v, acceleration: a, jerk: 0.0 }
+        DofState {
+            position: p,
+            velocity: v,
+            acceleration: a,
+            jerk: 0.0,
+        }
     }
 }

@@ -84,7 +84,11 @@ fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f
         let newton = x - f / df;
         // Newton inside the bracket (ends included: it may land exactly on a root that an
         // earlier iterate bounded), bisection otherwise.
-        let next = if newton >= lo && newton <= hi { newton } else { 0.5 * (lo + hi) };
+        let next = if newton >= lo && newton <= hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
         #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
         if next == x || !(hi > lo) {
             break;

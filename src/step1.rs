@@ -153,11 +153,14 @@ impl Best<'_> {
             kind,
             &pr.bounds,
         );
-        let shorter = |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
+        let shorter =
+            |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
         if !shorter(&self.precise) {
             return;
         }
-        let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else { return };
+        let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
+            return;
+        };
         if err <= tolerance::PRECISE_END {
             self.precise = Some(prof);
         } else if err <= 1.0 && shorter(&self.loose) {
@@ -171,7 +174,9 @@ impl Best<'_> {
 fn travel(v: f64, a: f64, range: core::ops::Range<usize>, t: &[f64; 7]) -> f64 {
     let (mut p, mut v, mut a) = (0.0, v, a);
     for k in range {
-        let (Some(&ti), Some(&j)) = (t.get(k), PATTERN.get(k)) else { break };
+        let (Some(&ti), Some(&j)) = (t.get(k), PATTERN.get(k)) else {
+            break;
+        };
         (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
     }
     p
@@ -243,7 +248,12 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
         if err == 0.0 {
             break;
         }
-        let (j11, j12, j21, j22) = (dot(&dv, &f.dx), dot(&dv, &f.dy), dot(&dp, &f.dx), dot(&dp, &f.dy));
+        let (j11, j12, j21, j22) = (
+            dot(&dv, &f.dx),
+            dot(&dv, &f.dy),
+            dot(&dp, &f.dx),
+            dot(&dp, &f.dy),
+        );
         let det = j11 * j22 - j12 * j21;
         if !(abs(det) > 0.0) {
             break;
@@ -263,7 +273,9 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
             }
             step *= 0.5;
         }
-        let Some((nx, ny, nerr, nrv, nrp, ndv, ndp)) = accepted else { break };
+        let Some((nx, ny, nerr, nrv, nrp, ndv, ndp)) = accepted else {
+            break;
+        };
         (x, y, err, rv, rp, dv, dp) = (nx, ny, nerr, nrv, nrp, ndv, ndp);
     }
     (x, y)
@@ -275,14 +287,22 @@ fn plateau(o: &Oriented) -> [f64; 7] {
     // Rise from (v0, a0) to (V, 0): peak ap with ap² = (V − v0) + a0²/2.
     let peak = sqrt_pos(o.vmax - o.v0 + 0.5 * o.a0 * o.a0);
     let (t1, h1, t3) = if peak > a_up {
-        (a_up - o.a0, (o.vmax - o.v0 - a_up * a_up + 0.5 * o.a0 * o.a0) / a_up, a_up)
+        (
+            a_up - o.a0,
+            (o.vmax - o.v0 - a_up * a_up + 0.5 * o.a0 * o.a0) / a_up,
+            a_up,
+        )
     } else {
         (peak - o.a0, 0.0, peak)
     };
     // Fall from (V, 0) to (vf, af): trough am with am² = (V − vf) + af²/2.
     let trough = -sqrt_pos(o.vmax - o.vf + 0.5 * o.af * o.af);
     let (t5, h2, t7) = if trough < a_dn {
-        (-a_dn, (o.vf - o.vmax + a_dn * a_dn - 0.5 * o.af * o.af) / a_dn, o.af - a_dn)
+        (
+            -a_dn,
+            (o.vf - o.vmax + a_dn * a_dn - 0.5 * o.af * o.af) / a_dn,
+            o.af - a_dn,
+        )
     } else {
         (-trough, 0.0, o.af - trough)
     };
@@ -341,7 +361,8 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
 fn acc0(o: &Oriented, best: &mut Best<'_>) {
     let (a, a0, af, v0, vf, d) = (o.amax, o.a0, o.af, o.v0, o.vf, o.d);
-    let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0 + vf * vf
+    let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0
+        + vf * vf
         + (2.0 / 3.0) * a * a0 * a0 * a0
         - (2.0 / 3.0) * a * af * af * af
         - 2.0 * a * d
@@ -353,7 +374,13 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
         - af * af * vf
         - 2.0 * a * a0 * v0
         + 2.0 * a * af * vf;
-    let c = [c0, 2.0 * a * af * af - 4.0 * a * vf, a * a - af * af + 2.0 * vf, -2.0 * a, 1.0];
+    let c = [
+        c0,
+        2.0 * a * af * af - 4.0 * a * vf,
+        a * a - af * af + 2.0 * vf,
+        -2.0 * a,
+        1.0,
+    ];
     let s = slack(o);
     let fam = Affine {
         base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
@@ -370,7 +397,8 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
 /// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
 fn acc1(o: &Oriented, best: &mut Best<'_>) {
     let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
-    let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0 - vf * vf
+    let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0
+        - vf * vf
         - (2.0 / 3.0) * am * a0 * a0 * a0
         + (2.0 / 3.0) * am * af * af * af
         + 2.0 * am * d
@@ -382,7 +410,13 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
         + af * af * vf
         + 2.0 * am * a0 * v0
         - 2.0 * am * af * vf;
-    let c = [c0, 2.0 * am * a0 * a0 - 4.0 * am * v0, am * am - a0 * a0 + 2.0 * v0, -2.0 * am, 1.0];
+    let c = [
+        c0,
+        2.0 * am * a0 * a0 - 4.0 * am * v0,
+        am * am - a0 * a0 + 2.0 * v0,
+        -2.0 * am,
+        1.0,
+    ];
     let s = slack(o);
     let fam = Affine {
         base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
@@ -404,7 +438,8 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
     let (a02, af2) = (a0 * a0, af * af);
     let (a03, af3) = (a02 * a0, af2 * af);
-    let c0 = 17.0 * a03 * a03 + 9.0 * a02 * a02 * af2 - 102.0 * a02 * a02 * v0
+    let c0 = 17.0 * a03 * a03 + 9.0 * a02 * a02 * af2
+        - 102.0 * a02 * a02 * v0
         - 18.0 * a02 * a02 * vf
         - 16.0 * a03 * af3
         + 48.0 * a03 * af * vf
@@ -431,7 +466,13 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         - 72.0 * v0 * v0 * vf
         + 72.0 * v0 * vf * vf
         + 72.0 * vf * vf * vf;
-    let c = [c0, -48.0 * (2.0 * v0 - a02) * r, 18.0 * q * q, -48.0 * r, 36.0 * q];
+    let c = [
+        c0,
+        -48.0 * (2.0 * v0 - a02) * r,
+        18.0 * q * q,
+        -48.0 * r,
+        36.0 * q,
+    ];
     let s = slack(o);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a02 + 0.5 * af2;
@@ -461,7 +502,12 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         return Some(Profile::idle(pr.pf, pr.vf, pr.af));
     }
     let units = pr.units();
-    let mut best = Best { problem: pr, units, precise: None, loose: None };
+    let mut best = Best {
+        problem: pr,
+        units,
+        precise: None,
+        loose: None,
+    };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision 1: a velocity plateau (closed form) in either orientation.
     for o in &orient {

@@ -45,9 +45,19 @@ impl<const N: usize> Trajectory<N> {
     /// for times outside the profile).
     #[must_use]
     pub fn at_time(&self, t: f64) -> State<N> {
-        let mut s = State { position: [0.0; N], velocity: [0.0; N], acceleration: [0.0; N], jerk: [0.0; N] };
+        let mut s = State {
+            position: [0.0; N],
+            velocity: [0.0; N],
+            acceleration: [0.0; N],
+            jerk: [0.0; N],
+        };
         for (i, prof) in self.profiles.iter().enumerate() {
-            let DofState { position, velocity, acceleration, jerk } = prof.at_time(t);
+            let DofState {
+                position,
+                velocity,
+                acceleration,
+                jerk,
+            } = prof.at_time(t);
             if let Some(x) = s.position.get_mut(i) {
                 *x = position;
             }

@@ -63,17 +63,37 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
         None => -amax,
     };
     if vf > vmax || vf < vmin {
-        return Err(Error::TargetBeyondLimits { dof: i, field: "target_velocity" });
+        return Err(Error::TargetBeyondLimits {
+            dof: i,
+            field: "target_velocity",
+        });
     }
     if af > amax || af < amin {
-        return Err(Error::TargetBeyondLimits { dof: i, field: "target_acceleration" });
+        return Err(Error::TargetBeyondLimits {
+            dof: i,
+            field: "target_acceleration",
+        });
     }
     // Arriving with acceleration af means coming from the velocity vf − af·|af|/(2J).
     let bf = vf - af * abs(af) / (2.0 * jmax);
     if bf > vmax || bf < vmin {
         return Err(Error::TargetUnreachable { dof: i });
     }
-    Ok(DofProblem { p0, v0, a0, pf, vf, af, bounds: Bounds { vmax, vmin, amax, amin }, jmax })
+    Ok(DofProblem {
+        p0,
+        v0,
+        a0,
+        pf,
+        vf,
+        af,
+        bounds: Bounds {
+            vmax,
+            vmin,
+            amax,
+            amin,
+        },
+        jmax,
+    })
 }
 
 /// Whether the current state is inside the limits (eqs. 10 and 11 of Kröger 2012): |v| and

@@ -16,16 +16,29 @@ fn paper_example() {
     input.target_position = [300.0];
     input.target_velocity = [-100.0];
     input.target_acceleration = [0.0];
-    let traj = Otg::<1>::new(0.001).calculate(&input).expect("a trajectory");
+    let traj = Otg::<1>::new(0.001)
+        .calculate(&input)
+        .expect("a trajectory");
     let prof = &traj.profiles()[0];
-    assert_eq!(prof.intermediate(), &[Intermediate::NegLin, Intermediate::NegLin, Intermediate::PosLinHld]);
+    assert_eq!(
+        prof.intermediate(),
+        &[
+            Intermediate::NegLin,
+            Intermediate::NegLin,
+            Intermediate::PosLinHld
+        ]
+    );
     assert_eq!(prof.kind(), ProfileKind::PosTrapZeroNegTrap);
     let segs = prof.segments();
     assert_eq!(segs.len(), 11);
     assert_eq!(segs[4].duration, 0.0, "the fifth segment has zero length");
     // Ruckig 0.19.4 on the same input (tools/.venv, offline calculate).
     let ruckig = 6.486423611111125;
-    assert!((traj.duration() - ruckig).abs() <= 1e-9 * ruckig, "{} vs {ruckig}", traj.duration());
+    assert!(
+        (traj.duration() - ruckig).abs() <= 1e-9 * ruckig,
+        "{} vs {ruckig}",
+        traj.duration()
+    );
     check_after_brake(&input, &traj).expect("valid");
 }
 
@@ -52,10 +65,16 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
     let n_brake: usize = prof.intermediate().iter().map(|&p| piece_len(p)).sum();
     let segs = prof.segments();
     if n_brake > 5 || segs.len() < n_brake {
-        return Err(format!("bad intermediate structure {:?}", prof.intermediate()));
+        return Err(format!(
+            "bad intermediate structure {:?}",
+            prof.intermediate()
+        ));
     }
     let s0 = prof.at_time(0.0);
-    if s0.position != input.current_position[0] || s0.velocity != input.current_velocity[0] || s0.acceleration != input.current_acceleration[0] {
+    if s0.position != input.current_position[0]
+        || s0.velocity != input.current_velocity[0]
+        || s0.acceleration != input.current_acceleration[0]
+    {
         return Err("does not start at the current state".into());
     }
     let vs = (vmax - vmin).max(input.current_velocity[0].abs());
@@ -68,11 +87,20 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
     let mut pscale: f64 = input.target_position[0].abs().max(p.abs());
     for (k, s) in segs.iter().enumerate() {
         if !(s.duration >= 0.0) || s.jerk.abs() > j * (1.0 + 1e-12) {
-            return Err(format!("segment {k}: duration {} jerk {}", s.duration, s.jerk));
+            return Err(format!(
+                "segment {k}: duration {} jerk {}",
+                s.duration, s.jerk
+            ));
         }
         let t = s.duration;
-        pscale = pscale.max(s.position.abs() + t * (s.velocity.abs() + t * (0.5 * s.acceleration.abs() + t * j / 6.0)));
-        if (s.position - p).abs() > 1e-12 * pscale || (s.velocity - v).abs() > 1e-12 * vs || (s.acceleration - a).abs() > 1e-12 * as_ {
+        pscale = pscale.max(
+            s.position.abs()
+                + t * (s.velocity.abs() + t * (0.5 * s.acceleration.abs() + t * j / 6.0)),
+        );
+        if (s.position - p).abs() > 1e-12 * pscale
+            || (s.velocity - v).abs() > 1e-12 * vs
+            || (s.acceleration - a).abs() > 1e-12 * as_
+        {
             return Err(format!("segment {k}: discontinuity"));
         }
         if k == n_brake {
@@ -80,8 +108,17 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
             let b = s.velocity + s.acceleration * s.acceleration.abs() / (2.0 * j);
             let tol_v = 1e-9 * (vmax - vmin);
             let tol_a = 1e-9 * (amax - amin);
-            if s.velocity > vmax + tol_v || s.velocity < vmin - tol_v || s.acceleration > amax + tol_a || s.acceleration < amin - tol_a || b > vmax + tol_v || b < vmin - tol_v {
-                return Err(format!("after the intermediate segments the state ({}, {}) violates eq. 10/11", s.velocity, s.acceleration));
+            if s.velocity > vmax + tol_v
+                || s.velocity < vmin - tol_v
+                || s.acceleration > amax + tol_a
+                || s.acceleration < amin - tol_a
+                || b > vmax + tol_v
+                || b < vmin - tol_v
+            {
+                return Err(format!(
+                    "after the intermediate segments the state ({}, {}) violates eq. 10/11",
+                    s.velocity, s.acceleration
+                ));
             }
         }
         if k >= n_brake {
@@ -106,9 +143,15 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
         v = s.velocity + t * (s.acceleration + 0.5 * t * s.jerk);
         a = s.acceleration + t * s.jerk;
     }
-    let (pf, vf, af) = (input.target_position[0], input.target_velocity[0], input.target_acceleration[0]);
+    let (pf, vf, af) = (
+        input.target_position[0],
+        input.target_velocity[0],
+        input.target_acceleration[0],
+    );
     if (p - pf).abs() > 1e-8 * pscale || (v - vf).abs() > 1e-9 * vs || (a - af).abs() > 1e-9 * as_ {
-        return Err(format!("ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"));
+        return Err(format!(
+            "ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
+        ));
     }
     let e = prof.at_time(prof.duration());
     if e.position != pf || e.velocity != vf || e.acceleration != af {
@@ -119,7 +162,10 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
 
 #[test]
 fn durations_equal_ruckig_beyond_limits() {
-    let cases = common::read_reference(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/reference_beyond_1dof.csv"));
+    let cases = common::read_reference(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference_beyond_1dof.csv"
+    ));
     assert!(cases.len() >= 5_000);
     let otg = Otg::<1>::new(0.001);
     let (mut failures, mut ruckig_failed, mut ruckig_slower) = (Vec::new(), 0, 0);
@@ -153,17 +199,113 @@ fn durations_equal_ruckig_beyond_limits() {
         }
         worst = worst.max(rel);
         if rel > 1e-9 {
-            failures.push(format!("case {} ({}): ours {ours} vs ruckig {d} (rel {rel:e}) {:?} {}", c.id, c.kind, traj.profiles()[0].intermediate(), traj.profiles()[0].kind()));
+            failures.push(format!(
+                "case {} ({}): ours {ours} vs ruckig {d} (rel {rel:e}) {:?} {}",
+                c.id,
+                c.kind,
+                traj.profiles()[0].intermediate(),
+                traj.profiles()[0].kind()
+            ));
         }
     }
-    println!("{} cases: {ruckig_failed} where ruckig failed (ours valid), {ruckig_slower} where ours is shorter (valid), worst relative difference elsewhere {worst:e}", cases.len());
-    assert!(ruckig_failed > 0, "the reference data should record Ruckig's failures");
-    assert!(ruckig_slower * 100 < cases.len(), "too many cases where ours differs: {ruckig_slower}");
+    println!(
+        "{} cases: {ruckig_failed} where ruckig failed (ours valid), {ruckig_slower} where ours is shorter (valid), worst relative difference elsewhere {worst:e}",
+        cases.len()
+    );
+    assert!(
+        ruckig_failed > 0,
+        "the reference data should record Ruckig's failures"
+    );
+    assert!(
+        ruckig_slower * 100 < cases.len(),
+        "too many cases where ours differs: {ruckig_slower}"
+    );
     if let Ok(path) = std::env::var("OTG_FAILURES_OUT") {
         let _ = std::fs::write(path, failures.join("\n"));
     }
     for f in failures.iter().take(20) {
         println!("{f}");
     }
-    assert!(failures.is_empty(), "{} of {} cases failed", failures.len(), cases.len());
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed",
+        failures.len(),
+        cases.len()
+    );
+}
+
+mod properties {
+    //! Property tests over states beyond the limits: velocity and acceleration up to 100×
+    //! their limits, both signs, every combination, plus the inevitable-overshoot states of
+    //! eq. 9. `OTG_PROPTEST_CASES` scales the case count (default 2000).
+    use super::check_after_brake;
+    use otg::{Input, Otg};
+    use proptest::prelude::*;
+
+    fn cases() -> u32 {
+        std::env::var("OTG_PROPTEST_CASES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(2000)
+    }
+
+    fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+        (lo.ln()..hi.ln()).prop_map(f64::exp)
+    }
+
+    /// (v0, a0) as multiples of the limits: beyond in v, in a, in both, or inside but with an
+    /// inevitable overshoot (eq. 9).
+    fn beyond_state() -> impl Strategy<Value = (u8, f64, f64, f64)> {
+        (0u8..4, -1.0f64..1.0, -1.0f64..1.0, 1.0f64..100.0)
+    }
+
+    fn build(kind: u8, x: f64, y: f64, factor: f64, vmax: f64, amax: f64, jmax: f64) -> (f64, f64) {
+        let sign = |s: f64| if s < 0.0 { -1.0 } else { 1.0 };
+        match kind {
+            0 => (sign(x) * vmax * factor.max(1.0 + 1e-6), y * amax),
+            1 => (x * vmax, sign(y) * amax * factor.max(1.0 + 1e-6)),
+            2 => (x * vmax * factor, y * amax * factor),
+            _ => {
+                // Inside in v and a, braking velocity beyond: a·|a|/(2J) pushes past vmax.
+                let a = sign(y) * amax * (0.2 + 0.8 * y.abs());
+                let b_excess = a * a / (2.0 * jmax);
+                let v = sign(y) * (vmax - b_excess * x.abs().max(0.01) * 0.99).clamp(-vmax, vmax);
+                (v, a)
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases()))]
+
+        #[test]
+        fn every_state_beyond_the_limits_gets_a_valid_trajectory(
+            (kind, x, y, factor) in beyond_state(),
+            vmax in log_uniform(0.1, 10.0),
+            amax in log_uniform(0.1, 10.0),
+            jmax in log_uniform(0.1, 100.0),
+            p0 in -10.0f64..10.0,
+            pf in -10.0f64..10.0,
+            vf_frac in -1.0f64..1.0,
+            af_frac in -1.0f64..1.0,
+            target_type in 0u8..3,
+        ) {
+            let (v0, a0) = build(kind, x, y, factor, vmax, amax, jmax);
+            // A valid target of Type III, IV or V: arriving with af must not need a velocity
+            // beyond the limit (vf ∓ af²/(2J) within ±vmax).
+            let vf = if target_type == 0 { 0.0 } else { vf_frac * vmax };
+            let af_room = if af_frac > 0.0 { (2.0 * jmax * (vmax + vf)).sqrt() } else { (2.0 * jmax * (vmax - vf)).sqrt() };
+            let af = if target_type == 2 { af_frac * amax.min(af_room) * 0.999 } else { 0.0 };
+            let mut input = Input::<1>::new([vmax], [amax], [jmax]);
+            input.current_position = [p0];
+            input.current_velocity = [v0];
+            input.current_acceleration = [a0];
+            input.target_position = [pf];
+            input.target_velocity = [vf];
+            input.target_acceleration = [af];
+            let traj = Otg::<1>::new(0.001).calculate(&input).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+            prop_assert!(traj.duration().is_finite() && traj.duration() >= 0.0);
+            check_after_brake(&input, &traj).map_err(TestCaseError::fail)?;
+        }
+    }
 }
