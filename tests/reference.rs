@@ -6,8 +6,15 @@ use otg::Otg;
 
 #[test]
 fn durations_equal_ruckig_in_limits() {
-    let cases = common::read_reference(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/reference_1dof.csv"));
-    assert!(cases.len() >= 20_000, "reference data too small: {}", cases.len());
+    let cases = common::read_reference(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference_1dof.csv"
+    ));
+    assert!(
+        cases.len() >= 20_000,
+        "reference data too small: {}",
+        cases.len()
+    );
     let otg = Otg::<1>::new(0.001);
     let mut failures = Vec::new();
     let mut ruckig_failed = 0;
@@ -57,17 +64,31 @@ fn durations_equal_ruckig_in_limits() {
         ruckig_failed,
         ruckig_slower
     );
-    assert!(ruckig_failed > 0, "the reference data should record Ruckig's failures");
-    if let Ok(path) = std::env::var("OTG_FAILURES_OUT") { let _ = std::fs::write(path, failures.join("\n")); }
+    assert!(
+        ruckig_failed > 0,
+        "the reference data should record Ruckig's failures"
+    );
+    if let Ok(path) = std::env::var("OTG_FAILURES_OUT") {
+        let _ = std::fs::write(path, failures.join("\n"));
+    }
     for f in failures.iter().take(30) {
         println!("{f}");
     }
-    assert!(failures.is_empty(), "{} of {} cases failed", failures.len(), cases.len());
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed",
+        failures.len(),
+        cases.len()
+    );
 }
 
 /// At the target already, or braking velocity exactly on a velocity limit.
 fn ruckig_suboptimal_class(input: &otg::Input<1>) -> bool {
-    let (v, a, j) = (input.current_velocity[0], input.current_acceleration[0], input.max_jerk[0]);
+    let (v, a, j) = (
+        input.current_velocity[0],
+        input.current_acceleration[0],
+        input.max_jerk[0],
+    );
     let at_target = input.current_position == input.target_position
         && input.current_velocity == input.target_velocity
         && input.current_acceleration == input.target_acceleration;
