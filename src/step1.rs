@@ -134,10 +134,10 @@ impl Best<'_> {
 impl Best<'_> {
     /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far.
-    fn offer(&mut self, up: bool, mut t: [f64; 7]) {
+    fn offer(&mut self, up: bool, mut t: [f64; 7]) -> bool {
         for ti in t.iter_mut() {
             if !(*ti >= -tolerance::NEGATIVE_DURATION) {
-                return; // negative or NaN
+                return false; // negative or NaN
             }
             *ti = ti.max(0.0);
         }
@@ -156,16 +156,18 @@ impl Best<'_> {
         let shorter =
             |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
         if !shorter(&self.precise) {
-            return;
+            return false;
         }
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
-            return;
+            return false;
         };
         if err <= tolerance::PRECISE_END {
             self.precise = Some(prof);
+            return true;
         } else if err <= 1.0 && shorter(&self.loose) {
             self.loose = Some(prof);
         }
+        false
     }
 }
 
@@ -354,7 +356,7 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
     for h1 in roots_in(c, -slack(o), hi) {
         let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, h1, h2);
-        best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -390,7 +392,7 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
     for a2 in roots_in(c, o.amin - s, a.min(af) + s) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
         let (x, y) = polish(o, &fam, h1, a2);
-        best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -426,7 +428,7 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
     for a1 in roots_in(c, a0.max(am) - s, o.amax + s) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, a1, h2);
-        best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o.up, fam.at(x, y));
     }
 }
 
@@ -486,7 +488,7 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         for a2 in [-m, m] {
             if a2 >= o.amin - s && a2 <= a1.min(af) + s {
                 let (x, y) = polish(o, &fam, a1, a2);
-                best.offer(o.up, fam.at(x, y));
+                let _ = best.offer(o.up, fam.at(x, y));
             }
         }
     }
@@ -496,6 +498,12 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
+    solve(pr, false)
+}
+
+/// The solver; `exhaustive` disables the decision that skips the plateau-free families
+/// once a plateau profile is found (tests compare both).
+fn solve(pr: &DofProblem, exhaustive: bool) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     if pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
@@ -509,12 +517,16 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         loose: None,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
-    // Decision 1: a velocity plateau (closed form) in either orientation.
-    for o in &orient {
-        best.offer(o.up, plateau(o));
+    // Decision 1: a velocity plateau (closed form) in each orientation. Where it exists, no
+    // plateau-free profile of the same orientation is faster (they cover less displacement
+    // than the plateau profile with zero cruise), so that orientation is done. The other
+    // orientation still competes: with directional limits it can be faster.
+    let mut plateau_found = [false; 2];
+    for (o, found) in orient.iter().zip(plateau_found.iter_mut()) {
+        *found = best.offer(o.up, plateau(o)) && !exhaustive;
     }
-    // Decision 2: plateau-free families, cheapest first.
-    for o in &orient {
+    // Decision 2: plateau-free families, cheapest first, where no plateau decided.
+    for (o, _) in orient.iter().zip(plateau_found).filter(|(_, found)| !found) {
         acc0_acc1(o, &mut best);
         acc0(o, &mut best);
         acc1(o, &mut best);
@@ -523,4 +535,88 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
     let mut p = best.result()?;
     p.snap_end(pr.pf, pr.vf, pr.af);
     Some(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn sym(&mut self) -> f64 {
+            2.0 * self.next() - 1.0
+        }
+        fn log(&mut self, lo: f64, hi: f64) -> f64 {
+            (lo.ln() + (hi.ln() - lo.ln()) * self.next()).exp()
+        }
+    }
+
+    /// The decision that stops after a plateau profile never loses the optimum: on random
+    /// in-limit problems of Types III–V, the decided and the exhaustive solver agree.
+    #[test]
+    fn plateau_decision_is_exact() {
+        let mut rng = Rng(0x5eed_1234_abcd_ef01);
+        let mut decided = 0;
+        for _ in 0..20_000 {
+            let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
+            // Directional limits in a third of the cases.
+            let directional = rng.next() < 0.33;
+            let vmin_ratio = if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            let amin_ratio = if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            let a0 = rng.sym() * amax;
+            let room = vmax - a0 * a0 / (2.0 * jmax);
+            if room <= 0.0 {
+                continue;
+            }
+            let v0 = (rng.sym() * room - a0 * a0.abs() / (2.0 * jmax)).clamp(-vmax, vmax);
+            let vf = rng.sym() * vmax * if rng.next() < 0.3 { 0.0 } else { 1.0 };
+            let af_room = (2.0 * jmax * (vmax - vf.abs())).sqrt();
+            let af = rng.sym() * amax.min(af_room) * if rng.next() < 0.4 { 0.0 } else { 0.999 };
+            let pr = DofProblem {
+                p0: rng.sym() * 10.0,
+                v0,
+                a0,
+                pf: rng.sym() * 10.0 * if rng.next() < 0.5 { 1.0 } else { 10.0 },
+                vf,
+                af,
+                bounds: Bounds {
+                    vmax,
+                    vmin: -vmax * vmin_ratio,
+                    amax,
+                    amin: -amax * amin_ratio,
+                },
+                jmax,
+            };
+            let b = &pr.bounds;
+            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
+            let target_ok = (b.vmin..=b.vmax).contains(&pr.vf)
+                && (b.amin..=b.amax).contains(&pr.af)
+                && (b.vmin..=b.vmax).contains(&bf);
+            if !crate::validate::state_inside(&pr) || !target_ok {
+                continue;
+            }
+            let (Some(a), Some(b)) = (solve(&pr, false), solve(&pr, true)) else {
+                panic!("no profile for {pr:?}");
+            };
+            if a.kind() != b.kind() {
+                decided += 1;
+            }
+            let rel = (a.duration() - b.duration()).abs() / b.duration().max(1e-300);
+            assert!(
+                rel <= 1e-12,
+                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
+                a.duration(),
+                a.kind(),
+                b.duration(),
+                b.kind()
+            );
+        }
+        let _ = decided;
+    }
 }
