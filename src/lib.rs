@@ -1,11 +1,15 @@
 #![doc = include_str!("../README.md")]
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]
+// Exact float comparisons only where a comment says why exact is meant.
+#![deny(clippy::float_cmp)]
 #![cfg_attr(
     not(test),
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 #![cfg_attr(not(test), deny(clippy::indexing_slicing))]
+// `!(x > y)` is meant: it is true for NaN, which every such test must reject.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod brake;
 mod error;

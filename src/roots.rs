@@ -179,15 +179,13 @@ mod tests {
         // (x - r0)(x - r1)...
         let mut c = [0.0; 5];
         c[0] = 1.0;
-        let mut deg = 0;
-        for &ri in r {
+        for (deg, &ri) in r.iter().enumerate() {
             let mut next = [0.0; 5];
             for k in 0..=deg {
                 next[k + 1] += c[k];
                 next[k] -= ri * c[k];
             }
             c = next;
-            deg += 1;
         }
         c
     }

@@ -135,8 +135,11 @@ impl Best<'_> {
     /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far.
     fn offer(&mut self, up: bool, mut t: [f64; 7]) -> bool {
+        // Negative durations: rounding of an exact zero is relative to the whole profile
+        // (a cruise of a 1e11-unit motion is the difference of 1e11-sized terms).
+        let scale = 1.0 + t.iter().map(|x| abs(*x)).sum::<f64>();
         for ti in t.iter_mut() {
-            if !(*ti >= -tolerance::NEGATIVE_DURATION) {
+            if !(*ti >= -tolerance::NEGATIVE_DURATION * scale) {
                 return false; // negative or NaN
             }
             *ti = ti.max(0.0);
@@ -287,7 +290,10 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
 fn plateau(o: &Oriented) -> [f64; 7] {
     let (a_up, a_dn) = (o.amax, o.amin);
     // Rise from (v0, a0) to (V, 0): peak ap with ap² = (V − v0) + a0²/2.
-    let peak = sqrt_pos(o.vmax - o.v0 + 0.5 * o.a0 * o.a0);
+    // The peak is at least a0 (b0 <= V); rounding may put it a hair below, and then the rise
+    // must be the bare −J ramp from a0, so that the plateau starts at exactly zero
+    // acceleration (a residual would integrate over a long plateau).
+    let peak = sqrt_pos(o.vmax - o.v0 + 0.5 * o.a0 * o.a0).max(o.a0);
     let (t1, h1, t3) = if peak > a_up {
         (
             a_up - o.a0,
@@ -298,7 +304,8 @@ fn plateau(o: &Oriented) -> [f64; 7] {
         (peak - o.a0, 0.0, peak)
     };
     // Fall from (V, 0) to (vf, af): trough am with am² = (V − vf) + af²/2.
-    let trough = -sqrt_pos(o.vmax - o.vf + 0.5 * o.af * o.af);
+    // Likewise the trough is at most af (bf <= V).
+    let trough = (-sqrt_pos(o.vmax - o.vf + 0.5 * o.af * o.af)).min(o.af);
     let (t5, h2, t7) = if trough < a_dn {
         (
             -a_dn,

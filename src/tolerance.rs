@@ -45,7 +45,8 @@ pub(crate) const STATE_ON_LIMIT: f64 = 1e-11;
 /// position errors of 1e-9. Far below any meaningful acceleration difference.
 pub(crate) const SNAP_ACCELERATION: f64 = 1e-12;
 
-/// Segment durations computed this much below zero (relative to the time unit of the DOF)
+/// Segment durations computed this much below zero (relative to one time unit plus the
+/// total duration of the candidate, in normalized units)
 /// are rounding of an exact zero and are clamped to zero; anything more negative rejects
 /// the candidate.
 pub(crate) const NEGATIVE_DURATION: f64 = 1e-11;
