@@ -6,7 +6,9 @@
 pub enum Status {
     /// The trajectory has not ended at the new state.
     Working,
-    /// The new state is the target: the trajectory has ended.
+    /// The trajectory has ended at or before the new state: the new state is the target,
+    /// carried on past the end at the target velocity and acceleration (exactly the target
+    /// when those are zero).
     Finished,
 }
 
