@@ -86,7 +86,7 @@ pub fn check_after_brake(input: &Input<1>, traj: &otg::Trajectory<1>) -> Result<
     let (mut p, mut v, mut a) = (segs[0].position, segs[0].velocity, segs[0].acceleration);
     let mut pscale: f64 = input.target_position[0].abs().max(p.abs());
     for (k, s) in segs.iter().enumerate() {
-        if !(s.duration >= 0.0) || s.jerk.abs() > j * (1.0 + 1e-12) {
+        if s.duration.is_nan() || s.duration < 0.0 || s.jerk.abs() > j * (1.0 + 1e-12) {
             return Err(format!(
                 "segment {k}: duration {} jerk {}",
                 s.duration, s.jerk

@@ -22,11 +22,18 @@ const DEFAULT_CASES: u32 = 2000;
 
 /// `default` cases, or `OTG_PROPTEST_CASES` if set.
 fn cases(default: u32) -> u32 {
-    std::env::var("OTG_PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+    std::env::var("OTG_PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
 }
 
 fn config(default: u32) -> Config {
-    Config { cases: cases(default), failure_persistence: None, ..Config::default() }
+    Config {
+        cases: cases(default),
+        failure_persistence: None,
+        ..Config::default()
+    }
 }
 
 /// The property for one input: success, a valid trajectory, finite non-negative duration,
@@ -37,9 +44,15 @@ fn valid<const N: usize>(input: &otg::Input<N>) -> Result<otg::Trajectory<N>, Te
         .map_err(|e| TestCaseError::fail(format!("error {e:?} ({e}) for {input:?}")))?;
     let d = traj.duration();
     prop_assert!(d.is_finite() && d >= 0.0, "duration {d} for {input:?}");
-    let max = (0..N).map(|i| traj.dof_duration(i).unwrap_or(f64::NAN)).fold(0.0, f64::max);
-    prop_assert!(max.to_bits() == d.to_bits(), "duration {d} is not the largest DOF duration {max}");
-    common::check_trajectory(input, &traj).map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
+    let max = (0..N)
+        .map(|i| traj.dof_duration(i).unwrap_or(f64::NAN))
+        .fold(0.0, f64::max);
+    prop_assert!(
+        max.to_bits() == d.to_bits(),
+        "duration {d} is not the largest DOF duration {max}"
+    );
+    common::check_trajectory(input, &traj)
+        .map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
     Ok(traj)
 }
 

@@ -28,7 +28,10 @@ pub fn read_reference(path: &str) -> Vec<Case> {
         }
         let f: Vec<&str> = line.split(',').collect();
         assert_eq!(f.len(), 15, "bad line {line}");
-        let x = |k: usize| -> f64 { f[k].parse().unwrap_or_else(|_| panic!("bad float {}", f[k])) };
+        let x = |k: usize| -> f64 {
+            f[k].parse()
+                .unwrap_or_else(|_| panic!("bad float {}", f[k]))
+        };
         let mut input = Input::new([x(8)], [x(10)], [x(12)]);
         input.current_position = [x(2)];
         input.current_velocity = [x(3)];
@@ -44,7 +47,11 @@ pub fn read_reference(path: &str) -> Vec<Case> {
             id: f[0].parse().unwrap_or(0),
             kind: f[1].to_string(),
             input,
-            duration: if result >= 0 && d.is_finite() { Some(d) } else { None },
+            duration: if result >= 0 && d.is_finite() {
+                Some(d)
+            } else {
+                None
+            },
             result,
         });
     }
@@ -54,7 +61,10 @@ pub fn read_reference(path: &str) -> Vec<Case> {
 /// Checks a trajectory against its input by dense sampling: starts at the current state,
 /// ends at the target, stays inside the limits, continuous, and `at_time` agrees with the
 /// segment integration. Returns a description of the first violation.
-pub fn check_trajectory<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> Result<(), String> {
+pub fn check_trajectory<const N: usize>(
+    input: &Input<N>,
+    traj: &Trajectory<N>,
+) -> Result<(), String> {
     let rel = |x: f64, s: f64| x.abs() / s.max(1e-300);
     for i in 0..N {
         let prof = &traj.profiles()[i];
@@ -63,11 +73,21 @@ pub fn check_trajectory<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) 
         let amax = input.max_acceleration[i];
         let amin = input.min_acceleration.map_or(-amax, |m| m[i]);
         let jmax = input.max_jerk[i];
-        let (p0, v0, a0) = (input.current_position[i], input.current_velocity[i], input.current_acceleration[i]);
-        let (pf, vf, af) = (input.target_position[i], input.target_velocity[i], input.target_acceleration[i]);
+        let (p0, v0, a0) = (
+            input.current_position[i],
+            input.current_velocity[i],
+            input.current_acceleration[i],
+        );
+        let (pf, vf, af) = (
+            input.target_position[i],
+            input.target_velocity[i],
+            input.target_acceleration[i],
+        );
         let s0 = prof.at_time(0.0);
         if s0.position != p0 || s0.velocity != v0 || s0.acceleration != a0 {
-            return Err(format!("dof {i}: does not start at the current state: {s0:?}"));
+            return Err(format!(
+                "dof {i}: does not start at the current state: {s0:?}"
+            ));
         }
         let vs = (vmax - vmin).max(v0.abs());
         let as_ = amax - amin;
@@ -93,11 +113,17 @@ pub fn check_trajectory<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) 
             p = s.position + t * (s.velocity + t * (0.5 * s.acceleration + t * s.jerk / 6.0));
             v = s.velocity + t * (s.acceleration + 0.5 * t * s.jerk);
             a = s.acceleration + t * s.jerk;
-            pscale = pscale.max(p.abs()).max(s.position.abs() + t * (s.velocity.abs() + t * (0.5 * s.acceleration.abs() + t * s.jerk.abs() / 6.0)));
+            pscale = pscale.max(p.abs()).max(
+                s.position.abs()
+                    + t * (s.velocity.abs()
+                        + t * (0.5 * s.acceleration.abs() + t * s.jerk.abs() / 6.0)),
+            );
             t_acc += t;
         }
         if rel(p - pf, pscale) > 1e-8 || rel(v - vf, vs) > 1e-9 || rel(a - af, as_) > 1e-9 {
-            return Err(format!("dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"));
+            return Err(format!(
+                "dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
+            ));
         }
         if (t_acc - prof.duration()).abs() > 1e-12 * prof.duration().max(1.0) {
             return Err(format!("dof {i}: segment durations do not add up"));
@@ -108,13 +134,21 @@ pub fn check_trajectory<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) 
         let vtol = 1e-9 * vs;
         let atol = 1e-9 * as_;
         for k in 0..=n {
-            let t = d * k as f64 / n as f64;
+            // Clamped: d * k / n may round one ulp beyond the end, where the state is
+            // extrapolated at constant acceleration (and may leave the limits).
+            let t = (d * k as f64 / n as f64).min(d);
             let s = prof.at_time(t);
             if s.velocity > vmax + vtol || s.velocity < vmin - vtol {
-                return Err(format!("dof {i}: velocity {} beyond limits at t={t}", s.velocity));
+                return Err(format!(
+                    "dof {i}: velocity {} beyond limits at t={t}",
+                    s.velocity
+                ));
             }
             if s.acceleration > amax + atol || s.acceleration < amin - atol {
-                return Err(format!("dof {i}: acceleration {} beyond limits at t={t}", s.acceleration));
+                return Err(format!(
+                    "dof {i}: acceleration {} beyond limits at t={t}",
+                    s.acceleration
+                ));
             }
             if s.jerk.abs() > jmax * (1.0 + 1e-12) {
                 return Err(format!("dof {i}: jerk beyond limit at t={t}"));
@@ -150,7 +184,13 @@ pub struct Limits {
 impl Limits {
     /// Symmetric limits.
     pub fn symmetric(vmax: f64, amax: f64, jmax: f64) -> Self {
-        Self { vmax, vmin: -vmax, amax, amin: -amax, jmax }
+        Self {
+            vmax,
+            vmin: -vmax,
+            amax,
+            amin: -amax,
+            jmax,
+        }
     }
 
     /// Whether the minimum limits differ from the negated maximum limits.
@@ -223,7 +263,15 @@ pub fn input_of<const N: usize>(dofs: &[Dof; N]) -> Input<N> {
 /// A one-DOF input.
 #[allow(clippy::too_many_arguments)]
 pub fn input1(p0: f64, v0: f64, a0: f64, pf: f64, vf: f64, af: f64, lim: Limits) -> Input<1> {
-    input_of(&[Dof { p0, v0, a0, pf, vf, af, lim }])
+    input_of(&[Dof {
+        p0,
+        v0,
+        a0,
+        pf,
+        vf,
+        af,
+        lim,
+    }])
 }
 
 /// Braking velocity of a current state, with the library's formula.
@@ -239,13 +287,17 @@ pub fn arrival_velocity(v: f64, a: f64, j: f64) -> f64 {
 /// Whether (v, a) is a current state inside the limits, exactly (no tolerance).
 pub fn current_inside(v: f64, a: f64, l: &Limits) -> bool {
     let b = braking_velocity(v, a, l.jmax);
-    (l.vmin..=l.vmax).contains(&v) && (l.amin..=l.amax).contains(&a) && (l.vmin..=l.vmax).contains(&b)
+    (l.vmin..=l.vmax).contains(&v)
+        && (l.amin..=l.amax).contains(&a)
+        && (l.vmin..=l.vmax).contains(&b)
 }
 
 /// Whether (v, a) is a valid target state, exactly as the library checks it.
 pub fn target_valid(v: f64, a: f64, l: &Limits) -> bool {
     let b = arrival_velocity(v, a, l.jmax);
-    (l.vmin..=l.vmax).contains(&v) && (l.amin..=l.amax).contains(&a) && (l.vmin..=l.vmax).contains(&b)
+    (l.vmin..=l.vmax).contains(&v)
+        && (l.amin..=l.amax).contains(&a)
+        && (l.vmin..=l.vmax).contains(&b)
 }
 
 /// Proptest strategies for the in-limit state space.
@@ -324,7 +376,13 @@ pub mod strategies {
     /// velocity limit. A value constructed on a boundary may round beyond it; it is then
     /// moved inside by a few ulps (of v, or failing that of a).
     pub fn state(l: &Limits, uv: f64, ua: f64, current: bool) -> (f64, f64) {
-        let ok = |v: f64, a: f64| if current { current_inside(v, a, l) } else { target_valid(v, a, l) };
+        let ok = |v: f64, a: f64| {
+            if current {
+                current_inside(v, a, l)
+            } else {
+                target_valid(v, a, l)
+            }
+        };
         // |a| beyond sqrt(2 J (vmax - vmin)) moves v by more than the velocity range.
         let a_feas = (2.0 * l.jmax * (l.vmax - l.vmin)).sqrt();
         let mut a = scaled(ua, l.amin.max(-a_feas), l.amax.min(a_feas));
@@ -351,6 +409,7 @@ pub mod strategies {
 
     /// Target type (Kröger's naming of the target state).
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    #[allow(clippy::upper_case_acronyms)]
     pub enum TargetType {
         /// vf = af = 0.
         III,
@@ -361,7 +420,11 @@ pub mod strategies {
     }
 
     pub fn target_type() -> impl Strategy<Value = TargetType> {
-        prop_oneof![Just(TargetType::III), Just(TargetType::IV), Just(TargetType::V)]
+        prop_oneof![
+            Just(TargetType::III),
+            Just(TargetType::IV),
+            Just(TargetType::V)
+        ]
     }
 
     /// How the positions are drawn.
@@ -395,26 +458,83 @@ pub mod strategies {
             target_type(),
             (nonzero_fraction(), nonzero_fraction(), fraction()),
             positions_mode(),
-            (log_uniform(1e-3 * p_max, p_max), -1.0..=1.0f64, -1.0..=1.0f64),
+            (
+                log_uniform(1e-3 * p_max, p_max),
+                -1.0..=1.0f64,
+                -1.0..=1.0f64,
+            ),
             (log_uniform(1e-12, 1e-4), prop::bool::ANY),
         )
-            .prop_map(move |(lim, (uv0, ua0), tt, (uvf, uaf, uv4), pos, (scale, x0, xf), (tiny, sign))| {
-                let (v0, a0) = state(&lim, uv0, ua0, true);
-                let (mut vf, mut af) = match tt {
-                    TargetType::III => (0.0, 0.0),
-                    TargetType::IV => (scaled(uv4, lim.vmin, lim.vmax), 0.0),
-                    TargetType::V => state(&lim, uvf, uaf, false),
-                };
-                let p0 = x0 * scale;
-                let mut pf = match pos {
-                    Positions::Independent | Positions::AtTarget => xf * scale,
-                    Positions::ZeroDisplacement => p0,
-                    Positions::Tiny => p0 + if sign { 1.0 } else { -1.0 } * tiny * scale,
-                };
-                if pos == Positions::AtTarget && target_valid(v0, a0, &lim) {
-                    (pf, vf, af) = (p0, v0, a0);
-                }
-                Dof { p0, v0, a0, pf, vf, af, lim }
-            })
+            .prop_map(
+                move |(
+                    lim,
+                    (uv0, ua0),
+                    tt,
+                    (uvf, uaf, uv4),
+                    pos,
+                    (scale, x0, xf),
+                    (tiny, sign),
+                )| {
+                    let (v0, a0) = state(&lim, uv0, ua0, true);
+                    let (mut vf, mut af) = match tt {
+                        TargetType::III => (0.0, 0.0),
+                        TargetType::IV => (scaled(uv4, lim.vmin, lim.vmax), 0.0),
+                        TargetType::V => state(&lim, uvf, uaf, false),
+                    };
+                    let p0 = x0 * scale;
+                    let mut pf = match pos {
+                        Positions::Independent | Positions::AtTarget => xf * scale,
+                        Positions::ZeroDisplacement => p0,
+                        Positions::Tiny => p0 + if sign { 1.0 } else { -1.0 } * tiny * scale,
+                    };
+                    if pos == Positions::AtTarget && target_valid(v0, a0, &lim) {
+                        (pf, vf, af) = (p0, v0, a0);
+                    }
+                    Dof {
+                        p0,
+                        v0,
+                        a0,
+                        pf,
+                        vf,
+                        af,
+                        lim,
+                    }
+                },
+            )
     }
+}
+
+/// How much the minimum duration from a state may change when the state is rounded to
+/// `f64`: the bound used by the principle-of-optimality tests.
+///
+/// The minimum time is not Lipschitz in the state. Near a switching surface, or at an
+/// active acceleration limit, a position error δp changes it by up to about
+/// `T·(δp/P)^(1/3)`, a velocity error δv by `T·(δv/V)^(1/2)` and an acceleration error
+/// δa by `T·δa/A` (T = amax/J, V = amax²/J, P = amax³/J², the time, velocity and position
+/// units of the DOF). A state returned by `at_time` carries rounding errors of a few ulp
+/// of the largest position, velocity and acceleration the trajectory passes through; Ruckig
+/// gives the same (longer or shorter) durations from such states as this crate does.
+pub fn rounding_sensitivity(input: &Input<1>, traj: &Trajectory<1>) -> f64 {
+    let l = Limits::of(input, 0);
+    let prof = &traj.profiles()[0];
+    let (mut p, mut v, mut a) = (
+        input.target_position[0].abs(),
+        input.target_velocity[0].abs().max(l.vmax - l.vmin),
+        l.amax - l.amin,
+    );
+    for s in prof.segments() {
+        p = p.max(s.position.abs());
+        v = v.max(s.velocity.abs());
+        a = a.max(s.acceleration.abs());
+    }
+    let e = p.max(prof.end_state().position.abs());
+    // A few ulp (at_time rounds p + t (v + t (a/2 + t j/6)), and the segment starts
+    // themselves carry the rounding of their integration).
+    let ulps = 16.0 * f64::EPSILON;
+    let (tu, vu, pu) = (
+        l.amax / l.jmax,
+        l.amax * l.amax / l.jmax,
+        l.amax.powi(3) / l.jmax.powi(2),
+    );
+    2.0 * tu * ((ulps * e / pu).cbrt() + (ulps * v / vu).sqrt() + ulps * a / l.amax)
 }
