@@ -330,19 +330,20 @@ impl Profile {
         let ascale = b.amax - b.amin;
         let vtol = tolerance::LIMIT * vscale;
         let atol = tolerance::LIMIT * ascale;
-        let mut pscale = crate::math::abs(pf);
+        // Position scale: the distance the motion covers (a bound on the excursion of every
+        // segment, so a long hold that swings far and comes back counts), plus the rounding
+        // floor of the positions themselves (see `tolerance::POSITION_FLOOR`).
+        let mut travel = 0.0;
+        let mut pabs = crate::math::abs(pf);
         let in_v = |v: f64| v <= b.vmax + vtol && v >= b.vmin - vtol;
         let in_a = |a: f64| a <= b.amax + atol && a >= b.amin - atol;
         for s in self.segments() {
-            // Position scale: a bound on the excursion inside the segment, not only its ends
-            // (a long hold can swing far and come back).
             let t = s.duration;
-            pscale = pscale.max(
-                crate::math::abs(s.position)
-                    + t * (crate::math::abs(s.velocity)
-                        + t * (0.5 * crate::math::abs(s.acceleration)
-                            + t * crate::math::abs(s.jerk) / 6.0)),
-            );
+            travel += t
+                * (crate::math::abs(s.velocity)
+                    + t * (0.5 * crate::math::abs(s.acceleration)
+                        + t * crate::math::abs(s.jerk) / 6.0));
+            pabs = pabs.max(crate::math::abs(s.position));
             // The state at the end of every segment, and any velocity extremum inside (the
             // start of the first is the caller's state, checked by validation).
             let a_end = s.acceleration + s.jerk * s.duration;
@@ -357,7 +358,7 @@ impl Profile {
             }
         }
         let e = &self.end;
-        pscale = pscale.max(crate::math::abs(e.position));
+        let pscale = travel + tolerance::POSITION_FLOOR * pabs.max(crate::math::abs(e.position));
         if !in_v(e.velocity) {
             return None;
         }

@@ -115,9 +115,11 @@ impl DofProblem {
 }
 
 /// Keeps the shortest valid candidate, in two tiers: candidates that end on the target to
-/// rounding precision ([`tolerance::PRECISE_END`]) win over those that merely meet the end
-/// tolerances. Near a tangency a root that did not polish can pass the tolerances with a
-/// duration slightly off the true one; a precise candidate is then the true optimum.
+/// rounding precision ([`tolerance::PRECISE_END`]) win over shorter ones that merely meet
+/// the end tolerances, as long as the difference lies within
+/// [`tolerance::PRECISE_WINDOW`]. Near a tangency a root that did not polish can pass the
+/// tolerances with a duration slightly off the true one; a precise candidate is then the
+/// true optimum.
 struct Best<'a> {
     problem: &'a DofProblem,
     units: Units,
@@ -127,7 +129,17 @@ struct Best<'a> {
 
 impl Best<'_> {
     fn result(self) -> Option<Profile> {
-        self.precise.or(self.loose)
+        match (self.precise, self.loose) {
+            // A merely tolerable candidate that is clearly shorter is a real solution the
+            // polish could not take further (a state within rounding of a limit, say); only
+            // within the near-tangency window does the exact candidate win.
+            (Some(p), Some(l))
+                if l.duration() < p.duration() * (1.0 - tolerance::PRECISE_WINDOW) =>
+            {
+                Some(l)
+            }
+            (p, l) => p.or(l),
+        }
     }
 }
 
@@ -160,6 +172,17 @@ impl Best<'_> {
             |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
         if !shorter(&self.precise) {
             return false;
+        }
+        #[cfg(feature = "std")]
+        {
+            extern crate std;
+            std::eprintln!(
+                "cand up={up} kind={:?} t={t:?} dur={} end={:?} err={:?}",
+                prof.kind(),
+                prof.duration(),
+                prof.end_state(),
+                prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
+            );
         }
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
             return false;
@@ -492,11 +515,12 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
     };
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
         let m = sqrt_pos(a1 * a1 + k);
+        // Both signs: the root a1 carries the quartic's conditioning, which the square root
+        // can amplify; the polish restores the pair, and `offer` rejects what then lies
+        // outside the family (a negative duration).
         for a2 in [-m, m] {
-            if a2 >= o.amin - s && a2 <= a1.min(af) + s {
-                let (x, y) = polish(o, &fam, a1, a2);
-                let _ = best.offer(o.up, fam.at(x, y));
-            }
+            let (x, y) = polish(o, &fam, a1, a2);
+            let _ = best.offer(o.up, fam.at(x, y));
         }
     }
 }

@@ -5,12 +5,21 @@
 //! the same in millimetres and in metres.
 
 /// Accepted mismatch between the integrated end position of a candidate profile and the
-/// target, relative to the position scale of the motion (largest |position| visited or
-/// travelled). The quartic coefficients of the plateau-free families cancel: a root exact
+/// target, relative to the position scale of the motion: the distance it covers, plus
+/// [`POSITION_FLOOR`] of the largest |position|. The quartic coefficients of the plateau-free families cancel: a root exact
 /// for the polynomial still leaves position errors of some 1e-11 of the motion's scale
 /// (seen in the reference data). 1e-9 accepts those while staying an order below the 1e-8
 /// the tests demand.
 pub(crate) const END_POSITION: f64 = 1e-9;
+
+/// Share of the largest |position| added to the position scale. Positions carry the
+/// rounding of their own magnitude (an ulp of |p|, summed over the segments), which no
+/// solver can beat. With [`END_POSITION`] this floor accepts 1e-14·|p| (some 45 ulp), so
+/// a motion of 3.7e-12 at p = 10 is still resolved to 3 %; a candidate counts as exact
+/// ([`PRECISE_END`]) only when its error is also below a thousandth of the travelled
+/// tolerance, which tiny motions at large |p| cannot reach: for them the shortest
+/// acceptable candidate wins.
+pub(crate) const POSITION_FLOOR: f64 = 1e-5;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Same reasoning as
@@ -26,6 +35,12 @@ pub(crate) const END_ACCELERATION: f64 = 1e-10;
 /// exact (polished to rounding). 1e-3 of 1e-9 is 1e-12 of the motion's scale: a hundred
 /// times the rounding of the integration, a thousand times below a loosely converged root.
 pub(crate) const PRECISE_END: f64 = 1e-3;
+
+/// Relative duration window within which a precise candidate beats a shorter merely
+/// tolerable one. Near-tangency roots that fail to polish were seen off by up to 1e-9
+/// relative; a tolerable candidate shorter by more than 1e-6 is a genuine solution (seen:
+/// 4.3 s against a precise 20.6 s from a state on the acceleration limit).
+pub(crate) const PRECISE_WINDOW: f64 = 1e-6;
 
 /// How far a candidate profile may exceed a velocity or acceleration limit, relative to
 /// the limit range, and still count as inside it. Profiles that run along a limit compute
@@ -54,7 +69,7 @@ pub(crate) const NEGATIVE_DURATION: f64 = 1e-11;
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
 /// are common (a segment of zero length) and must not be lost to rounding.
-pub(crate) const ROOT_INTERVAL: f64 = 1e-9;
+pub(crate) const ROOT_INTERVAL: f64 = 1e-6;
 
 /// A polynomial value at a critical point this small relative to the magnitude of its
 /// terms is a double root (a tangency), reported as a root. Twice the rounding error of a
