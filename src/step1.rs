@@ -29,13 +29,13 @@
 //! in real units by integration and kept if it ends on the target and stays inside the
 //! limits; the shortest one wins.
 //!
-//! # Decision tree
-//! Whether the optimal profile has a velocity plateau is decided first: the plateau
-//! profile is closed form, and when it is valid no profile without plateau in that
-//! orientation can be faster (a plateau profile is reached only when the displacement
-//! exceeds the largest one any plateau-free profile below `V` covers). The other families
-//! are then solved in the order of increasing cost, both orientations, and every valid
-//! candidate competes (the order only decides the work).
+//! # Selection
+//! All five families are solved in both orientations, the closed-form plateau first (its
+//! duration, when valid, is an early bound that spares the checks of longer candidates),
+//! and every valid candidate competes. A decision tree that skips families is not in place:
+//! the one tried (a valid plateau profile excludes the plateau-free families of its
+//! orientation) is false where the acceleration of the faster profile never changes sign;
+//! see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
 
 use crate::math::{abs, sqrt_pos};
 use crate::profile::{Bounds, Profile, ProfileKind};
@@ -529,12 +529,6 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
-    solve(pr, false)
-}
-
-/// The solver; `exhaustive` disables the decision that skips the plateau-free families
-/// once a plateau profile is found (tests compare both).
-fn solve(pr: &DofProblem, exhaustive: bool) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     if pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
@@ -548,16 +542,15 @@ fn solve(pr: &DofProblem, exhaustive: bool) -> Option<Profile> {
         loose: None,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
-    // Decision 1: a velocity plateau (closed form) in each orientation. Where it exists, no
-    // plateau-free profile of the same orientation is faster (they cover less displacement
-    // than the plateau profile with zero cruise), so that orientation is done. The other
-    // orientation still competes: with directional limits it can be faster.
-    let mut plateau_found = [false; 2];
-    for (o, found) in orient.iter().zip(plateau_found.iter_mut()) {
-        *found = best.offer(o.up, plateau(o)) && !exhaustive;
+    // The closed-form plateau family first: it gives an early bound, so that longer
+    // candidates of the other families are dropped before their checks. Every family runs:
+    // a plateau profile does not exclude a faster plateau-free one of the same orientation
+    // (regression case found_slow_brake_on_both_limits_2: a (+J, −J, +J) profile whose
+    // acceleration never changes sign beats a valid plateau profile 7.6 to 1).
+    for o in &orient {
+        let _ = best.offer(o.up, plateau(o));
     }
-    // Decision 2: plateau-free families, cheapest first, where no plateau decided.
-    for (o, _) in orient.iter().zip(plateau_found).filter(|(_, found)| !found) {
+    for o in &orient {
         acc0_acc1(o, &mut best);
         acc0(o, &mut best);
         acc1(o, &mut best);
@@ -566,88 +559,4 @@ fn solve(pr: &DofProblem, exhaustive: bool) -> Option<Profile> {
     let mut p = best.result()?;
     p.snap_end(pr.pf, pr.vf, pr.af);
     Some(p)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn sym(&mut self) -> f64 {
-            2.0 * self.next() - 1.0
-        }
-        fn log(&mut self, lo: f64, hi: f64) -> f64 {
-            (lo.ln() + (hi.ln() - lo.ln()) * self.next()).exp()
-        }
-    }
-
-    /// The decision that stops after a plateau profile never loses the optimum: on random
-    /// in-limit problems of Types III–V, the decided and the exhaustive solver agree.
-    #[test]
-    fn plateau_decision_is_exact() {
-        let mut rng = Rng(0x5eed_1234_abcd_ef01);
-        let mut decided = 0;
-        for _ in 0..20_000 {
-            let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
-            // Directional limits in a third of the cases.
-            let directional = rng.next() < 0.33;
-            let vmin_ratio = if directional { rng.log(0.1, 10.0) } else { 1.0 };
-            let amin_ratio = if directional { rng.log(0.1, 10.0) } else { 1.0 };
-            let a0 = rng.sym() * amax;
-            let room = vmax - a0 * a0 / (2.0 * jmax);
-            if room <= 0.0 {
-                continue;
-            }
-            let v0 = (rng.sym() * room - a0 * a0.abs() / (2.0 * jmax)).clamp(-vmax, vmax);
-            let vf = rng.sym() * vmax * if rng.next() < 0.3 { 0.0 } else { 1.0 };
-            let af_room = (2.0 * jmax * (vmax - vf.abs())).sqrt();
-            let af = rng.sym() * amax.min(af_room) * if rng.next() < 0.4 { 0.0 } else { 0.999 };
-            let pr = DofProblem {
-                p0: rng.sym() * 10.0,
-                v0,
-                a0,
-                pf: rng.sym() * 10.0 * if rng.next() < 0.5 { 1.0 } else { 10.0 },
-                vf,
-                af,
-                bounds: Bounds {
-                    vmax,
-                    vmin: -vmax * vmin_ratio,
-                    amax,
-                    amin: -amax * amin_ratio,
-                },
-                jmax,
-            };
-            let b = &pr.bounds;
-            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
-            let target_ok = (b.vmin..=b.vmax).contains(&pr.vf)
-                && (b.amin..=b.amax).contains(&pr.af)
-                && (b.vmin..=b.vmax).contains(&bf);
-            if !crate::validate::state_inside(&pr) || !target_ok {
-                continue;
-            }
-            let (Some(a), Some(b)) = (solve(&pr, false), solve(&pr, true)) else {
-                panic!("no profile for {pr:?}");
-            };
-            if a.kind() != b.kind() {
-                decided += 1;
-            }
-            let rel = (a.duration() - b.duration()).abs() / b.duration().max(1e-300);
-            assert!(
-                rel <= 1e-12,
-                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
-                a.duration(),
-                a.kind(),
-                b.duration(),
-                b.kind()
-            );
-        }
-        let _ = decided;
-    }
 }
