@@ -260,15 +260,18 @@ impl Profile {
         prof.kind = kind;
         let (mut p, mut v, mut a) = (p, v, a);
         let mut total = 0.0;
-        let snap = tolerance::SNAP_ACCELERATION * (bounds.amax - bounds.amin);
+        // Rounding scale of the acceleration reached: the magnitudes that produced it.
+        let mut a_terms = crate::math::abs(a);
         for (slot, (t, j)) in prof.segments.iter_mut().zip(segments) {
             if j == 0.0 {
+                let snap = tolerance::SNAP_ACCELERATION * a_terms;
                 for level in [0.0, bounds.amax, bounds.amin] {
                     if crate::math::abs(a - level) <= snap {
                         a = level;
                     }
                 }
             }
+            a_terms = crate::math::abs(a) + crate::math::abs(j * t);
             *slot = Segment {
                 duration: t,
                 jerk: j,

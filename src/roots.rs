@@ -16,9 +16,9 @@ use crate::tolerance;
 pub(crate) const MAX_DEGREE: usize = 4;
 
 /// Iteration cap of the safeguarded Newton search on one monotone piece. Bisection alone
-/// halves the bracket each step, and 2^-64 of any bracket is below one ulp of its ends;
-/// Newton normally converges in under ten.
-pub(crate) const MAX_ITERATIONS: usize = 64;
+/// (geometric across orders of magnitude) narrows any bracket of normalized values to an
+/// ulp in about 70 steps; Newton normally converges in under ten.
+pub(crate) const MAX_ITERATIONS: usize = 100;
 
 /// Most roots reported: each of the `MAX_DEGREE` monotone pieces gives at most one refined
 /// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point.
@@ -62,12 +62,28 @@ fn derivative(c: &[f64; MAX_DEGREE + 1], n: usize) -> [f64; MAX_DEGREE + 1] {
     d
 }
 
+/// Bisection point of `[lo, hi]`: the geometric mean when both ends have one sign and span
+/// more than a factor 16 (a root near zero in a bracket reaching to 1 is then found in tens
+/// of steps, not a thousand), the arithmetic mean otherwise.
+fn midpoint(lo: f64, hi: f64) -> f64 {
+    if lo > 0.0 && hi > 16.0 * lo {
+        crate::math::sqrt_pos(lo * hi)
+    } else if hi < 0.0 && lo < 16.0 * hi {
+        -crate::math::sqrt_pos(lo * hi)
+    } else {
+        0.5 * (lo + hi)
+    }
+}
+
 /// The root of a polynomial that is monotone on `[lo, hi]` with `f(lo)` and `f(hi)` of
-/// opposite signs. Returns the iterate with the smallest |f| seen.
+/// opposite signs. Newton steps are taken while they stay in the bracket and at least halve
+/// the step before (a root of high multiplicity, or a start far away, makes Newton crawl);
+/// otherwise the bracket is bisected. Returns the iterate with the smallest |f| seen.
 fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
     let rising = f_lo < 0.0;
-    let mut x = 0.5 * (lo + hi);
+    let mut x = midpoint(lo, hi);
     let mut best = (f64::INFINITY, x);
+    let mut last_step = hi - lo;
     for _ in 0..MAX_ITERATIONS {
         let (f, df) = eval_with_derivative(c, n, x);
         if abs(f) < best.0 {
@@ -82,17 +98,17 @@ fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f
             hi = x;
         }
         let newton = x - f / df;
-        // Newton inside the bracket (ends included: it may land exactly on a root that an
-        // earlier iterate bounded), bisection otherwise.
-        let next = if newton >= lo && newton <= hi {
+        // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
+        let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
             newton
         } else {
-            0.5 * (lo + hi)
+            midpoint(lo, hi)
         };
         #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
         if next == x || !(hi > lo) {
             break;
         }
+        last_step = abs(next - x);
         x = next;
     }
     best.1

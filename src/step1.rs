@@ -147,8 +147,12 @@ impl Best<'_> {
     /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far.
     fn offer(&mut self, up: bool, mut t: [f64; 7]) -> bool {
-        // Negative durations: rounding of an exact zero is relative to the whole profile
-        // (a cruise of a 1e11-unit motion is the difference of 1e11-sized terms).
+        // Negative durations: a segment of exact length zero comes out a little negative by
+        // rounding (relative to the whole profile: a cruise of a 1e11-unit motion is the
+        // difference of 1e11-sized terms), and from a state within rounding of a limit the
+        // exact solution may need a segment slightly below zero. Such segments are clamped
+        // to zero and the end-state check decides whether the profile still meets the
+        // target; anything more negative is another family's business.
         let scale = 1.0 + t.iter().map(|x| abs(*x)).sum::<f64>();
         for ti in t.iter_mut() {
             if !(*ti >= -tolerance::NEGATIVE_DURATION * scale) {
@@ -168,6 +172,12 @@ impl Best<'_> {
             kind,
             &pr.bounds,
         );
+        // A profile of zero duration would have to start and end on the same state; only
+        // the exact case qualifies (handled before the families). Within tolerance it
+        // would let the snapped end contradict the start.
+        if !(prof.duration() > 0.0) {
+            return false;
+        }
         let shorter =
             |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
         if !shorter(&self.precise) {
@@ -513,6 +523,7 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
+    #[cfg(feature = "std")] { extern crate std; std::eprintln!("none up={} c={c:?} roots={:?} k={k}", o.up, roots_in(c, a0.max(o.amin) - s, o.amax + s)); }
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root

@@ -54,17 +54,22 @@ pub(crate) const LIMIT: f64 = 1e-11;
 pub(crate) const STATE_ON_LIMIT: f64 = 1e-11;
 
 /// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
-/// an acceleration limit, relative to the acceleration range, starts exactly there. The
-/// acceleration at the end of a jerk ramp carries rounding of about 1e-16; a plateau is
-/// meant to be exact, and over a plateau of 1e5 s a residual of 1e-19 integrates to
-/// position errors of 1e-9. Far below any meaningful acceleration difference.
+/// an acceleration limit starts exactly there; relative to the magnitudes that produced
+/// that acceleration (|a| at the start of the ramp before plus |j·t|), so that a profile
+/// whose accelerations are far below the limit (amax 1e12, |a| ~ 1) is not snapped. The
+/// acceleration at the end of a jerk ramp carries rounding of about 1e-16 of those
+/// magnitudes; a plateau is meant to be exact, and over a plateau of 1e5 s a residual of
+/// 1e-19 integrates to position errors of 1e-9.
 pub(crate) const SNAP_ACCELERATION: f64 = 1e-12;
 
 /// Segment durations computed this much below zero (relative to one time unit plus the
-/// total duration of the candidate, in normalized units)
-/// are rounding of an exact zero and are clamped to zero; anything more negative rejects
-/// the candidate.
-pub(crate) const NEGATIVE_DURATION: f64 = 1e-11;
+/// total duration of the candidate, in normalized units) are clamped to zero, and the
+/// candidate is then judged by its end state. Rounding of an exact zero is some 1e-16;
+/// states produced by evaluating a trajectory sit within rounding of a limit or a braking
+/// boundary, where the exact solution can need a segment of -1e-7 (seen: the last ramp of
+/// a trajectory, replanned). 1e-6 covers those; the end check rejects a clamped profile
+/// that no longer meets the target.
+pub(crate) const NEGATIVE_DURATION: f64 = 1e-6;
 
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end

@@ -1,0 +1,170 @@
+//! Hard cases, kept as regressions: the cases of the issue (one Ruckig fails, a DOF with
+//! large limits, near-rest states), tiny displacements, huge durations, limits spanning six
+//! orders of magnitude, states and targets exactly on the limits, and the failures that
+//! `tests/properties.rs` and `tests/step_through.rs` found. The single-DOF cases are in
+//! `tests/data/regressions_1dof.csv` with Ruckig 0.19.4's duration (or a closed-form one)
+//! where it is known; every trajectory must be valid, and equal that duration within 1e-9.
+
+mod common;
+
+use otg::{Input, Otg, ProfileKind};
+
+const DATA: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/data/regressions_1dof.csv"
+);
+
+#[test]
+fn regressions_1dof() {
+    let cases = common::read_reference(DATA);
+    assert!(cases.len() >= 60, "{} cases", cases.len());
+    let otg = Otg::<1>::new(0.001);
+    let mut failures = Vec::new();
+    for c in &cases {
+        let id = format!("case {} ({})", c.id, c.kind);
+        let traj = match otg.calculate(&c.input) {
+            Ok(t) => t,
+            Err(e) => {
+                failures.push(format!("{id}: error {e:?} for {:?}", c.input));
+                continue;
+            }
+        };
+        if let Err(e) = common::check_trajectory(&c.input, &traj) {
+            failures.push(format!("{id}: invalid: {e} for {:?}", c.input));
+            continue;
+        }
+        let ours = traj.duration();
+        if !(ours.is_finite() && ours >= 0.0) {
+            failures.push(format!("{id}: duration {ours}"));
+            continue;
+        }
+        if c.kind.starts_with("at_target") {
+            // Already there: no motion, whatever the velocity.
+            if ours != 0.0 || traj.profiles()[0].kind() != ProfileKind::Idle {
+                failures.push(format!(
+                    "{id}: duration {ours} ({}) instead of 0",
+                    traj.profiles()[0].kind()
+                ));
+            }
+            continue;
+        }
+        if let Some(d) = c.duration {
+            let rel = (ours - d).abs() / d;
+            // States found by replanning sit within rounding of a limit or a braking
+            // boundary; Ruckig's duration from them is not the optimum (several are longer
+            // than the remaining time of the trajectory they came from), so there ours must
+            // only be valid and not slower.
+            let replan = c.kind.starts_with("found_replan");
+            if replan && ours <= d * (1.0 + 1e-9) {
+                continue;
+            }
+            if rel.is_nan() || rel > 1e-9 {
+                failures.push(format!(
+                    "{id}: duration {ours:?} vs reference {d:?} (rel {rel:e}, {}) for {:?}",
+                    traj.profiles()[0].kind(),
+                    c.input
+                ));
+            }
+        }
+    }
+    for f in &failures {
+        println!("{f}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
+}
+
+/// The near-rest case of the issue as the three-DOF input it came in: each DOF as alone
+/// (see the CSV), and the duration the largest.
+#[test]
+fn near_rest_three_dofs() {
+    let mut input = Input::<3>::new([5.0; 3], [10.0; 3], [150.0; 3]);
+    input.current_position = [
+        -0.04895883258572608,
+        0.1992637939208025,
+        -0.2914660630142018,
+    ];
+    input.current_velocity = [
+        1.425883388427091e-14,
+        -9.520201039439915e-20,
+        -9.656571194417352e-20,
+    ];
+    input.current_acceleration = [-2.370282711878416e-12, 0.0, 3.469446951953614e-18];
+    input.target_position = [
+        -0.04895883258572691,
+        0.1992637939208025,
+        -0.2914660630142018,
+    ];
+    let otg = Otg::<3>::new(0.001);
+    let traj = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
+    common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
+    // Each DOF alone, the exact optimum (60-digit arithmetic; see the CSV): Ruckig's
+    // 1.58e-14 s for dof 0 ends 120 ulp short of the target, and for dofs 1 and 2 it only
+    // stops the velocity.
+    let reference = [
+        5.621476126063222e-06,
+        1.037024188242899e-10,
+        1.0444250983170307e-10,
+    ];
+    let mut failures = Vec::new();
+    for (i, r) in reference.iter().enumerate() {
+        let d = traj.dof_duration(i).unwrap();
+        if (d - r).abs() > 1e-9 * r {
+            failures.push(format!(
+                "dof {i}: {d:?} vs reference {r:?} ({})",
+                traj.profiles()[i].kind()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(
+        traj.duration(),
+        (0..3)
+            .map(|i| traj.dof_duration(i).unwrap())
+            .fold(0.0, f64::max)
+    );
+    // In closed loop: finished in the first cycle, on the target.
+    let mut step = Otg::<3>::new(0.001);
+    let out = step.step(&input).unwrap();
+    assert_eq!(out.status, otg::Status::Finished);
+    assert_eq!(out.new_position, input.target_position);
+    assert_eq!(out.new_velocity, [0.0; 3]);
+}
+
+/// Replanning from the start of the last segment of a motion to a moving target (found by
+/// `tests/step_through.rs`): from rest at 0 to v = vmax = 100 at position 0, the motion
+/// goes back and returns in 24142 s and ends with a 0.01 s ramp of the acceleration to
+/// zero. Replanned from the state where that ramp starts (as `at_time` gives it, rounded),
+/// the remaining 0.01 s profile ends within ~1e-16 of the target; the crate (and Ruckig)
+/// instead return a 40000 s detour: the rounded state lies a rounding error "ahead" of the
+/// target, which is exactly unreachable from there without coming round again.
+#[test]
+fn replanning_at_the_last_segment_of_a_moving_target() {
+    let mut input = Input::<1>::new([100.0], [0.01], [1.0]);
+    input.target_velocity = [100.0];
+    let otg = Otg::<1>::new(0.001);
+    let traj = otg.calculate(&input).unwrap();
+    common::check_trajectory(&input, &traj).unwrap();
+    let full = traj.duration();
+    let segs = traj.profiles()[0].segments();
+    let last = segs.last().unwrap().duration;
+    let t: f64 = segs[..segs.len() - 1].iter().map(|s| s.duration).sum();
+    let s = traj.at_time(t);
+    let mut again = input;
+    again.current_position = s.position;
+    again.current_velocity = s.velocity;
+    again.current_acceleration = s.acceleration;
+    let rest = otg.calculate(&again).unwrap();
+    common::check_trajectory(&again, &rest).unwrap();
+    assert!(
+        (rest.duration() - (full - t)).abs() <= 1e-9 * full,
+        "remaining {} instead of {} (last segment {last}) from {again:?}",
+        rest.duration(),
+        full - t
+    );
+}
