@@ -243,10 +243,10 @@ impl Profile {
     /// Builds a profile from the start state and (duration, jerk) pairs by integration.
     /// Durations must be non-negative; at most [`MAX_SEGMENTS`] are used.
     ///
-    /// A zero-jerk segment whose start acceleration is within rounding of zero or of an
-    /// acceleration limit starts exactly there (see [`tolerance::SNAP_ACCELERATION`]): over a
-    /// long plateau, a residual acceleration of 1e-19 would otherwise integrate into a
-    /// visible position error.
+    /// A jerk ramp that leads into a zero-jerk segment and ends within rounding of zero or
+    /// of an acceleration limit is adjusted to end exactly there (see
+    /// [`tolerance::SNAP_ACCELERATION`]): over a long plateau, a residual acceleration of
+    /// 1e-19 would otherwise integrate into a visible position error.
     #[must_use]
     pub(crate) fn from_segments(
         p: f64,
@@ -260,10 +260,32 @@ impl Profile {
         prof.kind = kind;
         let (mut p, mut v, mut a) = (p, v, a);
         let mut total = 0.0;
+        let mut list = [(0.0, 0.0); MAX_SEGMENTS];
+        let mut n = 0;
+        for (slot, seg) in list.iter_mut().zip(segments) {
+            *slot = seg;
+            n += 1;
+        }
+        let list = list.get(..n).unwrap_or(&[]);
+        let next_is_plateau = |k: usize| list.get(k + 1).is_some_and(|&(_, j)| j == 0.0);
         // Rounding scale of the acceleration reached: the magnitudes that produced it.
         let mut a_terms = crate::math::abs(a);
-        for (slot, (t, j)) in prof.segments.iter_mut().zip(segments) {
+        for (k, (slot, &(mut t, j))) in prof.segments.iter_mut().zip(list).enumerate() {
+            if j != 0.0 && next_is_plateau(k) {
+                // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
+                // when it ends within rounding of it: its duration is adjusted, so the
+                // motion stays continuous and the plateau exact.
+                let a_end = a + j * t;
+                let snap = tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
+                for level in [0.0, bounds.amax, bounds.amin] {
+                    let t_level = (level - a) / j;
+                    if crate::math::abs(a_end - level) <= snap && t_level >= 0.0 {
+                        t = t_level;
+                    }
+                }
+            }
             if j == 0.0 {
+                // What rounding leaves after the adjusted ramp (an ulp of its terms).
                 let snap = tolerance::SNAP_ACCELERATION * a_terms;
                 for level in [0.0, bounds.amax, bounds.amin] {
                     if crate::math::abs(a - level) <= snap {

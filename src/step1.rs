@@ -2,8 +2,9 @@
 //! target.
 //!
 //! # Method
-//! Work in normalized units, in which the jerk limit and the maximum acceleration are 1
-//! (time unit `amax/J`, velocity unit `amax²/J`, position unit `amax³/J²`), and in an
+//! Work in normalized units, in which the jerk limit and the acceleration scale of the
+//! motion `a` are 1 (`a` the acceleration limit, or less where the velocity range caps the
+//! usable acceleration; time unit `a/J`, velocity unit `a²/J`, position unit `a³/J²`), and in an
 //! *orientation*: "up" as given, "down" with all signs mirrored (limits swapped), so that
 //! one piece of code treats both directions.
 //!
@@ -80,16 +81,25 @@ fn kind_of(up: bool, t: &[f64; 7]) -> ProfileKind {
 /// Normalization of a DOF problem: time, velocity and position units.
 #[derive(Clone, Copy, Debug)]
 struct Units {
+    a: f64,
     t: f64,
     v: f64,
     p: f64,
 }
 
 impl DofProblem {
+    /// The acceleration unit is the largest acceleration the motion can use: the limit,
+    /// unless the velocity range caps it lower (a triangle that sweeps the whole range peaks
+    /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the
+    /// target. With the limit alone, a motion whose accelerations are 1e-12 of it (vmax 1,
+    /// J 1, amax 1e12) would be computed among terms of order 1 and lose every digit.
     fn units(&self) -> Units {
-        let t = self.bounds.amax / self.jmax;
-        let v = self.bounds.amax * t;
-        Units { t, v, p: v * t }
+        let b = &self.bounds;
+        let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
+        let a = b.amax.max(-b.amin).min(reachable).max(abs(self.a0)).max(abs(self.af));
+        let t = a / self.jmax;
+        let v = a * t;
+        Units { a, t, v, p: v * t }
     }
 
     fn oriented(&self, u: &Units, up: bool) -> Oriented {
@@ -103,13 +113,13 @@ impl DofProblem {
         Oriented {
             up,
             v0: s * self.v0 / u.v,
-            a0: s * self.a0 / b.amax,
+            a0: s * self.a0 / u.a,
             d: s * (self.pf - self.p0) / u.p,
             vf: s * self.vf / u.v,
-            af: s * self.af / b.amax,
+            af: s * self.af / u.a,
             vmax: vmax / u.v,
-            amax: amax / b.amax,
-            amin: amin / b.amax,
+            amax: amax / u.a,
+            amin: amin / u.a,
         }
     }
 }
@@ -153,7 +163,7 @@ impl Best<'_> {
         // exact solution may need a segment slightly below zero. Such segments are clamped
         // to zero and the end-state check decides whether the profile still meets the
         // target; anything more negative is another family's business.
-        let scale = 1.0 + t.iter().map(|x| abs(*x)).sum::<f64>();
+        let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
         for ti in t.iter_mut() {
             if !(*ti >= -tolerance::NEGATIVE_DURATION * scale) {
                 return false; // negative or NaN
@@ -355,10 +365,6 @@ fn plateau(o: &Oriented) -> [f64; 7] {
     t
 }
 
-/// Interval slack for roots, in normalized acceleration units.
-fn slack(o: &Oriented) -> f64 {
-    tolerance::ROOT_INTERVAL * (o.amax - o.amin)
-}
 
 /// `PosTrapNegTrap` without plateau: peak held at A for h1, trough held at Am for h2.
 fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
@@ -393,7 +399,7 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
         dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
     };
-    for h1 in roots_in(c, -slack(o), hi) {
+    for h1 in roots_in(c, -tolerance::ROOT_INTERVAL, hi) {
         let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, h1, h2);
         let _ = best.offer(o.up, fam.at(x, y));
@@ -423,7 +429,7 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
         -2.0 * a,
         1.0,
     ];
-    let s = slack(o);
+    let s = tolerance::ROOT_INTERVAL;
     let fam = Affine {
         base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
         dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -459,7 +465,7 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
         -2.0 * am,
         1.0,
     ];
-    let s = slack(o);
+    let s = tolerance::ROOT_INTERVAL;
     let fam = Affine {
         base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
@@ -515,7 +521,7 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         -48.0 * r,
         36.0 * q,
     ];
-    let s = slack(o);
+    let s = tolerance::ROOT_INTERVAL;
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a02 + 0.5 * af2;
     let fam = Affine {
@@ -523,7 +529,15 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    #[cfg(feature = "std")] { extern crate std; std::eprintln!("none up={} c={c:?} roots={:?} k={k}", o.up, roots_in(c, a0.max(o.amin) - s, o.amax + s)); }
+    #[cfg(feature = "std")]
+    {
+        extern crate std;
+        std::eprintln!(
+            "none up={} c={c:?} roots={:?} k={k}",
+            o.up,
+            roots_in(c, a0.max(o.amin) - s, o.amax + s)
+        );
+    }
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root

@@ -40,7 +40,7 @@ pub(crate) const PRECISE_END: f64 = 1e-3;
 /// tolerable one. Near-tangency roots that fail to polish were seen off by up to 1e-9
 /// relative; a tolerable candidate shorter by more than 1e-6 is a genuine solution (seen:
 /// 4.3 s against a precise 20.6 s from a state on the acceleration limit).
-pub(crate) const PRECISE_WINDOW: f64 = 1e-6;
+pub(crate) const PRECISE_WINDOW: f64 = 1e-8;
 
 /// How far a candidate profile may exceed a velocity or acceleration limit, relative to
 /// the limit range, and still count as inside it. Profiles that run along a limit compute
@@ -77,10 +77,13 @@ pub(crate) const NEGATIVE_DURATION: f64 = 1e-6;
 pub(crate) const ROOT_INTERVAL: f64 = 1e-6;
 
 /// A polynomial value at a critical point this small relative to the magnitude of its
-/// terms is a double root (a tangency), reported as a root. Twice the rounding error of a
-/// Horner evaluation of a quartic is about 1e-15; 1e-13 catches near-tangencies that
-/// rounding has lifted off zero.
-pub(crate) const DOUBLE_ROOT: f64 = 1e-13;
+/// terms counts as a double root (a tangency) and is reported as a candidate. The rounding
+/// of a Horner evaluation is about 1e-15, but the coefficients carry the rounding of the
+/// state they come from: a state evaluated on a trajectory (replanning) sits on a tangency
+/// that rounding lifts off zero by far more (seen: a hold at the acceleration limit, whose
+/// exact solution vanished). 1e-7 reports those; a false candidate costs one polish and is
+/// rejected by the end-state check.
+pub(crate) const DOUBLE_ROOT: f64 = 1e-7;
 
 /// Largest magnitude accepted in any input field. Beyond it the sixth powers that the
 /// quartic coefficients contain approach the range of `f64` in the normalized units

@@ -296,7 +296,6 @@ proptest! {
     /// target, far inside the crate's end tolerances (1e-9). Failures here therefore show
     /// replanning making a detour (Ruckig 0.19.4 makes the same one from most such states).
     #[test]
-    #[ignore = "replanning toward moving targets can find a different duration: open follow-up (see the closing note of session 1)"]
     fn principle_of_optimality_moving_targets(
         d in dof(1e-2, 1e2, 1e3),
         frac in prop_oneof![Just(0.0), 0.0..1.0f64],
@@ -308,12 +307,8 @@ proptest! {
 
     /// As `principle_of_optimality_rest_targets`, with the limits of the reference data,
     /// [1e-3, 1e3].
-    ///
-    /// Ignored for now: on extreme ratios (amax 1e-3 with vmax 1e3, durations 2.4e6 s and
-    /// excursions of 2.5e8) replanning differs by 6e-8 relative, above the 1e-9 bound;
-    /// open follow-up, see the closing note of session 1.
+
     #[test]
-    #[ignore = "replanning precision at extreme limit ratios: 6e-8 relative, open follow-up"]
     fn principle_of_optimality_rest_targets_wide_limits(
         d in dof(1e-3, 1e3, 1e3),
         frac in 0.0..1.0f64,

@@ -259,7 +259,6 @@ fn magnitude_of_limits() {
 
 /// Limits exactly at the ends of the supported range are accepted, and solved.
 #[test]
-#[ignore = "NoProfile at amax 1e12 with jerk 1 (normalization by amax underflows the velocity scale): open follow-up"]
 fn limits_on_the_range_ends() {
     let mut failures = Vec::new();
     for (vmax, amax, jmax) in [
