@@ -276,7 +276,8 @@ impl Profile {
                 // when it ends within rounding of it: its duration is adjusted, so the
                 // motion stays continuous and the plateau exact.
                 let a_end = a + j * t;
-                let snap = tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
+                let snap =
+                    tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
                 for level in [0.0, bounds.amax, bounds.amin] {
                     let t_level = (level - a) / j;
                     if crate::math::abs(a_end - level) <= snap && t_level >= 0.0 {

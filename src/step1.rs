@@ -96,7 +96,12 @@ impl DofProblem {
     fn units(&self) -> Units {
         let b = &self.bounds;
         let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
-        let a = b.amax.max(-b.amin).min(reachable).max(abs(self.a0)).max(abs(self.af));
+        let a = b
+            .amax
+            .max(-b.amin)
+            .min(reachable)
+            .max(abs(self.a0))
+            .max(abs(self.af));
         let t = a / self.jmax;
         let v = a * t;
         Units { a, t, v, p: v * t }
@@ -365,7 +370,6 @@ fn plateau(o: &Oriented) -> [f64; 7] {
     t
 }
 
-
 /// `PosTrapNegTrap` without plateau: peak held at A for h1, trough held at Am for h2.
 fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf, d) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf, o.d);
@@ -550,6 +554,27 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
+/// The corners of the plateau-free families, in closed form: the profiles whose first or
+/// last ramp has zero length, so that the acceleration reaches the target acceleration
+/// with the last ramp exactly. They are roots on an interval end of the families above;
+/// from a state evaluated on a trajectory (replanning near its end) rounding can move that
+/// root a hair outside, where the polynomial route loses it.
+fn corners(o: &Oriented, best: &mut Best<'_>) {
+    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
+    // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
+    let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
+    if a1_sq >= 0.0 {
+        let a1 = sqrt_pos(a1_sq);
+        let _ = best.offer(o.up, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+    }
+    // Up to the limit, hold, down to af.
+    let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
+    let _ = best.offer(o.up, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
+    // Down to the minimum, hold, up to af.
+    let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
+    let _ = best.offer(o.up, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+}
+
 /// The time-optimal profile of one DOF whose state is inside the limits, or `None` if no
 /// candidate passed the checks (a numerical failure).
 #[must_use]
@@ -576,6 +601,7 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         let _ = best.offer(o.up, plateau(o));
     }
     for o in &orient {
+        corners(o, &mut best);
         acc0_acc1(o, &mut best);
         acc0(o, &mut best);
         acc1(o, &mut best);

@@ -6,24 +6,24 @@
 
 /// Accepted mismatch between the integrated end position of a candidate profile and the
 /// target, relative to the position scale of the motion: the distance it covers, plus
-/// [`POSITION_FLOOR`] of the largest |position|. The quartic coefficients of the plateau-free families cancel: a root exact
-/// for the polynomial still leaves position errors of some 1e-11 of the motion's scale
-/// (seen in the reference data). 1e-9 accepts those while staying an order below the 1e-8
-/// the tests demand.
-pub(crate) const END_POSITION: f64 = 1e-9;
+/// [`POSITION_FLOOR`] of the largest |position|. 1e-8 is the accuracy the crate promises;
+/// a state evaluated on a long trajectory carries that trajectory's integration rounding,
+/// and replanning from it must still find the short remainder (seen: the last 0.1 ms of a
+/// 1.7e4 s motion ends 8e-9 of its own travel off the target). Candidates that end more
+/// exactly win within [`PRECISE_WINDOW`].
+pub(crate) const END_POSITION: f64 = 1e-8;
 
 /// Share of the largest |position| added to the position scale. Positions carry the
 /// rounding of their own magnitude (an ulp of |p|, summed over the segments), which no
-/// solver can beat. With [`END_POSITION`] this floor accepts 1e-14·|p| (some 45 ulp), so
-/// a motion of 3.7e-12 at p = 10 is still resolved to 3 %; a candidate counts as exact
-/// ([`PRECISE_END`]) only when its error is also below a thousandth of the travelled
-/// tolerance, which tiny motions at large |p| cannot reach: for them the shortest
-/// acceptable candidate wins.
-pub(crate) const POSITION_FLOOR: f64 = 1e-5;
+/// solver can beat. With [`END_POSITION`] this floor accepts 1e-14·|p| (some 45 ulp): a
+/// motion of 3.7e-12 at p = 10 is resolved to 3 % (its wrong 5e-5 s candidate, 4.3e-12 off,
+/// rejected), and a stop that lands 120 ulp short of a target 8e-16 away is not taken for
+/// the motion that reaches it.
+pub(crate) const POSITION_FLOOR: f64 = 1e-6;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
-/// (the width of the velocity range, or |v| where larger). Same reasoning as
-/// [`END_POSITION`].
+/// (the width of the velocity range, or |v| where larger). Polished candidates land at
+/// 1e-15; 1e-9 accepts roots that the quartic's conditioning leaves less exact.
 pub(crate) const END_VELOCITY: f64 = 1e-9;
 
 /// Accepted mismatch of the integrated end acceleration, relative to the width of the
@@ -32,14 +32,16 @@ pub(crate) const END_VELOCITY: f64 = 1e-9;
 pub(crate) const END_ACCELERATION: f64 = 1e-10;
 
 /// End error, as a fraction of the end tolerances above, below which a candidate counts as
-/// exact (polished to rounding). 1e-3 of 1e-9 is 1e-12 of the motion's scale: a hundred
-/// times the rounding of the integration, a thousand times below a loosely converged root.
+/// exact (polished to rounding): 1e-11 of the travel in position, 1e-12 of the range in
+/// velocity; far above the rounding of the integration, far below a loosely converged
+/// root.
 pub(crate) const PRECISE_END: f64 = 1e-3;
 
 /// Relative duration window within which a precise candidate beats a shorter merely
-/// tolerable one. Near-tangency roots that fail to polish were seen off by up to 1e-9
-/// relative; a tolerable candidate shorter by more than 1e-6 is a genuine solution (seen:
-/// 4.3 s against a precise 20.6 s from a state on the acceleration limit).
+/// tolerable one. Near-tangency roots that fail to polish were seen off by up to 5e-10
+/// relative; a tolerable candidate shorter by more than 1e-8 is a genuine solution (seen:
+/// 4.3 s against a precise 20.6 s from a state on the acceleration limit, and 1e-7 shorter
+/// on the continuation of a replanned trajectory).
 pub(crate) const PRECISE_WINDOW: f64 = 1e-8;
 
 /// How far a candidate profile may exceed a velocity or acceleration limit, relative to

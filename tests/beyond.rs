@@ -242,13 +242,6 @@ mod properties {
     use otg::{Input, Otg};
     use proptest::prelude::*;
 
-    fn cases() -> u32 {
-        std::env::var("OTG_PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(2000)
-    }
-
     fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
         (lo.ln()..hi.ln()).prop_map(f64::exp)
     }
@@ -276,7 +269,7 @@ mod properties {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(cases()))]
+        #![proptest_config(crate::common::proptest_config(2000))]
 
         #[test]
         fn every_state_beyond_the_limits_gets_a_valid_trajectory(

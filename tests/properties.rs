@@ -15,26 +15,9 @@ use common::strategies::{self, dof};
 use common::{Dof, input_of};
 use otg::{Otg, Status};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 
 /// Default number of cases of the main properties.
 const DEFAULT_CASES: u32 = 2000;
-
-/// `default` cases, or `OTG_PROPTEST_CASES` if set.
-fn cases(default: u32) -> u32 {
-    std::env::var("OTG_PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
-}
-
-fn config(default: u32) -> Config {
-    Config {
-        cases: cases(default),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 /// The property for one input: success, a valid trajectory, finite non-negative duration,
 /// and the overall duration the largest DOF duration.
@@ -57,7 +40,7 @@ fn valid<const N: usize>(input: &otg::Input<N>) -> Result<otg::Trajectory<N>, Te
 }
 
 proptest! {
-    #![proptest_config(config(DEFAULT_CASES))]
+    #![proptest_config(common::proptest_config(DEFAULT_CASES))]
 
     /// Limits in [1e-2, 1e2], positions up to ±1e3.
     #[test]
@@ -80,7 +63,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(DEFAULT_CASES / 4))]
+    #![proptest_config(common::proptest_config(DEFAULT_CASES / 4))]
 
     /// Three unsynchronized DOFs: each DOF's profile (hence its duration) is exactly the
     /// one-DOF calculation of that DOF alone, and the trajectory is valid as a whole.

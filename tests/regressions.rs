@@ -103,13 +103,13 @@ fn near_rest_three_dofs() {
     let otg = Otg::<3>::new(0.001);
     let traj = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
     common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
-    // Each DOF alone, the exact optimum (60-digit arithmetic; see the CSV): Ruckig's
-    // 1.58e-14 s for dof 0 ends 120 ulp short of the target, and for dofs 1 and 2 it only
-    // stops the velocity.
+    // Each DOF alone: dof 0 the exact optimum (Ruckig's 1.58e-14 s ends 120 ulp short of
+    // the target), dofs 1 and 2 Ruckig 0.19.4, which only stops the velocity: the position
+    // then moves ~1e-30, below an ulp (see the CSV).
     let reference = [
         5.621476126063222e-06,
-        1.037024188242899e-10,
-        1.0444250983170307e-10,
+        5.0385715011141575e-11,
+        5.07453017480159e-11,
     ];
     let mut failures = Vec::new();
     for (i, r) in reference.iter().enumerate() {

@@ -14,24 +14,6 @@ use common::strategies::{self, dof};
 use common::{Dof, Limits, input_of};
 use otg::{Error, Input, Otg, Status};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
-
-fn cases(default: u32) -> u32 {
-    std::env::var("OTG_PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
-}
-
-fn config(default: u32) -> Config {
-    let cases = cases(default);
-    Config {
-        cases,
-        max_global_rejects: 4 * cases,
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 /// Most cycles a closed-loop case may take (longer trajectories are skipped).
 const MAX_CYCLES: f64 = 20_000.0;
@@ -201,7 +183,7 @@ fn short_enough<const N: usize>(input: &Input<N>, cycle: f64) -> Result<(), Test
 }
 
 proptest! {
-    #![proptest_config(config(200))]
+    #![proptest_config(common::proptest_config(200))]
 
     /// One DOF in closed loop, from any in-limit state to any valid target.
     #[test]
@@ -221,7 +203,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(100))]
+    #![proptest_config(common::proptest_config(100))]
 
     /// Three DOFs in closed loop: finished when the slowest DOF is.
     #[test]

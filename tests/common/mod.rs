@@ -528,13 +528,36 @@ pub fn rounding_sensitivity(input: &Input<1>, traj: &Trajectory<1>) -> f64 {
         a = a.max(s.acceleration.abs());
     }
     let e = p.max(prof.end_state().position.abs());
-    // A few ulp (at_time rounds p + t (v + t (a/2 + t j/6)), and the segment starts
-    // themselves carry the rounding of their integration).
-    let ulps = 16.0 * f64::EPSILON;
+    // Some ulp: at_time rounds p + t (v + t (a/2 + t j/6)), and the segment starts carry
+    // the rounding of integrating up to twelve segments one after another (seen: 40 ulp of
+    // the largest position after a 1.1e3 s motion).
+    let ulps = 64.0 * f64::EPSILON;
     let (tu, vu, pu) = (
         l.amax / l.jmax,
         l.amax * l.amax / l.jmax,
         l.amax.powi(3) / l.jmax.powi(2),
     );
     2.0 * tu * ((ulps * e / pu).cbrt() + (ulps * v / vu).sqrt() + ulps * a / l.amax)
+}
+
+/// Proptest configuration shared by the property tests: `default` cases, or
+/// `OTG_PROPTEST_CASES` if set; a fixed seed, so that the default run is the same on every
+/// machine (`PROPTEST_RNG_SEED` picks another); no failure persistence files.
+pub fn proptest_config(default: u32) -> proptest::test_runner::Config {
+    use proptest::test_runner::{Config, RngSeed};
+    let cases = std::env::var("OTG_PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default);
+    let seed = std::env::var("PROPTEST_RNG_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_261_213);
+    Config {
+        cases,
+        max_global_rejects: 4 * cases,
+        failure_persistence: None,
+        rng_seed: RngSeed::Fixed(seed),
+        ..Config::default()
+    }
 }
