@@ -198,17 +198,6 @@ impl Best<'_> {
         if !shorter(&self.precise) {
             return false;
         }
-        #[cfg(feature = "std")]
-        {
-            extern crate std;
-            std::eprintln!(
-                "cand up={up} kind={:?} t={t:?} dur={} end={:?} err={:?}",
-                prof.kind(),
-                prof.duration(),
-                prof.end_state(),
-                prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
-            );
-        }
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
             return false;
         };
@@ -533,15 +522,6 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    #[cfg(feature = "std")]
-    {
-        extern crate std;
-        std::eprintln!(
-            "none up={} c={c:?} roots={:?} k={k}",
-            o.up,
-            roots_in(c, a0.max(o.amin) - s, o.amax + s)
-        );
-    }
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root

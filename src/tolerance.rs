@@ -6,12 +6,12 @@
 
 /// Accepted mismatch between the integrated end position of a candidate profile and the
 /// target, relative to the position scale of the motion: the distance it covers, plus
-/// [`POSITION_FLOOR`] of the largest |position|. 1e-8 is the accuracy the crate promises;
-/// a state evaluated on a long trajectory carries that trajectory's integration rounding,
-/// and replanning from it must still find the short remainder (seen: the last 0.1 ms of a
-/// 1.7e4 s motion ends 8e-9 of its own travel off the target). Candidates that end more
+/// [`POSITION_FLOOR`] of the largest |position|. Polished candidates land some 1e-13 off;
+/// 1e-9 accepts roots the quartic's conditioning leaves less exact, and stays below the
+/// 1e-8 of the motion's extent that the crate promises (the travel counts both ways of a
+/// motion that turns back, so it can be twice the extent). Candidates that end more
 /// exactly win within [`PRECISE_WINDOW`].
-pub(crate) const END_POSITION: f64 = 1e-8;
+pub(crate) const END_POSITION: f64 = 1e-9;
 
 /// Share of the largest |position| added to the position scale. Positions carry the
 /// rounding of their own magnitude (an ulp of |p|, summed over the segments), which no
@@ -19,7 +19,7 @@ pub(crate) const END_POSITION: f64 = 1e-8;
 /// motion of 3.7e-12 at p = 10 is resolved to 3 % (its wrong 5e-5 s candidate, 4.3e-12 off,
 /// rejected), and a stop that lands 120 ulp short of a target 8e-16 away is not taken for
 /// the motion that reaches it.
-pub(crate) const POSITION_FLOOR: f64 = 1e-6;
+pub(crate) const POSITION_FLOOR: f64 = 1e-5;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Polished candidates land at
@@ -32,7 +32,7 @@ pub(crate) const END_VELOCITY: f64 = 1e-9;
 pub(crate) const END_ACCELERATION: f64 = 1e-10;
 
 /// End error, as a fraction of the end tolerances above, below which a candidate counts as
-/// exact (polished to rounding): 1e-11 of the travel in position, 1e-12 of the range in
+/// exact (polished to rounding): 1e-12 of the travel in position and of the range in
 /// velocity; far above the rounding of the integration, far below a loosely converged
 /// root.
 pub(crate) const PRECISE_END: f64 = 1e-3;
