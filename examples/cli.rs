@@ -38,8 +38,8 @@
 //! at `t[k]`). `--timing R` adds `calc_ns`, the fastest of R full calculations
 //! ([`otg::Otg::calculate`], no cache) in nanoseconds. `dofs` may be 1 to 16.
 //!
-//! Numbers are read exactly (correctly rounded, see [`Json`]) and written in the shortest
-//! form that reads back to the same `f64`. Unknown fields are an error, so that a misspelt
+//! Numbers are read correctly rounded and written in the shortest form that reads back to
+//! the same `f64`. Unknown fields are an error, so that a misspelt
 //! optional field is not silently ignored.
 
 use std::hint::black_box;
@@ -48,7 +48,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use otg::{Input, Otg, Status, Synchronization, Trajectory};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Control cycle when the input gives none, in seconds.
 const DEFAULT_CYCLE_TIME: f64 = 0.001;
@@ -56,7 +56,12 @@ const DEFAULT_CYCLE_TIME: f64 = 0.001;
 /// Largest number of DOFs the CLI dispatches to.
 const MAX_DOFS: usize = 16;
 
-/// One input line, before its arrays are checked against `dofs`.
+/// One input line, before its arrays are checked against `dofs`. Absent and `null`
+/// optional fields are `None`; unknown fields are an error. serde_json reads numbers
+/// correctly rounded (its `float_roundtrip` feature), so a state given exactly on a limit
+/// stays on it.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Request {
     dofs: usize,
     current_position: Vec<f64>,
@@ -76,358 +81,9 @@ struct Request {
     enabled: Option<Vec<bool>>,
 }
 
-/// A JSON value. Input lines are parsed by this small parser rather than by serde_json,
-/// whose default number parser is not correctly rounded (about 5 % of 17-digit numbers come
-/// out one ulp off, enough to move a state that lies exactly on a limit across it); its
-/// exact mode needs a Cargo feature the crate does not enable. Numbers here go through
-/// `str::parse::<f64>`, which is correctly rounded.
-enum Json {
-    Null,
-    Bool(bool),
-    /// The value, and the integer it spells if the literal is a plain non-negative integer.
-    Num(f64, Option<u64>),
-    Str(String),
-    Arr(Vec<Json>),
-    Obj(Vec<(String, Json)>),
-}
-
-/// Deepest nesting accepted (the input format needs 2).
-const MAX_DEPTH: usize = 64;
-
-struct Parser<'a> {
-    s: &'a [u8],
-    i: usize,
-    depth: usize,
-}
-
-impl Parser<'_> {
-    fn parse(s: &[u8]) -> Result<Json, String> {
-        let mut p = Parser { s, i: 0, depth: 0 };
-        let v = p.value()?;
-        p.ws();
-        if p.i < p.s.len() {
-            return Err(p.err("trailing characters"));
-        }
-        Ok(v)
-    }
-
-    fn err(&self, msg: &str) -> String {
-        format!("{msg} at column {}", self.i + 1)
-    }
-
-    fn peek(&self) -> Option<u8> {
-        self.s.get(self.i).copied()
-    }
-
-    fn next(&mut self) -> Option<u8> {
-        let c = self.peek();
-        self.i += usize::from(c.is_some());
-        c
-    }
-
-    fn ws(&mut self) {
-        while matches!(self.peek(), Some(b' ' | b'\t' | b'\n' | b'\r')) {
-            self.i += 1;
-        }
-    }
-
-    fn value(&mut self) -> Result<Json, String> {
-        self.ws();
-        match self.peek() {
-            None => Err(self.err("unexpected end of input")),
-            Some(b'{') => self.nested(Self::object),
-            Some(b'[') => self.nested(Self::array),
-            Some(b'"') => self.string().map(Json::Str),
-            Some(b't') => self.literal("true", Json::Bool(true)),
-            Some(b'f') => self.literal("false", Json::Bool(false)),
-            Some(b'n') => self.literal("null", Json::Null),
-            Some(b'-' | b'0'..=b'9') => self.number(),
-            Some(_) => Err(self.err("expected a JSON value")),
-        }
-    }
-
-    fn nested(&mut self, f: fn(&mut Self) -> Result<Json, String>) -> Result<Json, String> {
-        if self.depth >= MAX_DEPTH {
-            return Err(self.err("nested too deeply"));
-        }
-        self.depth += 1;
-        let v = f(self);
-        self.depth -= 1;
-        v
-    }
-
-    fn literal(&mut self, word: &str, v: Json) -> Result<Json, String> {
-        if self
-            .s
-            .get(self.i..)
-            .is_some_and(|rest| rest.starts_with(word.as_bytes()))
-        {
-            self.i += word.len();
-            Ok(v)
-        } else {
-            Err(self.err("expected a JSON value"))
-        }
-    }
-
-    fn digits(&mut self) -> usize {
-        let start = self.i;
-        while matches!(self.peek(), Some(b'0'..=b'9')) {
-            self.i += 1;
-        }
-        self.i - start
-    }
-
-    fn number(&mut self) -> Result<Json, String> {
-        let start = self.i;
-        let negative = self.peek() == Some(b'-');
-        self.i += usize::from(negative);
-        match self.peek() {
-            Some(b'0') => self.i += 1,
-            Some(b'1'..=b'9') => {
-                self.digits();
-            }
-            _ => return Err(self.err("invalid number")),
-        }
-        let mut integer = !negative;
-        if self.peek() == Some(b'.') {
-            self.i += 1;
-            integer = false;
-            if self.digits() == 0 {
-                return Err(self.err("invalid number"));
-            }
-        }
-        if matches!(self.peek(), Some(b'e' | b'E')) {
-            self.i += 1;
-            integer = false;
-            if matches!(self.peek(), Some(b'+' | b'-')) {
-                self.i += 1;
-            }
-            if self.digits() == 0 {
-                return Err(self.err("invalid number"));
-            }
-        }
-        // The literal is ASCII by construction.
-        let text = std::str::from_utf8(self.s.get(start..self.i).unwrap_or_default())
-            .map_err(|_| self.err("invalid number"))?;
-        let x: f64 = text.parse().map_err(|_| self.err("invalid number"))?;
-        if !x.is_finite() {
-            return Err(self.err("number out of range"));
-        }
-        let int = if integer { text.parse().ok() } else { None };
-        Ok(Json::Num(x, int))
-    }
-
-    fn hex4(&mut self) -> Result<u32, String> {
-        let mut x = 0;
-        for _ in 0..4 {
-            let d = self.next().and_then(|c| char::from(c).to_digit(16));
-            x = x * 16 + d.ok_or_else(|| self.err("invalid \\u escape"))?;
-        }
-        Ok(x)
-    }
-
-    fn string(&mut self) -> Result<String, String> {
-        self.i += 1; // the opening quote
-        let mut out = Vec::new();
-        loop {
-            match self.next() {
-                None => return Err(self.err("unterminated string")),
-                Some(b'"') => break,
-                Some(b'\\') => {
-                    let c = match self.next() {
-                        Some(b'"') => '"',
-                        Some(b'\\') => '\\',
-                        Some(b'/') => '/',
-                        Some(b'b') => '\u{8}',
-                        Some(b'f') => '\u{c}',
-                        Some(b'n') => '\n',
-                        Some(b'r') => '\r',
-                        Some(b't') => '\t',
-                        Some(b'u') => {
-                            let hi = self.hex4()?;
-                            let code = if (0xD800..0xDC00).contains(&hi) {
-                                if self.next() != Some(b'\\') || self.next() != Some(b'u') {
-                                    return Err(self.err("unpaired surrogate in string"));
-                                }
-                                let lo = self.hex4()?;
-                                if !(0xDC00..0xE000).contains(&lo) {
-                                    return Err(self.err("unpaired surrogate in string"));
-                                }
-                                0x10000 + ((hi - 0xD800) << 10) + (lo - 0xDC00)
-                            } else {
-                                hi
-                            };
-                            char::from_u32(code)
-                                .ok_or_else(|| self.err("unpaired surrogate in string"))?
-                        }
-                        _ => return Err(self.err("invalid escape in string")),
-                    };
-                    let mut buf = [0; 4];
-                    out.extend_from_slice(c.encode_utf8(&mut buf).as_bytes());
-                }
-                Some(c) if c < 0x20 => return Err(self.err("control character in string")),
-                Some(c) => out.push(c),
-            }
-        }
-        String::from_utf8(out).map_err(|_| self.err("invalid UTF-8 in string"))
-    }
-
-    fn array(&mut self) -> Result<Json, String> {
-        self.i += 1; // '['
-        let mut items = Vec::new();
-        self.ws();
-        if self.peek() == Some(b']') {
-            self.i += 1;
-            return Ok(Json::Arr(items));
-        }
-        loop {
-            items.push(self.value()?);
-            self.ws();
-            match self.next() {
-                Some(b',') => {}
-                Some(b']') => return Ok(Json::Arr(items)),
-                _ => return Err(self.err("expected ',' or ']'")),
-            }
-        }
-    }
-
-    fn object(&mut self) -> Result<Json, String> {
-        self.i += 1; // '{'
-        let mut fields: Vec<(String, Json)> = Vec::new();
-        self.ws();
-        if self.peek() == Some(b'}') {
-            self.i += 1;
-            return Ok(Json::Obj(fields));
-        }
-        loop {
-            self.ws();
-            if self.peek() != Some(b'"') {
-                return Err(self.err("expected a field name"));
-            }
-            let key = self.string()?;
-            if fields.iter().any(|(k, _)| *k == key) {
-                return Err(self.err(&format!("duplicate field `{key}`")));
-            }
-            self.ws();
-            if self.next() != Some(b':') {
-                return Err(self.err("expected ':'"));
-            }
-            let v = self.value()?;
-            fields.push((key, v));
-            self.ws();
-            match self.next() {
-                Some(b',') => {}
-                Some(b'}') => return Ok(Json::Obj(fields)),
-                _ => return Err(self.err("expected ',' or '}'")),
-            }
-        }
-    }
-}
-
-/// The fields of the input object, taken out one by one; what is left is unknown.
-struct Fields(Vec<(String, Json)>);
-
-impl Fields {
-    /// The field's value; `None` if it is absent or `null`.
-    fn take(&mut self, name: &str) -> Option<Json> {
-        let i = self.0.iter().position(|(k, _)| k == name)?;
-        match self.0.swap_remove(i).1 {
-            Json::Null => None,
-            v => Some(v),
-        }
-    }
-
-    fn required(&mut self, name: &str) -> Result<Json, String> {
-        self.take(name)
-            .ok_or_else(|| format!("missing field `{name}`"))
-    }
-
-    fn numbers(v: Json, name: &str) -> Result<Vec<f64>, String> {
-        let bad = || format!("`{name}` must be an array of numbers");
-        let Json::Arr(items) = v else {
-            return Err(bad());
-        };
-        items
-            .into_iter()
-            .map(|x| {
-                if let Json::Num(x, _) = x {
-                    Ok(x)
-                } else {
-                    Err(bad())
-                }
-            })
-            .collect()
-    }
-
-    fn array(&mut self, name: &str) -> Result<Vec<f64>, String> {
-        Self::numbers(self.required(name)?, name)
-    }
-
-    fn opt_array(&mut self, name: &str) -> Result<Option<Vec<f64>>, String> {
-        self.take(name).map(|v| Self::numbers(v, name)).transpose()
-    }
-
-    fn opt_number(&mut self, name: &str) -> Result<Option<f64>, String> {
-        match self.take(name) {
-            None => Ok(None),
-            Some(Json::Num(x, _)) => Ok(Some(x)),
-            Some(_) => Err(format!("`{name}` must be a number")),
-        }
-    }
-}
-
 /// The request on one input line.
 fn request(line: &[u8]) -> Result<Request, String> {
-    let Json::Obj(fields) = Parser::parse(line)? else {
-        return Err("expected a JSON object".to_string());
-    };
-    let mut f = Fields(fields);
-    let dofs = match f.required("dofs")? {
-        Json::Num(_, Some(n)) => usize::try_from(n).unwrap_or(usize::MAX),
-        _ => return Err(format!("`dofs` must be an integer from 1 to {MAX_DOFS}")),
-    };
-    let r = Request {
-        dofs,
-        current_position: f.array("current_position")?,
-        current_velocity: f.array("current_velocity")?,
-        current_acceleration: f.array("current_acceleration")?,
-        target_position: f.array("target_position")?,
-        target_velocity: f.array("target_velocity")?,
-        target_acceleration: f.array("target_acceleration")?,
-        max_velocity: f.array("max_velocity")?,
-        max_acceleration: f.array("max_acceleration")?,
-        max_jerk: f.array("max_jerk")?,
-        min_velocity: f.opt_array("min_velocity")?,
-        min_acceleration: f.opt_array("min_acceleration")?,
-        synchronization: match f.take("synchronization") {
-            None => None,
-            Some(Json::Str(s)) => Some(s),
-            Some(_) => return Err("`synchronization` must be a string".to_string()),
-        },
-        cycle_time: f.opt_number("cycle_time")?,
-        minimum_duration: f.opt_number("minimum_duration")?,
-        enabled: match f.take("enabled") {
-            None => None,
-            Some(Json::Arr(items)) => Some(
-                items
-                    .into_iter()
-                    .map(|x| {
-                        if let Json::Bool(b) = x {
-                            Ok(b)
-                        } else {
-                            Err(())
-                        }
-                    })
-                    .collect::<Result<_, _>>()
-                    .map_err(|()| "`enabled` must be an array of booleans".to_string())?,
-            ),
-            Some(_) => return Err("`enabled` must be an array of booleans".to_string()),
-        },
-    };
-    if let Some((k, _)) = f.0.first() {
-        return Err(format!("unknown field `{k}`"));
-    }
-    Ok(r)
+    serde_json::from_slice(line).map_err(|e| e.to_string())
 }
 
 #[derive(Serialize)]

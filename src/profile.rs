@@ -191,18 +191,12 @@ pub(crate) fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f6
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Profile {
     len: usize,
-    #[cfg_attr(feature = "serde", serde(skip, default = "zero_segments"))]
     segments: [Segment; MAX_SEGMENTS],
     end: DofState,
     duration: f64,
     kind: ProfileKind,
     intermediate: [Intermediate; MAX_INTERMEDIATE],
     n_intermediate: usize,
-}
-
-#[cfg(feature = "serde")]
-fn zero_segments() -> [Segment; MAX_SEGMENTS] {
-    [Segment::default(); MAX_SEGMENTS]
 }
 
 /// Limits of one DOF in the form the checks use.

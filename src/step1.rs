@@ -176,9 +176,16 @@ impl Best<'_> {
             *ti = ti.max(0.0);
         }
         let pr = self.problem;
+        let ts = self.units.t;
+        // Clearly longer than the best exact candidate: not worth building (the ramps into
+        // plateaus may still be adjusted by rounding when built, hence the margin).
+        if let Some(b) = &self.precise {
+            if scale * ts > b.duration() * (1.0 + 1e-9) {
+                return false;
+            }
+        }
         let j = if up { pr.jmax } else { -pr.jmax };
         let kind = kind_of(up, &t);
-        let ts = self.units.t;
         let prof = Profile::from_segments(
             pr.p0,
             pr.v0,

@@ -220,18 +220,7 @@ fn durations_equal_ruckig_beyond_limits() {
         ruckig_slower * 100 < cases.len(),
         "too many cases where ours differs: {ruckig_slower}"
     );
-    if let Ok(path) = std::env::var("OTG_FAILURES_OUT") {
-        let _ = std::fs::write(path, failures.join("\n"));
-    }
-    for f in failures.iter().take(20) {
-        println!("{f}");
-    }
-    assert!(
-        failures.is_empty(),
-        "{} of {} cases failed",
-        failures.len(),
-        cases.len()
-    );
+    common::report(&failures, cases.len(), 20);
 }
 
 mod properties {

@@ -68,18 +68,7 @@ fn durations_equal_ruckig_in_limits() {
         ruckig_failed > 0,
         "the reference data should record Ruckig's failures"
     );
-    if let Ok(path) = std::env::var("OTG_FAILURES_OUT") {
-        let _ = std::fs::write(path, failures.join("\n"));
-    }
-    for f in failures.iter().take(30) {
-        println!("{f}");
-    }
-    assert!(
-        failures.is_empty(),
-        "{} of {} cases failed",
-        failures.len(),
-        cases.len()
-    );
+    common::report(&failures, cases.len(), 30);
 }
 
 /// At the target already, or braking velocity exactly on a velocity limit.

@@ -51,7 +51,7 @@ sys.dont_write_bytecode = True  # no tools/__pycache__ from importing gen_refere
 
 import gen_reference as gr  # noqa: E402  (needs the sys.path entry above)
 from ruckig import (  # noqa: E402
-    InputParameter, OutputParameter, Ruckig, RuckigError, Trajectory)
+    OutputParameter, Ruckig, RuckigError, Trajectory)
 
 DEFAULT_CLI = os.path.join(ROOT, "target", "release", "examples", "cli")
 CYCLE_TIME = 0.001
@@ -89,21 +89,7 @@ def case_json(c: gr.Case) -> dict:
     return d
 
 
-def ruckig_input(c: gr.Case) -> InputParameter:
-    inp = InputParameter(1)
-    inp.current_position = [c.p0]
-    inp.current_velocity = [c.v0]
-    inp.current_acceleration = [c.a0]
-    inp.target_position = [c.pf]
-    inp.target_velocity = [c.vf]
-    inp.target_acceleration = [c.af]
-    inp.max_velocity = [c.lim.vmax]
-    inp.max_acceleration = [c.lim.amax]
-    inp.max_jerk = [c.lim.jmax]
-    if c.lim.directional:
-        inp.min_velocity = [c.lim.vmin]
-        inp.min_acceleration = [c.lim.amin]
-    return inp
+ruckig_input = gr.ruckig_input
 
 
 def at_target(c: gr.Case) -> bool:

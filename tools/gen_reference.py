@@ -373,8 +373,8 @@ def generate(s: Sampler, kind: str, count: int) -> list[Case]:
 # Oracle
 # ---------------------------------------------------------------------------
 
-def solve(otg: Ruckig, c: Case) -> tuple[int, float, str]:
-    """Return (result code, duration or nan, error message or '')."""
+def ruckig_input(c: Case) -> InputParameter:
+    """The case as Ruckig's one-DOF input (directional limits only where the case has them)."""
     inp = InputParameter(1)
     inp.current_position = [c.p0]
     inp.current_velocity = [c.v0]
@@ -388,6 +388,12 @@ def solve(otg: Ruckig, c: Case) -> tuple[int, float, str]:
     if c.lim.directional:
         inp.min_velocity = [c.lim.vmin]
         inp.min_acceleration = [c.lim.amin]
+    return inp
+
+
+def solve(otg: Ruckig, c: Case) -> tuple[int, float, str]:
+    """Return (result code, duration or nan, error message or '')."""
+    inp = ruckig_input(c)
 
     # The Python bindings raise RuckigError instead of returning error codes,
     # so map the failure back onto the Result value the C++ API returns.

@@ -561,3 +561,19 @@ pub fn proptest_config(default: u32) -> proptest::test_runner::Config {
         ..Config::default()
     }
 }
+
+/// Ends a campaign over reference cases: writes the failures to the file named by
+/// `OTG_FAILURES_OUT` if set, prints the first `show`, and fails if there are any.
+pub fn report(failures: &[String], cases: usize, show: usize) {
+    if let Ok(path) = std::env::var("OTG_FAILURES_OUT") {
+        let _ = std::fs::write(path, failures.join("\n"));
+    }
+    for f in failures.iter().take(show) {
+        println!("{f}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {cases} cases failed",
+        failures.len()
+    );
+}
