@@ -179,10 +179,12 @@ impl Best<'_> {
         let ts = self.units.t;
         // Clearly longer than the best exact candidate: not worth building (the ramps into
         // plateaus may still be adjusted by rounding when built, hence the margin).
-        if let Some(b) = &self.precise {
-            if scale * ts > b.duration() * (1.0 + 1e-9) {
-                return false;
-            }
+        if self
+            .precise
+            .as_ref()
+            .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
+        {
+            return false;
         }
         let j = if up { pr.jmax } else { -pr.jmax };
         let kind = kind_of(up, &t);
