@@ -23,6 +23,7 @@
 //! | `PosTrapNegTri` | hold h1, trough a2 | quartic in a2 |
 //! | `PosTriNegTrap` | peak a1, hold h2 | quartic in a1 |
 //! | `PosTriNegTri` | peak a1, trough a2 | quartic in a1 (resultant) |
+//! | corners | none | closed form: a ramp of zero length fixes one variable |
 //!
 //! The velocity equation is linear in the hold times and in the squares of the
 //! acceleration levels; eliminating it leaves one polynomial per family whose real roots,
@@ -31,9 +32,10 @@
 //! limits; the shortest one wins.
 //!
 //! # Selection
-//! All five families are solved in both orientations, the closed-form plateau first (its
-//! duration, when valid, is an early bound that spares the checks of longer candidates),
-//! and every valid candidate competes. A decision tree that skips families is not in place:
+//! All families are solved in both orientations, the closed-form ones first (the plateau,
+//! and the corners of the plateau-free families: a first or last ramp of zero length),
+//! so that their durations are an early bound that spares the work on longer candidates;
+//! every valid candidate competes. A decision tree that skips families is not in place:
 //! the one tried (a valid plateau profile excludes the plateau-free families of its
 //! orientation) is false where the acceleration of the faster profile never changes sign;
 //! see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
