@@ -15,7 +15,7 @@ pub enum Synchronization {
 /// change any field, limits included, from one cycle to the next.
 ///
 /// Units are the caller's: positions in [unit], velocities in [unit/s], accelerations in
-/// [unit/s²], jerks in [unit/s³], times in [s].
+/// [unit/s²], jerks in [unit/s³], times in \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Input<const N: usize> {

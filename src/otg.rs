@@ -17,7 +17,7 @@ struct Cache<const N: usize> {
     /// generator last returned: the input a caller in closed loop sends next.
     expected: Input<N>,
     trajectory: Trajectory<N>,
-    /// Time along the trajectory of the last returned state [s].
+    /// Time along the trajectory of the last returned state \[s\].
     time: f64,
 }
 
@@ -34,7 +34,7 @@ pub struct Otg<const N: usize> {
 }
 
 impl<const N: usize> Otg<N> {
-    /// A generator for the control cycle `cycle_time` [s]. An invalid cycle time (not
+    /// A generator for the control cycle `cycle_time` \[s\]. An invalid cycle time (not
     /// positive and finite) is reported by every [`Otg::step`] as
     /// [`Error::InvalidCycleTime`].
     #[must_use]
@@ -45,7 +45,7 @@ impl<const N: usize> Otg<N> {
         }
     }
 
-    /// The control cycle time [s].
+    /// The control cycle time \[s\].
     #[must_use]
     pub const fn cycle_time(&self) -> f64 {
         self.cycle_time

@@ -28,8 +28,8 @@ pub struct Output<const N: usize> {
     /// Whether this call calculated a new trajectory (otherwise it advanced along the cached
     /// one).
     pub new_calculation: bool,
-    /// Duration of the trajectory [s], from its start.
+    /// Duration of the trajectory \[s\], from its start.
     pub duration: f64,
-    /// Time since the trajectory started, at the new state [s].
+    /// Time since the trajectory started, at the new state \[s\].
     pub time: f64,
 }

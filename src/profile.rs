@@ -162,7 +162,7 @@ pub struct DofState {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Segment {
-    /// Duration [s] (may be zero).
+    /// Duration \[s\] (may be zero).
     pub duration: f64,
     /// Jerk [unit/s³].
     pub jerk: f64,
@@ -401,7 +401,7 @@ impl Profile {
         };
     }
 
-    /// Duration of the profile [s].
+    /// Duration of the profile \[s\].
     #[must_use]
     pub fn duration(&self) -> f64 {
         self.duration
@@ -434,7 +434,7 @@ impl Profile {
         self.end
     }
 
-    /// The state at time `t` [s] after the start. Before 0 it is the start state; after the
+    /// The state at time `t` \[s\] after the start. Before 0 it is the start state; after the
     /// end, the end state advanced at constant acceleration.
     #[must_use]
     pub fn at_time(&self, t: f64) -> DofState {

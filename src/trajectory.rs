@@ -23,13 +23,13 @@ pub struct Trajectory<const N: usize> {
 }
 
 impl<const N: usize> Trajectory<N> {
-    /// Duration until every DOF has reached its target [s].
+    /// Duration until every DOF has reached its target \[s\].
     #[must_use]
     pub fn duration(&self) -> f64 {
         self.duration
     }
 
-    /// Duration of DOF `dof`'s own profile [s], `None` if `dof >= N`.
+    /// Duration of DOF `dof`'s own profile \[s\], `None` if `dof >= N`.
     #[must_use]
     pub fn dof_duration(&self, dof: usize) -> Option<f64> {
         self.profiles.get(dof).map(Profile::duration)
@@ -41,7 +41,7 @@ impl<const N: usize> Trajectory<N> {
         &self.profiles
     }
 
-    /// The state of every DOF at time `t` [s] after the start (see [`Profile::at_time`]
+    /// The state of every DOF at time `t` \[s\] after the start (see [`Profile::at_time`]
     /// for times outside the profile).
     #[must_use]
     pub fn at_time(&self, t: f64) -> State<N> {
