@@ -168,3 +168,31 @@ fn replanning_at_the_last_segment_of_a_moving_target() {
         full - t
     );
 }
+
+/// The four-DOF case of the issue (Ruckig 0.19.4 fails it), as the input it came in, each
+/// DOF on its own time (synchronization comes with its own issue): three DOFs already at
+/// their targets, the fourth moving 719 with limits six orders of magnitude apart from the
+/// third's.
+#[test]
+fn huge_limits_four_dofs() {
+    let mut input = Input::<4>::new(
+        [225.0, 600.0, 12499.99999999999, 546.454545454545],
+        [11250.0, 30000.0, 624999.9999999997, 27272.72727272725],
+        [562500.0, 1500000.0, 31249999.99999998, 1363636.363636363],
+    );
+    input.current_position = [2.990056872367862, 2.51504516601562, 0.0, 0.0];
+    input.target_position = [2.990056872367862, 2.51504516601562, 0.0, 719.0];
+    let otg = Otg::<4>::new(0.001);
+    let traj = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
+    common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
+    for i in 0..3 {
+        assert_eq!(traj.dof_duration(i), Some(0.0));
+        assert_eq!(traj.profiles()[i].kind(), ProfileKind::Idle);
+    }
+    // Closed form: accelerate to vmax (trapezoid, amax reached), cruise, brake.
+    let (v, a, j) = (546.454545454545, 27272.72727272725, 1363636.363636363);
+    let exact = 719.0 / v + a / j + v / a;
+    let d = traj.duration();
+    assert!((d - exact).abs() <= 1e-9 * exact, "{d} vs {exact}");
+    assert_eq!(traj.profiles()[3].kind(), ProfileKind::PosTrapZeroNegTrap);
+}
