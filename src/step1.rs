@@ -32,13 +32,15 @@
 //! limits; the shortest one wins.
 //!
 //! # Selection
-//! All families are solved in both orientations, the closed-form ones first (the plateau,
-//! and the corners of the plateau-free families: a first or last ramp of zero length),
-//! so that their durations are an early bound that spares the work on longer candidates;
-//! every valid candidate competes. A decision tree that skips families is not in place:
-//! the one tried (a valid plateau profile excludes the plateau-free families of its
-//! orientation) is false where the acceleration of the faster profile never changes sign;
-//! see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
+//! One decision is proven and taken first: where the motion runs forward at both ends of
+//! an orientation and the plateau profile fits, it is the optimum (`plateau_decides`), and
+//! nothing else is solved. Otherwise every family is solved in both orientations, the
+//! closed-form ones first (the plateau, and the corners of the plateau-free families: a
+//! first or last ramp of zero length), so that their durations are an early bound that
+//! spares the work on longer candidates; every valid candidate competes. A broader
+//! decision that was tried (a valid plateau profile excludes the plateau-free families of
+//! its orientation) is false where the acceleration of the faster profile never changes
+//! sign; see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
 
 use crate::math::{abs, sqrt_pos};
 use crate::profile::{Bounds, Profile, ProfileKind};
@@ -545,6 +547,24 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
+/// Whether a valid plateau profile in orientation `o` is the optimum, without looking at
+/// any other family: the motion starts forward and speeding up (v0 ≥ 0, a0 ≥ 0) and
+/// arrives forward and slowing down (vf ≥ 0, af ≤ 0).
+///
+/// Proof. Let R(t) be the velocity of the rise (full jerk up, hold, full jerk down onto V,
+/// then V) and F(τ) that of the fall read backward from the end. Every trajectory inside the
+/// limits has v(t) ≤ R(t): while R ramps up or holds, its acceleration is the largest
+/// possible; while it ramps down it brakes exactly onto V, and a trajectory above it would
+/// need less acceleration there, so the gap could only have opened earlier. Likewise
+/// v(t) ≤ F(T − t) for a trajectory of duration T. Hence its displacement is at most
+/// Φ(T) = ∫₀ᵀ min(R(t), F(T − t)) dt. Under the conditions R and F are non-negative and
+/// non-decreasing (a0 ≥ 0: the rise never decelerates; af ≤ 0: the fall never
+/// accelerates), so Φ grows with T; the plateau profile attains Φ at its own duration, so
+/// no shorter trajectory covers the displacement.
+fn plateau_decides(o: &Oriented) -> bool {
+    o.v0 >= 0.0 && o.a0 >= 0.0 && o.vf >= 0.0 && o.af <= 0.0
+}
+
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
 /// last ramp has zero length, so that the acceleration reaches the target acceleration
 /// with the last ramp exactly. They are roots on an interval end of the families above;
@@ -570,6 +590,12 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
+    solve(pr, true)
+}
+
+/// The solver; without `decide`, every family runs even where a decision would end the
+/// search (the tests compare both).
+fn solve(pr: &DofProblem, decide: bool) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     if pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
@@ -583,13 +609,19 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
         loose: None,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
-    // The closed-form plateau family first: it gives an early bound, so that longer
-    // candidates of the other families are dropped before their checks. Every family runs:
-    // a plateau profile does not exclude a faster plateau-free one of the same orientation
-    // (regression case found_slow_brake_on_both_limits_2: a (+J, −J, +J) profile whose
-    // acceleration never changes sign beats a valid plateau profile 7.6 to 1).
+    // Decision: the closed-form plateau profile, in each orientation. Where it fits and
+    // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
+    // among all, and an early bound on the others.
     for o in &orient {
-        let _ = best.offer(o.up, plateau(o));
+        let exact = best.offer(o.up, plateau(o));
+        if decide
+            && exact
+            && plateau_decides(o)
+            && let Some(mut p) = best.precise
+        {
+            p.snap_end(pr.pf, pr.vf, pr.af);
+            return Some(p);
+        }
     }
     for o in &orient {
         corners(o, &mut best);
@@ -601,4 +633,95 @@ pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
     let mut p = best.result()?;
     p.snap_end(pr.pf, pr.vf, pr.af);
     Some(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn sym(&mut self) -> f64 {
+            2.0 * self.next() - 1.0
+        }
+        fn log(&mut self, lo: f64, hi: f64) -> f64 {
+            (lo.ln() + (hi.ln() - lo.ln()) * self.next()).exp()
+        }
+    }
+
+    /// Where the plateau decision ends the search, the exhaustive search finds nothing
+    /// shorter: random in-limit problems, forward at both ends (in either orientation),
+    /// symmetric and directional limits.
+    #[test]
+    fn plateau_decision_is_exact() {
+        let mut rng = Rng(0x5eed_1234_abcd_ef01);
+        let mut decided = 0;
+        for _ in 0..20_000 {
+            let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
+            let directional = rng.next() < 0.33;
+            let vmin = -vmax * if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            let amin = -amax * if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            let s = if rng.next() < 0.5 { 1.0 } else { -1.0 };
+            // Forward at both ends in orientation s (the decision's condition), sometimes
+            // exactly on its boundary.
+            let mut draw = |range: f64| {
+                let x = rng.next() * range;
+                if rng.next() < 0.1 { 0.0 } else { x }
+            };
+            let (up_a, dn_a, up_v) = if s > 0.0 {
+                (amax, -amin, vmax)
+            } else {
+                (-amin, amax, -vmin)
+            };
+            let a0 = s * draw(up_a);
+            let af = -s * draw(dn_a);
+            let v0 = s * draw(up_v);
+            let vf = s * draw(up_v);
+            let pr = DofProblem {
+                p0: rng.sym() * 10.0,
+                v0,
+                a0,
+                pf: rng.sym() * 100.0,
+                vf,
+                af,
+                bounds: Bounds {
+                    vmax,
+                    vmin,
+                    amax,
+                    amin,
+                },
+                jmax,
+            };
+            let b = &pr.bounds;
+            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
+            if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
+                continue;
+            }
+            let (Some(fast), Some(full)) = (solve(&pr, true), solve(&pr, false)) else {
+                panic!("no profile for {pr:?}");
+            };
+            if fast.kind() == full.kind() {
+                decided += 1;
+            }
+            let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
+            assert!(
+                rel <= 1e-12,
+                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
+                fast.duration(),
+                fast.kind(),
+                full.duration(),
+                full.kind()
+            );
+        }
+        assert!(
+            decided > 1000,
+            "the decision was exercised only {decided} times"
+        );
+    }
 }
