@@ -378,7 +378,11 @@ impl Profile {
             }
         }
         let e = &self.end;
-        let pscale = travel + tolerance::POSITION_FLOOR * pabs.max(crate::math::abs(e.position));
+        let pabs = pabs.max(crate::math::abs(e.position));
+        let floor = (tolerance::POSITION_FLOOR * pabs)
+            .min(tolerance::FLOOR_SHARE * travel / tolerance::END_POSITION)
+            .max(tolerance::POSITION_ULPS * f64::EPSILON * pabs / tolerance::END_POSITION);
+        let pscale = travel + floor;
         if !in_v(e.velocity) {
             return None;
         }

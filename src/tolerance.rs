@@ -13,13 +13,24 @@
 /// exactly win within [`PRECISE_WINDOW`].
 pub(crate) const END_POSITION: f64 = 1e-9;
 
-/// Share of the largest |position| added to the position scale. Positions carry the
-/// rounding of their own magnitude (an ulp of |p|, summed over the segments), which no
-/// solver can beat. With [`END_POSITION`] this floor accepts 1e-14·|p| (some 45 ulp): a
-/// motion of 3.7e-12 at p = 10 is resolved to 3 % (its wrong 5e-5 s candidate, 4.3e-12 off,
-/// rejected), and a stop that lands 120 ulp short of a target 8e-16 away is not taken for
-/// the motion that reaches it.
-pub(crate) const POSITION_FLOOR: f64 = 1e-5;
+/// Share of the largest |position| added to the position scale (but see
+/// [`FLOOR_SHARE`]). Positions carry the rounding of their own magnitude, and a state
+/// evaluated on a long trajectory carries the rounding of that trajectory's whole
+/// excursion: replanned from the last 0.2 ms of a 1.9e4 s motion at p = 918, the remaining
+/// ramp ends 1.5e-10 off the target, 1300 ulp of p. With [`END_POSITION`] this floor
+/// accepts 1e-12·|p|.
+pub(crate) const POSITION_FLOOR: f64 = 1e-3;
+
+/// The floor of [`POSITION_FLOOR`] never admits an error above this share of the distance
+/// the motion covers: the rounding of |p| cannot stand for a motion it swamps. A motion of
+/// 3.7e-12 at p = 10 must not take a candidate that ends 4.3e-12 off (and lasts a third
+/// of the optimum), nor a stop 8e-16 short of a target 8e-16 away for the motion there.
+pub(crate) const FLOOR_SHARE: f64 = 1e-4;
+
+/// Whatever the travel, an end position this many ulp of |p| off the target is accepted:
+/// the integration of a few segments rounds that much, and no profile can do better. The
+/// stop 8e-16 short of its target at p = 0.049 of the case above is 120 ulp off.
+pub(crate) const POSITION_ULPS: f64 = 8.0;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Polished candidates land at

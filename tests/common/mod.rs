@@ -523,7 +523,12 @@ pub fn rounding_sensitivity(input: &Input<1>, traj: &Trajectory<1>) -> f64 {
         l.amax - l.amin,
     );
     for s in prof.segments() {
-        p = p.max(s.position.abs());
+        // The excursion inside the segment, not only its start: a long hold can swing far
+        // out and back between two starts near zero.
+        let t = s.duration;
+        let reach =
+            t * (s.velocity.abs() + t * (0.5 * s.acceleration.abs() + t * s.jerk.abs() / 6.0));
+        p = p.max(s.position.abs() + reach);
         v = v.max(s.velocity.abs());
         a = a.max(s.acceleration.abs());
     }
