@@ -6,17 +6,7 @@
 #   tools/check_cli.sh --kind beyond --timing 20
 set -euo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/.." && pwd)"
-venv="$here/.venv"
-
-# Same venv as gen_reference.sh; install the pinned oracle only when missing.
-if [[ ! -x "$venv/bin/python" ]]; then
-    "${PYTHON:-python3}" -m venv "$venv"
-fi
-if ! "$venv/bin/python" -c 'import importlib.metadata as m, sys; sys.exit(m.version("ruckig") != "0.19.4")' 2>/dev/null; then
-    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "ruckig==0.19.4"
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/venv.sh"
 
 cd "$root"
 cargo build --quiet --release --example cli
