@@ -21,7 +21,10 @@ pub(crate) const MAX_DEGREE: usize = 4;
 pub(crate) const MAX_ITERATIONS: usize = 100;
 
 /// Most roots reported: each of the `MAX_DEGREE` monotone pieces gives at most one refined
-/// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point.
+/// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point. (A derivative
+/// with near-zero values at its own critical points reports those twice over, and can
+/// split the interval finer; roots beyond the capacity are then dropped, never written out
+/// of bounds. Seen in no test.)
 pub(crate) const MAX_ROOTS: usize = 2 * MAX_DEGREE + 1;
 
 /// The roots found, in no particular order; a near-double root may appear more than once.
