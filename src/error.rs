@@ -56,6 +56,8 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
     },
+    /// `minimum_duration` is not a finite number in [0, [`crate::MAX_MAGNITUDE`]].
+    InvalidMinimumDuration,
     /// The solver found no profile: a numerical failure that tests have not produced; please
     /// report the input.
     NoProfile {
@@ -87,6 +89,11 @@ impl fmt::Display for Error {
             Error::TargetUnreachable { dof } => write!(
                 f,
                 "dof {dof}: the target acceleration cannot be reached without crossing the velocity limit"
+            ),
+            Error::InvalidMinimumDuration => write!(
+                f,
+                "minimum_duration must be finite, non-negative and at most {:e}",
+                crate::tolerance::MAX_MAGNITUDE
             ),
             Error::NoProfile { dof } => {
                 write!(f, "dof {dof}: no profile found (numerical failure)")

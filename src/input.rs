@@ -5,10 +5,38 @@
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub enum Synchronization {
-    /// Every degree of freedom moves on its own minimum time; each reaches its target when
-    /// its own profile ends.
+    /// All enabled DOFs reach their targets at the same instant, the earliest one at which
+    /// every DOF can (time synchronization). The DOF with the longest minimum time moves
+    /// time-optimally; the others take profiles of that duration. A DOF with a moving
+    /// target may be unable to take some durations longer than its minimum (an
+    /// inoperative interval); the synchronization time then skips past them.
     #[default]
+    Time,
+    /// Time synchronization on a straight line: where the displacement, the current and the
+    /// target velocity and acceleration of all enabled DOFs are collinear, every DOF's
+    /// profile is a scaled copy of the limiting DOF's, so the motion follows the line
+    /// between start and target. Where they are not collinear, or a scaled copy would
+    /// exceed a DOF's limits, the trajectory falls back to [`Synchronization::Time`] and
+    /// says so ([`crate::Output::phase_synchronized`] is `false`).
+    Phase,
+    /// Every DOF moves on its own minimum time; each reaches its target when its own
+    /// profile ends.
     None,
+}
+
+/// Whether the synchronization time may take any value or only whole control cycles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum DurationDiscretization {
+    /// The synchronization time is the earliest feasible one.
+    #[default]
+    Continuous,
+    /// The synchronization time is rounded up to a whole number of control cycles (and on
+    /// past any inoperative interval), so that the target is reached exactly at a cycle.
+    /// Every DOF then takes a profile of that duration. Ignored with
+    /// [`Synchronization::None`].
+    Discrete,
 }
 
 /// Input of one calculation, for `N` degrees of freedom (DOFs). Plain data: the caller may
@@ -54,6 +82,16 @@ pub struct Input<const N: usize> {
     pub min_acceleration: Option<[f64; N]>,
     /// How the DOFs are coordinated in time.
     pub synchronization: Synchronization,
+    /// Whether the synchronization time is rounded up to whole control cycles.
+    pub duration_discretization: DurationDiscretization,
+    /// A lower bound on the synchronization time \[s\] (ignored with
+    /// [`Synchronization::None`]): the motion takes at least this long.
+    pub minimum_duration: Option<f64>,
+    /// Which DOFs are controlled. A disabled DOF is left out of the synchronization and
+    /// keeps its current motion: it continues at its current acceleration (zero jerk), its
+    /// target and limits unused and unchecked.
+    #[cfg_attr(feature = "serde", serde(with = "serde_bool_arrays"))]
+    pub enabled: [bool; N],
 }
 
 impl<const N: usize> Input<N> {
@@ -76,7 +114,10 @@ impl<const N: usize> Input<N> {
             max_jerk,
             min_velocity: None,
             min_acceleration: None,
-            synchronization: Synchronization::None,
+            synchronization: Synchronization::Time,
+            duration_discretization: DurationDiscretization::Continuous,
+            minimum_duration: None,
+            enabled: [true; N],
         }
     }
 }
@@ -97,6 +138,27 @@ mod serde_arrays {
         d: D,
     ) -> Result<[f64; N], D::Error> {
         let v: heapless::Vec<f64, N> = heapless::Vec::deserialize(d)?;
+        v.into_array()
+            .map_err(|_| D::Error::custom("wrong array length"))
+    }
+}
+
+#[cfg(feature = "serde")]
+mod serde_bool_arrays {
+    use serde::de::Error as _;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub(super) fn serialize<S: Serializer, const N: usize>(
+        a: &[bool; N],
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
+        a.as_slice().serialize(s)
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<[bool; N], D::Error> {
+        let v: heapless::Vec<bool, N> = heapless::Vec::deserialize(d)?;
         v.into_array()
             .map_err(|_| D::Error::custom("wrong array length"))
     }

@@ -20,12 +20,14 @@ mod output;
 mod profile;
 mod roots;
 mod step1;
+mod step2;
+mod sync;
 mod tolerance;
 mod trajectory;
 mod validate;
 
 pub use error::Error;
-pub use input::{Input, Synchronization};
+pub use input::{DurationDiscretization, Input, Synchronization};
 pub use otg::Otg;
 pub use output::{Output, Status};
 pub use profile::{

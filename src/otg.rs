@@ -1,14 +1,11 @@
 //! The generator: validation → per-DOF profiles → trajectory, and the cycle-by-cycle
 //! `step` that caches the trajectory while the input stays consistent with it.
 
-use crate::brake;
 use crate::error::Error;
-use crate::input::{Input, Synchronization};
+use crate::input::Input;
 use crate::output::{Output, Status};
-use crate::profile::Profile;
-use crate::step1;
+use crate::sync;
 use crate::trajectory::Trajectory;
-use crate::validate;
 
 /// The cached trajectory and what it was calculated for.
 #[derive(Clone, Copy, Debug)]
@@ -70,7 +67,7 @@ impl<const N: usize> Otg<N> {
     /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
     /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
     pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
-        calculate(input)
+        sync::calculate(input, self.cycle_time)
     }
 
     /// Advances one control cycle: returns the state `cycle_time` after the input's current
@@ -85,7 +82,11 @@ impl<const N: usize> Otg<N> {
         }
         let (trajectory, time, new_calculation) = match &self.cache {
             Some(c) if c.expected == *input => (c.trajectory, c.time + self.cycle_time, false),
-            _ => (calculate(input)?, self.cycle_time, true),
+            _ => (
+                sync::calculate(input, self.cycle_time)?,
+                self.cycle_time,
+                true,
+            ),
         };
         let s = trajectory.at_time(time);
         let mut expected = *input;
@@ -111,55 +112,9 @@ impl<const N: usize> Otg<N> {
             new_calculation,
             duration,
             time,
+            limiting_dof: trajectory.limiting_dof(),
+            min_durations: *trajectory.min_durations(),
+            phase_synchronized: trajectory.phase_synchronized(),
         })
     }
-}
-
-/// The minimum-time profile of one DOF from any state: the X.001–X.009 tree first when the
-/// state is beyond the limits (or must overshoot them), then the basic tree.
-fn min_time(pr: &step1::DofProblem) -> Option<Profile> {
-    if validate::state_inside(pr) {
-        return step1::min_time(pr);
-    }
-    let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.bounds, pr.jmax);
-    let inner = step1::DofProblem {
-        p0: br.p,
-        v0: br.v,
-        a0: br.a,
-        ..*pr
-    };
-    let main = step1::min_time(&inner)?;
-    Some(Profile::compose(
-        pr.p0,
-        pr.v0,
-        pr.a0,
-        &br.segments,
-        &br.pieces,
-        &main,
-        &pr.bounds,
-    ))
-}
-
-/// Validation of every DOF, then one profile per DOF.
-fn calculate<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, Error> {
-    let mut problems = [None; N];
-    for (i, slot) in problems.iter_mut().enumerate() {
-        *slot = Some(validate::dof(input, i)?);
-    }
-    let mut profiles = [Profile::idle(0.0, 0.0, 0.0); N];
-    let mut duration: f64 = 0.0;
-    for (i, (slot, pr)) in profiles.iter_mut().zip(problems.iter()).enumerate() {
-        let Some(pr) = pr else {
-            return Err(Error::NoProfile { dof: i });
-        };
-        let prof = match input.synchronization {
-            Synchronization::None => min_time(pr),
-        };
-        let Some(prof) = prof else {
-            return Err(Error::NoProfile { dof: i });
-        };
-        duration = duration.max(prof.duration());
-        *slot = prof;
-    }
-    Ok(Trajectory { profiles, duration })
 }

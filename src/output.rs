@@ -32,4 +32,11 @@ pub struct Output<const N: usize> {
     pub duration: f64,
     /// Time since the trajectory started, at the new state \[s\].
     pub time: f64,
+    /// The DOF that set the synchronization time (see [`crate::Trajectory::limiting_dof`]).
+    pub limiting_dof: Option<usize>,
+    /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF).
+    pub min_durations: [f64; N],
+    /// Whether the motion is phase-synchronized (see
+    /// [`crate::Trajectory::phase_synchronized`]).
+    pub phase_synchronized: bool,
 }

@@ -13,6 +13,11 @@ pub const MAX_SEGMENTS: usize = 12;
 /// (`Zero`: zero acceleration at the velocity limit), then the second lobe of the opposite
 /// sign. A seven-segment profile with jerk (+J, 0, −J, 0, −J, 0, +J) is `PosTrapZeroNegTrap`
 /// when all its zero-jerk segments have positive length.
+///
+/// Profiles of a prescribed duration (a DOF synchronized to a slower one) use the same
+/// names, with two differences: their plateau (`Zero`) may lie at any velocity, and their
+/// lobes may have the same sign (`PosTriZeroPosTri`: speed up, cruise, speed up again; a
+/// `PosTriPosTri` without plateau dips between its two positive lobes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
@@ -36,6 +41,22 @@ pub enum ProfileKind {
     NegTrapZeroPosTri,
     NegTriZeroPosTrap,
     NegTrapZeroPosTrap,
+    PosTriPosTri,
+    PosTrapPosTri,
+    PosTriPosTrap,
+    PosTrapPosTrap,
+    PosTriZeroPosTri,
+    PosTrapZeroPosTri,
+    PosTriZeroPosTrap,
+    PosTrapZeroPosTrap,
+    NegTriNegTri,
+    NegTrapNegTri,
+    NegTriNegTrap,
+    NegTrapNegTrap,
+    NegTriZeroNegTri,
+    NegTrapZeroNegTri,
+    NegTriZeroNegTrap,
+    NegTrapZeroNegTrap,
 }
 
 impl ProfileKind {
@@ -65,6 +86,41 @@ impl ProfileKind {
         }
     }
 
+    /// The kind of a profile of prescribed duration (step 2 of synchronization), whose two
+    /// lobes may have the same sign (`first_up`, `second_up`: positive lobes). Its plateau,
+    /// if any, lies at zero acceleration but at whatever velocity the duration needs.
+    #[must_use]
+    pub(crate) const fn from_lobes(
+        first_up: bool,
+        second_up: bool,
+        acc0: bool,
+        vel: bool,
+        acc1: bool,
+    ) -> Self {
+        use ProfileKind::*;
+        if first_up != second_up {
+            return Self::from_shape(first_up, acc0, vel, acc1);
+        }
+        match (first_up, acc0, vel, acc1) {
+            (true, false, false, false) => PosTriPosTri,
+            (true, true, false, false) => PosTrapPosTri,
+            (true, false, false, true) => PosTriPosTrap,
+            (true, true, false, true) => PosTrapPosTrap,
+            (true, false, true, false) => PosTriZeroPosTri,
+            (true, true, true, false) => PosTrapZeroPosTri,
+            (true, false, true, true) => PosTriZeroPosTrap,
+            (true, true, true, true) => PosTrapZeroPosTrap,
+            (false, false, false, false) => NegTriNegTri,
+            (false, true, false, false) => NegTrapNegTri,
+            (false, false, false, true) => NegTriNegTrap,
+            (false, true, false, true) => NegTrapNegTrap,
+            (false, false, true, false) => NegTriZeroNegTri,
+            (false, true, true, false) => NegTrapZeroNegTri,
+            (false, false, true, true) => NegTriZeroNegTrap,
+            (false, true, true, true) => NegTrapZeroNegTrap,
+        }
+    }
+
     /// The name, as printed by the CLI.
     #[must_use]
     pub const fn as_str(self) -> &'static str {
@@ -87,6 +143,22 @@ impl ProfileKind {
             NegTrapZeroPosTri => "NegTrapZeroPosTri",
             NegTriZeroPosTrap => "NegTriZeroPosTrap",
             NegTrapZeroPosTrap => "NegTrapZeroPosTrap",
+            PosTriPosTri => "PosTriPosTri",
+            PosTrapPosTri => "PosTrapPosTri",
+            PosTriPosTrap => "PosTriPosTrap",
+            PosTrapPosTrap => "PosTrapPosTrap",
+            PosTriZeroPosTri => "PosTriZeroPosTri",
+            PosTrapZeroPosTri => "PosTrapZeroPosTri",
+            PosTriZeroPosTrap => "PosTriZeroPosTrap",
+            PosTrapZeroPosTrap => "PosTrapZeroPosTrap",
+            NegTriNegTri => "NegTriNegTri",
+            NegTrapNegTri => "NegTrapNegTri",
+            NegTriNegTrap => "NegTriNegTrap",
+            NegTrapNegTrap => "NegTrapNegTrap",
+            NegTriZeroNegTri => "NegTriZeroNegTri",
+            NegTrapZeroNegTri => "NegTrapZeroNegTri",
+            NegTriZeroNegTrap => "NegTriZeroNegTrap",
+            NegTrapZeroNegTrap => "NegTrapZeroNegTrap",
         }
     }
 }
@@ -357,8 +429,14 @@ impl Profile {
         let mut pabs = crate::math::abs(pf);
         let in_v = |v: f64| v <= b.vmax + vtol && v >= b.vmin - vtol;
         let in_a = |a: f64| a <= b.amax + atol && a >= b.amin - atol;
+        // Drift: the velocity carried into a segment is exact only to an ulp of the largest
+        // velocity before it, and that error grows linearly over the segment.
+        let mut vpeak: f64 = 0.0;
+        let mut drift = 0.0;
         for s in self.segments() {
             let t = s.duration;
+            vpeak = vpeak.max(crate::math::abs(s.velocity));
+            drift += t * vpeak;
             travel += t
                 * (crate::math::abs(s.velocity)
                     + t * (0.5 * crate::math::abs(s.acceleration)
@@ -381,7 +459,8 @@ impl Profile {
         let pabs = pabs.max(crate::math::abs(e.position));
         let floor = (tolerance::POSITION_FLOOR * pabs)
             .min(tolerance::FLOOR_SHARE * travel / tolerance::END_POSITION)
-            .max(tolerance::POSITION_ULPS * f64::EPSILON * pabs / tolerance::END_POSITION);
+            .max(tolerance::POSITION_ULPS * f64::EPSILON * pabs / tolerance::END_POSITION)
+            .max(tolerance::POSITION_ULPS * f64::EPSILON * drift / tolerance::END_POSITION);
         let pscale = travel + floor;
         if !in_v(e.velocity) {
             return None;

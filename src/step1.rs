@@ -84,11 +84,11 @@ fn kind_of(up: bool, t: &[f64; 7]) -> ProfileKind {
 
 /// Normalization of a DOF problem: time, velocity and position units.
 #[derive(Clone, Copy, Debug)]
-struct Units {
-    a: f64,
-    t: f64,
-    v: f64,
-    p: f64,
+pub(crate) struct Units {
+    pub a: f64,
+    pub t: f64,
+    pub v: f64,
+    pub p: f64,
 }
 
 impl DofProblem {
@@ -97,7 +97,7 @@ impl DofProblem {
     /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the
     /// target. With the limit alone, a motion whose accelerations are 1e-12 of it (vmax 1,
     /// J 1, amax 1e12) would be computed among terms of order 1 and lose every digit.
-    fn units(&self) -> Units {
+    pub(crate) fn units(&self) -> Units {
         let b = &self.bounds;
         let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
         let a = b
@@ -144,6 +144,69 @@ struct Best<'a> {
     units: Units,
     precise: Option<Profile>,
     loose: Option<Profile>,
+    /// Where given, every valid candidate is also collected here (synchronization needs
+    /// the durations of all extremal profiles, not only the shortest).
+    all: Option<&'a mut Extremals>,
+}
+
+/// Most distinct extremal profiles kept per DOF. The families give at most five distinct
+/// valid durations (the minimum and the ends of two blocked intervals); the rest is room
+/// for the same profile found twice with durations apart by more than rounding.
+pub(crate) const MAX_EXTREMALS: usize = 8;
+
+/// The valid profiles step 1 found for one DOF, by increasing duration, one per distinct
+/// duration: the ends of the intervals of feasible durations.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Extremals {
+    list: [Profile; MAX_EXTREMALS],
+    len: usize,
+}
+
+impl Extremals {
+    pub(crate) const fn new() -> Self {
+        Self {
+            list: [Profile::idle(0.0, 0.0, 0.0); MAX_EXTREMALS],
+            len: 0,
+        }
+    }
+
+    /// The profiles, by increasing duration.
+    pub(crate) fn profiles(&self) -> &[Profile] {
+        self.list.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Inserts `prof` in order of duration unless one of the same duration (within
+    /// [`tolerance::PRECISE_WINDOW`]) is there already. When full, the longest is dropped.
+    pub(crate) fn insert(&mut self, prof: Profile) {
+        let t = prof.duration();
+        let same =
+            |p: &Profile| abs(p.duration() - t) <= tolerance::PRECISE_WINDOW * t.max(p.duration());
+        if self.profiles().iter().any(same) {
+            return;
+        }
+        let at = self
+            .profiles()
+            .iter()
+            .position(|p| p.duration() > t)
+            .unwrap_or(self.len);
+        if at >= MAX_EXTREMALS {
+            return;
+        }
+        // Shift the longer ones up by one (the last falls off when full).
+        let mut k = self.len.min(MAX_EXTREMALS - 1);
+        while k > at {
+            if let Some(&prev) = self.list.get(k - 1)
+                && let Some(slot) = self.list.get_mut(k)
+            {
+                *slot = prev;
+            }
+            k -= 1;
+        }
+        if let Some(slot) = self.list.get_mut(at) {
+            *slot = prof;
+        }
+        self.len = (self.len + 1).min(MAX_EXTREMALS);
+    }
 }
 
 impl Best<'_> {
@@ -181,9 +244,11 @@ impl Best<'_> {
         }
         let pr = self.problem;
         let ts = self.units.t;
+        let collecting = self.all.is_some();
         // Clearly longer than the best exact candidate: not worth building (the ramps into
         // plateaus may still be adjusted by rounding when built, hence the margin).
-        if self
+        if !collecting
+            && self
             .precise
             .as_ref()
             .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
@@ -208,12 +273,22 @@ impl Best<'_> {
         }
         let shorter =
             |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
-        if !shorter(&self.precise) {
+        if !collecting && !shorter(&self.precise) {
             return false;
         }
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
             return false;
         };
+        if let Some(all) = self.all.as_deref_mut()
+            && err <= 1.0
+        {
+            let mut snapped = prof;
+            snapped.snap_end(pr.pf, pr.vf, pr.af);
+            all.insert(snapped);
+        }
+        if !shorter(&self.precise) {
+            return false;
+        }
         if err <= tolerance::PRECISE_END {
             self.precise = Some(prof);
             return true;
@@ -590,16 +665,32 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
-    solve(pr, true)
+    solve(pr, true, None)
+}
+
+/// The time-optimal profile, and in `all` every extremal profile (all families solved):
+/// what time synchronization needs to know the durations a DOF cannot take.
+#[must_use]
+pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Profile> {
+    solve(pr, false, Some(all))
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
 /// search (the tests compare both).
-fn solve(pr: &DofProblem, decide: bool) -> Option<Profile> {
+fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
-    if pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
-        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
+    let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
+    if at_target {
+        let idle = Profile::idle(pr.pf, pr.vf, pr.af);
+        match all.as_deref_mut() {
+            // At rest on a resting target every duration is feasible.
+            None => return Some(idle),
+            Some(_) if pr.vf == 0.0 && pr.af == 0.0 => return Some(idle),
+            // A moving target: later arrivals need a loop away and back, whose durations
+            // the families give.
+            Some(a) => a.insert(idle),
+        }
     }
     let units = pr.units();
     let mut best = Best {
@@ -607,6 +698,7 @@ fn solve(pr: &DofProblem, decide: bool) -> Option<Profile> {
         units,
         precise: None,
         loose: None,
+        all,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
@@ -629,6 +721,9 @@ fn solve(pr: &DofProblem, decide: bool) -> Option<Profile> {
         acc0(o, &mut best);
         acc1(o, &mut best);
         none(o, &mut best);
+    }
+    if at_target {
+        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
     }
     let mut p = best.result()?;
     p.snap_end(pr.pf, pr.vf, pr.af);
@@ -703,7 +798,7 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (Some(fast), Some(full)) = (solve(&pr, true), solve(&pr, false)) else {
+            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
                 panic!("no profile for {pr:?}");
             };
             if fast.kind() == full.kind() {

@@ -30,6 +30,12 @@ pub(crate) const FLOOR_SHARE: f64 = 1e-4;
 /// Whatever the travel, an end position this many ulp of |p| off the target is accepted:
 /// the integration of a few segments rounds that much, and no profile can do better. The
 /// stop 8e-16 short of its target at p = 0.049 of the case above is 120 ulp off.
+///
+/// The same count of ulp is allowed of the *drift*: the sum over segments of the segment's
+/// duration times the largest |v| before it. A velocity is exact only to an ulp of the
+/// velocities that produced it, and that error grows linearly over the segment: a DOF
+/// synchronized to a 1e9 s motion brakes from 0.1 and creeps back at 1e-10, and the ulp
+/// of 0.1 it carries into the creep is 1e-9 at the end, 10 % of the distance.
 pub(crate) const POSITION_ULPS: f64 = 8.0;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
@@ -97,6 +103,21 @@ pub(crate) const ROOT_INTERVAL: f64 = 1e-6;
 /// exact solution vanished). 1e-7 reports those; a false candidate costs one polish and is
 /// rejected by the end-state check.
 pub(crate) const DOUBLE_ROOT: f64 = 1e-7;
+
+/// Two durations this close, relative to the larger, are the same instant for
+/// synchronization: a DOF whose extremal profile lasts within this of the synchronization
+/// time keeps it rather than solving step 2 at the edge of its feasible set (where the
+/// step-2 equation has a double root), and an inoperative interval is not entered within
+/// this of its ends. 1e-12 is a few thousand ulp: above the rounding of summed segment
+/// durations, far below the 1e-9 to which durations are compared with the oracle.
+pub(crate) const SAME_DURATION: f64 = 1e-12;
+
+/// Relative mismatch within which a DOF's boundary vector (displacement, velocities and
+/// accelerations) counts as a multiple of the leading DOF's for phase synchronization.
+/// Inputs a controller computes as multiples of one direction carry rounding of a few ulp;
+/// 1e-12 accepts those, and a scaled copy then deviates from the exact line by that share
+/// of its length, far inside the 1e-9 promised.
+pub(crate) const COLLINEAR: f64 = 1e-12;
 
 /// Largest magnitude accepted in any input field. Beyond it the sixth powers that the
 /// quartic coefficients contain approach the range of `f64` in the normalized units

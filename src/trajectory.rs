@@ -20,6 +20,9 @@ pub struct State<const N: usize> {
 pub struct Trajectory<const N: usize> {
     pub(crate) profiles: [Profile; N],
     pub(crate) duration: f64,
+    pub(crate) min_durations: [f64; N],
+    pub(crate) limiting_dof: Option<usize>,
+    pub(crate) phase_synchronized: bool,
 }
 
 impl<const N: usize> Trajectory<N> {
@@ -27,6 +30,28 @@ impl<const N: usize> Trajectory<N> {
     #[must_use]
     pub fn duration(&self) -> f64 {
         self.duration
+    }
+
+    /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF): what it would take
+    /// unsynchronized.
+    #[must_use]
+    pub fn min_durations(&self) -> &[f64; N] {
+        &self.min_durations
+    }
+
+    /// The DOF that set the synchronization time: the one with the longest minimum
+    /// duration, or the one whose inoperative interval the time had to skip. `None` when
+    /// `minimum_duration` or the rounding to whole cycles set it, or nothing moves.
+    #[must_use]
+    pub fn limiting_dof(&self) -> Option<usize> {
+        self.limiting_dof
+    }
+
+    /// Whether the DOFs move phase-synchronized (on a straight line); `false` when
+    /// [`crate::Synchronization::Phase`] had to fall back to time synchronization.
+    #[must_use]
+    pub fn phase_synchronized(&self) -> bool {
+        self.phase_synchronized
     }
 
     /// Duration of DOF `dof`'s own profile \[s\], `None` if `dof >= N`.

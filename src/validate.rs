@@ -41,6 +41,19 @@ pub(crate) fn braking_velocity(v: f64, a: f64, j: f64) -> f64 {
     v + a * abs(a) / (2.0 * j)
 }
 
+/// Checks the current state of a disabled DOF (all that is used of it).
+pub(crate) fn current_state<const N: usize>(
+    input: &Input<N>,
+    i: usize,
+) -> Result<(f64, f64, f64), Error> {
+    let get = |a: &[f64; N]| a.get(i).copied().unwrap_or(f64::NAN);
+    Ok((
+        finite(i, "current_position", get(&input.current_position))?,
+        finite(i, "current_velocity", get(&input.current_velocity))?,
+        finite(i, "current_acceleration", get(&input.current_acceleration))?,
+    ))
+}
+
 /// Checks one DOF and returns its problem (the current state not yet checked against the
 /// limits: see [`state_inside`]).
 pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProblem, Error> {

@@ -74,7 +74,9 @@ proptest! {
         c in dof(1e-2, 1e2, 1e3),
     ) {
         let dofs: [Dof; 3] = [a, b, c];
-        let traj = valid(&input_of(&dofs))?;
+        let mut input = input_of(&dofs);
+        input.synchronization = otg::Synchronization::None;
+        let traj = valid(&input)?;
         for (i, d) in dofs.iter().enumerate() {
             let alone = Otg::<1>::new(0.001)
                 .calculate(&input_of(&[*d]))

@@ -68,6 +68,9 @@ pub fn check_trajectory<const N: usize>(
     let rel = |x: f64, s: f64| x.abs() / s.max(1e-300);
     for i in 0..N {
         let prof = &traj.profiles()[i];
+        if !input.enabled[i] {
+            continue;
+        }
         let vmax = input.max_velocity[i];
         let vmin = input.min_velocity.map_or(-vmax, |m| m[i]);
         let amax = input.max_acceleration[i];
@@ -89,8 +92,10 @@ pub fn check_trajectory<const N: usize>(
                 "dof {i}: does not start at the current state: {s0:?}"
             ));
         }
-        let vs = (vmax - vmin).max(v0.abs());
-        let as_ = amax - amin;
+        // Rounding scale: the largest velocity and acceleration the trajectory passes
+        // through (a brake from far beyond the limits swings far; f64 keeps 1e-16 of that).
+        let vs = prof.segments().iter().fold((vmax - vmin).max(v0.abs()), |m, s| m.max(s.velocity.abs()));
+        let as_ = prof.segments().iter().fold((amax - amin).max(a0.abs()), |m, s| m.max(s.acceleration.abs()));
         // End: integrate the segments exactly and compare with the target.
         let (mut p, mut v, mut a) = (p0, v0, a0);
         let mut pscale = p0.abs().max(pf.abs());
@@ -120,6 +125,17 @@ pub fn check_trajectory<const N: usize>(
             );
             t_acc += t;
         }
+        // Drift: a velocity rounded to an ulp of the largest before it, over each segment.
+        let mut vpeak: f64 = 0.0;
+        let drift: f64 = prof
+            .segments()
+            .iter()
+            .map(|s| {
+                vpeak = vpeak.max(s.velocity.abs());
+                s.duration * vpeak
+            })
+            .sum();
+        let pscale = pscale.max(1e-6 * drift);
         if rel(p - pf, pscale) > 1e-8 || rel(v - vf, vs) > 1e-9 || rel(a - af, as_) > 1e-9 {
             return Err(format!(
                 "dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
@@ -128,7 +144,10 @@ pub fn check_trajectory<const N: usize>(
         if (t_acc - prof.duration()).abs() > 1e-12 * prof.duration().max(1.0) {
             return Err(format!("dof {i}: segment durations do not add up"));
         }
-        // Limits, by dense sampling plus the analytic extrema.
+        // Limits, by dense sampling plus the analytic extrema, after the intermediate
+        // segments that bring a state beyond the limits back inside.
+        let n_brake: usize = prof.intermediate().iter().map(|&p| piece_len(p)).sum();
+        let t_brake: f64 = prof.segments().iter().take(n_brake).map(|s| s.duration).sum();
         let d = prof.duration();
         let n = 200;
         let vtol = 1e-9 * vs;
@@ -136,7 +155,7 @@ pub fn check_trajectory<const N: usize>(
         for k in 0..=n {
             // Clamped: d * k / n may round one ulp beyond the end, where the state is
             // extrapolated at constant acceleration (and may leave the limits).
-            let t = (d * k as f64 / n as f64).min(d);
+            let t = (t_brake + (d - t_brake) * k as f64 / n as f64).min(d);
             let s = prof.at_time(t);
             if s.velocity > vmax + vtol || s.velocity < vmin - vtol {
                 return Err(format!(
@@ -154,7 +173,7 @@ pub fn check_trajectory<const N: usize>(
                 return Err(format!("dof {i}: jerk beyond limit at t={t}"));
             }
         }
-        for s in prof.segments() {
+        for s in prof.segments().iter().skip(n_brake) {
             let a_end = s.acceleration + s.jerk * s.duration;
             if s.jerk != 0.0 && (s.acceleration < 0.0) != (a_end < 0.0) {
                 let v_ext = s.velocity - s.acceleration * s.acceleration / (2.0 * s.jerk);
@@ -169,6 +188,17 @@ pub fn check_trajectory<const N: usize>(
         }
     }
     Ok(())
+}
+
+/// Number of segments each intermediate piece consists of.
+pub fn piece_len(p: otg::Intermediate) -> usize {
+    use otg::Intermediate;
+    match p {
+        Intermediate::NegLin | Intermediate::PosLin => 1,
+        Intermediate::PosLinNegLin | Intermediate::PosLinHld => 2,
+        Intermediate::PosLinHldNegLin => 3,
+        _ => unreachable!("unknown piece"),
+    }
 }
 
 /// Limits of one DOF, in the form the tests use (`vmin`, `amin` negative).

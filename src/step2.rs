@@ -1,0 +1,581 @@
+//! Step 2 for one DOF: a profile of a *prescribed* duration, from a state inside the limits
+//! to the target, for a DOF that synchronizes to a slower one.
+//!
+//! # Method
+//! A duration longer than the minimum leaves freedom; one profile is enough. Two families
+//! cover the feasible durations between them, each reduced to one scalar equation, in the
+//! normalized units of step 1 (J = 1):
+//!
+//! * **Cruise** (`…Zero…`): a velocity ramp from the start to (vc, 0), a cruise at vc, a
+//!   ramp from (vc, 0) to the target. Each ramp is the fastest change of velocity at full
+//!   jerk (a triangle in acceleration, or a trapezoid held at the acceleration limit), in
+//!   closed form given vc; the cruise takes the rest of the duration. One equation remains:
+//!   the displacement as a function of vc, continuous and piecewise smooth (its pieces end
+//!   where a ramp turns direction or reaches the acceleration limit). This covers every
+//!   duration whose profile passes through zero acceleration, including very long ones
+//!   (vc near zero, or a detour backwards).
+//! * **Dip** (no cruise): jerk +J, −J, +J, −J with the peaks a1, a3 possibly held at the
+//!   acceleration limit and a trough a2 between them (and the mirror image). For
+//!   durations just above the minimum of a motion whose acceleration never changes sign:
+//!   the trough rises from its optimal level until it touches zero, where the cruise family
+//!   takes over. With the trough a2 as the variable (or the first hold, when both peaks are
+//!   held), the duration and the velocity change are a pair of linear and quadratic
+//!   equations in the peaks, solved in closed form; the displacement is the equation left.
+//!
+//! The displacement equation is solved by scanning its variable's interval at fixed points
+//! (the breakpoints of the pieces, subdivided), refining the edge of the domain where the
+//! family stops being realizable, and bisecting every sign change. A root is kept when the
+//! profile built from it in real units meets the target within the end tolerances and
+//! stays inside the limits.
+
+use crate::math::{abs, sqrt_pos};
+use crate::profile::{Profile, ProfileKind};
+use crate::step1::{DofProblem, Units};
+use crate::tolerance;
+
+/// Bisection steps on a sign change: an interval of one normalized unit shrinks to the
+/// spacing of doubles near 1 (2⁻⁵²) in 53 steps; 100 also covers wider intervals and stops
+/// early once the midpoint no longer moves.
+pub(crate) const ROOT_BISECTIONS: usize = 100;
+
+/// Bisection steps locating the edge of a family's domain between a realizable and an
+/// unrealizable sample: 60 steps pin it to 1e-18 of the interval.
+pub(crate) const EDGE_BISECTIONS: usize = 60;
+
+/// Samples per smooth piece of the cruise family's equation (between breakpoints): the
+/// displacement is monotone or has one turn on most pieces; four samples separate the
+/// roots of a turn.
+const CRUISE_SUBDIVISIONS: usize = 4;
+
+/// Samples of the trough (or hold) over its interval in the dip family.
+const DIP_SAMPLES: usize = 24;
+
+/// The problem in normalized units and one orientation, with the target duration.
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    up: bool,
+    v0: f64,
+    a0: f64,
+    d: f64,
+    vf: f64,
+    af: f64,
+    vmax: f64,
+    vmin: f64,
+    amax: f64,
+    amin: f64,
+    t: f64,
+}
+
+impl Frame {
+    fn new(pr: &DofProblem, u: &Units, up: bool, t: f64) -> Self {
+        let s = if up { 1.0 } else { -1.0 };
+        let b = &pr.bounds;
+        let (vmax, vmin, amax, amin) = if up {
+            (b.vmax, b.vmin, b.amax, b.amin)
+        } else {
+            (-b.vmin, -b.vmax, -b.amin, -b.amax)
+        };
+        Self {
+            up,
+            v0: s * pr.v0 / u.v,
+            a0: s * pr.a0 / u.a,
+            d: s * (pr.pf - pr.p0) / u.p,
+            vf: s * pr.vf / u.v,
+            af: s * pr.af / u.a,
+            vmax: vmax / u.v,
+            vmin: vmin / u.v,
+            amax: amax / u.a,
+            amin: amin / u.a,
+            t: t / u.t,
+        }
+    }
+}
+
+/// A fastest change of velocity at full jerk: segments of jerk (s, 0, −s).
+#[derive(Clone, Copy, Debug)]
+struct Ramp {
+    s: f64,
+    t: [f64; 3],
+}
+
+impl Ramp {
+    fn duration(&self) -> f64 {
+        self.t[0] + self.t[1] + self.t[2]
+    }
+
+    /// The acceleration of its hold (the limit in its direction).
+    fn level(&self, f: &Frame) -> f64 {
+        if self.s > 0.0 { f.amax } else { f.amin }
+    }
+}
+
+/// The ramp from (v, a) to (vc, 0). It rises (s = +1) when vc lies above the velocity at
+/// which the acceleration can first be brought to zero, v + a·|a|/2, and falls otherwise.
+/// Rising: peak ap with ap² = vc − v + a²/2, held at `amax` if it would exceed it.
+fn ramp_to(v: f64, a: f64, vc: f64, amax: f64, amin: f64) -> Ramp {
+    if vc >= v + 0.5 * a * abs(a) {
+        let ap = sqrt_pos(vc - v + 0.5 * a * a).max(a);
+        if ap > amax {
+            let h = (vc - v - amax * amax + 0.5 * a * a) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax - a, h.max(0.0), amax],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap - a, 0.0, ap],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(v - vc + 0.5 * a * a)).min(a);
+        if am < amin {
+            let h = (vc - v - 0.5 * a * a + amin * amin) / amin;
+            Ramp {
+                s: -1.0,
+                t: [a - amin, h.max(0.0), -amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [a - am, 0.0, -am],
+            }
+        }
+    }
+}
+
+/// The ramp from (vc, 0) to (vf, af): it rises when the velocity at which the target's
+/// acceleration began, vf − af·|af|/2, lies above vc. Rising: peak ap with
+/// ap² = vf − vc + af²/2, held at `amax` if it would exceed it.
+fn ramp_from(vc: f64, vf: f64, af: f64, amax: f64, amin: f64) -> Ramp {
+    if vf - 0.5 * af * abs(af) >= vc {
+        let ap = sqrt_pos(vf - vc + 0.5 * af * af).max(af);
+        if ap > amax {
+            let h = (vf - vc - amax * amax + 0.5 * af * af) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax, h.max(0.0), amax - af],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap, 0.0, ap - af],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(vc - vf + 0.5 * af * af)).min(af);
+        if am < amin {
+            let h = (vf - vc + amin * amin - 0.5 * af * af) / amin;
+            Ramp {
+                s: -1.0,
+                t: [-amin, h.max(0.0), af - amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [-am, 0.0, af - am],
+            }
+        }
+    }
+}
+
+/// Up to seven normalized segments (duration, jerk), J = 1.
+#[derive(Clone, Copy, Debug)]
+struct Shape {
+    t: [f64; 7],
+    j: [f64; 7],
+    /// The acceleration each zero-jerk segment holds (exactly: over a long cruise, the
+    /// rounding a ramp leaves in the acceleration would integrate into the displacement).
+    level: [f64; 7],
+    first_up: bool,
+    second_up: bool,
+}
+
+impl Shape {
+    /// End position reached from (0, v0, a0).
+    fn travel(&self, v0: f64, a0: f64) -> f64 {
+        let (mut p, mut v, mut a) = (0.0, v0, a0);
+        for ((&t, &j), &level) in self.t.iter().zip(self.j.iter()).zip(self.level.iter()) {
+            if j == 0.0 && t > 0.0 {
+                a = level;
+            }
+            (p, v, a) = crate::profile::integrate(p, v, a, j, t);
+        }
+        p
+    }
+}
+
+/// The cruise family at cruise velocity `vc`: `None` where the ramps alone outlast the
+/// duration.
+fn cruise(f: &Frame, vc: f64) -> Option<Shape> {
+    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
+    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
+    let t4 = f.t - r1.duration() - r2.duration();
+    if !(t4 >= 0.0) {
+        return None;
+    }
+    Some(Shape {
+        t: [r1.t[0], r1.t[1], r1.t[2], t4, r2.t[0], r2.t[1], r2.t[2]],
+        j: [r1.s, 0.0, -r1.s, 0.0, r2.s, 0.0, -r2.s],
+        level: [0.0, r1.level(f), 0.0, 0.0, 0.0, r2.level(f), 0.0],
+        first_up: r1.s > 0.0,
+        second_up: r2.s > 0.0,
+    })
+}
+
+/// Variants of the dip family: which peaks are held at the acceleration limit, and for the
+/// unheld pair which of the two peaks is the larger.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Dip {
+    /// No hold; the first peak is the larger.
+    FirstHigh,
+    /// No hold; the second peak is the larger.
+    SecondHigh,
+    /// The first peak held at the limit.
+    Acc0,
+    /// The second peak held at the limit.
+    Acc1,
+    /// Both peaks held (the variable is the first hold; the trough is fixed).
+    Acc0Acc1,
+}
+
+/// The dip family (+1, hold, −1, +1, hold, −1) at variable `x` (the trough, or the first
+/// hold for [`Dip::Acc0Acc1`]); `None` where it is not realizable (a negative segment, a
+/// peak beyond the limit).
+fn dip(f: &Frame, variant: Dip, x: f64) -> Option<Shape> {
+    let (a0, af, big_a, tt) = (f.a0, f.af, f.amax, f.t);
+    let dv = f.vf - f.v0;
+    // Duration: 2a1 + 2a3 − 2a2 − a0 − af + h1 + h3 = T.
+    // Velocity: a1² + a3² − a2² − (a0² + af²)/2 + a1·h1 + a3·h3 = Δv.
+    let ends = 0.5 * (a0 * a0 + af * af);
+    let (a1, h1, a2, a3, h3) = match variant {
+        Dip::FirstHigh | Dip::SecondHigh => {
+            let a2 = x;
+            let sum = 0.5 * (tt + a0 + af) + a2;
+            let squares = dv + ends + a2 * a2;
+            let r = 2.0 * squares - sum * sum;
+            if r < 0.0 {
+                return None;
+            }
+            let r = sqrt_pos(r);
+            let (hi, lo) = (0.5 * (sum + r), 0.5 * (sum - r));
+            if variant == Dip::FirstHigh {
+                (hi, 0.0, a2, lo, 0.0)
+            } else {
+                (lo, 0.0, a2, hi, 0.0)
+            }
+        }
+        Dip::Acc0 | Dip::Acc1 => {
+            let a2 = x;
+            // The free peak p solves p² − 2A·p + C = 0, p ≤ A.
+            let c = big_a * big_a - ends + big_a * (tt - 2.0 * big_a + 2.0 * a2 + a0 + af)
+                - a2 * a2
+                - dv;
+            let q = big_a * big_a - c;
+            if q < 0.0 {
+                return None;
+            }
+            let p = big_a - sqrt_pos(q);
+            let h = tt - 2.0 * big_a + 2.0 * a2 - 2.0 * p + a0 + af;
+            if variant == Dip::Acc0 {
+                (big_a, h, a2, p, 0.0)
+            } else {
+                (p, 0.0, a2, big_a, h)
+            }
+        }
+        Dip::Acc0Acc1 => {
+            // Trough: a2² − 2A·a2 − K = 0, a2 ≤ A; the holds share H = h1 + h3.
+            let k = 2.0 * big_a * big_a - ends + big_a * (tt - 4.0 * big_a + a0 + af) - dv;
+            let q = big_a * big_a + k;
+            if q < 0.0 {
+                return None;
+            }
+            let a2 = big_a - sqrt_pos(q);
+            let hsum = tt - 4.0 * big_a + 2.0 * a2 + a0 + af;
+            (big_a, x, a2, big_a, hsum - x)
+        }
+    };
+    let t = [a1 - a0, h1, a1 - a2, 0.0, a3 - a2, h3, a3 - af];
+    let slack = tolerance::NEGATIVE_DURATION * (1.0 + tt);
+    let lim = tolerance::LIMIT * (f.amax - f.amin);
+    if t.iter().any(|&ti| !(ti >= -slack)) || a1 > big_a + lim || a3 > big_a + lim || a2 < f.amin - lim
+    {
+        return None;
+    }
+    Some(Shape {
+        t: t.map(|ti| ti.max(0.0)),
+        j: [1.0, 0.0, -1.0, 0.0, 1.0, 0.0, -1.0],
+        level: [0.0, a1, 0.0, 0.0, 0.0, a3, 0.0],
+        first_up: true,
+        second_up: true,
+    })
+}
+
+/// Finds a root of `residual` on the sorted sample points `xs` for which `accept` (the
+/// full check of the profile) holds; see the module documentation.
+fn scan(
+    xs: &[f64],
+    residual: &impl Fn(f64) -> Option<f64>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    let mut prev: Option<(f64, Option<f64>)> = None;
+    for &x in xs {
+        let fx = residual(x);
+        if let Some((xp, fp)) = prev
+            && xp < x
+        {
+            let hit = match (fp, fx) {
+                (Some(a), Some(b)) => bracket(xp, a, x, b, residual, accept),
+                (Some(a), None) => {
+                    let (xe, fe) = edge(xp, x, residual);
+                    bracket(xp, a, xe, fe, residual, accept) || (xe > xp && accept(xe))
+                }
+                (None, Some(b)) => {
+                    let (xe, fe) = edge(x, xp, residual);
+                    bracket(xe, fe, x, b, residual, accept) || (xe < x && accept(xe))
+                }
+                (None, None) => false,
+            };
+            if hit {
+                return true;
+            }
+        }
+        prev = Some((x, fx));
+    }
+    false
+}
+
+/// The last realizable point between `good` (realizable) and `bad`, and its residual.
+fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f64) {
+    let (mut g, mut b) = (good, bad);
+    let mut fg = residual(good).unwrap_or(0.0);
+    for _ in 0..EDGE_BISECTIONS {
+        let m = 0.5 * (g + b);
+        if m == g || m == b {
+            break;
+        }
+        match residual(m) {
+            Some(fm) => {
+                g = m;
+                fg = fm;
+            }
+            None => b = m,
+        }
+    }
+    (g, fg)
+}
+
+/// Bisects a sign change of `residual` on [lo, hi] and offers the root to `accept`.
+fn bracket(
+    mut lo: f64,
+    mut flo: f64,
+    mut hi: f64,
+    fhi: f64,
+    residual: &impl Fn(f64) -> Option<f64>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    if flo == 0.0 {
+        return accept(lo);
+    }
+    if fhi == 0.0 {
+        return accept(hi);
+    }
+    if (flo < 0.0) == (fhi < 0.0) {
+        return false;
+    }
+    let mut fh = fhi;
+    for _ in 0..ROOT_BISECTIONS {
+        let m = 0.5 * (lo + hi);
+        if m == lo || m == hi {
+            break;
+        }
+        let Some(fm) = residual(m) else {
+            break;
+        };
+        if fm == 0.0 {
+            return accept(m);
+        }
+        if (fm < 0.0) == (flo < 0.0) {
+            lo = m;
+            flo = fm;
+        } else {
+            hi = m;
+            fh = fm;
+        }
+    }
+    let x = if abs(flo) <= abs(fh) { lo } else { hi };
+    accept(x)
+}
+
+/// Sorts the first `n` points in place (insertion sort: at most a few dozen points).
+fn sort(xs: &mut [f64]) {
+    for i in 1..xs.len() {
+        let mut k = i;
+        while k > 0 {
+            let (Some(&a), Some(&b)) = (xs.get(k - 1), xs.get(k)) else {
+                break;
+            };
+            if !(b < a) {
+                break;
+            }
+            xs.swap(k - 1, k);
+            k -= 1;
+        }
+    }
+}
+
+/// Most sample points of a scan.
+const MAX_POINTS: usize = 64;
+
+/// A profile of DOF problem `pr` (its state inside the limits) that lasts exactly
+/// `duration` \[s\], or `None` if neither family finds one.
+#[must_use]
+pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> {
+    if !(duration > 0.0) {
+        return None;
+    }
+    let u = pr.units();
+    let build = |f: &Frame, shape: Option<Shape>| -> Option<Profile> {
+        let sh = shape?;
+        let sgn = if f.up { 1.0 } else { -1.0 };
+        let kind = ProfileKind::from_lobes(
+            f.up == sh.first_up,
+            f.up == sh.second_up,
+            sh.t[1] > 0.0,
+            sh.t[3] > 0.0,
+            sh.t[5] > 0.0,
+        );
+        let prof = Profile::from_segments(
+            pr.p0,
+            pr.v0,
+            pr.a0,
+            sh.t.iter()
+                .zip(sh.j.iter())
+                .map(|(&t, &j)| (t * u.t, j * sgn * pr.jmax)),
+            kind,
+            &pr.bounds,
+        );
+        match prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) {
+            Some(err) if err <= 1.0 => {
+                let mut p = prof;
+                p.snap_end(pr.pf, pr.vf, pr.af);
+                Some(p)
+            }
+            _ => None,
+        }
+    };
+    let mut found: Option<Profile> = None;
+    let mut keep = |p: Option<Profile>| {
+        let ok = p.is_some();
+        if ok {
+            found = p;
+        }
+        ok
+    };
+
+    // Cruise family, in the given orientation (its ramps turn either way by themselves).
+    let f = Frame::new(pr, &u, true, duration);
+    let mut xs = [0.0; MAX_POINTS];
+    let mut n = 0;
+    {
+        let mut push = |x: f64| {
+            if let Some(slot) = xs.get_mut(n)
+                && x >= f.vmin
+                && x <= f.vmax
+            {
+                *slot = x;
+                n += 1;
+            }
+        };
+        let (v0, a0, vf, af) = (f.v0, f.a0, f.vf, f.af);
+        for x in [
+            f.vmin,
+            f.vmax,
+            0.0,
+            v0 + 0.5 * a0 * abs(a0),
+            vf - 0.5 * af * abs(af),
+            v0 - 0.5 * a0 * a0 + f.amax * f.amax,
+            v0 + 0.5 * a0 * a0 - f.amin * f.amin,
+            vf + 0.5 * af * af - f.amax * f.amax,
+            vf - 0.5 * af * af + f.amin * f.amin,
+        ] {
+            push(x);
+        }
+    }
+    let breaks = n;
+    sort(xs.get_mut(..breaks).unwrap_or(&mut []));
+    for k in 1..breaks {
+        let (Some(&lo), Some(&hi)) = (xs.get(k - 1), xs.get(k)) else {
+            break;
+        };
+        for s in 1..CRUISE_SUBDIVISIONS {
+            if let Some(slot) = xs.get_mut(n) {
+                *slot = lo + (hi - lo) * (s as f64) / (CRUISE_SUBDIVISIONS as f64);
+                n += 1;
+            }
+        }
+    }
+    let pts = xs.get_mut(..n).unwrap_or(&mut []);
+    sort(pts);
+    let residual = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+    if scan(pts, &residual, &mut |vc| keep(build(&f, cruise(&f, vc)))) {
+        return found;
+    }
+
+    // Dip family, both orientations.
+    for up in [true, false] {
+        let f = Frame::new(pr, &u, up, duration);
+        let mut xs = [0.0; DIP_SAMPLES + 1];
+        for (k, x) in xs.iter_mut().enumerate() {
+            *x = f.amin + (f.amax - f.amin) * (k as f64) / (DIP_SAMPLES as f64);
+        }
+        for variant in [Dip::FirstHigh, Dip::SecondHigh, Dip::Acc0, Dip::Acc1] {
+            let residual = |x: f64| dip(&f, variant, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+            if scan(&xs, &residual, &mut |x| keep(build(&f, dip(&f, variant, x)))) {
+                return found;
+            }
+        }
+        // Both peaks held: the variable is the first hold, over [0, h1 + h3].
+        if let Some(sh) = dip(&f, Dip::Acc0Acc1, 0.0) {
+            let hsum = sh.t[5];
+            let mut hs = [0.0; DIP_SAMPLES + 1];
+            for (k, x) in hs.iter_mut().enumerate() {
+                *x = hsum * (k as f64) / (DIP_SAMPLES as f64);
+            }
+            let residual =
+                |x: f64| dip(&f, Dip::Acc0Acc1, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+            if scan(&hs, &residual, &mut |x| keep(build(&f, dip(&f, Dip::Acc0Acc1, x)))) {
+                return found;
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::Bounds;
+
+    #[test]
+    fn dbg_case() {
+        let pr = DofProblem {
+            p0: 0.0,
+            v0: 0.1,
+            a0: 0.0,
+            pf: 0.0,
+            vf: 0.0,
+            af: 0.0,
+            bounds: Bounds { vmax: 0.1, vmin: -0.1, amax: 0.1, amin: -0.1 },
+            jmax: 0.1,
+        };
+        for t in [12835833843384.342, 1e6, 1e9, 1e11] {
+            let u = pr.units();
+            let f = Frame::new(&pr, &u, true, t);
+            let r = fixed_duration(&pr, t);
+            std::println!("t {t}: {:?}", r.map(|p| p.duration()));
+            let res = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+            let _ = scan(&[0.0, 0.025], &res, &mut |x| { let sh = cruise(&f, x).unwrap(); let prof = Profile::from_segments(pr.p0, pr.v0, pr.a0, sh.t.iter().zip(sh.j.iter()).map(|(&t, &j)| (t * u.t, j * pr.jmax)), ProfileKind::Idle, &pr.bounds); std::println!("root {x} {:?} err {:?} end {:?}", res(x), prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds), prof.end_state()); false });
+        }
+    }
+}
