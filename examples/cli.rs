@@ -18,19 +18,22 @@
 //!  "target_position":[..], "target_velocity":[..], "target_acceleration":[..],
 //!  "max_velocity":[..], "max_acceleration":[..], "max_jerk":[..],
 //!  "min_velocity":[..]?, "min_acceleration":[..]?, "synchronization":"time"|"phase"|"none"?,
-//!  "cycle_time":s?, "minimum_duration":s?, "enabled":[bool..]?}
+//!  "discretization":"continuous"|"discrete"?, "cycle_time":s?, "minimum_duration":s?,
+//!  "enabled":[bool..]?}
 //! ```
 //!
 //! Output:
 //!
 //! ```text
 //! {"status":"working"|"finished"|"error", "error":"..."?, "duration":s, "dof_durations":[..],
+//!  "min_durations":[..], "limiting_dof":i|null, "phase_synchronized":bool,
 //!  "profiles":[{"intermediate":[names], "main":"name"}, ..],
 //!  "new_position":[..], "new_velocity":[..], "new_acceleration":[..], "new_jerk":[..],
 //!  "samples":{"t":[..], "position":[[..]..], "velocity":.., "acceleration":.., "jerk":..}?,
 //!  "calc_ns":ns?}
 //! ```
 //!
+//! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`.
 //! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
 //! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory.
 //! `--sample K` adds K+1 samples of [`otg::Trajectory::at_time`] evenly spaced from 0 to the
@@ -47,7 +50,7 @@ use std::io::{self, BufRead, BufReader, BufWriter, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use otg::{Input, Otg, Status, Synchronization, Trajectory};
+use otg::{DurationDiscretization, Input, Otg, Status, Synchronization, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Control cycle when the input gives none, in seconds.
@@ -76,6 +79,7 @@ struct Request {
     min_velocity: Option<Vec<f64>>,
     min_acceleration: Option<Vec<f64>>,
     synchronization: Option<String>,
+    discretization: Option<String>,
     cycle_time: Option<f64>,
     minimum_duration: Option<f64>,
     enabled: Option<Vec<bool>>,
@@ -107,6 +111,9 @@ struct Response {
     status: &'static str,
     duration: f64,
     dof_durations: Vec<f64>,
+    min_durations: Vec<f64>,
+    limiting_dof: Option<usize>,
+    phase_synchronized: bool,
     profiles: Vec<ProfileOut>,
     new_position: Vec<f64>,
     new_velocity: Vec<f64>,
@@ -164,16 +171,26 @@ fn parse_args() -> Result<Options, String> {
     Ok(opts)
 }
 
-/// The one place that maps the input's `synchronization` onto the library's. An absent
-/// field means [`Synchronization::None`] for now (the only mode the library has).
+/// The one place that maps the input's `synchronization` onto the library's (absent:
+/// the library's default, time synchronization).
 fn synchronization(name: Option<&str>) -> Result<Synchronization, String> {
     match name {
-        None | Some("none") => Ok(Synchronization::None),
-        Some(mode @ ("time" | "phase")) => {
-            Err(format!("synchronization \"{mode}\" is not supported yet"))
-        }
+        None | Some("time") => Ok(Synchronization::Time),
+        Some("phase") => Ok(Synchronization::Phase),
+        Some("none") => Ok(Synchronization::None),
         Some(other) => Err(format!(
             "unknown synchronization {other:?} (expected \"time\", \"phase\" or \"none\")"
+        )),
+    }
+}
+
+/// The input's `discretization` (absent: continuous).
+fn discretization(name: Option<&str>) -> Result<DurationDiscretization, String> {
+    match name {
+        None | Some("continuous") => Ok(DurationDiscretization::Continuous),
+        Some("discrete") => Ok(DurationDiscretization::Discrete),
+        Some(other) => Err(format!(
+            "unknown discretization {other:?} (expected \"continuous\" or \"discrete\")"
         )),
     }
 }
@@ -183,7 +200,7 @@ fn array<const N: usize>(field: &str, v: &[f64]) -> Result<[f64; N], String> {
         .map_err(|_| format!("{field} has length {}, expected dofs = {N}", v.len()))
 }
 
-/// The library input for `N` DOFs, with the options the library does not have yet refused.
+/// The library input for `N` DOFs.
 fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
     let mut inp = Input::<N>::new(
         array("max_velocity", &r.max_velocity)?,
@@ -207,19 +224,15 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
         .map(|v| array("min_acceleration", v))
         .transpose()?;
     if let Some(enabled) = &r.enabled {
-        if enabled.len() != N {
-            return Err(format!(
+        inp.enabled = enabled.as_slice().try_into().map_err(|_| {
+            format!(
                 "enabled has length {}, expected dofs = {N}",
                 enabled.len()
-            ));
-        }
-        if let Some(i) = enabled.iter().position(|e| !e) {
-            return Err(format!("enabled = false (dof {i}) is not supported yet"));
-        }
+            )
+        })?;
     }
-    if r.minimum_duration.is_some() {
-        return Err("minimum_duration is not supported yet".to_string());
-    }
+    inp.minimum_duration = r.minimum_duration;
+    inp.duration_discretization = discretization(r.discretization.as_deref())?;
     inp.synchronization = synchronization(r.synchronization.as_deref())?;
     Ok(inp)
 }
@@ -284,6 +297,9 @@ fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
         },
         duration: traj.duration(),
         dof_durations: traj.profiles().iter().map(|p| p.duration()).collect(),
+        min_durations: traj.min_durations().to_vec(),
+        limiting_dof: traj.limiting_dof(),
+        phase_synchronized: traj.phase_synchronized(),
         profiles: traj
             .profiles()
             .iter()

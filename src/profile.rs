@@ -460,7 +460,7 @@ impl Profile {
         let floor = (tolerance::POSITION_FLOOR * pabs)
             .min(tolerance::FLOOR_SHARE * travel / tolerance::END_POSITION)
             .max(tolerance::POSITION_ULPS * f64::EPSILON * pabs / tolerance::END_POSITION)
-            .max(tolerance::POSITION_ULPS * f64::EPSILON * drift / tolerance::END_POSITION);
+            .max(tolerance::DRIFT_ULPS * f64::EPSILON * drift / tolerance::END_POSITION);
         let pscale = travel + floor;
         if !in_v(e.velocity) {
             return None;

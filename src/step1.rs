@@ -661,6 +661,19 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
     let _ = best.offer(o.up, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
 }
 
+/// The shortest loop that leaves a state lying exactly on a moving target and returns to
+/// it (asked for by synchronization: a later arrival). There the resultant of `none`
+/// vanishes identically (displacement 0, equal velocities and accelerations), so it is
+/// solved directly: the velocity equation gives the trough a2 = −a1, and the
+/// displacement 2a1³ + (4v0 − 2a0²)·a1 = 0 gives a1² = a0² − 2v0.
+fn loop_back(o: &Oriented, best: &mut Best<'_>) {
+    let sq = o.a0 * o.a0 - 2.0 * o.v0;
+    if sq > 0.0 {
+        let a1 = sqrt_pos(sq);
+        let _ = best.offer(o.up, [a1 - o.a0, 0.0, a1, 0.0, a1, 0.0, a1 + o.a0]);
+    }
+}
+
 /// The time-optimal profile of one DOF whose state is inside the limits, or `None` if no
 /// candidate passed the checks (a numerical failure).
 #[must_use]
@@ -716,6 +729,9 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
         }
     }
     for o in &orient {
+        if at_target {
+            loop_back(o, &mut best);
+        }
         corners(o, &mut best);
         acc0_acc1(o, &mut best);
         acc0(o, &mut best);

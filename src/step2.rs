@@ -223,65 +223,61 @@ fn cruise(f: &Frame, vc: f64) -> Option<Shape> {
     })
 }
 
-/// Variants of the dip family: which peaks are held at the acceleration limit, and for the
-/// unheld pair which of the two peaks is the larger.
+/// Variants of the dip family, by which peaks are held at the acceleration limit, each
+/// with the variable that starts at a corner of the family (a zero-length first or last
+/// ramp, or a zero hold), so that the scan starts on the family's edge.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Dip {
-    /// No hold; the first peak is the larger.
-    FirstHigh,
-    /// No hold; the second peak is the larger.
-    SecondHigh,
-    /// The first peak held at the limit.
+    /// No hold; the variable is the first peak a1 ∈ [a0, A].
+    FirstPeak,
+    /// No hold; the variable is the second peak a3 ∈ [af, A].
+    SecondPeak,
+    /// The first peak held at the limit A; the variable is the hold h1 ≥ 0.
     Acc0,
-    /// The second peak held at the limit.
+    /// The second peak held at the limit; the variable is the hold h3 ≥ 0.
     Acc1,
-    /// Both peaks held (the variable is the first hold; the trough is fixed).
+    /// Both peaks held; the variable is the first hold (the trough is fixed).
     Acc0Acc1,
 }
 
-/// The dip family (+1, hold, −1, +1, hold, −1) at variable `x` (the trough, or the first
-/// hold for [`Dip::Acc0Acc1`]); `None` where it is not realizable (a negative segment, a
-/// peak beyond the limit).
+/// The dip family (+1, hold, −1, +1, hold, −1) at variable `x`; `None` where it is not
+/// realizable (a negative segment, a peak beyond the limit).
+///
+/// Duration and velocity change, with peaks a1, a3, trough a2 and holds h1, h3:
+/// 2a1 + 2a3 − 2a2 − a0 − af + h1 + h3 = T and
+/// a1² + a3² − a2² − (a0² + af²)/2 + a1·h1 + a3·h3 = Δv. Given one peak p and its hold,
+/// the other peak q and the trough follow from q − a2 = m (duration) and
+/// q² − a2² = n (velocity): q + a2 = n/m.
 fn dip(f: &Frame, variant: Dip, x: f64) -> Option<Shape> {
     let (a0, af, big_a, tt) = (f.a0, f.af, f.amax, f.t);
     let dv = f.vf - f.v0;
-    // Duration: 2a1 + 2a3 − 2a2 − a0 − af + h1 + h3 = T.
-    // Velocity: a1² + a3² − a2² − (a0² + af²)/2 + a1·h1 + a3·h3 = Δv.
     let ends = 0.5 * (a0 * a0 + af * af);
-    let (a1, h1, a2, a3, h3) = match variant {
-        Dip::FirstHigh | Dip::SecondHigh => {
-            let a2 = x;
-            let sum = 0.5 * (tt + a0 + af) + a2;
-            let squares = dv + ends + a2 * a2;
-            let r = 2.0 * squares - sum * sum;
-            if r < 0.0 {
-                return None;
-            }
-            let r = sqrt_pos(r);
-            let (hi, lo) = (0.5 * (sum + r), 0.5 * (sum - r));
-            if variant == Dip::FirstHigh {
-                (hi, 0.0, a2, lo, 0.0)
-            } else {
-                (lo, 0.0, a2, hi, 0.0)
-            }
+    // The other peak and the trough from the given peak p held for h.
+    let pair = |p: f64, h: f64| -> Option<(f64, f64)> {
+        let m = 0.5 * (tt - h + a0 + af) - p;
+        if !(m > 0.0) {
+            return None;
         }
-        Dip::Acc0 | Dip::Acc1 => {
-            let a2 = x;
-            // The free peak p solves p² − 2A·p + C = 0, p ≤ A.
-            let c = big_a * big_a - ends + big_a * (tt - 2.0 * big_a + 2.0 * a2 + a0 + af)
-                - a2 * a2
-                - dv;
-            let q = big_a * big_a - c;
-            if q < 0.0 {
-                return None;
-            }
-            let p = big_a - sqrt_pos(q);
-            let h = tt - 2.0 * big_a + 2.0 * a2 - 2.0 * p + a0 + af;
-            if variant == Dip::Acc0 {
-                (big_a, h, a2, p, 0.0)
-            } else {
-                (p, 0.0, a2, big_a, h)
-            }
+        let n = dv + ends - p * p - p * h;
+        let s = n / m;
+        Some((0.5 * (s + m), 0.5 * (s - m)))
+    };
+    let (a1, h1, a2, a3, h3) = match variant {
+        Dip::FirstPeak => {
+            let (a3, a2) = pair(x, 0.0)?;
+            (x, 0.0, a2, a3, 0.0)
+        }
+        Dip::SecondPeak => {
+            let (a1, a2) = pair(x, 0.0)?;
+            (a1, 0.0, a2, x, 0.0)
+        }
+        Dip::Acc0 => {
+            let (a3, a2) = pair(big_a, x)?;
+            (big_a, x, a2, a3, 0.0)
+        }
+        Dip::Acc1 => {
+            let (a1, a2) = pair(big_a, x)?;
+            (a1, 0.0, a2, big_a, x)
         }
         Dip::Acc0Acc1 => {
             // Trough: a2² − 2A·a2 − K = 0, a2 ≤ A; the holds share H = h1 + h3.
@@ -309,6 +305,90 @@ fn dip(f: &Frame, variant: Dip, x: f64) -> Option<Shape> {
         first_up: true,
         second_up: true,
     })
+}
+
+/// The real roots of c2·x² + c1·x + c0 (a degree drop handled).
+fn quadratic(c2: f64, c1: f64, c0: f64) -> [Option<f64>; 2] {
+    if c2 == 0.0 {
+        return [if c1 == 0.0 { None } else { Some(-c0 / c1) }, None];
+    }
+    let disc = c1 * c1 - 4.0 * c2 * c0;
+    if disc < 0.0 {
+        return [None, None];
+    }
+    // The stable pair: q = −(c1 + sign(c1)·√disc)/2, roots q/c2 and c0/q.
+    let r = sqrt_pos(disc);
+    let q = -0.5 * (c1 + if c1 < 0.0 { -r } else { r });
+    let x1 = q / c2;
+    let x2 = if q == 0.0 { x1 } else { c0 / q };
+    [Some(x1), Some(x2)]
+}
+
+/// Most corners of one dip variant.
+const MAX_CORNERS: usize = 12;
+
+/// The corners of a dip variant's domain: the values of its variable at which a segment
+/// length or a peak reaches its bound (a ramp of zero length, a peak at the limit, the
+/// trough at the minimum). The domain is an interval between such corners; near an
+/// extremal duration it can be far narrower than any fixed sampling, so the scan samples
+/// the corners themselves. With the given peak p, hold h and m = m0 + m1·x,
+/// n = n0 + n1·x + n2·x² (see [`dip`]), the other peak q = (n/m + m)/2 and the trough
+/// a2 = (n/m − m)/2 meet a level c where n − 2c·m ± m² = 0.
+fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
+    let (a0, af, big_a) = (f.a0, f.af, f.amax);
+    let dv = f.vf - f.v0;
+    let ends = 0.5 * (a0 * a0 + af * af);
+    let half = 0.5 * (f.t + a0 + af);
+    // (m0, m1, n0, n1, n2, bound of the other peak at its own ramp's end)
+    let (m0, m1, n0, n1, n2, other_end) = match variant {
+        Dip::FirstPeak => (half, -1.0, dv + ends, 0.0, -1.0, af),
+        Dip::SecondPeak => (half, -1.0, dv + ends, 0.0, -1.0, a0),
+        Dip::Acc0 => (half - big_a, -0.5, dv + ends - big_a * big_a, -big_a, 0.0, af),
+        Dip::Acc1 => (half - big_a, -0.5, dv + ends - big_a * big_a, -big_a, 0.0, a0),
+        Dip::Acc0Acc1 => return 0,
+    };
+    let mut k = 0;
+    let mut push = |x: Option<f64>| {
+        if let Some(x) = x
+            && x.is_finite()
+            && let Some(slot) = out.get_mut(k)
+        {
+            *slot = x;
+            k += 1;
+        }
+    };
+    // The other peak at a level c: n − 2c·m + m² = 0.
+    for c in [other_end, big_a] {
+        for x in quadratic(
+            n2 + m1 * m1,
+            n1 - 2.0 * c * m1 + 2.0 * m0 * m1,
+            n0 - 2.0 * c * m0 + m0 * m0,
+        ) {
+            push(x);
+        }
+    }
+    // The trough at the minimum: n − 2c·m − m² = 0.
+    let c = f.amin;
+    for x in quadratic(
+        n2 - m1 * m1,
+        n1 - 2.0 * c * m1 - 2.0 * m0 * m1,
+        n0 - 2.0 * c * m0 - m0 * m0,
+    ) {
+        push(x);
+    }
+    // The trough at the given peak (FirstPeak, SecondPeak: p = x): n − 2x·m − m² = 0.
+    if matches!(variant, Dip::FirstPeak | Dip::SecondPeak) {
+        for x in quadratic(
+            n2 - 2.0 * m1 - m1 * m1,
+            n1 - 2.0 * m0 - 2.0 * m0 * m1,
+            n0 - m0 * m0,
+        ) {
+            push(x);
+        }
+    }
+    // The other peak meeting the trough: m = 0.
+    push(Some(-m0 / m1));
+    k
 }
 
 /// Finds a root of `residual` on the sorted sample points `xs` for which `accept` (the
@@ -424,6 +504,42 @@ fn sort(xs: &mut [f64]) {
     }
 }
 
+/// Sample points of a dip scan: uniform, geometric toward the lower end, and the corners.
+const DIP_POINTS: usize = 2 * DIP_SAMPLES + 1 + 3 * MAX_CORNERS;
+
+/// Relative nudge (of the interval's width) of the points placed on both sides of each
+/// corner, so that a domain narrower than the sampling still gets a point inside.
+const CORNER_NUDGE: f64 = 1e-9;
+
+/// Sample points over [lo, hi]: uniform, plus geometric toward `lo` (from 1e-12 of the
+/// width), plus each corner inside and its two nudged neighbours, sorted. Unused slots
+/// repeat `hi` (the scan skips repeated points).
+fn spread(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) {
+    let w = hi - lo;
+    xs.fill(hi);
+    let (uniform, rest) = xs.split_at_mut(DIP_SAMPLES + 1);
+    for (k, x) in uniform.iter_mut().enumerate() {
+        *x = lo + w * (k as f64) / (DIP_SAMPLES as f64);
+    }
+    let (geometric, near) = rest.split_at_mut(DIP_SAMPLES);
+    for (k, x) in geometric.iter_mut().enumerate() {
+        let e = -12.0 * (1.0 - (k as f64) / (DIP_SAMPLES as f64));
+        *x = lo + w * libm::pow(10.0, e);
+    }
+    let mut slots = near.iter_mut();
+    for &c in corners {
+        if !(c > lo && c < hi) {
+            continue;
+        }
+        for x in [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w] {
+            if let Some(slot) = slots.next() {
+                *slot = x.clamp(lo, hi);
+            }
+        }
+    }
+    sort(xs);
+}
+
 /// Most sample points of a scan.
 const MAX_POINTS: usize = 64;
 
@@ -525,26 +641,28 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     // Dip family, both orientations.
     for up in [true, false] {
         let f = Frame::new(pr, &u, up, duration);
-        let mut xs = [0.0; DIP_SAMPLES + 1];
-        for (k, x) in xs.iter_mut().enumerate() {
-            *x = f.amin + (f.amax - f.amin) * (k as f64) / (DIP_SAMPLES as f64);
-        }
-        for variant in [Dip::FirstHigh, Dip::SecondHigh, Dip::Acc0, Dip::Acc1] {
+        // Peaks from their lower end (the corner of a zero-length ramp) to the limit, denser
+        // near the corner; holds from zero, geometrically up to the whole duration.
+        let mut peaks = [0.0; DIP_POINTS];
+        let mut holds = [0.0; DIP_POINTS];
+        for variant in [Dip::FirstPeak, Dip::SecondPeak, Dip::Acc0, Dip::Acc1, Dip::Acc0Acc1] {
+            let (lo, hi, xs) = match variant {
+                Dip::FirstPeak => (f.a0, f.amax, &mut peaks),
+                Dip::SecondPeak => (f.af, f.amax, &mut peaks),
+                Dip::Acc0 | Dip::Acc1 => (0.0, f.t, &mut holds),
+                Dip::Acc0Acc1 => match dip(&f, Dip::Acc0Acc1, 0.0) {
+                    Some(sh) => (0.0, sh.t[5], &mut holds),
+                    None => continue,
+                },
+            };
+            if !(hi > lo) {
+                continue;
+            }
+            let mut corners = [0.0; MAX_CORNERS];
+            let nc = dip_corners(&f, variant, &mut corners);
+            spread(lo, hi, corners.get(..nc).unwrap_or(&[]), xs);
             let residual = |x: f64| dip(&f, variant, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
-            if scan(&xs, &residual, &mut |x| keep(build(&f, dip(&f, variant, x)))) {
-                return found;
-            }
-        }
-        // Both peaks held: the variable is the first hold, over [0, h1 + h3].
-        if let Some(sh) = dip(&f, Dip::Acc0Acc1, 0.0) {
-            let hsum = sh.t[5];
-            let mut hs = [0.0; DIP_SAMPLES + 1];
-            for (k, x) in hs.iter_mut().enumerate() {
-                *x = hsum * (k as f64) / (DIP_SAMPLES as f64);
-            }
-            let residual =
-                |x: f64| dip(&f, Dip::Acc0Acc1, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
-            if scan(&hs, &residual, &mut |x| keep(build(&f, dip(&f, Dip::Acc0Acc1, x)))) {
+            if scan(xs, &residual, &mut |x| keep(build(&f, dip(&f, variant, x)))) {
                 return found;
             }
         }
@@ -561,21 +679,21 @@ mod tests {
     fn dbg_case() {
         let pr = DofProblem {
             p0: 0.0,
-            v0: 0.1,
-            a0: 0.0,
+            v0: 0.0,
+            a0: 0.51644553498207,
             pf: 0.0,
             vf: 0.0,
-            af: 0.0,
-            bounds: Bounds { vmax: 0.1, vmin: -0.1, amax: 0.1, amin: -0.1 },
-            jmax: 0.1,
+            af: 0.51644553498207,
+            bounds: Bounds { vmax: 1.0, vmin: -1.0, amax: 10.0, amin: -10.0 },
+            jmax: 0.14455006631488898,
         };
-        for t in [12835833843384.342, 1e6, 1e9, 1e11] {
-            let u = pr.units();
-            let f = Frame::new(&pr, &u, true, t);
+        let mut ext = crate::step1::Extremals::new();
+        let m = crate::step1::min_time_all(&pr, &mut ext);
+        std::println!("min {:?}", m.map(|p| p.duration()));
+        for p in ext.profiles() { std::println!("  ext {} {:?}", p.duration(), p.kind()); }
+        for t in [16.357865322536306f64, 20.0, 30.0] {
             let r = fixed_duration(&pr, t);
             std::println!("t {t}: {:?}", r.map(|p| p.duration()));
-            let res = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
-            let _ = scan(&[0.0, 0.025], &res, &mut |x| { let sh = cruise(&f, x).unwrap(); let prof = Profile::from_segments(pr.p0, pr.v0, pr.a0, sh.t.iter().zip(sh.j.iter()).map(|(&t, &j)| (t * u.t, j * pr.jmax)), ProfileKind::Idle, &pr.bounds); std::println!("root {x} {:?} err {:?} end {:?}", res(x), prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds), prof.end_state()); false });
         }
     }
 }

@@ -137,8 +137,18 @@ impl Plan {
         {
             return Ok(self.compose(p));
         }
-        step2::fixed_duration(&self.inner, t - self.t_brake)
-            .map(|p| self.compose(&p))
+        if let Some(p) = step2::fixed_duration(&self.inner, t - self.t_brake) {
+            return Ok(self.compose(&p));
+        }
+        // Just above an extremal duration the step-2 equation has a near-double root that
+        // rounding can lift off zero; the extremal profile itself ends within
+        // [`tolerance::NEAR_DURATION`] of `t`.
+        self.extremals
+            .profiles()
+            .iter()
+            .map(|p| self.compose(p))
+            .chain(core::iter::once(self.min))
+            .find(|p| p.duration() <= t && t - p.duration() <= tolerance::NEAR_DURATION * t)
             .ok_or(Error::NoProfile { dof })
     }
 }
@@ -151,8 +161,12 @@ fn same(a: f64, b: f64) -> bool {
 /// Rounds `t` up to whole cycles of `dt` (a duration within rounding of a whole number of
 /// cycles stays there).
 fn whole_cycles(t: f64, dt: f64) -> f64 {
-    let n = libm::ceil(t / dt * (1.0 - tolerance::SAME_DURATION));
-    n.max(0.0) * dt
+    let n = libm::ceil(t / dt).max(0.0);
+    if n >= 1.0 && same((n - 1.0) * dt, t) {
+        (n - 1.0) * dt
+    } else {
+        n * dt
+    }
 }
 
 /// Validates the input and calculates the trajectory of all DOFs.
@@ -292,7 +306,14 @@ fn phase<const N: usize>(
         .fold((0, 0.0), |(k, m), (i, &x)| if abs(x) > m { (i, abs(x)) } else { (k, m) });
     let lead_ref = lead_vec.get(kmax).copied().unwrap_or(0.0);
     if !(abs(lead_ref) > 0.0) {
-        return None;
+        // The slowest DOF does not move at all, so none does: trivially on the line.
+        let mut out = *base;
+        for (prof, plan) in out.iter_mut().zip(plans.iter()) {
+            if let Some(plan) = plan {
+                *prof = plan.min;
+            }
+        }
+        return Some(out);
     }
     let mut out = *base;
     for (prof, plan) in out.iter_mut().zip(plans.iter()) {
@@ -302,8 +323,16 @@ fn phase<const N: usize>(
         let p = &plan.problem;
         let vec = [p.pf - p.p0, p.v0, p.a0, p.vf, p.af];
         let lambda = vec.get(kmax).copied().unwrap_or(0.0) / lead_ref;
-        let collinear = vec.iter().zip(lead_vec.iter()).all(|(&x, &y)| {
-            abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y))
+        // The displacement carries the rounding of the positions it is the difference of.
+        let rounding = [
+            4.0 * f64::EPSILON * (abs(p.p0) + abs(p.pf) + abs(lambda) * (abs(l.p0) + abs(l.pf))),
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ];
+        let collinear = vec.iter().zip(lead_vec.iter()).zip(rounding).all(|((&x, &y), r)| {
+            abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
         });
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
             return None;
@@ -329,4 +358,32 @@ fn phase<const N: usize>(
         }
     }
     Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::Bounds;
+
+    #[test]
+    fn dbg_case() {
+        let pr = DofProblem {
+            p0: -0.23440401529346808,
+            v0: 7.50581672477251,
+            a0: 0.05134271856735641,
+            pf: 0.0,
+            vf: -7.4949679661331565,
+            af: 0.14738932939236618,
+            bounds: Bounds { vmax: 7.505829773342522, vmin: -7.505829773342522, amax: 0.256713592836782, amin: -0.256713592836782 },
+            jmax: 1.0,
+        };
+        let plan = Plan::new(&pr, true).unwrap();
+        std::println!("tb {} min {} inner {:?}", plan.t_brake, plan.min.duration(), plan.inner);
+        for p in plan.extremals.profiles() { std::println!("  ext {} {:?}", p.duration() + plan.t_brake, p.kind()); }
+        let t0 = plan.min.duration();
+        for k in 0..20 {
+            let t = if k == 0 { whole_cycles(t0, 0.0010764757210737599) } else { t0 + 1e-3 * libm::pow(10.0, -(k as f64) * 0.5) };
+            std::println!("t {t}: {:?} blocked {:?}", step2::fixed_duration(&plan.inner, t - plan.t_brake).map(|p| p.duration()), plan.blocked_until(t));
+        }
+    }
 }

@@ -30,13 +30,15 @@ pub(crate) const FLOOR_SHARE: f64 = 1e-4;
 /// Whatever the travel, an end position this many ulp of |p| off the target is accepted:
 /// the integration of a few segments rounds that much, and no profile can do better. The
 /// stop 8e-16 short of its target at p = 0.049 of the case above is 120 ulp off.
-///
-/// The same count of ulp is allowed of the *drift*: the sum over segments of the segment's
-/// duration times the largest |v| before it. A velocity is exact only to an ulp of the
-/// velocities that produced it, and that error grows linearly over the segment: a DOF
-/// synchronized to a 1e9 s motion brakes from 0.1 and creeps back at 1e-10, and the ulp
-/// of 0.1 it carries into the creep is 1e-9 at the end, 10 % of the distance.
 pub(crate) const POSITION_ULPS: f64 = 8.0;
+
+/// Ulp of the *drift* accepted as end-position error: the drift is the sum over segments of
+/// the segment's duration times the largest |v| before it. A velocity is exact only to a
+/// few ulp of the velocities that produced it, and that error grows linearly over the
+/// segment: a DOF synchronized to a 6.7e9 s motion brakes from 0.05 and creeps back at
+/// 5e-11, and the rounding it carries into the creep puts the end 7.5e-7 off (13 ulp of
+/// the drift), a fifth of the distance. 64 ulp of 1 m/s over 1000 s is 1.4e-11 m.
+pub(crate) const DRIFT_ULPS: f64 = 64.0;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Polished candidates land at
@@ -111,6 +113,13 @@ pub(crate) const DOUBLE_ROOT: f64 = 1e-7;
 /// this of its ends. 1e-12 is a few thousand ulp: above the rounding of summed segment
 /// durations, far below the 1e-9 to which durations are compared with the oracle.
 pub(crate) const SAME_DURATION: f64 = 1e-12;
+
+/// When step 2 finds no profile of a duration this close above (relative) one of the
+/// DOF's extremal durations, the extremal profile is used and the DOF arrives that much
+/// early. There the step-2 equation has a near-double root that rounding can lift off zero
+/// (seen: a 5.2e10 s motion rounded up to whole cycles of 0.05 s, 1e-12 longer). 1e-9 is
+/// the precision to which durations are promised.
+pub(crate) const NEAR_DURATION: f64 = 1e-9;
 
 /// Relative mismatch within which a DOF's boundary vector (displacement, velocities and
 /// accelerations) counts as a multiple of the leading DOF's for phase synchronization.

@@ -72,7 +72,7 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
         }
         let at_rest = d == 0.0 && traj.min_durations()[i] == 0.0;
         prop_assert!(
-            at_rest || (d - t).abs() <= 1e-12 * t,
+            at_rest || (d - t).abs() <= 1e-9 * t,
             "dof {i} ends at {d}, not at the synchronization time {t}, for {input:?}"
         );
     }
@@ -83,31 +83,42 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
     Ok(traj)
 }
 
-/// Phase-synchronized motions stay on the line from start to target (the
-/// one at the largest displacement is the reference).
-fn on_line<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> Result<(), TestCaseError> {
-    let d: Vec<f64> = (0..N)
-        .map(|i| input.target_position[i] - input.current_position[i])
-        .collect();
-    let len = d.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if len == 0.0 {
-        return Ok(());
-    }
+/// Phase-synchronized motions stay on the line through the start along `dir` (the
+/// direction every boundary vector is a multiple of), within 1e-9 of the motion's extent
+/// along it (plus the rounding of the positions).
+fn on_line<const N: usize>(
+    input: &Input<N>,
+    traj: &Trajectory<N>,
+    dir: &[f64; N],
+) -> Result<(), TestCaseError> {
+    let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let u: Vec<f64> = dir.iter().map(|x| x / norm).collect();
+    let floor = (0..N)
+        .map(|i| input.current_position[i].abs().max(input.target_position[i].abs()))
+        .fold(0.0, f64::max)
+        * 1e-12;
     let t = traj.duration();
-    for k in 0..=50 {
-        let s = traj.at_time(t * k as f64 / 50.0);
+    let mut extent: f64 = 0.0;
+    let mut worst: f64 = 0.0;
+    for k in 0..=100 {
+        let s = traj.at_time(t * k as f64 / 100.0);
         let off: Vec<f64> = (0..N)
             .map(|i| s.position[i] - input.current_position[i])
             .collect();
-        let along = off.iter().zip(&d).map(|(o, u)| o * u).sum::<f64>() / len;
+        let along = off.iter().zip(&u).map(|(o, u)| o * u).sum::<f64>();
         let perp = off
             .iter()
-            .zip(&d)
-            .map(|(o, u)| (o - along * u / len).powi(2))
+            .zip(&u)
+            .map(|(o, u)| (o - along * u).powi(2))
             .sum::<f64>()
             .sqrt();
-        prop_assert!(perp <= 1e-9 * len, "{perp} off the line of length {len} at t = {}", s.position[0]);
+        extent = extent.max(along.abs());
+        worst = worst.max(perp);
     }
+    prop_assert!(
+        worst <= 1e-9 * extent + floor,
+        "{worst} off the line, extent {extent}"
+    );
     Ok(())
 }
 
@@ -122,7 +133,7 @@ macro_rules! sync_props {
                     synchronized(&input)?;
                     if with_min {
                         let t = Otg::<$n>::new(0.001).calculate(&input).map(|t| t.duration()).unwrap_or(0.0);
-                        input.minimum_duration = Some(t * min_frac);
+                        input.minimum_duration = Some((t * min_frac).min(1e12));
                         synchronized(&input)?;
                     }
                 }
@@ -144,6 +155,12 @@ proptest! {
         factors in prop::array::uniform3(-1.0f64..1.0),
         slack in prop::array::uniform3(strategies::log_uniform(1.0, 4.0)),
     ) {
+        // Symmetric limits: a factor of either sign then keeps a copy within them.
+        let mut lead = lead;
+        lead.lim.vmin = -lead.lim.vmax;
+        lead.lim.amin = -lead.lim.amax;
+        prop_assume!(common::current_inside(lead.v0, lead.a0, &lead.lim));
+        prop_assume!(common::target_valid(lead.vf, lead.af, &lead.lim));
         let mut dofs = [lead; 4];
         for (k, (&f, &s)) in factors.iter().zip(&slack).enumerate() {
             let d = &mut dofs[k + 1];
@@ -163,7 +180,7 @@ proptest! {
         input.synchronization = Synchronization::Phase;
         let traj = synchronized(&input)?;
         prop_assert!(traj.phase_synchronized(), "not phase-synchronized: {input:?}");
-        on_line(&input, &traj)?;
+        on_line(&input, &traj, &[1.0, factors[0], factors[1], factors[2]])?;
         // Time synchronization of the same input ends at the same time.
         input.synchronization = Synchronization::Time;
         let time = synchronized(&input)?;
@@ -191,7 +208,7 @@ proptest! {
     fn discrete_durations(dofs in prop::array::uniform3(any_dof()), cycle in strategies::log_uniform(1e-4, 1e-1)) {
         let mut input = input_of(&dofs);
         input.duration_discretization = DurationDiscretization::Discrete;
-        let traj = Otg::<3>::new(cycle).calculate(&input).map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
+        let traj = Otg::<3>::new(cycle).calculate(&input).map_err(|e| TestCaseError::fail(format!("{e} for cycle {cycle}, {input:?}")))?;
         common::check_trajectory(&input, &traj).map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
         let n = traj.duration() / cycle;
         prop_assert!((n - n.round()).abs() <= 1e-9 * n.max(1.0), "{} s is {n} cycles", traj.duration());

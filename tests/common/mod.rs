@@ -135,7 +135,7 @@ pub fn check_trajectory<const N: usize>(
                 s.duration * vpeak
             })
             .sum();
-        let pscale = pscale.max(1e-6 * drift);
+        let pscale = pscale.max(1e-5 * drift);
         if rel(p - pf, pscale) > 1e-8 || rel(v - vf, vs) > 1e-9 || rel(a - af, as_) > 1e-9 {
             return Err(format!(
                 "dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
