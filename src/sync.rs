@@ -337,6 +337,11 @@ fn phase<const N: usize>(
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
             return None;
         }
+        if plan.resting {
+            // λ = 0: it stays where it is, as its own (idle) profile.
+            *prof = plan.min;
+            continue;
+        }
         let scaled = Profile::from_segments(
             p.p0,
             p.v0,

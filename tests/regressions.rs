@@ -79,8 +79,9 @@ fn regressions_1dof() {
     );
 }
 
-/// The near-rest case of the issue as the three-DOF input it came in: each DOF as alone
-/// (see the CSV), and the duration the largest.
+/// The near-rest case of the issue as the three-DOF input it came in, unsynchronized: each
+/// DOF as alone (see the CSV), and the duration the largest; then in full form, time- and
+/// phase-synchronized.
 #[test]
 fn near_rest_three_dofs() {
     let mut input = Input::<3>::new([5.0; 3], [10.0; 3], [150.0; 3]);
@@ -100,6 +101,7 @@ fn near_rest_three_dofs() {
         0.1992637939208025,
         -0.2914660630142018,
     ];
+    input.synchronization = otg::Synchronization::None;
     let otg = Otg::<3>::new(0.001);
     let traj = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
     common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
@@ -134,6 +136,22 @@ fn near_rest_three_dofs() {
     assert_eq!(out.status, otg::Status::Finished);
     assert_eq!(out.new_position, input.target_position);
     assert_eq!(out.new_velocity, [0.0; 3]);
+    // Full form: synchronized to dof 0, the slowest; every DOF ends at that instant.
+    for sync in [otg::Synchronization::Time, otg::Synchronization::Phase] {
+        input.synchronization = sync;
+        let traj = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
+        common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(traj.limiting_dof(), Some(0));
+        let t = traj.duration();
+        assert!((t - reference[0]).abs() <= 1e-9 * reference[0], "{t}");
+        for i in 0..3 {
+            let d = traj.dof_duration(i).unwrap();
+            assert!((d - t).abs() <= 1e-12 * t, "dof {i}: {d} vs {t} ({sync:?})");
+        }
+        let out = Otg::<3>::new(0.001).step(&input).unwrap();
+        assert_eq!(out.status, otg::Status::Finished);
+        assert_eq!(out.new_position, input.target_position);
+    }
 }
 
 /// Replanning from the start of the last segment of a motion to a moving target (found by
@@ -169,10 +187,10 @@ fn replanning_at_the_last_segment_of_a_moving_target() {
     );
 }
 
-/// The four-DOF case of the issue (Ruckig 0.19.4 fails it), as the input it came in, each
-/// DOF on its own time (synchronization comes with its own issue): three DOFs already at
-/// their targets, the fourth moving 719 with limits six orders of magnitude apart from the
-/// third's.
+/// The four-DOF case of the issue (Ruckig 0.19.4 fails it), as the input it came in
+/// (time-synchronized, the default): three DOFs already at rest on their targets, which
+/// stay there, the fourth moving 719 with limits six orders of magnitude apart from the
+/// third's; the same unsynchronized and phase-synchronized.
 #[test]
 fn huge_limits_four_dofs() {
     let mut input = Input::<4>::new(
@@ -195,4 +213,11 @@ fn huge_limits_four_dofs() {
     let d = traj.duration();
     assert!((d - exact).abs() <= 1e-9 * exact, "{d} vs {exact}");
     assert_eq!(traj.profiles()[3].kind(), ProfileKind::PosTrapZeroNegTrap);
+    assert_eq!(traj.limiting_dof(), Some(3));
+    for sync in [otg::Synchronization::None, otg::Synchronization::Phase] {
+        input.synchronization = sync;
+        let other = otg.calculate(&input).unwrap_or_else(|e| panic!("{e}"));
+        common::check_trajectory(&input, &other).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(other.profiles(), traj.profiles(), "{sync:?}");
+    }
 }
