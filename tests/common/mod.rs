@@ -612,3 +612,44 @@ pub fn report(failures: &[String], cases: usize, show: usize) {
         failures.len()
     );
 }
+
+/// One case of a multi-DOF reference file written by `tools/gen_reference_multi.py`.
+#[derive(Clone, Debug)]
+pub struct MultiCase<const N: usize> {
+    pub id: usize,
+    pub kind: String,
+    pub input: Input<N>,
+    /// Ruckig's synchronization time, `None` where Ruckig failed.
+    pub duration: Option<f64>,
+    pub result: i64,
+}
+
+pub fn read_reference_multi<const N: usize>(path: &str) -> Vec<MultiCase<N>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let mut out = Vec::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 4 + 11 * N, "bad line {line}");
+        let x = |k: usize| -> f64 { f[k].parse().unwrap_or_else(|_| panic!("bad float {}", f[k])) };
+        let col = |field: usize| -> [f64; N] { std::array::from_fn(|i| x(4 + 11 * i + field)) };
+        let mut input = Input::new(col(6), col(8), col(10));
+        input.current_position = col(0);
+        input.current_velocity = col(1);
+        input.current_acceleration = col(2);
+        input.target_position = col(3);
+        input.target_velocity = col(4);
+        input.target_acceleration = col(5);
+        input.min_velocity = Some(col(7));
+        input.min_acceleration = Some(col(9));
+        let result: i64 = f[2].parse().unwrap_or(-1);
+        let d = x(3);
+        out.push(MultiCase {
+            id: f[0].parse().unwrap_or(0),
+            kind: f[1].to_string(),
+            input,
+            duration: (result >= 0 && d.is_finite()).then_some(d),
+            result,
+        });
+    }
+    out
+}
