@@ -484,6 +484,16 @@ impl Profile {
         };
     }
 
+    /// Lets the profile end at `t` instead of its own end, a rounding error later
+    /// (synchronized DOFs whose segment sums differ in the last ulp): between the two it
+    /// rests on its end state, so that at `t` every synchronized DOF is exactly on its
+    /// target, and the extrapolation past the end starts from `t`.
+    pub(crate) fn end_at(&mut self, t: f64) {
+        if t > self.duration {
+            self.duration = t;
+        }
+    }
+
     /// Duration of the profile \[s\].
     #[must_use]
     pub fn duration(&self) -> f64 {

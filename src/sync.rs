@@ -272,13 +272,12 @@ pub(crate) fn calculate<const N: usize>(
         && let Some(scaled) = phase(&plans, &traj.profiles, &lead_profile, lead)
     {
         traj.profiles = scaled;
-        traj.duration = t;
         traj.phase_synchronized = true;
-        return Ok(traj);
-    }
-    for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
-        if let Some(plan) = plan {
-            *prof = plan.profile_of(t, i)?;
+    } else {
+        for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
+            if let Some(plan) = plan {
+                *prof = plan.profile_of(t, i)?;
+            }
         }
     }
     traj.duration = traj
@@ -286,6 +285,15 @@ pub(crate) fn calculate<const N: usize>(
         .iter()
         .map(Profile::duration)
         .fold(t, f64::max);
+    // Every moving DOF ends at the same instant (their segment sums may differ in the last
+    // ulps, or by up to `NEAR_DURATION` where an extremal profile stood in).
+    for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
+        if let Some(plan) = plan
+            && !plan.resting
+        {
+            prof.end_at(traj.duration);
+        }
+    }
     Ok(traj)
 }
 

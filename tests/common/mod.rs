@@ -141,7 +141,9 @@ pub fn check_trajectory<const N: usize>(
                 "dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
             ));
         }
-        if (t_acc - prof.duration()).abs() > 1e-12 * prof.duration().max(1.0) {
+        // A synchronized profile may rest on its end state for up to 1e-9 of its duration
+        // (its segment sum a rounding error short of the synchronization time).
+        if t_acc > prof.duration() * (1.0 + 1e-12) + 1e-300 || t_acc < prof.duration() * (1.0 - 1e-9) {
             return Err(format!("dof {i}: segment durations do not add up"));
         }
         // Limits, by dense sampling plus the analytic extrema, after the intermediate
