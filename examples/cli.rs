@@ -224,12 +224,10 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
         .map(|v| array("min_acceleration", v))
         .transpose()?;
     if let Some(enabled) = &r.enabled {
-        inp.enabled = enabled.as_slice().try_into().map_err(|_| {
-            format!(
-                "enabled has length {}, expected dofs = {N}",
-                enabled.len()
-            )
-        })?;
+        inp.enabled = enabled
+            .as_slice()
+            .try_into()
+            .map_err(|_| format!("enabled has length {}, expected dofs = {N}", enabled.len()))?;
     }
     inp.minimum_duration = r.minimum_duration;
     inp.duration_discretization = discretization(r.discretization.as_deref())?;

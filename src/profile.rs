@@ -4,8 +4,9 @@
 use crate::tolerance;
 
 /// Most segments a profile can hold: the seven of a basic profile, plus room for the
-/// intermediate segments the X.001–X.009 tree may place before it (at most five).
-pub const MAX_SEGMENTS: usize = 12;
+/// intermediate segments the X.001–X.009 tree may place before it (at most five), plus a
+/// final rest on a target at rest (see [`crate::Trajectory`]).
+pub const MAX_SEGMENTS: usize = 13;
 
 /// Name of the acceleration profile that moves a DOF to its target, in the vocabulary of
 /// Kröger's decision trees: the first acceleration lobe (`Pos`/`Neg`, a `Tri`angle or a
@@ -482,6 +483,28 @@ impl Profile {
             acceleration: af,
             jerk: 0.0,
         };
+    }
+
+    /// Appends a rest of `t` \[s\] on the end state (a zero-jerk segment; for an end state
+    /// at rest, it stays exactly there). No-op when the profile is full.
+    pub(crate) fn append_rest(&mut self, t: f64) {
+        // Continuous: from where the last segment ends (the end state is the target it
+        // reaches within the end tolerances).
+        let (p, v, a) = match self.segments().last() {
+            Some(s) => integrate(s.position, s.velocity, s.acceleration, s.jerk, s.duration),
+            None => (self.end.position, self.end.velocity, self.end.acceleration),
+        };
+        if let Some(slot) = self.segments.get_mut(self.len) {
+            *slot = Segment {
+                duration: t,
+                jerk: 0.0,
+                position: p,
+                velocity: v,
+                acceleration: a,
+            };
+            self.len += 1;
+            self.duration += t;
+        }
     }
 
     /// Lets the profile end at `t` instead of its own end, a rounding error later

@@ -249,9 +249,9 @@ impl Best<'_> {
         // plateaus may still be adjusted by rounding when built, hence the margin).
         if !collecting
             && self
-            .precise
-            .as_ref()
-            .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
+                .precise
+                .as_ref()
+                .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
         {
             return false;
         }

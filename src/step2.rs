@@ -294,7 +294,10 @@ fn dip(f: &Frame, variant: Dip, x: f64) -> Option<Shape> {
     let t = [a1 - a0, h1, a1 - a2, 0.0, a3 - a2, h3, a3 - af];
     let slack = tolerance::NEGATIVE_DURATION * (1.0 + tt);
     let lim = tolerance::LIMIT * (f.amax - f.amin);
-    if t.iter().any(|&ti| !(ti >= -slack)) || a1 > big_a + lim || a3 > big_a + lim || a2 < f.amin - lim
+    if t.iter().any(|&ti| !(ti >= -slack))
+        || a1 > big_a + lim
+        || a3 > big_a + lim
+        || a2 < f.amin - lim
     {
         return None;
     }
@@ -343,8 +346,22 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
     let (m0, m1, n0, n1, n2, other_end) = match variant {
         Dip::FirstPeak => (half, -1.0, dv + ends, 0.0, -1.0, af),
         Dip::SecondPeak => (half, -1.0, dv + ends, 0.0, -1.0, a0),
-        Dip::Acc0 => (half - big_a, -0.5, dv + ends - big_a * big_a, -big_a, 0.0, af),
-        Dip::Acc1 => (half - big_a, -0.5, dv + ends - big_a * big_a, -big_a, 0.0, a0),
+        Dip::Acc0 => (
+            half - big_a,
+            -0.5,
+            dv + ends - big_a * big_a,
+            -big_a,
+            0.0,
+            af,
+        ),
+        Dip::Acc1 => (
+            half - big_a,
+            -0.5,
+            dv + ends - big_a * big_a,
+            -big_a,
+            0.0,
+            a0,
+        ),
         Dip::Acc0Acc1 => return 0,
     };
     let mut k = 0;
@@ -399,8 +416,16 @@ fn scan(
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     let mut prev: Option<(f64, Option<f64>)> = None;
+    // The sample closest to a root: a tangency (a double root, as on the edge of the
+    // feasible durations, just above an extremal one) shows no sign change.
+    let mut closest: Option<(f64, f64)> = None;
     for &x in xs {
         let fx = residual(x);
+        if let Some(v) = fx
+            && closest.is_none_or(|(_, c)| abs(v) < c)
+        {
+            closest = Some((x, abs(v)));
+        }
         if let Some((xp, fp)) = prev
             && xp < x
         {
@@ -422,7 +447,7 @@ fn scan(
         }
         prev = Some((x, fx));
     }
-    false
+    closest.is_some_and(|(x, _)| accept(x))
 }
 
 /// The last realizable point between `good` (realizable) and `bad`, and its residual.
@@ -571,6 +596,10 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
             kind,
             &pr.bounds,
         );
+        // Clamped segments (a slightly negative one set to zero) shorten the profile.
+        if !(abs(prof.duration() - duration) <= tolerance::SAME_DURATION * duration) {
+            return None;
+        }
         match prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) {
             Some(err) if err <= 1.0 => {
                 let mut p = prof;
@@ -645,7 +674,13 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
         // near the corner; holds from zero, geometrically up to the whole duration.
         let mut peaks = [0.0; DIP_POINTS];
         let mut holds = [0.0; DIP_POINTS];
-        for variant in [Dip::FirstPeak, Dip::SecondPeak, Dip::Acc0, Dip::Acc1, Dip::Acc0Acc1] {
+        for variant in [
+            Dip::FirstPeak,
+            Dip::SecondPeak,
+            Dip::Acc0,
+            Dip::Acc1,
+            Dip::Acc0Acc1,
+        ] {
             let (lo, hi, xs) = match variant {
                 Dip::FirstPeak => (f.a0, f.amax, &mut peaks),
                 Dip::SecondPeak => (f.af, f.amax, &mut peaks),
@@ -684,13 +719,20 @@ mod tests {
             pf: 0.0,
             vf: 0.0,
             af: 0.51644553498207,
-            bounds: Bounds { vmax: 1.0, vmin: -1.0, amax: 10.0, amin: -10.0 },
+            bounds: Bounds {
+                vmax: 1.0,
+                vmin: -1.0,
+                amax: 10.0,
+                amin: -10.0,
+            },
             jmax: 0.14455006631488898,
         };
         let mut ext = crate::step1::Extremals::new();
         let m = crate::step1::min_time_all(&pr, &mut ext);
         std::println!("min {:?}", m.map(|p| p.duration()));
-        for p in ext.profiles() { std::println!("  ext {} {:?}", p.duration(), p.kind()); }
+        for p in ext.profiles() {
+            std::println!("  ext {} {:?}", p.duration(), p.kind());
+        }
         for t in [16.357865322536306f64, 20.0, 30.0] {
             let r = fixed_duration(&pr, t);
             std::println!("t {t}: {:?}", r.map(|p| p.duration()));

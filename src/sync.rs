@@ -143,13 +143,28 @@ impl Plan {
         // Just above an extremal duration the step-2 equation has a near-double root that
         // rounding can lift off zero; the extremal profile itself ends within
         // [`tolerance::NEAR_DURATION`] of `t`.
-        self.extremals
+        if let Some(p) = self
+            .extremals
             .profiles()
             .iter()
             .map(|p| self.compose(p))
             .chain(core::iter::once(self.min))
             .find(|p| p.duration() <= t && t - p.duration() <= tolerance::NEAR_DURATION * t)
-            .ok_or(Error::NoProfile { dof })
+        {
+            return Ok(p);
+        }
+        // A target at rest can be reached early and held: the last resort just above the
+        // minimum (see `tolerance::REST_PAD`).
+        let pr = &self.problem;
+        #[allow(clippy::float_cmp)] // exact: only a target exactly at rest can be held
+        let at_rest = pr.vf == 0.0 && pr.af == 0.0;
+        let d = self.min.duration();
+        if at_rest && d <= t && t - d <= tolerance::REST_PAD * t {
+            let mut p = self.min;
+            p.append_rest(t - d);
+            return Ok(p);
+        }
+        Err(Error::NoProfile { dof })
     }
 }
 
@@ -248,7 +263,11 @@ pub(crate) fn calculate<const N: usize>(
         let mut moved = false;
         for (i, plan) in plans.iter().enumerate() {
             if let Some(r) = plan.as_ref().and_then(|p| p.blocked_until(t)) {
-                t = if discrete { whole_cycles(r, cycle_time) } else { r };
+                t = if discrete {
+                    whole_cycles(r, cycle_time)
+                } else {
+                    r
+                };
                 limiting = Some(i);
                 moved = true;
             }
@@ -260,10 +279,12 @@ pub(crate) fn calculate<const N: usize>(
     traj.limiting_dof = limiting;
     // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
     // minimum duration or the cycle rounding set the time) the slowest.
-    let slowest = (0..N).fold(None, |best: Option<usize>, i| match (best, min_durations.get(i)) {
-        (Some(b), Some(&ti)) if min_durations.get(b).is_some_and(|&tb| tb >= ti) => Some(b),
-        (_, Some(_)) if plans.get(i).is_some_and(Option::is_some) => Some(i),
-        (b, _) => b,
+    let slowest = (0..N).fold(None, |best: Option<usize>, i| {
+        match (best, min_durations.get(i)) {
+            (Some(b), Some(&ti)) if min_durations.get(b).is_some_and(|&tb| tb >= ti) => Some(b),
+            (_, Some(_)) if plans.get(i).is_some_and(Option::is_some) => Some(i),
+            (b, _) => b,
+        }
     });
     if sync == Synchronization::Phase
         && let Some(k) = limiting.or(slowest)
@@ -308,10 +329,11 @@ fn phase<const N: usize>(
     let l = &lead.problem;
     let lead_vec = [l.pf - l.p0, l.v0, l.a0, l.vf, l.af];
     // The factor from the leading DOF's largest component.
-    let (kmax, _) = lead_vec
-        .iter()
-        .enumerate()
-        .fold((0, 0.0), |(k, m), (i, &x)| if abs(x) > m { (i, abs(x)) } else { (k, m) });
+    let (kmax, _) =
+        lead_vec.iter().enumerate().fold(
+            (0, 0.0),
+            |(k, m), (i, &x)| if abs(x) > m { (i, abs(x)) } else { (k, m) },
+        );
     let lead_ref = lead_vec.get(kmax).copied().unwrap_or(0.0);
     if !(abs(lead_ref) > 0.0) {
         // The slowest DOF does not move at all, so none does: trivially on the line.
@@ -339,9 +361,13 @@ fn phase<const N: usize>(
             0.0,
             0.0,
         ];
-        let collinear = vec.iter().zip(lead_vec.iter()).zip(rounding).all(|((&x, &y), r)| {
-            abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
-        });
+        let collinear = vec
+            .iter()
+            .zip(lead_vec.iter())
+            .zip(rounding)
+            .all(|((&x, &y), r)| {
+                abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
+            });
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
             return None;
         }
@@ -387,16 +413,36 @@ mod tests {
             pf: 0.0,
             vf: -7.4949679661331565,
             af: 0.14738932939236618,
-            bounds: Bounds { vmax: 7.505829773342522, vmin: -7.505829773342522, amax: 0.256713592836782, amin: -0.256713592836782 },
+            bounds: Bounds {
+                vmax: 7.505829773342522,
+                vmin: -7.505829773342522,
+                amax: 0.256713592836782,
+                amin: -0.256713592836782,
+            },
             jmax: 1.0,
         };
         let plan = Plan::new(&pr, true).unwrap();
-        std::println!("tb {} min {} inner {:?}", plan.t_brake, plan.min.duration(), plan.inner);
-        for p in plan.extremals.profiles() { std::println!("  ext {} {:?}", p.duration() + plan.t_brake, p.kind()); }
+        std::println!(
+            "tb {} min {} inner {:?}",
+            plan.t_brake,
+            plan.min.duration(),
+            plan.inner
+        );
+        for p in plan.extremals.profiles() {
+            std::println!("  ext {} {:?}", p.duration() + plan.t_brake, p.kind());
+        }
         let t0 = plan.min.duration();
         for k in 0..20 {
-            let t = if k == 0 { whole_cycles(t0, 0.0010764757210737599) } else { t0 + 1e-3 * libm::pow(10.0, -(k as f64) * 0.5) };
-            std::println!("t {t}: {:?} blocked {:?}", step2::fixed_duration(&plan.inner, t - plan.t_brake).map(|p| p.duration()), plan.blocked_until(t));
+            let t = if k == 0 {
+                whole_cycles(t0, 0.0010764757210737599)
+            } else {
+                t0 + 1e-3 * libm::pow(10.0, -(k as f64) * 0.5)
+            };
+            std::println!(
+                "t {t}: {:?} blocked {:?}",
+                step2::fixed_duration(&plan.inner, t - plan.t_brake).map(|p| p.duration()),
+                plan.blocked_until(t)
+            );
         }
     }
 }

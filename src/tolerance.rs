@@ -121,6 +121,15 @@ pub(crate) const SAME_DURATION: f64 = 1e-12;
 /// the precision to which durations are promised.
 pub(crate) const NEAR_DURATION: f64 = 1e-9;
 
+/// Where step 2 finds no profile of a duration this close above (relative) a DOF's minimum
+/// and the target is at rest, the DOF takes its minimum-time profile and rests on the
+/// target for the difference. Seen only when replanning from the last milliseconds of a
+/// motion, where the state lies within rounding of the braking curve: the exact profiles
+/// there have lobes of the square root of that rounding (1e-17 → 3e-9 of the duration),
+/// so the minimum time itself is only known to ~1e-8, and a duration 1e-8 above it falls
+/// between the solutions the families can resolve.
+pub(crate) const REST_PAD: f64 = 1e-6;
+
 /// Relative mismatch within which a DOF's boundary vector (displacement, velocities and
 /// accelerations) counts as a multiple of the leading DOF's for phase synchronization.
 /// Inputs a controller computes as multiples of one direction carry rounding of a few ulp;

@@ -32,7 +32,10 @@ fn check<const N: usize>(file: &str) {
             let d = traj.dof_duration(i).unwrap_or(f64::NAN);
             let resting = d == 0.0 && traj.min_durations()[i] == 0.0;
             if !resting && (d - t).abs() > 1e-9 * t {
-                failures.push(format!("case {} ({}): dof {i} ends at {d}, not {t}", c.id, c.kind));
+                failures.push(format!(
+                    "case {} ({}): dof {i} ends at {d}, not {t}",
+                    c.id, c.kind
+                ));
             }
         }
         let Some(r) = c.duration else {
@@ -62,7 +65,10 @@ fn check<const N: usize>(file: &str) {
          (ours valid)",
         cases.len()
     );
-    assert!(ruckig_failed > 0, "the reference data should record Ruckig's failures");
+    assert!(
+        ruckig_failed > 0,
+        "the reference data should record Ruckig's failures"
+    );
     common::report(&failures, cases.len(), 30);
 }
 

@@ -205,7 +205,8 @@ proptest! {
 proptest! {
     #![proptest_config(common::proptest_config(100))]
 
-    /// Three DOFs in closed loop: finished when the slowest DOF is.
+    /// Three DOFs, time-synchronized (the default), in closed loop: finished when the
+    /// synchronization time is reached, every DOF on its target.
     #[test]
     fn closed_loop_three_dofs(
         a in dof(0.1, 10.0, 5.0),

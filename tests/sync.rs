@@ -40,7 +40,12 @@ fn any_dof() -> impl Strategy<Value = Dof> {
     (
         dof(1e-1, 1e1, 1e2),
         prop::bool::weighted(0.25),
-        (0u8..4, -1.0f64..1.0, -1.0f64..1.0, strategies::log_uniform(1.0, 100.0)),
+        (
+            0u8..4,
+            -1.0f64..1.0,
+            -1.0f64..1.0,
+            strategies::log_uniform(1.0, 100.0),
+        ),
     )
         .prop_map(|(mut d, out, (kind, x, y, f))| {
             if out {
@@ -63,7 +68,10 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
         .iter()
         .copied()
         .fold(input.minimum_duration.unwrap_or(0.0), f64::max);
-    prop_assert!(t >= lower * (1.0 - 1e-12), "duration {t} below the lower bound {lower}");
+    prop_assert!(
+        t >= lower * (1.0 - 1e-12),
+        "duration {t} below the lower bound {lower}"
+    );
     for i in 0..N {
         let d = traj.dof_duration(i).unwrap_or(f64::NAN);
         if !input.enabled[i] {
@@ -94,7 +102,11 @@ fn on_line<const N: usize>(
     let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
     let u: Vec<f64> = dir.iter().map(|x| x / norm).collect();
     let floor = (0..N)
-        .map(|i| input.current_position[i].abs().max(input.target_position[i].abs()))
+        .map(|i| {
+            input.current_position[i]
+                .abs()
+                .max(input.target_position[i].abs())
+        })
         .fold(0.0, f64::max)
         * 1e-12;
     let t = traj.duration();
@@ -214,5 +226,54 @@ proptest! {
         prop_assert!((n - n.round()).abs() <= 1e-9 * n.max(1.0), "{} s is {n} cycles", traj.duration());
         let cont = traj.min_durations().iter().copied().fold(0.0, f64::max);
         prop_assert!(traj.duration() >= cont * (1.0 - 1e-12));
+    }
+}
+
+/// Each DOF of `input` alone, unsynchronized: what rounding a state of its profile to f64
+/// can change its minimum time by ([`common::rounding_sensitivity`]).
+fn sensitivity<const N: usize>(input: &Input<N>) -> f64 {
+    (0..N)
+        .map(|i| {
+            let d = Dof::of(input, i);
+            let one = input_of(&[d]);
+            Otg::<1>::new(0.001)
+                .calculate(&one)
+                .map(|t| common::rounding_sensitivity(&one, &t))
+                .unwrap_or(0.0)
+        })
+        .fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(common::proptest_config(DEFAULT_CASES))]
+
+    /// Step-through replanning: from the state at time t of a synchronized trajectory, the
+    /// synchronization time of the same targets is the remaining duration (the limiting
+    /// DOF's remainder is time-optimal, and every other DOF can take that duration). Targets
+    /// at rest, states inside the limits.
+    #[test]
+    fn replanning_keeps_the_synchronization_time(
+        dofs in prop::array::uniform3(dof(1e-1, 1e1, 1e2)),
+        frac in 0.0..1.0f64,
+    ) {
+        let dofs = dofs.map(|d| Dof { vf: 0.0, af: 0.0, ..d });
+        let input = input_of(&dofs);
+        let traj = synchronized(&input)?;
+        let full = traj.duration();
+        let t = frac * full;
+        let s = traj.at_time(t);
+        let mut again = input;
+        again.current_position = s.position;
+        again.current_velocity = s.velocity;
+        again.current_acceleration = s.acceleration;
+        let rest = synchronized(&again)?;
+        let tol = 1e-9 * full + sensitivity(&input);
+        let diff = rest.duration() - (full - t);
+        prop_assert!(
+            diff.abs() <= tol,
+            "replanned at {t} of {full}: {} instead of {} (diff {diff:e}, tolerance {tol:e}) for {again:?}; original {input:?}",
+            rest.duration(),
+            full - t
+        );
     }
 }

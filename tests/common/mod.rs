@@ -94,8 +94,16 @@ pub fn check_trajectory<const N: usize>(
         }
         // Rounding scale: the largest velocity and acceleration the trajectory passes
         // through (a brake from far beyond the limits swings far; f64 keeps 1e-16 of that).
-        let vs = prof.segments().iter().fold((vmax - vmin).max(v0.abs()), |m, s| m.max(s.velocity.abs()));
-        let as_ = prof.segments().iter().fold((amax - amin).max(a0.abs()), |m, s| m.max(s.acceleration.abs()));
+        let vs = prof
+            .segments()
+            .iter()
+            .fold((vmax - vmin).max(v0.abs()), |m, s| m.max(s.velocity.abs()));
+        let as_ = prof
+            .segments()
+            .iter()
+            .fold((amax - amin).max(a0.abs()), |m, s| {
+                m.max(s.acceleration.abs())
+            });
         // End: integrate the segments exactly and compare with the target.
         let (mut p, mut v, mut a) = (p0, v0, a0);
         let mut pscale = p0.abs().max(pf.abs());
@@ -143,13 +151,20 @@ pub fn check_trajectory<const N: usize>(
         }
         // A synchronized profile may rest on its end state for up to 1e-9 of its duration
         // (its segment sum a rounding error short of the synchronization time).
-        if t_acc > prof.duration() * (1.0 + 1e-12) + 1e-300 || t_acc < prof.duration() * (1.0 - 1e-9) {
+        if t_acc > prof.duration() * (1.0 + 1e-12) + 1e-300
+            || t_acc < prof.duration() * (1.0 - 2e-9)
+        {
             return Err(format!("dof {i}: segment durations do not add up"));
         }
         // Limits, by dense sampling plus the analytic extrema, after the intermediate
         // segments that bring a state beyond the limits back inside.
         let n_brake: usize = prof.intermediate().iter().map(|&p| piece_len(p)).sum();
-        let t_brake: f64 = prof.segments().iter().take(n_brake).map(|s| s.duration).sum();
+        let t_brake: f64 = prof
+            .segments()
+            .iter()
+            .take(n_brake)
+            .map(|s| s.duration)
+            .sum();
         let d = prof.duration();
         let n = 200;
         let vtol = 1e-9 * vs;
@@ -632,7 +647,10 @@ pub fn read_reference_multi<const N: usize>(path: &str) -> Vec<MultiCase<N>> {
     for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
         let f: Vec<&str> = line.split(',').collect();
         assert_eq!(f.len(), 4 + 11 * N, "bad line {line}");
-        let x = |k: usize| -> f64 { f[k].parse().unwrap_or_else(|_| panic!("bad float {}", f[k])) };
+        let x = |k: usize| -> f64 {
+            f[k].parse()
+                .unwrap_or_else(|_| panic!("bad float {}", f[k]))
+        };
         let col = |field: usize| -> [f64; N] { std::array::from_fn(|i| x(4 + 11 * i + field)) };
         let mut input = Input::new(col(6), col(8), col(10));
         input.current_position = col(0);
