@@ -144,50 +144,50 @@ struct Best<'a> {
     units: Units,
     precise: Option<Profile>,
     loose: Option<Profile>,
-    /// Where given, every valid candidate is also collected here (synchronization needs
-    /// the durations of all extremal profiles, not only the shortest).
+    /// Where given, the duration of every valid candidate is also collected here
+    /// (synchronization needs those of all extremal profiles, not only the shortest).
     all: Option<&'a mut Extremals>,
+    /// Where given, the valid candidate nearest to a wanted duration is kept here.
+    pick: Option<&'a mut Pick>,
 }
 
-/// Most distinct extremal profiles kept per DOF. The families give at most five distinct
+/// Most distinct extremal durations kept per DOF. The families give at most five distinct
 /// valid durations (the minimum and the ends of two blocked intervals); the rest is room
 /// for the same profile found twice with durations apart by more than rounding.
 pub(crate) const MAX_EXTREMALS: usize = 8;
 
-/// The valid profiles step 1 found for one DOF, by increasing duration, one per distinct
-/// duration: the ends of the intervals of feasible durations.
+/// The durations of the valid profiles step 1 found for one DOF, increasing, one per
+/// distinct duration: the ends of the intervals of feasible durations.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Extremals {
-    list: [Profile; MAX_EXTREMALS],
+    list: [f64; MAX_EXTREMALS],
     len: usize,
 }
 
 impl Extremals {
     pub(crate) const fn new() -> Self {
         Self {
-            list: [Profile::idle(0.0, 0.0, 0.0); MAX_EXTREMALS],
+            list: [0.0; MAX_EXTREMALS],
             len: 0,
         }
     }
 
-    /// The profiles, by increasing duration.
-    pub(crate) fn profiles(&self) -> &[Profile] {
+    /// The durations, increasing.
+    pub(crate) fn durations(&self) -> &[f64] {
         self.list.get(..self.len).unwrap_or(&[])
     }
 
-    /// Inserts `prof` in order of duration unless one of the same duration (within
-    /// [`tolerance::PRECISE_WINDOW`]) is there already. When full, the longest is dropped.
-    pub(crate) fn insert(&mut self, prof: Profile) {
-        let t = prof.duration();
-        let same =
-            |p: &Profile| abs(p.duration() - t) <= tolerance::PRECISE_WINDOW * t.max(p.duration());
-        if self.profiles().iter().any(same) {
+    /// Inserts `t` in order unless a duration the same within
+    /// [`tolerance::PRECISE_WINDOW`] is there already. When full, the longest is dropped.
+    pub(crate) fn insert(&mut self, t: f64) {
+        let same = |&d: &f64| abs(d - t) <= tolerance::PRECISE_WINDOW * t.max(d);
+        if self.durations().iter().any(same) {
             return;
         }
         let at = self
-            .profiles()
+            .durations()
             .iter()
-            .position(|p| p.duration() > t)
+            .position(|&d| d > t)
             .unwrap_or(self.len);
         if at >= MAX_EXTREMALS {
             return;
@@ -203,10 +203,16 @@ impl Extremals {
             k -= 1;
         }
         if let Some(slot) = self.list.get_mut(at) {
-            *slot = prof;
+            *slot = t;
         }
         self.len = (self.len + 1).min(MAX_EXTREMALS);
     }
+}
+
+/// The valid candidate whose duration is nearest to `want`.
+struct Pick {
+    want: f64,
+    profile: Option<Profile>,
 }
 
 impl Best<'_> {
@@ -244,7 +250,7 @@ impl Best<'_> {
         }
         let pr = self.problem;
         let ts = self.units.t;
-        let collecting = self.all.is_some();
+        let collecting = self.all.is_some() || self.pick.is_some();
         // Clearly longer than the best exact candidate: not worth building (the ramps into
         // plateaus may still be adjusted by rounding when built, hence the margin).
         if !collecting
@@ -279,12 +285,18 @@ impl Best<'_> {
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
             return false;
         };
-        if let Some(all) = self.all.as_deref_mut()
-            && err <= 1.0
-        {
-            let mut snapped = prof;
-            snapped.snap_end(pr.pf, pr.vf, pr.af);
-            all.insert(snapped);
+        if err <= 1.0 {
+            if let Some(all) = self.all.as_deref_mut() {
+                all.insert(prof.duration());
+            }
+            if let Some(pick) = self.pick.as_deref_mut() {
+                let dist = |p: &Profile| abs(p.duration() - pick.want);
+                if pick.profile.as_ref().is_none_or(|p| dist(&prof) < dist(p)) {
+                    let mut snapped = prof;
+                    snapped.snap_end(pr.pf, pr.vf, pr.af);
+                    pick.profile = Some(snapped);
+                }
+            }
         }
         if !shorter(&self.precise) {
             return false;
@@ -678,19 +690,40 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
-    solve(pr, true, None)
+    solve(pr, true, None, None)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
 pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Profile> {
-    solve(pr, false, Some(all))
+    solve(pr, false, Some(all), None)
+}
+
+/// The extremal profile whose duration is nearest to `want` (one of those whose durations
+/// [`min_time_all`] lists).
+#[must_use]
+pub(crate) fn extremal_near(pr: &DofProblem, want: f64) -> Option<Profile> {
+    let mut pick = Pick {
+        want,
+        profile: None,
+    };
+    #[allow(clippy::float_cmp)] // exact, as in `solve`
+    if want == 0.0 && pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
+        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
+    }
+    let _ = solve(pr, false, None, Some(&mut pick));
+    pick.profile
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
 /// search (the tests compare both).
-fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Profile> {
+fn solve(
+    pr: &DofProblem,
+    decide: bool,
+    mut all: Option<&mut Extremals>,
+    pick: Option<&mut Pick>,
+) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
@@ -698,11 +731,12 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
         let idle = Profile::idle(pr.pf, pr.vf, pr.af);
         match all.as_deref_mut() {
             // At rest on a resting target every duration is feasible.
-            None => return Some(idle),
+            None if pick.is_none() => return Some(idle),
             Some(_) if pr.vf == 0.0 && pr.af == 0.0 => return Some(idle),
             // A moving target: later arrivals need a loop away and back, whose durations
             // the families give.
-            Some(a) => a.insert(idle),
+            Some(a) => a.insert(0.0),
+            None => {}
         }
     }
     let units = pr.units();
@@ -712,6 +746,7 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
         precise: None,
         loose: None,
         all,
+        pick,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
@@ -814,7 +849,9 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
+            let (Some(fast), Some(full)) =
+                (solve(&pr, true, None, None), solve(&pr, false, None, None))
+            else {
                 panic!("no profile for {pr:?}");
             };
             if fast.kind() == full.kind() {

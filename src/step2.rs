@@ -450,13 +450,18 @@ fn scan(
     closest.is_some_and(|(x, _)| accept(x))
 }
 
+/// Whether `m` lies strictly between `a` and `b` (a bisection that can still shrink).
+fn strictly_between(m: f64, a: f64, b: f64) -> bool {
+    m > a.min(b) && m < a.max(b)
+}
+
 /// The last realizable point between `good` (realizable) and `bad`, and its residual.
 fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f64) {
     let (mut g, mut b) = (good, bad);
     let mut fg = residual(good).unwrap_or(0.0);
     for _ in 0..EDGE_BISECTIONS {
         let m = 0.5 * (g + b);
-        if m == g || m == b {
+        if !strictly_between(m, g, b) {
             break;
         }
         match residual(m) {
@@ -491,7 +496,7 @@ fn bracket(
     let mut fh = fhi;
     for _ in 0..ROOT_BISECTIONS {
         let m = 0.5 * (lo + hi);
-        if m == lo || m == hi {
+        if !strictly_between(m, lo, hi) {
             break;
         }
         let Some(fm) = residual(m) else {
@@ -703,39 +708,4 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
         }
     }
     None
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::profile::Bounds;
-
-    #[test]
-    fn dbg_case() {
-        let pr = DofProblem {
-            p0: 0.0,
-            v0: 0.0,
-            a0: 0.51644553498207,
-            pf: 0.0,
-            vf: 0.0,
-            af: 0.51644553498207,
-            bounds: Bounds {
-                vmax: 1.0,
-                vmin: -1.0,
-                amax: 10.0,
-                amin: -10.0,
-            },
-            jmax: 0.14455006631488898,
-        };
-        let mut ext = crate::step1::Extremals::new();
-        let m = crate::step1::min_time_all(&pr, &mut ext);
-        std::println!("min {:?}", m.map(|p| p.duration()));
-        for p in ext.profiles() {
-            std::println!("  ext {} {:?}", p.duration(), p.kind());
-        }
-        for t in [16.357865322536306f64, 20.0, 30.0] {
-            let r = fixed_duration(&pr, t);
-            std::println!("t {t}: {:?}", r.map(|p| p.duration()));
-        }
-    }
 }

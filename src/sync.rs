@@ -105,13 +105,13 @@ impl Plan {
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
     fn blocked_until(&self, t: f64) -> Option<f64> {
-        let ext = self.extremals.profiles();
+        let ext = self.extremals.durations();
         let mut k = ext.len();
         while k >= 2 {
-            let (Some(l), Some(r)) = (ext.get(k - 2), ext.get(k - 1)) else {
+            let (Some(&l), Some(&r)) = (ext.get(k - 2), ext.get(k - 1)) else {
                 break;
             };
-            let (l, r) = (self.t_brake + l.duration(), self.t_brake + r.duration());
+            let (l, r) = (self.t_brake + l, self.t_brake + r);
             if t > l && t < r && !same(t, l) && !same(t, r) {
                 return Some(r);
             }
@@ -129,13 +129,16 @@ impl Plan {
         if same(t, self.min.duration()) {
             return Ok(self.min);
         }
-        if let Some(p) = self
+        // The end of an inoperative interval: that extremal profile, solved again (rare: the
+        // durations alone are kept, a profile is ~600 bytes).
+        if let Some(&d) = self
             .extremals
-            .profiles()
+            .durations()
             .iter()
-            .find(|p| same(t, self.t_brake + p.duration()))
+            .find(|&&d| same(t, self.t_brake + d))
+            && let Some(p) = step1::extremal_near(&self.inner, d)
         {
-            return Ok(self.compose(p));
+            return Ok(self.compose(&p));
         }
         if let Some(p) = step2::fixed_duration(&self.inner, t - self.t_brake) {
             return Ok(self.compose(&p));
@@ -143,15 +146,18 @@ impl Plan {
         // Just above an extremal duration the step-2 equation has a near-double root that
         // rounding can lift off zero; the extremal profile itself ends within
         // [`tolerance::NEAR_DURATION`] of `t`.
-        if let Some(p) = self
+        let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+        if near(self.min.duration()) {
+            return Ok(self.min);
+        }
+        if let Some(&d) = self
             .extremals
-            .profiles()
+            .durations()
             .iter()
-            .map(|p| self.compose(p))
-            .chain(core::iter::once(self.min))
-            .find(|p| p.duration() <= t && t - p.duration() <= tolerance::NEAR_DURATION * t)
+            .find(|&&d| near(self.t_brake + d))
+            && let Some(p) = step1::extremal_near(&self.inner, d)
         {
-            return Ok(p);
+            return Ok(self.compose(&p));
         }
         // A target at rest can be reached early and held: the last resort just above the
         // minimum (see `tolerance::REST_PAD`).
@@ -191,7 +197,7 @@ pub(crate) fn calculate<const N: usize>(
 ) -> Result<Trajectory<N>, Error> {
     let min_duration = match input.minimum_duration {
         None => 0.0,
-        Some(t) if t.is_finite() && t >= 0.0 && t <= tolerance::MAX_MAGNITUDE => t,
+        Some(t) if (0.0..=tolerance::MAX_MAGNITUDE).contains(&t) => t,
         Some(_) => return Err(Error::InvalidMinimumDuration),
     };
     let sync = input.synchronization;
@@ -397,52 +403,4 @@ fn phase<const N: usize>(
         }
     }
     Some(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::profile::Bounds;
-
-    #[test]
-    fn dbg_case() {
-        let pr = DofProblem {
-            p0: -0.23440401529346808,
-            v0: 7.50581672477251,
-            a0: 0.05134271856735641,
-            pf: 0.0,
-            vf: -7.4949679661331565,
-            af: 0.14738932939236618,
-            bounds: Bounds {
-                vmax: 7.505829773342522,
-                vmin: -7.505829773342522,
-                amax: 0.256713592836782,
-                amin: -0.256713592836782,
-            },
-            jmax: 1.0,
-        };
-        let plan = Plan::new(&pr, true).unwrap();
-        std::println!(
-            "tb {} min {} inner {:?}",
-            plan.t_brake,
-            plan.min.duration(),
-            plan.inner
-        );
-        for p in plan.extremals.profiles() {
-            std::println!("  ext {} {:?}", p.duration() + plan.t_brake, p.kind());
-        }
-        let t0 = plan.min.duration();
-        for k in 0..20 {
-            let t = if k == 0 {
-                whole_cycles(t0, 0.0010764757210737599)
-            } else {
-                t0 + 1e-3 * libm::pow(10.0, -(k as f64) * 0.5)
-            };
-            std::println!(
-                "t {t}: {:?} blocked {:?}",
-                step2::fixed_duration(&plan.inner, t - plan.t_brake).map(|p| p.duration()),
-                plan.blocked_until(t)
-            );
-        }
-    }
 }

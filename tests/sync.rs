@@ -55,6 +55,15 @@ fn any_dof() -> impl Strategy<Value = Dof> {
         })
 }
 
+/// `N` independent DOFs. Drawn as a `Vec` (whose value tree lives on the heap): an array
+/// strategy of this size overflows the 2 MiB test thread in debug builds.
+fn dofs<const N: usize>(one: impl Strategy<Value = Dof>) -> impl Strategy<Value = [Dof; N]> {
+    prop::collection::vec(one, N).prop_map(|v| {
+        let arr: [Dof; N] = v.try_into().unwrap_or_else(|_| unreachable!("length N"));
+        arr
+    })
+}
+
 /// Checks a synchronized trajectory; returns it.
 fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestCaseError> {
     let traj = Otg::<N>::new(0.001)
@@ -140,7 +149,7 @@ macro_rules! sync_props {
             #![proptest_config(common::proptest_config(DEFAULT_CASES))]
             $(
                 #[test]
-                fn $name(dofs in prop::array::uniform::<_, $n>(any_dof()), min_frac in 0.0f64..2.0, with_min in prop::bool::weighted(0.1)) {
+                fn $name(dofs in dofs::<$n>(any_dof()), min_frac in 0.0f64..2.0, with_min in prop::bool::weighted(0.1)) {
                     let mut input = input_of(&dofs);
                     synchronized(&input)?;
                     if with_min {
@@ -202,7 +211,7 @@ proptest! {
     /// A disabled DOF keeps its motion (constant acceleration) and does not count; the
     /// others synchronize as without it.
     #[test]
-    fn disabled_dofs_keep_their_motion(dofs in prop::array::uniform3(any_dof()), off in 0usize..3) {
+    fn disabled_dofs_keep_their_motion(dofs in dofs::<3>(any_dof()), off in 0usize..3) {
         let mut input = input_of(&dofs);
         input.enabled[off] = false;
         let traj = synchronized(&input)?;
@@ -217,7 +226,7 @@ proptest! {
     /// Whole cycles: the synchronization time is a multiple of the cycle, every DOF ends
     /// there.
     #[test]
-    fn discrete_durations(dofs in prop::array::uniform3(any_dof()), cycle in strategies::log_uniform(1e-4, 1e-1)) {
+    fn discrete_durations(dofs in dofs::<3>(any_dof()), cycle in strategies::log_uniform(1e-4, 1e-1)) {
         let mut input = input_of(&dofs);
         input.duration_discretization = DurationDiscretization::Discrete;
         let traj = Otg::<3>::new(cycle).calculate(&input).map_err(|e| TestCaseError::fail(format!("{e} for cycle {cycle}, {input:?}")))?;
@@ -253,7 +262,7 @@ proptest! {
     /// at rest, states inside the limits.
     #[test]
     fn replanning_keeps_the_synchronization_time(
-        dofs in prop::array::uniform3(dof(1e-1, 1e1, 1e2)),
+        dofs in dofs::<3>(dof(1e-1, 1e1, 1e2)),
         frac in 0.0..1.0f64,
     ) {
         let dofs = dofs.map(|d| Dof { vf: 0.0, af: 0.0, ..d });
