@@ -8,8 +8,10 @@
 //! * `calculate/1dof`: mean time of one 1-DOF calculation over [`SET`] inputs;
 //! * `calculate/1dof_slowest`: the one input of that set that a pre-pass found slowest
 //!   (the worst case over a fixed set, rather than a single lucky or unlucky run);
-//! * `calculate/6dof`: mean time of one 6-DOF calculation (unsynchronized) over [`SET`]
-//!   inputs;
+//! * `calculate/6dof_unsynchronized`: mean time of one 6-DOF calculation with
+//!   [`Synchronization::None`] over [`SET`] inputs;
+//! * `calculate/3dof`, `calculate/6dof`, `calculate/7dof`: mean time of one
+//!   time-synchronized calculation (the default) of 3, 6 and 7 DOFs over [`SET`] inputs;
 //! * `step/cached_1dof`, `step/cached_6dof`: one [`Otg::step`] along a trajectory already
 //!   cached, in closed loop (the cost of every cycle but the first).
 
@@ -17,7 +19,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use otg::{Input, Otg, Status};
+use otg::{Input, Otg, Status, Synchronization};
 
 /// Inputs in each set.
 const SET: usize = 256;
@@ -145,28 +147,37 @@ fn slowest<const N: usize>(set: &[Input<N>]) -> (usize, Duration) {
     worst
 }
 
+/// Times one calculation per input of `set`, per iteration.
+fn bench_set<const N: usize>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    set: &[Input<N>],
+) {
+    let otg = Otg::<N>::new(CYCLE);
+    g.bench_function(name, |b| {
+        b.iter(|| {
+            for input in set {
+                let _ = black_box(otg.calculate(black_box(input)));
+            }
+        });
+    });
+}
+
 fn bench_calculate(c: &mut Criterion) {
     let set1 = inputs::<1>(SEED);
-    let set6 = inputs::<6>(SEED ^ 0x6D0F);
     let otg1 = Otg::<1>::new(CYCLE);
-    let otg6 = Otg::<6>::new(CYCLE);
+    let mut unsync6 = inputs::<6>(SEED ^ 0x6D0F);
+    for input in &mut unsync6 {
+        input.synchronization = Synchronization::None;
+    }
 
     let mut g = c.benchmark_group("calculate");
     g.throughput(Throughput::Elements(SET as u64));
-    g.bench_function("1dof", |b| {
-        b.iter(|| {
-            for input in &set1 {
-                let _ = black_box(otg1.calculate(black_box(input)));
-            }
-        });
-    });
-    g.bench_function("6dof", |b| {
-        b.iter(|| {
-            for input in &set6 {
-                let _ = black_box(otg6.calculate(black_box(input)));
-            }
-        });
-    });
+    bench_set(&mut g, "1dof", &set1);
+    bench_set(&mut g, "6dof_unsynchronized", &unsync6);
+    bench_set(&mut g, "3dof", &inputs::<3>(SEED ^ 0x3D0F));
+    bench_set(&mut g, "6dof", &inputs::<6>(SEED ^ 0x6D0F));
+    bench_set(&mut g, "7dof", &inputs::<7>(SEED ^ 0x7D0F));
 
     let (k, pre) = slowest(&set1);
     eprintln!(
