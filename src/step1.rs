@@ -70,8 +70,11 @@ struct Oriented {
     vf: f64,
     af: f64,
     vmax: f64,
+    vmin: f64,
     amax: f64,
     amin: f64,
+    /// The larger |position| of start and target.
+    p_abs: f64,
 }
 
 /// Jerk pattern of the seven segments, in units of the oriented jerk.
@@ -114,10 +117,10 @@ impl DofProblem {
     fn oriented(&self, u: &Units, up: bool) -> Oriented {
         let s = if up { 1.0 } else { -1.0 };
         let b = &self.bounds;
-        let (vmax, amax, amin) = if up {
-            (b.vmax, b.amax, b.amin)
+        let (vmax, vmin, amax, amin) = if up {
+            (b.vmax, b.vmin, b.amax, b.amin)
         } else {
-            (-b.vmin, -b.amin, -b.amax)
+            (-b.vmin, -b.vmax, -b.amin, -b.amax)
         };
         Oriented {
             up,
@@ -127,8 +130,10 @@ impl DofProblem {
             vf: s * self.vf / u.v,
             af: s * self.af / u.a,
             vmax: vmax / u.v,
+            vmin: vmin / u.v,
             amax: amax / u.a,
             amin: amin / u.a,
+            p_abs: abs(self.p0).max(abs(self.pf)) / u.p,
         }
     }
 }
@@ -234,7 +239,8 @@ impl Best<'_> {
 impl Best<'_> {
     /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far.
-    fn offer(&mut self, up: bool, mut t: [f64; 7]) -> bool {
+    fn offer(&mut self, o: &Oriented, mut t: [f64; 7]) -> bool {
+        let up = o.up;
         // Negative durations: a segment of exact length zero comes out a little negative by
         // rounding (relative to the whole profile: a cruise of a 1e11-unit motion is the
         // difference of 1e11-sized terms), and from a state within rounding of a limit the
@@ -259,6 +265,12 @@ impl Best<'_> {
                 .as_ref()
                 .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
         {
+            return false;
+        }
+        // A cheap look in normalized units first: most candidates that fail, fail grossly
+        // (a root outside its family's realm overshoots a limit, or misses the target by
+        // far), and are rejected without building the profile.
+        if !plausible(o, &t) {
             return false;
         }
         let j = if up { pr.jmax } else { -pr.jmax };
@@ -309,6 +321,53 @@ impl Best<'_> {
         }
         false
     }
+}
+
+/// Slack of the normalized pre-check of a candidate ([`plausible`]), relative to the scale
+/// of each quantity: a thousand times the end tolerances and the limit slack, so that the
+/// pre-check never rejects what the exact check in real units would accept; it only
+/// spares building the profiles of candidates that are far off.
+const PLAUSIBLE: f64 = 1e-6;
+
+/// Whether the normalized candidate `t` (J = 1) can pass the exact check: every segment end
+/// within the acceleration limits, every velocity extremum within the velocity limits, and
+/// the end near the target, each with [`PLAUSIBLE`] slack.
+fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
+    let (vr, ar) = (
+        (o.vmax - o.vmin).max(abs(o.v0)),
+        (o.amax - o.amin).max(abs(o.a0)),
+    );
+    let (vs, as_) = (PLAUSIBLE * vr, PLAUSIBLE * ar);
+    let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+    // Position scale: the travel, the magnitude of the positions (their rounding), and the
+    // drift of a velocity's rounding over long segments (see `tolerance::DRIFT_ULPS`).
+    let mut travel = abs(o.d) + o.p_abs;
+    let mut vpeak = abs(o.v0);
+    // The levels of the zero-jerk segments 1, 3, 5, onto which a ramp that ends within
+    // rounding of them is snapped when the profile is built.
+    let levels = [0.0, o.amax, 0.0, 0.0, 0.0, o.amin, 0.0];
+    for ((&ti, &j), &level) in t.iter().zip(PATTERN.iter()).zip(levels.iter()) {
+        if ti > 0.0 {
+            if j == 0.0 && abs(a - level) <= as_ {
+                a = level;
+            }
+            vpeak = vpeak.max(abs(v));
+            travel += ti * vpeak;
+            let a_end = a + j * ti;
+            if j != 0.0 && (a < 0.0) != (a_end < 0.0) {
+                let v_ext = v - a * a / (2.0 * j);
+                if v_ext > o.vmax + vs || v_ext < o.vmin - vs {
+                    return false;
+                }
+            }
+            (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
+            if a > o.amax + as_ || a < o.amin - as_ || v > o.vmax + vs || v < o.vmin - vs {
+                return false;
+            }
+            travel += ti * (abs(v) + ti * (abs(a) + ti));
+        }
+    }
+    abs(v - o.vf) <= vs && abs(a - o.af) <= as_ && abs(p - o.d) <= PLAUSIBLE * travel + vs
 }
 
 /// Position reached from (0, v, a) through the normalized segments `range` of `t`, with
@@ -495,7 +554,7 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
     for h1 in roots_in(c, -tolerance::ROOT_INTERVAL, hi) {
         let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, h1, h2);
-        let _ = best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o, fam.at(x, y));
     }
 }
 
@@ -531,7 +590,7 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
     for a2 in roots_in(c, o.amin - s, a.min(af) + s) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
         let (x, y) = polish(o, &fam, h1, a2);
-        let _ = best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o, fam.at(x, y));
     }
 }
 
@@ -567,7 +626,7 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
     for a1 in roots_in(c, a0.max(am) - s, o.amax + s) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, a1, h2);
-        let _ = best.offer(o.up, fam.at(x, y));
+        let _ = best.offer(o, fam.at(x, y));
     }
 }
 
@@ -629,7 +688,7 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         // outside the family (a negative duration).
         for a2 in [-m, m] {
             let (x, y) = polish(o, &fam, a1, a2);
-            let _ = best.offer(o.up, fam.at(x, y));
+            let _ = best.offer(o, fam.at(x, y));
         }
     }
 }
@@ -663,14 +722,14 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
     let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
     if a1_sq >= 0.0 {
         let a1 = sqrt_pos(a1_sq);
-        let _ = best.offer(o.up, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+        let _ = best.offer(o, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
     }
     // Up to the limit, hold, down to af.
     let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
-    let _ = best.offer(o.up, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
+    let _ = best.offer(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
     // Down to the minimum, hold, up to af.
     let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
-    let _ = best.offer(o.up, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+    let _ = best.offer(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
 }
 
 /// The shortest loop that leaves a state lying exactly on a moving target and returns to
@@ -682,7 +741,7 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
     let sq = o.a0 * o.a0 - 2.0 * o.v0;
     if sq > 0.0 {
         let a1 = sqrt_pos(sq);
-        let _ = best.offer(o.up, [a1 - o.a0, 0.0, a1, 0.0, a1, 0.0, a1 + o.a0]);
+        let _ = best.offer(o, [a1 - o.a0, 0.0, a1, 0.0, a1, 0.0, a1 + o.a0]);
     }
 }
 
@@ -753,7 +812,7 @@ fn solve(
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
     for o in &orient {
-        let exact = best.offer(o.up, plateau(o));
+        let exact = best.offer(o, plateau(o));
         if decide
             && exact
             && plateau_decides(o)

@@ -33,10 +33,12 @@ use crate::profile::{Profile, ProfileKind};
 use crate::step1::{DofProblem, Units};
 use crate::tolerance;
 
-/// Bisection steps on a sign change: an interval of one normalized unit shrinks to the
-/// spacing of doubles near 1 (2⁻⁵²) in 53 steps; 100 also covers wider intervals and stops
-/// early once the midpoint no longer moves.
-pub(crate) const ROOT_BISECTIONS: usize = 100;
+/// Steps on a sign change (Illinois interpolation, every other step checked to have
+/// halved the interval or replaced by a bisection): an interval of one normalized unit
+/// shrinks to the spacing of doubles near 1 (2⁻⁵²) within 106 steps at worst; 120 also
+/// covers wider intervals. The loop stops once the step no longer moves (typically after
+/// a handful of interpolation steps).
+pub(crate) const ROOT_BISECTIONS: usize = 120;
 
 /// Bisection steps locating the edge of a family's domain between a realizable and an
 /// unrealizable sample: 60 steps pin it to 1e-18 of the interval.
@@ -493,9 +495,24 @@ fn bracket(
     if (flo < 0.0) == (fhi < 0.0) {
         return false;
     }
-    let mut fh = fhi;
-    for _ in 0..ROOT_BISECTIONS {
-        let m = 0.5 * (lo + hi);
+    // Illinois (regula falsi that halves the weight of an end kept twice), with a
+    // bisection step whenever an interpolation step fails to halve the interval: the
+    // residual is smooth on most brackets (a few steps), merely continuous on some (the
+    // bisection bound holds).
+    let mut fhi = fhi;
+    let mut side = 0_i8;
+    let mut width = abs(hi - lo);
+    for k in 0..ROOT_BISECTIONS {
+        let interpolated = hi - fhi * (hi - lo) / (fhi - flo);
+        let bisect = k % 2 == 1 && abs(hi - lo) > 0.5 * width;
+        if k % 2 == 1 {
+            width = abs(hi - lo);
+        }
+        let m = if !bisect && strictly_between(interpolated, lo, hi) {
+            interpolated
+        } else {
+            0.5 * (lo + hi)
+        };
         if !strictly_between(m, lo, hi) {
             break;
         }
@@ -508,12 +525,20 @@ fn bracket(
         if (fm < 0.0) == (flo < 0.0) {
             lo = m;
             flo = fm;
+            if side == -1 {
+                fhi *= 0.5;
+            }
+            side = -1;
         } else {
             hi = m;
-            fh = fm;
+            fhi = fm;
+            if side == 1 {
+                flo *= 0.5;
+            }
+            side = 1;
         }
     }
-    let x = if abs(flo) <= abs(fh) { lo } else { hi };
+    let x = if abs(flo) <= abs(fhi) { lo } else { hi };
     accept(x)
 }
 

@@ -61,7 +61,12 @@ impl Plan {
             .as_ref()
             .map_or(0.0, |b| b.segments.iter().map(|s| s.0).sum());
         let mut extremals = Extremals::new();
-        let main = if all {
+        // A target at rest has no inoperative interval (the DOF can always come to rest on
+        // it later: every duration from the minimum on is feasible), so its minimum alone
+        // matters and the decisions of step 1 may end the search early.
+        #[allow(clippy::float_cmp)] // exact zero: a target at rest
+        let moving_target = pr.vf != 0.0 || pr.af != 0.0;
+        let main = if all && moving_target {
             step1::min_time_all(&inner, &mut extremals)?
         } else {
             step1::min_time(&inner)?

@@ -1,0 +1,282 @@
+//! Worst-case cycle time: full calculations (no cache) over a fixed, seeded set of inputs
+//! for 1, 3, 6 and 7 DOFs, and the cost of a cached `step`.
+//!
+//! ```text
+//! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE]
+//! ```
+//!
+//! Per DOF count, `N` inputs (default 10,000; 200 in a debug build, which only shows that
+//! the program runs): 80 % with every DOF inside its limits, targets of Types III, IV and V
+//! in equal shares, and 20 % with each DOF beyond its limits (velocity or acceleration up to
+//! five times its limit, or an inevitable overshoot) with probability 1/2. Limits,
+//! states and positions are log-uniform or uniform over a few decades, drawn by a fixed
+//! xorshift generator, so every run times the same inputs. Each input is timed as the
+//! fastest of `R` calculations (default 5), so that machine noise does not pose as a worst
+//! case; the table gives mean, median, p99, p99.9 and maximum over the inputs, in
+//! nanoseconds, and the input with the maximum.
+//!
+//! `--dump FILE` also writes every input as a JSON line in the CLI's format
+//! (`examples/cli.rs`), for `tools/timing.py`, which times the same inputs with Ruckig side
+//! by side.
+
+use std::hint::black_box;
+use std::io::Write;
+use std::time::Instant;
+
+use otg::{Input, Otg, Status};
+
+/// Seed of the input generator.
+const SEED: u64 = 0x0057_0C4A_5E00_2026;
+
+/// Control cycle [s].
+const CYCLE: f64 = 0.001;
+
+/// Xorshift64* generator: deterministic and tiny.
+struct Rng(u64);
+
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1_u64 << 53) as f64
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
+    }
+    fn sym(&mut self) -> f64 {
+        self.uniform(-1.0, 1.0)
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+}
+
+/// Fills DOF `i` of `input`: inside the limits, or (with `beyond`) beyond them.
+fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize, beyond: bool) {
+    let vmax = rng.log_uniform(0.1, 10.0);
+    let amax = rng.log_uniform(0.1, 10.0);
+    let jmax = rng.log_uniform(0.1, 100.0);
+    let braking = |v: f64, a: f64| v + a * a.abs() / (2.0 * jmax);
+    let (v0, a0) = if beyond {
+        match rng.next_u64() % 4 {
+            0 => (
+                rng.uniform(1.0, 5.0) * vmax * rng.sym().signum(),
+                rng.sym() * amax,
+            ),
+            1 => (
+                rng.sym() * vmax,
+                rng.uniform(1.0, 5.0) * amax * rng.sym().signum(),
+            ),
+            2 => (
+                rng.uniform(1.0, 5.0) * vmax * rng.sym().signum(),
+                rng.uniform(1.0, 5.0) * amax * rng.sym().signum(),
+            ),
+            _ => {
+                // Inside, but braking the acceleration overshoots the velocity limit.
+                let a = rng.uniform(0.2, 1.0) * amax * rng.sym().signum();
+                let v = a.signum() * (vmax - 0.5 * a * a / (2.0 * jmax));
+                (v.clamp(-vmax, vmax), a)
+            }
+        }
+    } else {
+        loop {
+            let (v, a) = (rng.sym() * vmax, rng.sym() * amax);
+            if braking(v, a).abs() <= vmax {
+                break (v, a);
+            }
+        }
+    };
+    let (vf, af) = match rng.next_u64() % 3 {
+        0 => (0.0, 0.0),
+        1 => (rng.sym() * vmax, 0.0),
+        _ => loop {
+            let (v, a) = (rng.sym() * vmax, rng.sym() * amax);
+            if braking(v, -a).abs() <= vmax {
+                break (v, a);
+            }
+        },
+    };
+    let p0 = rng.sym() * rng.log_uniform(0.01, 10.0);
+    let pf = rng.sym() * rng.log_uniform(0.01, 10.0);
+    input.max_velocity[i] = vmax;
+    input.max_acceleration[i] = amax;
+    input.max_jerk[i] = jmax;
+    input.current_position[i] = p0;
+    input.current_velocity[i] = v0;
+    input.current_acceleration[i] = a0;
+    input.target_position[i] = pf;
+    input.target_velocity[i] = vf;
+    input.target_acceleration[i] = af;
+}
+
+/// The seeded set of `count` inputs of `N` DOFs (time synchronization, the default).
+fn inputs<const N: usize>(count: usize) -> Vec<Input<N>> {
+    let mut rng = Rng(SEED ^ (N as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    (0..count)
+        .map(|k| {
+            let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
+            let out_case = k % 5 == 4;
+            for i in 0..N {
+                let beyond = out_case && rng.chance(0.5);
+                random_dof(&mut rng, &mut input, i, beyond);
+            }
+            input
+        })
+        .collect()
+}
+
+/// Fastest of `reps` full calculations of `input`, in nanoseconds, and whether it succeeded.
+fn time_one<const N: usize>(otg: &Otg<N>, input: &Input<N>, reps: u32) -> (u64, bool) {
+    let mut best = u128::MAX;
+    let mut ok = true;
+    for _ in 0..reps {
+        let start = Instant::now();
+        let r = black_box(otg).calculate(black_box(input));
+        best = best.min(start.elapsed().as_nanos());
+        ok = black_box(r).is_ok();
+    }
+    (u64::try_from(best).unwrap_or(u64::MAX), ok)
+}
+
+/// The value at quantile `q` of sorted `xs`.
+fn quantile(xs: &[u64], q: f64) -> u64 {
+    let k = ((q * xs.len() as f64).ceil() as usize).clamp(1, xs.len()) - 1;
+    xs[k]
+}
+
+/// Mean cost of a cached step along the trajectory of the first input of the set whose
+/// motion lasts a few seconds, in nanoseconds per step.
+fn cached_step<const N: usize>(set: &[Input<N>]) -> Option<f64> {
+    let probe = Otg::<N>::new(CYCLE);
+    let input = set.iter().find(|i| {
+        probe
+            .calculate(i)
+            .is_ok_and(|t| t.duration() > 1.0 && t.duration() < 100.0)
+    })?;
+    let mut otg = Otg::<N>::new(CYCLE);
+    let mut cur = *input;
+    let out = otg.step(&cur).ok()?;
+    let feed = |cur: &mut Input<N>, out: &otg::Output<N>| {
+        cur.current_position = out.new_position;
+        cur.current_velocity = out.new_velocity;
+        cur.current_acceleration = out.new_acceleration;
+    };
+    feed(&mut cur, &out);
+    let start = Instant::now();
+    let mut steps = 0_u32;
+    loop {
+        let out = otg.step(black_box(&cur)).ok()?;
+        steps += 1;
+        if out.new_calculation {
+            return None;
+        }
+        feed(&mut cur, &out);
+        if out.status == Status::Finished {
+            break;
+        }
+    }
+    Some(start.elapsed().as_nanos() as f64 / f64::from(steps))
+}
+
+/// Times the set for `N` DOFs and prints one table row; dumps the inputs if asked.
+fn run<const N: usize>(count: usize, reps: u32, dump: &mut Option<std::fs::File>) {
+    let set = inputs::<N>(count);
+    if let Some(f) = dump.as_mut() {
+        for input in &set {
+            let _ = writeln!(f, "{}", json(input));
+        }
+    }
+    let otg = Otg::<N>::new(CYCLE);
+    let mut times = Vec::with_capacity(set.len());
+    let mut errors = 0;
+    let mut worst = (0, 0);
+    for (k, input) in set.iter().enumerate() {
+        let (ns, ok) = time_one(&otg, input, reps);
+        errors += usize::from(!ok);
+        if ns > worst.1 {
+            worst = (k, ns);
+        }
+        times.push(ns);
+    }
+    times.sort_unstable();
+    let mean = times.iter().sum::<u64>() as f64 / times.len() as f64;
+    let step = cached_step(&set).map_or("n/a".to_string(), |ns| format!("{ns:.0}"));
+    println!(
+        "{N:>4} {:>7} {:>9.0} {:>9} {:>9} {:>9} {:>9} {:>7} {:>12} {:>10}",
+        set.len(),
+        mean,
+        quantile(&times, 0.5),
+        quantile(&times, 0.99),
+        quantile(&times, 0.999),
+        times.last().copied().unwrap_or(0),
+        errors,
+        worst.0,
+        step
+    );
+}
+
+/// One input as a JSON line of the CLI.
+fn json<const N: usize>(i: &Input<N>) -> String {
+    let arr = |a: &[f64; N]| {
+        let items: Vec<String> = a.iter().map(|x| format!("{x:?}")).collect();
+        format!("[{}]", items.join(","))
+    };
+    format!(
+        "{{\"dofs\":{N},\"current_position\":{},\"current_velocity\":{},\"current_acceleration\":{},\
+         \"target_position\":{},\"target_velocity\":{},\"target_acceleration\":{},\
+         \"max_velocity\":{},\"max_acceleration\":{},\"max_jerk\":{}}}",
+        arr(&i.current_position),
+        arr(&i.current_velocity),
+        arr(&i.current_acceleration),
+        arr(&i.target_position),
+        arr(&i.target_velocity),
+        arr(&i.target_acceleration),
+        arr(&i.max_velocity),
+        arr(&i.max_acceleration),
+        arr(&i.max_jerk)
+    )
+}
+
+fn main() {
+    let mut count = if cfg!(debug_assertions) { 200 } else { 10_000 };
+    let mut reps = 5;
+    let mut dump = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
+        match a.as_str() {
+            "--count" => count = value().parse().expect("--count: a number"),
+            "--reps" => reps = value().parse().expect("--reps: a number"),
+            "--dump" => dump = Some(std::fs::File::create(value()).expect("--dump: a file")),
+            _ => panic!("unknown argument {a:?} (--count N, --reps R, --dump FILE)"),
+        }
+    }
+    if cfg!(debug_assertions) {
+        println!("(debug build: timings are not meaningful; use --release)");
+    }
+    println!("full calculation [ns], fastest of {reps} per input; cached step [ns per cycle]");
+    println!(
+        "{:>4} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7} {:>12} {:>10}",
+        "dofs",
+        "inputs",
+        "mean",
+        "median",
+        "p99",
+        "p99.9",
+        "max",
+        "errors",
+        "worst input",
+        "cached"
+    );
+    run::<1>(count, reps, &mut dump);
+    run::<3>(count, reps, &mut dump);
+    run::<6>(count, reps, &mut dump);
+    run::<7>(count, reps, &mut dump);
+}
