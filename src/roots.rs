@@ -126,9 +126,19 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
     if n == 0 {
         return;
     }
-    // Critical points split [lo, hi] into monotone pieces.
+    // Critical points split [lo, hi] into monotone pieces: the roots of the derivative,
+    // in closed form for a quadratic (the critical points of a cubic) and a line.
     let mut crit = Roots::new();
-    if n >= 2 {
+    if n == 2 {
+        let (c1, c2) = (c.get(1).copied().unwrap_or(0.0), c.get(2).copied().unwrap_or(0.0));
+        let x = -c1 / (2.0 * c2);
+        if x >= lo && x <= hi {
+            let _ = crit.push(x);
+        }
+    } else if n == 3 {
+        let d = derivative(c, n);
+        quadratic_in(&d, lo, hi, &mut crit);
+    } else if n >= 4 {
         let d = derivative(c, n);
         roots_rec(&d, n - 1, lo, hi, &mut crit);
     }
@@ -153,6 +163,37 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         x0 = x1;
         f0 = f1;
     }
+}
+
+/// The roots in `[lo, hi]` of the quadratic `c[0] + c[1] x + c[2] x²` (`c[2] != 0`), in
+/// increasing order, by the cancellation-free formula; a vertex within rounding of zero
+/// (a double root) is reported once.
+fn quadratic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
+    let (c0, c1, c2) = (
+        c.first().copied().unwrap_or(0.0),
+        c.get(1).copied().unwrap_or(0.0),
+        c.get(2).copied().unwrap_or(0.0),
+    );
+    let disc = c1 * c1 - 4.0 * c2 * c0;
+    let scale = c1 * c1 + abs(4.0 * c2 * c0);
+    let mut push = |x: f64| {
+        if x >= lo && x <= hi {
+            let _ = out.push(x);
+        }
+    };
+    if disc < -tolerance::DOUBLE_ROOT * scale {
+        return;
+    }
+    if disc <= tolerance::DOUBLE_ROOT * scale {
+        push(-c1 / (2.0 * c2));
+        return;
+    }
+    let r = crate::math::sqrt_pos(disc);
+    let q = -0.5 * (c1 + if c1 < 0.0 { -r } else { r });
+    let (x1, x2) = (q / c2, c0 / q);
+    let (a, b) = if x1 <= x2 { (x1, x2) } else { (x2, x1) };
+    push(a);
+    push(b);
 }
 
 /// The real roots in `[lo, hi]` of `c[0] + c[1] x + … + c[4] x^4` (see [`roots_rec`]). Leading

@@ -445,8 +445,11 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
     let (rv, rp, dv, dp) = residual(o, &f.at(x, y));
     let mut err = abs(rv) + abs(rp);
     let (mut rv, mut rp, mut dv, mut dp) = (rv, rp, dv, dp);
+    // Rounding level of the residuals: further steps cannot improve on it (each would try
+    // every halving in vain).
+    let floor = 4.0 * f64::EPSILON * (1.0 + abs(o.d) + abs(o.v0) + abs(o.vf) + o.vmax);
     for _ in 0..POLISH_ITERATIONS {
-        if err == 0.0 {
+        if err <= floor {
             break;
         }
         let (j11, j12, j21, j22) = (
