@@ -80,24 +80,28 @@ impl<const N: usize> Otg<N> {
         if !(self.cycle_time.is_finite() && self.cycle_time > 0.0) {
             return Err(Error::InvalidCycleTime);
         }
-        let (trajectory, time, new_calculation) = match &self.cache {
-            Some(c) if c.expected == *input => (c.trajectory, c.time + self.cycle_time, false),
-            _ => (
-                sync::calculate(input, self.cycle_time)?,
-                self.cycle_time,
-                true,
-            ),
+        // The cached trajectory is advanced in place (a trajectory is some 600 bytes per
+        // DOF; a cycle on the cache copies none of it).
+        let new_calculation = !matches!(&self.cache, Some(c) if c.expected == *input);
+        if new_calculation {
+            let trajectory = sync::calculate(input, self.cycle_time)?;
+            self.cache = Some(Cache {
+                expected: *input,
+                trajectory,
+                time: 0.0,
+            });
+        }
+        let Some(cache) = self.cache.as_mut() else {
+            return Err(Error::NoProfile { dof: 0 });
         };
+        cache.time += self.cycle_time;
+        let time = cache.time;
+        let trajectory = &cache.trajectory;
         let s = trajectory.at_time(time);
-        let mut expected = *input;
-        expected.current_position = s.position;
-        expected.current_velocity = s.velocity;
-        expected.current_acceleration = s.acceleration;
-        self.cache = Some(Cache {
-            expected,
-            trajectory,
-            time,
-        });
+        cache.expected = *input;
+        cache.expected.current_position = s.position;
+        cache.expected.current_velocity = s.velocity;
+        cache.expected.current_acceleration = s.acceleration;
         let duration = trajectory.duration();
         Ok(Output {
             new_position: s.position,

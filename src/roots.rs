@@ -130,7 +130,10 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
     // in closed form for a quadratic (the critical points of a cubic) and a line.
     let mut crit = Roots::new();
     if n == 2 {
-        let (c1, c2) = (c.get(1).copied().unwrap_or(0.0), c.get(2).copied().unwrap_or(0.0));
+        let (c1, c2) = (
+            c.get(1).copied().unwrap_or(0.0),
+            c.get(2).copied().unwrap_or(0.0),
+        );
         let x = -c1 / (2.0 * c2);
         if x >= lo && x <= hi {
             let _ = crit.push(x);

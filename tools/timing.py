@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Time the same inputs with `otg` and with Ruckig, side by side in one run.
+
+The inputs are the fixed seeded set of ``examples/worst_case.rs`` (1, 3, 6 and 7 DOFs,
+inside and beyond the limits), written by its ``--dump``. In one run this script
+
+1. times every input with ours: the CLI (``examples/cli.rs --timing R``), whose
+   ``calc_ns`` is the fastest of R full calculations (``Otg::calculate``, no cache) inside
+   the process;
+2. times every input with Ruckig 0.19.4 from PyPI: ``OutputParameter.calculation_duration``
+   of the first ``update`` of a fresh ``Ruckig(N, 0.001)``, measured inside its C++ code,
+   fastest of R;
+
+and prints, per DOF count, mean, median, p99, p99.9 and max of each over the inputs that
+both solve, with the ratio ours/Ruckig of each statistic. Inputs Ruckig rejects (its
+7.6e3 s duration cap, its failures) are counted and left out of the ratios.
+
+Run through ``tools/timing.sh`` (builds the examples, ensures the venv).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+from ruckig import InputParameter, OutputParameter, Ruckig, RuckigError  # noqa: E402
+
+CYCLE = 0.001
+
+
+def ruckig_ns(inp: dict, reps: int) -> float | None:
+    n = inp["dofs"]
+    p = InputParameter(n)
+    for key in ("current_position", "current_velocity", "current_acceleration",
+                "target_position", "target_velocity", "target_acceleration",
+                "max_velocity", "max_acceleration", "max_jerk"):
+        setattr(p, key, inp[key])
+    best = math.inf
+    for _ in range(reps):
+        otg = Ruckig(n, CYCLE)
+        out = OutputParameter(n)
+        try:
+            res = otg.update(p, out)
+        except (RuckigError, ValueError):
+            return None
+        if int(res) < 0:
+            return None
+        best = min(best, out.calculation_duration * 1e3)
+    return best
+
+
+def quantile(xs: list[float], q: float) -> float:
+    s = sorted(xs)
+    return s[min(len(s) - 1, max(0, math.ceil(q * len(s)) - 1))]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--count", type=int, default=10000, help="inputs per DOF count")
+    ap.add_argument("--reps", type=int, default=5, help="repetitions per input (fastest)")
+    ap.add_argument("--bin", default=os.path.join(ROOT, "target", "release", "examples"))
+    args = ap.parse_args(argv)
+
+    dump = os.path.join(ROOT, "target", "worst_case_inputs.jsonl")
+    subprocess.run([os.path.join(args.bin, "worst_case"), "--count", str(args.count),
+                    "--reps", "1", "--dump", dump], check=True, stdout=subprocess.DEVNULL)
+    with open(dump) as f:
+        inputs = [json.loads(line) for line in f if line.strip()]
+    payload = "".join(json.dumps(x) + "\n" for x in inputs)
+    proc = subprocess.run([os.path.join(args.bin, "cli"), "--timing", str(args.reps)],
+                          input=payload, capture_output=True, text=True, check=True)
+    outs = [json.loads(line) for line in proc.stdout.splitlines()]
+    assert len(outs) == len(inputs)
+
+    print(f"timing: {args.count} inputs per DOF count (examples/worst_case.rs), fastest of "
+          f"{args.reps} per input, ours = CLI calc_ns, Ruckig = calculation_duration [ns]")
+    head = (f"{'dofs':>4} {'both':>6} {'rk.fail':>7} {'ours.err':>8} | {'':6} {'mean':>8} "
+            f"{'median':>8} {'p99':>8} {'p99.9':>8} {'max':>8}")
+    print(head)
+    print("-" * len(head))
+    status = 0
+    for n in (1, 3, 6, 7):
+        ours, theirs = [], []
+        rk_fail = ours_err = 0
+        for inp, out in zip(inputs, outs):
+            if inp["dofs"] != n:
+                continue
+            if out.get("status") == "error" or "calc_ns" not in out:
+                ours_err += 1
+                continue
+            r = ruckig_ns(inp, args.reps)
+            if r is None:
+                rk_fail += 1
+                continue
+            ours.append(float(out["calc_ns"]))
+            theirs.append(r)
+        if ours_err:
+            status = 1
+        stats = lambda xs: [sum(xs) / len(xs), quantile(xs, 0.5), quantile(xs, 0.99),
+                            quantile(xs, 0.999), max(xs)]
+        o, t = stats(ours), stats(theirs)
+        fmt = lambda xs: " ".join(f"{x:8.0f}" for x in xs)
+        print(f"{n:4d} {len(ours):6d} {rk_fail:7d} {ours_err:8d} | {'ours':6} {fmt(o)}")
+        print(f"{'':4} {'':6} {'':7} {'':8} | {'ruckig':6} {fmt(t)}")
+        print(f"{'':4} {'':6} {'':7} {'':8} | {'ratio':6} "
+              + " ".join(f"{a / b:8.2f}" for a, b in zip(o, t)))
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Build the worst-case and CLI examples and time the same inputs with otg and Ruckig side
+# by side (tools/timing.py; venv tools/.venv with ruckig==0.19.4). Arguments are passed
+# through, e.g.:
+#   tools/timing.sh                      # 10,000 inputs per DOF count, fastest of 5
+#   tools/timing.sh --count 2000 --reps 3
+set -euo pipefail
+
+source "$(dirname "${BASH_SOURCE[0]}")/venv.sh"
+
+cd "$root"
+cargo build --quiet --release --example cli --example worst_case
+exec "$venv/bin/python" "$here/timing.py" "$@"
