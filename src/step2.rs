@@ -588,7 +588,7 @@ fn spread(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) {
         }
         for x in [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w] {
             if let Some(slot) = slots.next() {
-                *slot = x.clamp(lo, hi);
+                *slot = x.max(lo).min(hi);
             }
         }
     }

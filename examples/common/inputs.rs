@@ -1,0 +1,114 @@
+//! The fixed, seeded input set of the worst-case measurements, shared by the examples
+//! `worst_case`, `stack_usage` and `instructions` (included with `#[path]`).
+//!
+//! Per DOF count, inputs of which 80 % have every DOF inside its limits (targets of Types
+//! III, IV and V in equal shares) and 20 % have each DOF beyond its limits (velocity or
+//! acceleration up to five times its limit, or an inevitable overshoot) with probability
+//! 1/2; limits, states and positions log-uniform or uniform over a few decades.
+#![allow(dead_code)]
+
+use otg::Input;
+
+/// Seed of the input generator.
+pub const SEED: u64 = 0x0057_0C4A_5E00_2026;
+
+/// Xorshift64* generator: deterministic and tiny.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1_u64 << 53) as f64
+    }
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
+    }
+    pub fn sym(&mut self) -> f64 {
+        self.uniform(-1.0, 1.0)
+    }
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+}
+
+/// Fills DOF `i` of `input`: inside the limits, or (with `beyond`) beyond them.
+pub fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize, beyond: bool) {
+    let vmax = rng.log_uniform(0.1, 10.0);
+    let amax = rng.log_uniform(0.1, 10.0);
+    let jmax = rng.log_uniform(0.1, 100.0);
+    let braking = |v: f64, a: f64| v + a * a.abs() / (2.0 * jmax);
+    let (v0, a0) = if beyond {
+        match rng.next_u64() % 4 {
+            0 => (
+                rng.uniform(1.0, 5.0) * vmax * rng.sym().signum(),
+                rng.sym() * amax,
+            ),
+            1 => (
+                rng.sym() * vmax,
+                rng.uniform(1.0, 5.0) * amax * rng.sym().signum(),
+            ),
+            2 => (
+                rng.uniform(1.0, 5.0) * vmax * rng.sym().signum(),
+                rng.uniform(1.0, 5.0) * amax * rng.sym().signum(),
+            ),
+            _ => {
+                // Inside, but braking the acceleration overshoots the velocity limit.
+                let a = rng.uniform(0.2, 1.0) * amax * rng.sym().signum();
+                let v = a.signum() * (vmax - 0.5 * a * a / (2.0 * jmax));
+                (v.clamp(-vmax, vmax), a)
+            }
+        }
+    } else {
+        loop {
+            let (v, a) = (rng.sym() * vmax, rng.sym() * amax);
+            if braking(v, a).abs() <= vmax {
+                break (v, a);
+            }
+        }
+    };
+    let (vf, af) = match rng.next_u64() % 3 {
+        0 => (0.0, 0.0),
+        1 => (rng.sym() * vmax, 0.0),
+        _ => loop {
+            let (v, a) = (rng.sym() * vmax, rng.sym() * amax);
+            if braking(v, -a).abs() <= vmax {
+                break (v, a);
+            }
+        },
+    };
+    let p0 = rng.sym() * rng.log_uniform(0.01, 10.0);
+    let pf = rng.sym() * rng.log_uniform(0.01, 10.0);
+    input.max_velocity[i] = vmax;
+    input.max_acceleration[i] = amax;
+    input.max_jerk[i] = jmax;
+    input.current_position[i] = p0;
+    input.current_velocity[i] = v0;
+    input.current_acceleration[i] = a0;
+    input.target_position[i] = pf;
+    input.target_velocity[i] = vf;
+    input.target_acceleration[i] = af;
+}
+
+/// The seeded set of `count` inputs of `N` DOFs (time synchronization, the default).
+pub fn inputs<const N: usize>(count: usize) -> Vec<Input<N>> {
+    let mut rng = Rng(SEED ^ (N as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    (0..count)
+        .map(|k| {
+            let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
+            let out_case = k % 5 == 4;
+            for i in 0..N {
+                let beyond = out_case && rng.chance(0.5);
+                random_dof(&mut rng, &mut input, i, beyond);
+            }
+            input
+        })
+        .collect()
+}

@@ -1,0 +1,66 @@
+//! A firmware image for a Cortex-M4F/M7F (`thumbv7em-none-eabihf`) that uses `otg` the way a
+//! controller does: one `Otg::step` per cycle for six DOFs, the output fed back, the limits
+//! changed at run time, and `Otg::calculate` plus `Trajectory::at_time` for a look ahead.
+//!
+//! Its purpose is the proof that those calls cannot panic: the panic handler calls a
+//! function that exists nowhere, so the image links only if the optimizer has removed
+//! every path to a panic from the code that is reachable from `main`. All inputs pass
+//! through `black_box`, so nothing is folded away at compile time. `.ci/run` builds it in
+//! release and reports the flash size.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use core::panic::PanicInfo;
+
+use cortex_m_rt::entry;
+use otg::{Input, Otg};
+
+unsafe extern "C" {
+    /// Not defined anywhere: a reachable panic makes the link fail with this name.
+    fn otg_firmware_panic_path_is_reachable() -> !;
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    // SAFETY: never linked; the call only names the symbol whose absence fails the link.
+    unsafe { otg_firmware_panic_path_is_reachable() }
+}
+
+#[entry]
+fn main() -> ! {
+    let mut otg = Otg::<6>::new(black_box(0.001));
+    let mut input = Input::<6>::new(
+        black_box([1.0, 1.5, 2.0, 1.0, 3.0, 2.5]),
+        black_box([2.0, 3.0, 4.0, 2.0, 5.0, 4.0]),
+        black_box([10.0, 20.0, 30.0, 10.0, 40.0, 30.0]),
+    );
+    input.target_position = black_box([0.5, -0.3, 1.2, 0.0, 2.0, -1.0]);
+    input.target_velocity = black_box([0.0, 0.1, 0.0, -0.2, 0.0, 0.3]);
+    input.current_acceleration = black_box([0.0, 4.0, 0.0, 0.0, -1.0, 0.0]);
+    input.synchronization = black_box(input.synchronization);
+    let mut cycle: u32 = 0;
+    loop {
+        // Limits change at run time.
+        if cycle % 1000 == 999 {
+            input.max_velocity = black_box(input.max_velocity);
+        }
+        match otg.step(&input) {
+            Ok(out) => {
+                input.current_position = out.new_position;
+                input.current_velocity = out.new_velocity;
+                input.current_acceleration = out.new_acceleration;
+                black_box(&out);
+            }
+            // Hold the last safe state: keep the input as it is.
+            Err(e) => {
+                black_box(e);
+            }
+        }
+        // A look ahead on the whole trajectory.
+        if let Ok(traj) = otg.calculate(black_box(&input)) {
+            black_box(traj.at_time(black_box(0.5) * traj.duration()));
+        }
+        cycle = cycle.wrapping_add(1);
+    }
+}

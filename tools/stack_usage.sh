@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Stack used by Otg::<6>::step (a full calculation per call) on x86-64, release build,
+# measured by valgrind's massif (--stacks=yes): the peak stack of examples/stack_usage over
+# 2000 inputs of the worst-case set minus that of the same program with none. Fails above
+# the budget: measured 34,056 bytes (2026-12-13, rustc 1.95), budget that plus 20 %
+# headroom. (The Cortex-M build differs in detail: 32-bit pointers, soft calls for f64.)
+set -euo pipefail
+STACK_BUDGET=40867
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+cargo build --quiet --release --example stack_usage
+bin=target/release/examples/stack_usage
+peak() {
+    local out
+    out="$(mktemp)"
+    valgrind --tool=massif --stacks=yes --depth=1 --massif-out-file="$out" "$bin" --count "$1" >/dev/null 2>&1
+    grep '^mem_stacks_B=' "$out" | sed 's/mem_stacks_B=//' | sort -n | tail -1
+    rm -f "$out"
+}
+base="$(peak 0)"
+full="$(peak 2000)"
+used=$((full - base))
+"$bin" --count 1
+echo "stack of Otg::<6>::step: $used bytes (peak $full, baseline $base); budget $STACK_BUDGET"
+if ((used > STACK_BUDGET)); then
+    echo "stack usage $used exceeds the budget of $STACK_BUDGET bytes"
+    exit 1
+fi
