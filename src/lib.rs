@@ -19,6 +19,7 @@ mod otg;
 mod output;
 mod profile;
 mod roots;
+pub mod stats;
 mod step1;
 mod step2;
 mod sync;

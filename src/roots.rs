@@ -68,7 +68,7 @@ fn derivative(c: &[f64; MAX_DEGREE + 1], n: usize) -> [f64; MAX_DEGREE + 1] {
 /// Bisection point of `[lo, hi]`: the geometric mean when both ends have one sign and span
 /// more than a factor 16 (a root near zero in a bracket reaching to 1 is then found in tens
 /// of steps, not a thousand), the arithmetic mean otherwise.
-fn midpoint(lo: f64, hi: f64) -> f64 {
+pub(crate) fn midpoint(lo: f64, hi: f64) -> f64 {
     if lo > 0.0 && hi > 16.0 * lo {
         crate::math::sqrt_pos(lo * hi)
     } else if hi < 0.0 && lo < 16.0 * hi {
@@ -87,7 +87,9 @@ fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f
     let mut x = midpoint(lo, hi);
     let mut best = (f64::INFINITY, x);
     let mut last_step = hi - lo;
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
     for _ in 0..MAX_ITERATIONS {
+        tally.tick();
         let (f, df) = eval_with_derivative(c, n, x);
         if abs(f) < best.0 {
             best = (abs(f), x);

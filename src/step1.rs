@@ -448,7 +448,9 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
     // Rounding level of the residuals: further steps cannot improve on it (each would try
     // every halving in vain).
     let floor = 4.0 * f64::EPSILON * (1.0 + abs(o.d) + abs(o.v0) + abs(o.vf) + o.vmax);
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Polish);
     for _ in 0..POLISH_ITERATIONS {
+        tally.tick();
         if err <= floor {
             break;
         }

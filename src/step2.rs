@@ -33,12 +33,14 @@ use crate::profile::{Profile, ProfileKind};
 use crate::step1::{DofProblem, Units};
 use crate::tolerance;
 
-/// Steps on a sign change (Illinois interpolation, every other step checked to have
-/// halved the interval or replaced by a bisection): an interval of one normalized unit
-/// shrinks to the spacing of doubles near 1 (2⁻⁵²) within 106 steps at worst; 120 also
-/// covers wider intervals. The loop stops once the step no longer moves (typically after
-/// a handful of interpolation steps).
-pub(crate) const ROOT_BISECTIONS: usize = 120;
+/// Steps on a sign change: Illinois interpolation, with every other step checked to have
+/// halved the interval or followed by a (geometric) bisection, so at most two steps per
+/// halving. Where the residual has a square-root corner next to the root (a ramp that just
+/// vanishes), interpolation gains little and the bisections carry the search: from one
+/// normalized unit down to 2⁻⁵² of the root, about 110 steps were seen over the campaign of
+/// `tests/iterations.rs`. 240 allows 120 halvings (a bracket of 1 around a root of 1e-20
+/// to full precision); the loop also stops once the bracket is two ulp wide.
+pub(crate) const ROOT_BISECTIONS: usize = 240;
 
 /// Bisection steps locating the edge of a family's domain between a realizable and an
 /// unrealizable sample: 60 steps pin it to 1e-18 of the interval.
@@ -461,7 +463,9 @@ fn strictly_between(m: f64, a: f64, b: f64) -> bool {
 fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f64) {
     let (mut g, mut b) = (good, bad);
     let mut fg = residual(good).unwrap_or(0.0);
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Edge);
     for _ in 0..EDGE_BISECTIONS {
+        tally.tick();
         let m = 0.5 * (g + b);
         if !strictly_between(m, g, b) {
             break;
@@ -502,18 +506,22 @@ fn bracket(
     let mut fhi = fhi;
     let mut side = 0_i8;
     let mut width = abs(hi - lo);
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
     for k in 0..ROOT_BISECTIONS {
+        tally.tick();
         let interpolated = hi - fhi * (hi - lo) / (fhi - flo);
         let bisect = k % 2 == 1 && abs(hi - lo) > 0.5 * width;
         if k % 2 == 1 {
             width = abs(hi - lo);
         }
+        // Bisection steps are geometric across orders of magnitude (a root near zero in a
+        // bracket reaching to 1).
         let m = if !bisect && strictly_between(interpolated, lo, hi) {
             interpolated
         } else {
-            0.5 * (lo + hi)
+            crate::roots::midpoint(lo.min(hi), lo.max(hi))
         };
-        if !strictly_between(m, lo, hi) {
+        if !strictly_between(m, lo, hi) || abs(hi - lo) <= 2.0 * f64::EPSILON * abs(m) {
             break;
         }
         let Some(fm) = residual(m) else {

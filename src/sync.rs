@@ -270,7 +270,9 @@ pub(crate) fn calculate<const N: usize>(
         }
         t = r;
     }
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncPasses);
     for _ in 0..N * step1::MAX_EXTREMALS {
+        tally.tick();
         let mut moved = false;
         for (i, plan) in plans.iter().enumerate() {
             if let Some(r) = plan.as_ref().and_then(|p| p.blocked_until(t)) {

@@ -1,0 +1,122 @@
+//! Iteration counts of the solver's bounded loops, for tests that check the worst case over
+//! a campaign stays under the documented bounds (feature `stats`; without it every call
+//! here compiles to nothing).
+//!
+//! Each bounded loop holds a [`Tally`] that counts its iterations and, when the loop is
+//! left by any path, records the count if it is the largest seen for that loop.
+
+/// The bounded loops of the solver.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Loop {
+    /// Safeguarded Newton on one monotone piece of a polynomial (`roots.rs`).
+    RootRefine,
+    /// Newton polish of a step-1 root pair (`step1.rs`).
+    Polish,
+    /// Root refinement of a step-2 sign change (`step2.rs`).
+    Step2Root,
+    /// Edge search of a step-2 family's domain (`step2.rs`).
+    Step2Edge,
+    /// Passes moving the synchronization time past inoperative intervals (`sync.rs`).
+    SyncPasses,
+}
+
+/// All loops, in the order of [`Loop`].
+pub const LOOPS: [Loop; 5] = [
+    Loop::RootRefine,
+    Loop::Polish,
+    Loop::Step2Root,
+    Loop::Step2Edge,
+    Loop::SyncPasses,
+];
+
+impl Loop {
+    /// The documented maximum number of iterations (for `SyncPasses`, per DOF).
+    #[must_use]
+    pub const fn bound(self) -> usize {
+        match self {
+            Loop::RootRefine => crate::roots::MAX_ITERATIONS,
+            Loop::Polish => crate::step1::POLISH_ITERATIONS,
+            Loop::Step2Root => crate::step2::ROOT_BISECTIONS,
+            Loop::Step2Edge => crate::step2::EDGE_BISECTIONS,
+            Loop::SyncPasses => crate::step1::MAX_EXTREMALS,
+        }
+    }
+
+    const fn index(self) -> usize {
+        match self {
+            Loop::RootRefine => 0,
+            Loop::Polish => 1,
+            Loop::Step2Root => 2,
+            Loop::Step2Edge => 3,
+            Loop::SyncPasses => 4,
+        }
+    }
+}
+
+#[cfg(feature = "stats")]
+static MAX: [core::sync::atomic::AtomicUsize; 5] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+
+/// The largest iteration count recorded for `l` since the last [`reset`] (always 0 without
+/// the `stats` feature).
+#[must_use]
+pub fn max(l: Loop) -> usize {
+    #[cfg(feature = "stats")]
+    {
+        MAX.get(l.index())
+            .map_or(0, |m| m.load(core::sync::atomic::Ordering::Relaxed))
+    }
+    #[cfg(not(feature = "stats"))]
+    {
+        let _ = l.index();
+        0
+    }
+}
+
+/// Forgets the recorded counts.
+pub fn reset() {
+    #[cfg(feature = "stats")]
+    for m in &MAX {
+        m.store(0, core::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// Counts the iterations of one run of a loop; records them when dropped.
+pub(crate) struct Tally {
+    #[cfg(feature = "stats")]
+    which: Loop,
+    #[cfg(feature = "stats")]
+    n: usize,
+}
+
+impl Tally {
+    #[inline]
+    pub(crate) fn new(which: Loop) -> Self {
+        let _ = which;
+        Self {
+            #[cfg(feature = "stats")]
+            which,
+            #[cfg(feature = "stats")]
+            n: 0,
+        }
+    }
+
+    /// One iteration.
+    #[inline]
+    pub(crate) fn tick(&mut self) {
+        #[cfg(feature = "stats")]
+        {
+            self.n += 1;
+        }
+    }
+}
+
+#[cfg(feature = "stats")]
+impl Drop for Tally {
+    fn drop(&mut self) {
+        if let Some(m) = MAX.get(self.which.index()) {
+            m.fetch_max(self.n, core::sync::atomic::Ordering::Relaxed);
+        }
+    }
+}
