@@ -2,7 +2,7 @@
 //! for 1, 3, 6 and 7 DOFs, and the cost of a cached `step`.
 //!
 //! ```text
-//! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE]
+//! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE] [--top K]
 //! ```
 //!
 //! Per DOF count, `N` inputs (default 10,000; 200 in a debug build, which only shows that
@@ -14,6 +14,9 @@
 //! fastest of `R` calculations (default 5), so that machine noise does not pose as a worst
 //! case; the table gives mean, median, p99, p99.9 and maximum over the inputs, in
 //! nanoseconds, and the input with the maximum.
+//!
+//! `--top K` lists the K slowest inputs per DOF count on standard error
+//! (`slowest <dofs> <index> <ns>`), for `tools/instructions.sh`.
 //!
 //! `--dump FILE` also writes every input as a JSON line in the CLI's format
 //! (`examples/cli.rs`), for `tools/timing.py`, which times the same inputs with Ruckig side
@@ -87,7 +90,12 @@ fn cached_step<const N: usize>(set: &[Input<N>]) -> Option<f64> {
 }
 
 /// Times the set for `N` DOFs and prints one table row; dumps the inputs if asked.
-fn run<const N: usize>(count: usize, reps: u32, dump: &mut Option<std::fs::File>) {
+fn run<const N: usize>(
+    count: usize,
+    reps: u32,
+    dump: &mut Option<std::fs::File>,
+    top: Option<usize>,
+) {
     let set = inputs::<N>(count);
     if let Some(f) = dump.as_mut() {
         for input in &set {
@@ -105,6 +113,13 @@ fn run<const N: usize>(count: usize, reps: u32, dump: &mut Option<std::fs::File>
             worst = (k, ns);
         }
         times.push(ns);
+    }
+    if let Some(k) = top {
+        let mut order: Vec<usize> = (0..times.len()).collect();
+        order.sort_unstable_by_key(|&i| std::cmp::Reverse(times[i]));
+        for &i in order.iter().take(k) {
+            eprintln!("slowest {N} {i} {}", times[i]);
+        }
     }
     times.sort_unstable();
     let mean = times.iter().sum::<u64>() as f64 / times.len() as f64;
@@ -149,6 +164,7 @@ fn main() {
     let mut count = if cfg!(debug_assertions) { 200 } else { 10_000 };
     let mut reps = 5;
     let mut dump = None;
+    let mut top = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
@@ -156,7 +172,8 @@ fn main() {
             "--count" => count = value().parse().expect("--count: a number"),
             "--reps" => reps = value().parse().expect("--reps: a number"),
             "--dump" => dump = Some(std::fs::File::create(value()).expect("--dump: a file")),
-            _ => panic!("unknown argument {a:?} (--count N, --reps R, --dump FILE)"),
+            "--top" => top = Some(value().parse().expect("--top: a number")),
+            _ => panic!("unknown argument {a:?} (--count N, --reps R, --dump FILE, --top K)"),
         }
     }
     if cfg!(debug_assertions) {
@@ -176,8 +193,8 @@ fn main() {
         "worst input",
         "cached"
     );
-    run::<1>(count, reps, &mut dump);
-    run::<3>(count, reps, &mut dump);
-    run::<6>(count, reps, &mut dump);
-    run::<7>(count, reps, &mut dump);
+    run::<1>(count, reps, &mut dump, top);
+    run::<3>(count, reps, &mut dump, top);
+    run::<6>(count, reps, &mut dump, top);
+    run::<7>(count, reps, &mut dump, top);
 }

@@ -1,0 +1,60 @@
+//! One full calculation of one input of the worst-case set, for instruction counting under
+//! callgrind (`tools/instructions.sh`): the calculation runs inside
+//! `measured_calculation`, which the script passes to `--toggle-collect`, so the count
+//! is that of the calculation alone.
+//!
+//! ```text
+//! cargo run --release --example instructions -- --dofs N --index K
+//! ```
+//!
+//! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7).
+
+#[path = "common/inputs.rs"]
+mod inputs;
+
+use std::hint::black_box;
+
+use otg::{Input, Otg, Trajectory};
+
+/// The measured work: one calculation, no cache.
+#[inline(never)]
+fn measured_calculation<const N: usize>(otg: &Otg<N>, input: &Input<N>) -> Option<Trajectory<N>> {
+    otg.calculate(input).ok()
+}
+
+fn run<const N: usize>(index: usize) {
+    let set = inputs::inputs::<N>(index + 1);
+    let input = set[index];
+    let otg = Otg::<N>::new(0.001);
+    let traj = black_box(measured_calculation(black_box(&otg), black_box(&input)));
+    println!(
+        "dofs {N} input {index}: {}",
+        traj.map_or("error".to_string(), |t| format!(
+            "duration {} s",
+            t.duration()
+        ))
+    );
+}
+
+fn main() {
+    let (mut dofs, mut index) = (1, 0);
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let v: usize = args
+            .next()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("{a} needs a number"));
+        match a.as_str() {
+            "--dofs" => dofs = v,
+            "--index" => index = v,
+            _ => panic!("unknown argument {a:?} (--dofs N --index K)"),
+        }
+    }
+    match dofs {
+        1 => run::<1>(index),
+        3 => run::<3>(index),
+        6 => run::<6>(index),
+        7 => run::<7>(index),
+        _ => panic!("--dofs must be 1, 3, 6 or 7"),
+    }
+}

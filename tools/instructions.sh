@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Instruction counts of full calculations under valgrind's callgrind (repeatable from run to
+# run, unlike times), for the regression set tests/data/instruction_regressions.txt: the 10
+# inputs of the worst-case set (examples/common/inputs.rs) with the highest counts.
+#
+#   tools/instructions.sh            # check: fails if any count grew more than 5 % over
+#                                    # the recorded one (prints every change)
+#   tools/instructions.sh --select   # re-select: the 20 slowest inputs per DOF count of
+#                                    # 10,000 (by time), counted, the 10 highest recorded
+#
+# Counting: examples/instructions runs one calculation inside `measured_calculation`,
+# and callgrind counts only there (--toggle-collect).
+set -euo pipefail
+GROWTH=1.05
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+data=tests/data/instruction_regressions.txt
+cargo build --quiet --release --example instructions --example worst_case
+count() {
+    local out
+    out="$(mktemp)"
+    valgrind --tool=callgrind --toggle-collect='*measured_calculation*' \
+        --callgrind-out-file="$out" target/release/examples/instructions \
+        --dofs "$1" --index "$2" >/dev/null 2>&1
+    grep '^summary:' "$out" | awk '{print $2}'
+    rm -f "$out"
+}
+
+if [[ "${1:-}" == --select ]]; then
+    candidates="$(target/release/examples/worst_case --count 10000 --reps 5 --top 20 2>&1 >/dev/null \
+        | awk '$1 == "slowest" {print $2, $3}')"
+    rows="$(while read -r dofs index; do
+        echo "$dofs $index $(count "$dofs" "$index")"
+    done <<<"$candidates" | sort -k3,3nr | head -10)"
+    {
+        echo "# The 10 inputs of the worst-case set (examples/common/inputs.rs) with the highest"
+        echo "# instruction counts of one full calculation (callgrind, x86-64 release, rustc $(rustc --version | awk '{print $2}')),"
+        echo "# chosen among the 20 slowest by time per DOF count of 10,000 by tools/instructions.sh --select."
+        echo "# tools/instructions.sh (run by .ci/run) fails when a count grows more than 5 %."
+        echo "# dofs index instructions"
+        echo "$rows"
+    } >"$data"
+    cat "$data"
+    exit 0
+fi
+
+status=0
+printf '%4s %6s %12s %12s %8s\n' dofs index recorded now change
+while read -r dofs index recorded; do
+    [[ "$dofs" == \#* || -z "$dofs" ]] && continue
+    now="$(count "$dofs" "$index")"
+    change="$(awk -v a="$now" -v b="$recorded" 'BEGIN {printf "%+.1f%%", 100 * (a - b) / b}')"
+    printf '%4s %6s %12s %12s %8s\n' "$dofs" "$index" "$recorded" "$now" "$change"
+    if awk -v a="$now" -v b="$recorded" -v g="$GROWTH" 'BEGIN {exit !(a > b * g)}'; then
+        echo "  ^ grew more than 5 %"
+        status=1
+    fi
+done <"$data"
+exit $status
