@@ -82,9 +82,23 @@ pub(crate) fn midpoint(lo: f64, hi: f64) -> f64 {
 /// opposite signs. Newton steps are taken while they stay in the bracket and at least halve
 /// the step before (a root of high multiplicity, or a start far away, makes Newton crawl);
 /// otherwise the bracket is bisected. Returns the iterate with the smallest |f| seen.
-fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+fn refine(
+    c: &[f64; MAX_DEGREE + 1],
+    n: usize,
+    mut lo: f64,
+    mut hi: f64,
+    f_lo: f64,
+    f_hi: f64,
+) -> f64 {
     let rising = f_lo < 0.0;
-    let mut x = midpoint(lo, hi);
+    // Start at the secant point of the bracket (the root of the chord), not the midpoint:
+    // on a monotone piece it is the better first guess.
+    let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    let mut x = if secant > lo && secant < hi {
+        secant
+    } else {
+        midpoint(lo, hi)
+    };
     let mut best = (f64::INFINITY, x);
     let mut last_step = hi - lo;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
@@ -160,7 +174,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         }
         let (f1, m1) = eval(c, n, x1);
         if f0 != 0.0 && f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
-            let _ = out.push(refine(c, n, x0, x1, f0));
+            let _ = out.push(refine(c, n, x0, x1, f0, f1));
         }
         if abs(f1) <= tolerance::DOUBLE_ROOT * m1 {
             let _ = out.push(x1);

@@ -220,6 +220,42 @@ struct Pick {
     profile: Option<Profile>,
 }
 
+/// Relative margin on the best duration within which a family is still searched: the
+/// pruning by duration must never drop a candidate that the tiers of [`Best`] would keep
+/// (a precise one within [`tolerance::PRECISE_WINDOW`] of a loose best), nor one that the
+/// snapping of ramps into plateaus makes a little shorter when built.
+const PRUNE_MARGIN: f64 = 1e-6;
+
+impl Best<'_> {
+    /// The part of [lo, hi] where a family's normalized duration
+    /// T(x) = c2·x² + c1·x + c0 (c2 > 0) is shorter than the best candidate so far (with
+    /// [`PRUNE_MARGIN`]); the whole of it while collecting every candidate or before any;
+    /// `None` where no such x exists.
+    fn shorter_where(&self, c2: f64, c1: f64, c0: f64, lo: f64, hi: f64) -> Option<(f64, f64)> {
+        let collecting = self.all.is_some() || self.pick.is_some();
+        let best = match (&self.precise, &self.loose) {
+            (Some(p), Some(l)) => p.duration().min(l.duration()),
+            (Some(p), None) => p.duration(),
+            (None, Some(l)) => l.duration(),
+            (None, None) => return Some((lo, hi)),
+        };
+        if collecting || !(c2 > 0.0) {
+            return Some((lo, hi));
+        }
+        let bound = best * (1.0 + PRUNE_MARGIN) / self.units.t;
+        // c2·x² + c1·x + (c0 − bound) < 0 between the roots.
+        let q = c0 - bound;
+        let disc = c1 * c1 - 4.0 * c2 * q;
+        if !(disc > 0.0) {
+            return if disc.is_nan() { Some((lo, hi)) } else { None };
+        }
+        let r = sqrt_pos(disc);
+        let (x1, x2) = ((-c1 - r) / (2.0 * c2), (-c1 + r) / (2.0 * c2));
+        let (a, b) = (lo.max(x1), hi.min(x2));
+        if a <= b { Some((a, b)) } else { None }
+    }
+}
+
 impl Best<'_> {
     fn result(self) -> Option<Profile> {
         match (self.precise, self.loose) {
@@ -592,7 +628,13 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
         dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    for a2 in roots_in(c, o.amin - s, a.min(af) + s) {
+    // Only troughs whose profile would beat the best so far: the duration
+    // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
+    let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
+    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, o.amin - s, a.min(af) + s) else {
+        return;
+    };
+    for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
         let (x, y) = polish(o, &fam, h1, a2);
         let _ = best.offer(o, fam.at(x, y));
@@ -628,7 +670,13 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
     };
-    for a1 in roots_in(c, a0.max(am) - s, o.amax + s) {
+    // Only peaks whose profile would beat the best so far: the duration
+    // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
+    let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
+    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, o.amax + s) else {
+        return;
+    };
+    for a1 in roots_in(c, lo, hi) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
         let (x, y) = polish(o, &fam, a1, h2);
         let _ = best.offer(o, fam.at(x, y));
@@ -724,8 +772,11 @@ fn plateau_decides(o: &Oriented) -> bool {
 fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
+    // A square a rounding error below zero is a peak of zero (a state on the braking
+    // curve of its target, replanned from the last ramp of a trajectory).
     let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
-    if a1_sq >= 0.0 {
+    let slack = 8.0 * f64::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
+    if a1_sq >= -slack {
         let a1 = sqrt_pos(a1_sq);
         let _ = best.offer(o, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
     }

@@ -687,6 +687,14 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     }
     let breaks = n;
     sort(xs.get_mut(..breaks).unwrap_or(&mut []));
+    let residual = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+    // First the breakpoints alone: any root will do, and most are bracketed there; the
+    // subdivisions (two roots within one smooth piece) only where that finds none.
+    if scan(xs.get(..breaks).unwrap_or(&[]), &residual, &mut |vc| {
+        keep(build(&f, cruise(&f, vc)))
+    }) {
+        return found;
+    }
     for k in 1..breaks {
         let (Some(&lo), Some(&hi)) = (xs.get(k - 1), xs.get(k)) else {
             break;
@@ -700,7 +708,6 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    let residual = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
     if scan(pts, &residual, &mut |vc| keep(build(&f, cruise(&f, vc)))) {
         return found;
     }
