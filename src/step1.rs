@@ -443,6 +443,12 @@ impl Affine {
 /// stops a pathological case.
 pub(crate) const POLISH_ITERATIONS: usize = 6;
 
+/// How far (relative to the candidate's total duration) the polish can move a segment
+/// duration of a `none` root pair: the pair comes from the quartic root, accurate to far
+/// better than this except at a tangency, where both signs of the trough meet (and both
+/// stay in).
+const POLISH_REACH: f64 = 1e-3;
+
 /// Step halvings tried per polish iteration before giving up (a step of 1/16 that still
 /// does not reduce the residual means the residual is at rounding level).
 pub(crate) const POLISH_HALVINGS: usize = 5;
@@ -740,6 +746,14 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         // can amplify; the polish restores the pair, and `offer` rejects what then lies
         // outside the family (a negative duration).
         for a2 in [-m, m] {
+            // A sign whose segments come out clearly negative before the polish lies
+            // outside the family (the polish only moves the pair by the conditioning of
+            // the root, far less than POLISH_REACH of the profile).
+            let t = fam.at(a1, a2);
+            let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
+            if t.iter().any(|&ti| ti < -POLISH_REACH * scale) {
+                continue;
+            }
             let (x, y) = polish(o, &fam, a1, a2);
             let _ = best.offer(o, fam.at(x, y));
         }
