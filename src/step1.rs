@@ -149,6 +149,10 @@ struct Best<'a> {
     units: Units,
     precise: Option<Profile>,
     loose: Option<Profile>,
+    /// The candidate nearest to the target among those beyond the end tolerances but
+    /// within [`tolerance::LAST_RESORT`] of them: (error, orientation, normalized
+    /// durations), built only if nothing better turns up.
+    rescue: Option<(f64, bool, [f64; 7])>,
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
     all: Option<&'a mut Extremals>,
@@ -258,6 +262,22 @@ impl Best<'_> {
 
 impl Best<'_> {
     fn result(self) -> Option<Profile> {
+        if self.precise.is_none()
+            && self.loose.is_none()
+            && let Some((_, up, t)) = self.rescue
+        {
+            let pr = self.problem;
+            let j = if up { pr.jmax } else { -pr.jmax };
+            let ts = self.units.t;
+            return Some(Profile::from_segments(
+                pr.p0,
+                pr.v0,
+                pr.a0,
+                t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
+                kind_of(up, &t),
+                &pr.bounds,
+            ));
+        }
         match (self.precise, self.loose) {
             // A merely tolerable candidate that is clearly shorter is a real solution the
             // polish could not take further (a state within rounding of a limit, say); only
@@ -354,6 +374,11 @@ impl Best<'_> {
             return true;
         } else if err <= 1.0 && shorter(&self.loose) {
             self.loose = Some(prof);
+        } else if err > 1.0
+            && err <= tolerance::LAST_RESORT
+            && self.rescue.is_none_or(|(e, _, _)| err < e)
+        {
+            self.rescue = Some((err, up, t));
         }
         false
     }
@@ -874,6 +899,7 @@ fn solve(
         units,
         precise: None,
         loose: None,
+        rescue: None,
         all,
         pick,
     };

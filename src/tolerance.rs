@@ -56,6 +56,14 @@ pub(crate) const END_ACCELERATION: f64 = 1e-10;
 /// root.
 pub(crate) const PRECISE_END: f64 = 1e-3;
 
+/// End error, as a multiple of the end tolerances, up to which the candidate nearest to
+/// the target is accepted when no candidate meets the tolerances themselves: at 10 the
+/// position may be off by 1e-8 of the travel, the precision the crate promises. Seen
+/// needed when replanning from the last seconds of a 2450 s motion with limits of 1000
+/// and a jerk limit of 0.007: the state carries the rounding of the whole trajectory, and
+/// the remaining ramp ends 1.2 tolerances off; every other family is worse.
+pub(crate) const LAST_RESORT: f64 = 10.0;
+
 /// Relative duration window within which a precise candidate beats a shorter merely
 /// tolerable one. Near-tangency roots that fail to polish were seen off by up to 5e-10
 /// relative; a tolerable candidate shorter by more than 1e-8 is a genuine solution (seen:
