@@ -7,7 +7,8 @@
 //! cargo run --release --example instructions -- --dofs N --index K
 //! ```
 //!
-//! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7).
+//! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7);
+//! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set).
 
 #[path = "common/inputs.rs"]
 mod inputs;
@@ -22,24 +23,34 @@ fn measured_calculation<const N: usize>(otg: &Otg<N>, input: &Input<N>) -> Optio
     otg.calculate(input).ok()
 }
 
-fn run<const N: usize>(index: usize) {
+fn run<const N: usize>(index: usize, all: bool) {
     let set = inputs::inputs::<N>(index + 1);
-    let input = set[index];
     let otg = Otg::<N>::new(0.001);
+    if all {
+        // Every input up to `index`: the profile of the whole set.
+        let ok = set
+            .iter()
+            .filter(|i| black_box(measured_calculation(black_box(&otg), black_box(i))).is_some())
+            .count();
+        println!("dofs {N}: {ok} of {} inputs solved", set.len());
+        return;
+    }
+    let input = set[index];
     let traj = black_box(measured_calculation(black_box(&otg), black_box(&input)));
     println!(
         "dofs {N} input {index}: {}",
-        traj.map_or("error".to_string(), |t| format!(
-            "duration {} s",
-            t.duration()
-        ))
+        traj.map_or("error".to_string(), |t| format!("duration {} s", t.duration()))
     );
 }
 
 fn main() {
-    let (mut dofs, mut index) = (1, 0);
+    let (mut dofs, mut index, mut all) = (1, 0, false);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
+        if a == "--all" {
+            all = true;
+            continue;
+        }
         let v: usize = args
             .next()
             .and_then(|v| v.parse().ok())
@@ -51,10 +62,10 @@ fn main() {
         }
     }
     match dofs {
-        1 => run::<1>(index),
-        3 => run::<3>(index),
-        6 => run::<6>(index),
-        7 => run::<7>(index),
+        1 => run::<1>(index, all),
+        3 => run::<3>(index, all),
+        6 => run::<6>(index, all),
+        7 => run::<7>(index, all),
         _ => panic!("--dofs must be 1, 3, 6 or 7"),
     }
 }

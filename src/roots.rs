@@ -231,8 +231,43 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
     if n == 0 {
         return out;
     }
+    if root_free(&c, n, lo, hi) {
+        return out;
+    }
     roots_rec(&c, n, lo, hi, &mut out);
     out
+}
+
+/// A cheap proof that `[lo, hi]` holds no root (nor a near-double root): with the
+/// polynomial expanded around the midpoint m, p(m + h) = q0 + q1·h + … + qn·hⁿ, the value
+/// cannot reach zero on |h| ≤ w (the half width) when |q0| exceeds Σ |qk|·wᵏ by more
+/// than the double-root threshold. Most families' intervals hold no root, and this test
+/// spares them the critical points.
+fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
+    let (m, w) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    // Taylor shift by repeated synthetic division (Horner): q = c(x + m).
+    let mut q = *c;
+    for k in 0..n {
+        let mut j = n;
+        while j > k {
+            let add = q.get(j).copied().unwrap_or(0.0) * m;
+            if let Some(x) = q.get_mut(j - 1) {
+                *x += add;
+            }
+            j -= 1;
+        }
+    }
+    let q0 = abs(q.first().copied().unwrap_or(0.0));
+    let mut bound = 0.0;
+    let mut wk = 1.0;
+    for k in 1..=n {
+        wk *= w;
+        bound += abs(q.get(k).copied().unwrap_or(0.0)) * wk;
+    }
+    // The magnitude of the terms grows with |x|: its largest value on the interval bounds
+    // the double-root threshold anywhere in it.
+    let (_, magnitude) = eval(c, n, abs(lo).max(abs(hi)));
+    q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * f64::EPSILON * (q0 + bound)
 }
 
 /// Cauchy's bound: every real root of the polynomial lies in `[-b, b]`.
