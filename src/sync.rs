@@ -38,25 +38,13 @@ struct Plan {
     brake: Option<Brake>,
     t_brake: f64,
     min: Profile,
-    /// The durations of every extremal profile, found when first needed (`None`: not yet).
-    extremals: Option<Extremals>,
-    /// The target moves (non-zero velocity or acceleration): inoperative intervals are
-    /// possible.
-    moving_target: bool,
+    extremals: Extremals,
     /// At rest on a target at rest: stays idle for any duration.
     resting: bool,
 }
 
-/// Why a DOF has no profile of a duration.
-enum Miss {
-    /// The duration lies in an inoperative interval of the DOF, which ends here.
-    Blocked(f64),
-    /// The solver found none.
-    Failed(Error),
-}
-
 impl Plan {
-    fn new(pr: &DofProblem) -> Option<Self> {
+    fn new(pr: &DofProblem, all: bool) -> Option<Self> {
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -72,13 +60,17 @@ impl Plan {
         let t_brake = brake
             .as_ref()
             .map_or(0.0, |b| b.segments.iter().map(|s| s.0).sum());
+        let mut extremals = Extremals::new();
         // A target at rest has no inoperative interval (the DOF can always come to rest on
-        // it later: every duration from the minimum on is feasible); for a moving target
-        // the extremal durations are looked for only when a duration is asked of the DOF
-        // that step 2 cannot give (`profile_at`).
+        // it later: every duration from the minimum on is feasible), so its minimum alone
+        // matters and the decisions of step 1 may end the search early.
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
-        let main = step1::min_time(&inner)?;
+        let main = if all && moving_target {
+            step1::min_time_all(&inner, &mut extremals)?
+        } else {
+            step1::min_time(&inner)?
+        };
         #[allow(clippy::float_cmp)] // exact: a bit-identical state needs no motion
         let resting = brake.is_none()
             && pr.p0 == pr.pf
@@ -92,8 +84,7 @@ impl Plan {
             brake,
             t_brake,
             min: main,
-            extremals: None,
-            moving_target,
+            extremals,
             resting,
         };
         plan.min = plan.compose(&main);
@@ -119,7 +110,7 @@ impl Plan {
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
     fn blocked_until(&self, t: f64) -> Option<f64> {
-        let ext = self.extremals.as_ref()?.durations();
+        let ext = self.extremals.durations();
         let mut k = ext.len();
         while k >= 2 {
             let (Some(&l), Some(&r)) = (ext.get(k - 2), ext.get(k - 1)) else {
@@ -134,60 +125,28 @@ impl Plan {
         None
     }
 
-    /// The extremal durations, searched for now if they have not been (all families of
-    /// step 1 solved; a target at rest has none but its minimum).
-    fn extremals(&mut self) -> &Extremals {
-        if self.extremals.is_none() {
-            let mut ext = Extremals::new();
-            if self.moving_target {
-                let _ = step1::min_time_all(&self.inner, &mut ext);
-            }
-            ext.insert(self.min.duration() - self.t_brake);
-            self.extremals = Some(ext);
-        }
-        self.extremals.get_or_insert(Extremals::new())
-    }
-
-    /// The extremal profile of duration `t`, if `t` is one of the extremal durations.
-    fn extremal_at(&self, t: f64) -> Option<Profile> {
-        let &d = self
-            .extremals
-            .as_ref()?
-            .durations()
-            .iter()
-            .find(|&&d| same(t, self.t_brake + d))?;
-        step1::extremal_near(&self.inner, d).map(|p| self.compose(&p))
-    }
-
-    /// The profile of duration `t` (at least the minimum), or why there is none: `t` lies
-    /// in an inoperative interval (then the extremal durations are known), or the solver
-    /// failed.
-    fn profile_at(&mut self, t: f64, dof: usize) -> Result<Profile, Miss> {
-        if self.resting || same(t, self.min.duration()) {
+    /// The profile of duration `t` (at least the minimum, outside the inoperative
+    /// intervals).
+    fn profile_of(&self, t: f64, dof: usize) -> Result<Profile, Error> {
+        if self.resting {
             return Ok(self.min);
         }
-        if self.extremals.is_some() {
-            if let Some(r) = self.blocked_until(t) {
-                return Err(Miss::Blocked(r));
-            }
-            // The end of an inoperative interval: that extremal profile, solved again
-            // (only the durations are kept; a profile is ~600 bytes).
-            if let Some(p) = self.extremal_at(t) {
-                return Ok(p);
-            }
+        if same(t, self.min.duration()) {
+            return Ok(self.min);
+        }
+        // The end of an inoperative interval: that extremal profile, solved again (rare: the
+        // durations alone are kept, a profile is ~600 bytes).
+        if let Some(&d) = self
+            .extremals
+            .durations()
+            .iter()
+            .find(|&&d| same(t, self.t_brake + d))
+            && let Some(p) = step1::extremal_near(&self.inner, d)
+        {
+            return Ok(self.compose(&p));
         }
         if let Some(p) = step2::fixed_duration(&self.inner, t - self.t_brake) {
             return Ok(self.compose(&p));
-        }
-        // Step 2 found none: is `t` inoperative for this DOF?
-        if self.moving_target && self.extremals.is_none() {
-            let _ = self.extremals();
-            if let Some(r) = self.blocked_until(t) {
-                return Err(Miss::Blocked(r));
-            }
-            if let Some(p) = self.extremal_at(t) {
-                return Ok(p);
-            }
         }
         // Just above an extremal duration the step-2 equation has a near-double root that
         // rounding can lift off zero; the extremal profile itself ends within
@@ -198,21 +157,25 @@ impl Plan {
         }
         if let Some(&d) = self
             .extremals
-            .as_ref()
-            .and_then(|e| e.durations().iter().find(|&&d| near(self.t_brake + d)))
+            .durations()
+            .iter()
+            .find(|&&d| near(self.t_brake + d))
             && let Some(p) = step1::extremal_near(&self.inner, d)
         {
             return Ok(self.compose(&p));
         }
         // A target at rest can be reached early and held: the last resort just above the
         // minimum (see `tolerance::REST_PAD`).
+        let pr = &self.problem;
+        #[allow(clippy::float_cmp)] // exact: only a target exactly at rest can be held
+        let at_rest = pr.vf == 0.0 && pr.af == 0.0;
         let d = self.min.duration();
-        if !self.moving_target && d <= t && t - d <= tolerance::REST_PAD * t {
+        if at_rest && d <= t && t - d <= tolerance::REST_PAD * t {
             let mut p = self.min;
             p.append_rest(t - d);
             return Ok(p);
         }
-        Err(Miss::Failed(Error::NoProfile { dof }))
+        Err(Error::NoProfile { dof })
     }
 }
 
@@ -245,6 +208,11 @@ pub(crate) fn calculate<const N: usize>(
     let sync = input.synchronization;
     let enabled = |i: usize| input.enabled.get(i).copied().unwrap_or(true);
     let discrete = input.duration_discretization == DurationDiscretization::Discrete;
+    // The extremal profiles matter only where a DOF may have to take a duration other than
+    // its minimum: several DOFs, a minimum duration, or whole cycles.
+    let n_enabled = (0..N).filter(|&i| enabled(i)).count();
+    let all = sync != Synchronization::None
+        && (n_enabled > 1 || input.minimum_duration.is_some() || discrete);
     // Validation first, of every DOF, so that an error never depends on the solver.
     let mut problems: [Option<DofProblem>; N] = [None; N];
     let mut profiles = [Profile::idle(0.0, 0.0, 0.0); N];
@@ -267,7 +235,7 @@ pub(crate) fn calculate<const N: usize>(
         .enumerate()
     {
         let Some(pr) = pr else { continue };
-        let plan = Plan::new(pr).ok_or(Error::NoProfile { dof: i })?;
+        let plan = Plan::new(pr, all).ok_or(Error::NoProfile { dof: i })?;
         *t_min = plan.min.duration();
         if *t_min > lower {
             lower = *t_min;
@@ -291,11 +259,9 @@ pub(crate) fn calculate<const N: usize>(
         }
         return Ok(traj);
     }
-    // The synchronization time: from the largest minimum (rounded up to whole cycles if
-    // asked), every DOF takes a profile of that duration; where one cannot because the
-    // time lies in an inoperative interval of its, the time moves to the end of that
-    // interval and every DOF starts over. Each pass moves past at least one interval, of
-    // at most MAX_EXTREMALS / 2 per DOF.
+    // The synchronization time: up from the largest minimum past every inoperative
+    // interval (each pass moves past at least one interval, of at most MAX_EXTREMALS / 2
+    // per DOF).
     let mut t = lower;
     if discrete {
         let r = whole_cycles(t, cycle_time);
@@ -305,32 +271,23 @@ pub(crate) fn calculate<const N: usize>(
         t = r;
     }
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncPasses);
-    let mut done = false;
-    'passes: for _ in 0..N * step1::MAX_EXTREMALS {
+    for _ in 0..N * step1::MAX_EXTREMALS {
         tally.tick();
-        for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter_mut()).enumerate() {
-            let Some(plan) = plan else { continue };
-            match plan.profile_at(t, i) {
-                Ok(p) => *prof = p,
-                Err(Miss::Blocked(r)) => {
-                    t = if discrete {
-                        whole_cycles(r, cycle_time)
-                    } else {
-                        r
-                    };
-                    limiting = Some(i);
-                    continue 'passes;
-                }
-                Err(Miss::Failed(e)) => return Err(e),
+        let mut moved = false;
+        for (i, plan) in plans.iter().enumerate() {
+            if let Some(r) = plan.as_ref().and_then(|p| p.blocked_until(t)) {
+                t = if discrete {
+                    whole_cycles(r, cycle_time)
+                } else {
+                    r
+                };
+                limiting = Some(i);
+                moved = true;
             }
         }
-        done = true;
-        break;
-    }
-    if !done {
-        return Err(Error::NoProfile {
-            dof: limiting.unwrap_or(0),
-        });
+        if !moved {
+            break;
+        }
     }
     traj.limiting_dof = limiting;
     // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
@@ -345,11 +302,17 @@ pub(crate) fn calculate<const N: usize>(
     if sync == Synchronization::Phase
         && let Some(k) = limiting.or(slowest)
         && let Some(lead) = plans.get(k).and_then(Option::as_ref)
-        && let Some(lead_profile) = traj.profiles.get(k).copied()
+        && let Ok(lead_profile) = lead.profile_of(t, k)
         && let Some(scaled) = phase(&plans, &traj.profiles, &lead_profile, lead)
     {
         traj.profiles = scaled;
         traj.phase_synchronized = true;
+    } else {
+        for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
+            if let Some(plan) = plan {
+                *prof = plan.profile_of(t, i)?;
+            }
+        }
     }
     traj.duration = traj
         .profiles
