@@ -37,7 +37,14 @@
 //! nothing else is solved. Otherwise every family is solved in both orientations, the
 //! closed-form ones first (the plateau, and the corners of the plateau-free families: a
 //! first or last ramp of zero length), so that their durations are an early bound that
-//! spares the work on longer candidates; every valid candidate competes. A broader
+//! spares the work on longer candidates; every valid candidate competes. Work is skipped
+//! where it provably cannot win: a candidate that fails a cheap normalized check
+//! (`plausible`) is not built; the `PosTrapNegTri` and `PosTriNegTrap` roots are searched
+//! only where the family's duration, a convex quadratic in its variable, beats the best so
+//! far (`Best::shorter_where`); `roots.rs` proves most intervals root-free by a Taylor
+//! bound before finding critical points. For synchronization (`min_time_all`) nothing is
+//! pruned: every valid candidate's duration is wanted. If no candidate meets the end
+//! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
 //! decision that was tried (a valid plateau profile excludes the plateau-free families of
 //! its orientation) is false where the acceleration of the faster profile never changes
 //! sign; see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
