@@ -39,7 +39,10 @@ fn run<const N: usize>(index: usize, all: bool) {
     let traj = black_box(measured_calculation(black_box(&otg), black_box(&input)));
     println!(
         "dofs {N} input {index}: {}",
-        traj.map_or("error".to_string(), |t| format!("duration {} s", t.duration()))
+        traj.map_or("error".to_string(), |t| format!(
+            "duration {} s",
+            t.duration()
+        ))
     );
 }
 

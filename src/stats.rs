@@ -2,7 +2,7 @@
 //! a campaign stays under the documented bounds (feature `stats`; without it every call
 //! here compiles to nothing).
 //!
-//! Each bounded loop holds a [`Tally`] that counts its iterations and, when the loop is
+//! Each bounded loop holds a `Tally` that counts its iterations and, when the loop is
 //! left by any path, records the count if it is the largest seen for that loop.
 
 /// The bounded loops of the solver.
