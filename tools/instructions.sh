@@ -3,7 +3,7 @@
 # run, unlike times), for the regression set tests/data/instruction_regressions.txt: the 10
 # inputs of the worst-case set (examples/common/inputs.rs) with the highest counts.
 #
-#   tools/instructions.sh            # check: fails if any count grew more than 5 % over
+#   tools/instructions.sh            # check: fails if any count grew more than 10 % over
 #                                    # the recorded one (prints every change)
 #   tools/instructions.sh --select   # re-select: the 20 slowest inputs per DOF count of
 #                                    # 10,000 (by time), counted, the 10 highest recorded
@@ -11,7 +11,9 @@
 # Counting: examples/instructions runs one calculation inside `measured_calculation`,
 # and callgrind counts only there (--toggle-collect).
 set -euo pipefail
-GROWTH=1.05
+# 10 %: the counts include libc's memcpy (a tenth of the total), whose variant the dynamic
+# loader picks by CPU, so another machine may count a few per cent differently.
+GROWTH=1.10
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -37,7 +39,7 @@ if [[ "${1:-}" == --select ]]; then
         echo "# The 10 inputs of the worst-case set (examples/common/inputs.rs) with the highest"
         echo "# instruction counts of one full calculation (callgrind, x86-64 release, rustc $(rustc --version | awk '{print $2}')),"
         echo "# chosen among the 20 slowest by time per DOF count of 10,000 by tools/instructions.sh --select."
-        echo "# tools/instructions.sh (run by .ci/run) fails when a count grows more than 5 %."
+        echo "# tools/instructions.sh (run by .ci/run) fails when a count grows more than 10 %."
         echo "# dofs index instructions"
         echo "$rows"
     } >"$data"
@@ -53,7 +55,7 @@ while read -r dofs index recorded; do
     change="$(awk -v a="$now" -v b="$recorded" 'BEGIN {printf "%+.1f%%", 100 * (a - b) / b}')"
     printf '%4s %6s %12s %12s %8s\n' "$dofs" "$index" "$recorded" "$now" "$change"
     if awk -v a="$now" -v b="$recorded" -v g="$GROWTH" 'BEGIN {exit !(a > b * g)}'; then
-        echo "  ^ grew more than 5 %"
+        echo "  ^ grew more than 10 %"
         status=1
     fi
 done <"$data"
