@@ -585,9 +585,10 @@ fn spread(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) {
         *x = lo + w * (k as f64) / (DIP_SAMPLES as f64);
     }
     let (geometric, near) = rest.split_at_mut(DIP_SAMPLES);
-    for (k, x) in geometric.iter_mut().enumerate() {
-        let e = -12.0 * (1.0 - (k as f64) / (DIP_SAMPLES as f64));
-        *x = lo + w * libm::pow(10.0, e);
+    let mut r = 1e-12;
+    for x in geometric.iter_mut() {
+        *x = lo + w * r;
+        r *= GEOMETRIC_STEP;
     }
     let mut slots = near.iter_mut();
     for &c in corners {
@@ -601,6 +602,34 @@ fn spread(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) {
         }
     }
     sort(xs);
+}
+
+/// Ratio of consecutive geometric sample points: 10^(12 / [`DIP_SAMPLES`]), so that they
+/// run from 1e-12 of the width to (nearly) all of it.
+const GEOMETRIC_STEP: f64 = 3.162_277_660_168_379_5;
+
+/// The ends of [lo, hi] and each corner inside with its two nudged neighbours, sorted: the
+/// first, cheap pass of a dip scan (most roots lie between corners). Returns the count.
+fn corner_points(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) -> usize {
+    let w = hi - lo;
+    let mut n = 0;
+    let mut push = |x: f64| {
+        if let Some(slot) = xs.get_mut(n) {
+            *slot = x.max(lo).min(hi);
+            n += 1;
+        }
+    };
+    push(lo);
+    push(hi);
+    for &c in corners {
+        if c > lo && c < hi {
+            push(c - CORNER_NUDGE * w);
+            push(c);
+            push(c + CORNER_NUDGE * w);
+        }
+    }
+    sort(xs.get_mut(..n).unwrap_or(&mut []));
+    n
 }
 
 /// Most sample points of a scan.
@@ -712,38 +741,48 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
         return found;
     }
 
-    // Dip family, both orientations.
-    for up in [true, false] {
-        let f = Frame::new(pr, &u, up, duration);
-        // Peaks from their lower end (the corner of a zero-length ramp) to the limit, denser
-        // near the corner; holds from zero, geometrically up to the whole duration.
-        let mut peaks = [0.0; DIP_POINTS];
-        let mut holds = [0.0; DIP_POINTS];
-        for variant in [
-            Dip::FirstPeak,
-            Dip::SecondPeak,
-            Dip::Acc0,
-            Dip::Acc1,
-            Dip::Acc0Acc1,
-        ] {
-            let (lo, hi, xs) = match variant {
-                Dip::FirstPeak => (f.a0, f.amax, &mut peaks),
-                Dip::SecondPeak => (f.af, f.amax, &mut peaks),
-                Dip::Acc0 | Dip::Acc1 => (0.0, f.t, &mut holds),
-                Dip::Acc0Acc1 => match dip(&f, Dip::Acc0Acc1, 0.0) {
-                    Some(sh) => (0.0, sh.t[5], &mut holds),
-                    None => continue,
-                },
-            };
-            if !(hi > lo) {
-                continue;
-            }
-            let mut corners = [0.0; MAX_CORNERS];
-            let nc = dip_corners(&f, variant, &mut corners);
-            spread(lo, hi, corners.get(..nc).unwrap_or(&[]), xs);
-            let residual = |x: f64| dip(&f, variant, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
-            if scan(xs, &residual, &mut |x| keep(build(&f, dip(&f, variant, x)))) {
-                return found;
+    // Dip family, both orientations: first every variant's ends and corners (cheap, and
+    // where most roots are bracketed), then the dense spreads.
+    let mut xs = [0.0; DIP_POINTS];
+    for dense in [false, true] {
+        for up in [true, false] {
+            let f = Frame::new(pr, &u, up, duration);
+            for variant in [
+                Dip::FirstPeak,
+                Dip::SecondPeak,
+                Dip::Acc0,
+                Dip::Acc1,
+                Dip::Acc0Acc1,
+            ] {
+                // Peaks from their lower end (the corner of a zero-length ramp) to the
+                // limit; holds from zero up to the whole duration (or both holds' sum).
+                let (lo, hi) = match variant {
+                    Dip::FirstPeak => (f.a0, f.amax),
+                    Dip::SecondPeak => (f.af, f.amax),
+                    Dip::Acc0 | Dip::Acc1 => (0.0, f.t),
+                    Dip::Acc0Acc1 => match dip(&f, Dip::Acc0Acc1, 0.0) {
+                        Some(sh) => (0.0, sh.t[5]),
+                        None => continue,
+                    },
+                };
+                if !(hi > lo) {
+                    continue;
+                }
+                let mut corners = [0.0; MAX_CORNERS];
+                let nc = dip_corners(&f, variant, &mut corners);
+                let corners = corners.get(..nc).unwrap_or(&[]);
+                let n = if dense {
+                    spread(lo, hi, corners, &mut xs);
+                    DIP_POINTS
+                } else {
+                    corner_points(lo, hi, corners, &mut xs)
+                };
+                let residual = |x: f64| dip(&f, variant, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+                if scan(xs.get(..n).unwrap_or(&[]), &residual, &mut |x| {
+                    keep(build(&f, dip(&f, variant, x)))
+                }) {
+                    return found;
+                }
             }
         }
     }
