@@ -188,7 +188,9 @@ fn same(a: f64, b: f64) -> bool {
 /// cycles stays there).
 fn whole_cycles(t: f64, dt: f64) -> f64 {
     let n = libm::ceil(t / dt).max(0.0);
-    if n >= 1.0 && same((n - 1.0) * dt, t) {
+    // One cycle less only where `t` exceeds it by rounding (of the division), a tiny
+    // fraction of a cycle: the result is never shorter than `t` by more than that.
+    if n >= 1.0 && t - (n - 1.0) * dt <= tolerance::SAME_DURATION * dt {
         (n - 1.0) * dt
     } else {
         n * dt

@@ -221,3 +221,154 @@ fn huge_limits_four_dofs() {
         assert_eq!(other.profiles(), traj.profiles(), "{sync:?}");
     }
 }
+
+/// Hard synchronization cases found while building it, each as the input that showed it;
+/// every one must give a valid trajectory on which all DOFs end together.
+mod synchronization {
+    use super::common;
+    use otg::{DurationDiscretization, Input, Otg, Synchronization};
+
+    fn check<const N: usize>(input: &Input<N>, cycle: f64) -> otg::Trajectory<N> {
+        let traj = Otg::<N>::new(cycle)
+            .calculate(input)
+            .unwrap_or_else(|e| panic!("{e} for {input:?}"));
+        common::check_trajectory(input, &traj).unwrap_or_else(|e| panic!("{e} for {input:?}"));
+        let t = traj.duration();
+        for i in 0..N {
+            let d = traj.dof_duration(i).unwrap();
+            let resting = d == 0.0 && traj.min_durations()[i] == 0.0;
+            assert!(resting || (d - t).abs() <= 1e-9 * t, "dof {i}: {d} vs {t}");
+        }
+        traj
+    }
+
+    /// A DOF exactly on a moving target must leave and come back (its resultant vanishes
+    /// identically; the loop is solved in closed form), to meet the slower DOF.
+    #[test]
+    fn dof_on_a_moving_target_loops() {
+        let mut i = Input::<2>::new([0.1, 1.0], [0.1, 0.1], [0.12914349852323737, 0.1]);
+        i.min_velocity = Some([-0.1, -0.1322467139605355]);
+        i.min_acceleration = Some([-0.1, -1.0]);
+        i.current_velocity = [0.03846774980055743, 0.0];
+        i.target_velocity = [0.03846774980055743, 0.0];
+        i.target_position = [0.0, -0.05506683891075078];
+        // DOF 1 alone takes 2.60 s, which DOF 0 cannot take (it needs 3.09 s to loop back),
+        // so DOF 0's inoperative interval sets the time.
+        let traj = check(&i, 0.001);
+        assert_eq!(traj.limiting_dof(), Some(0));
+        assert!(
+            (traj.duration() - 3.0873588178154012).abs() < 1e-9,
+            "{}",
+            traj.duration()
+        );
+    }
+
+    /// A 7.8e6 s brake of one DOF (acceleration 100 times its limit) and a small motion of
+    /// the other, which must creep back at 1e-7 of its velocity limit: the rounding of the
+    /// velocity it carries into the creep drifts over the whole duration
+    /// (`tolerance::DRIFT_ULPS`).
+    #[test]
+    fn creep_over_a_very_long_synchronization_time() {
+        let mut i = Input::<2>::new(
+            [0.1, 1.0],
+            [0.1, 5.52127642686475],
+            [0.12849465380517244, 0.1],
+        );
+        i.current_acceleration = [10.0, -0.6324555320336759];
+        i.current_velocity = [0.0, 1.0];
+        let traj = check(&i, 0.001);
+        assert!(traj.duration() > 7e6, "{}", traj.duration());
+    }
+
+    /// Whole cycles of 0.13 ms on a 5.2e10 s motion: the rounded time lies 1e-12 above the
+    /// minimum, where step 2 has a near-double root; the extremal profile stands in
+    /// (`tolerance::NEAR_DURATION`).
+    #[test]
+    fn whole_cycles_on_a_very_long_motion() {
+        let mut i = Input::<3>::new(
+            [0.1, 0.1, 7.386422193933595],
+            [0.1, 0.1, 10.0],
+            [0.1, 0.1, 0.1823676645138103],
+        );
+        i.current_velocity = [0.0, 0.0, -4.095203051329067];
+        i.current_acceleration = [0.0, 0.0, -1000.0];
+        i.target_velocity = [0.0, 0.0, 5.142988615753983];
+        i.target_acceleration = [0.0, 0.0, 2.137736834643971];
+        i.duration_discretization = DurationDiscretization::Discrete;
+        let cycle = 0.00013139429546663473;
+        let traj = check(&i, cycle);
+        let n = traj.duration() / cycle;
+        assert!((n - n.round()).abs() <= 1e-3, "{n} cycles");
+    }
+
+    /// Replanned in the last 4 ms of a synchronized motion to targets at rest: one DOF's
+    /// state lies within rounding of its braking curve, and the duration asked of it is 1e-8
+    /// above its minimum; it arrives that much early and rests (`tolerance::REST_PAD`).
+    #[test]
+    fn replanning_in_the_last_milliseconds() {
+        let mut i = Input::<3>::new(
+            [6.3577634635872755, 10.0, 0.1],
+            [3.5026493071649245, 10.0, 0.12372227983297585],
+            [1.3284207056145192, 10.0, 0.1],
+        );
+        i.min_velocity = Some([-6.3577634635872755, -3.521976505973149, -0.1]);
+        i.min_acceleration = Some([-3.5026493071649245, -100.0, -0.12372227983297585]);
+        i.current_position = [-1.257328133018731, -0.8432417609856144, -0.5534620662299671];
+        i.current_velocity = [
+            -9.001603605618413e-6,
+            -6.776169304215096e-5,
+            -6.776169303611065e-7,
+        ];
+        i.current_acceleration = [
+            0.004890381706414981,
+            0.036813501067449295,
+            0.0003681350106742934,
+        ];
+        i.target_position = [
+            -1.2573281440647561,
+            -0.8432418441371191,
+            -0.5534620670614825,
+        ];
+        check(&i, 0.001);
+    }
+
+    /// Phase synchronization falls back to time synchronization when the boundary states
+    /// are not collinear (a current velocity off the line), or when a DOF's scaled copy
+    /// would exceed its limits, and says so; on the line it holds.
+    #[test]
+    fn phase_falls_back_off_the_line() {
+        let mut i = Input::<2>::new([0.1, 0.1], [0.1, 0.1], [0.1, 0.1]);
+        i.target_position = [0.5, 0.25];
+        i.synchronization = Synchronization::Phase;
+        assert!(check(&i, 0.001).phase_synchronized());
+        i.current_velocity = [0.05, 0.0];
+        assert!(!check(&i, 0.001).phase_synchronized());
+        i.current_velocity = [0.0, 0.0];
+        // DOF 1 now leads (its jerk limit makes it slower); DOF 0, twice as far, would
+        // need twice its velocity, beyond DOF 0's limit.
+        i.max_jerk = [0.1, 0.01];
+        assert!(!check(&i, 0.001).phase_synchronized());
+    }
+}
+
+/// Replanned from the last seconds of a 2450 s motion with limits of 1000 and a jerk limit
+/// of 0.007 (found by `tests/step_through.rs` at 20,000 cases): the state carries the
+/// rounding of the whole trajectory, the remaining ramp ends 1.2 tolerances off, and no
+/// family does better; the nearest candidate is taken (`tolerance::LAST_RESORT`) rather
+/// than failing.
+#[test]
+fn replanning_near_the_end_with_wide_limits() {
+    let mut input = Input::<1>::new([1000.0], [1000.0], [0.007295622046014856]);
+    input.current_position = [-0.10458212244702736];
+    input.current_velocity = [0.0710771347132777];
+    input.current_acceleration = [-0.032204096353862344];
+    let traj = Otg::<1>::new(0.001)
+        .calculate(&input)
+        .unwrap_or_else(|e| panic!("{e}"));
+    common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        (traj.duration() - 4.414).abs() < 1e-3,
+        "{}",
+        traj.duration()
+    );
+}
