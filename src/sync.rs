@@ -87,7 +87,9 @@ impl Plan {
             extremals,
             resting,
         };
-        plan.min = plan.compose(&main);
+        if plan.brake.is_some() {
+            plan.min = plan.compose(&main);
+        }
         Some(plan)
     }
 
