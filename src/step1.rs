@@ -163,8 +163,6 @@ struct Best<'a> {
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
     all: Option<&'a mut Extremals>,
-    /// Where given, the valid candidate nearest to a wanted duration is kept here.
-    pick: Option<&'a mut Pick>,
 }
 
 /// Most distinct extremal durations kept per DOF. The families give at most five distinct
@@ -172,30 +170,36 @@ struct Best<'a> {
 /// for the same profile found twice with durations apart by more than rounding.
 pub(crate) const MAX_EXTREMALS: usize = 8;
 
-/// The durations of the valid profiles step 1 found for one DOF, increasing, one per
-/// distinct duration: the ends of the intervals of feasible durations.
+/// The valid profiles step 1 found for one DOF, by increasing duration, one per distinct
+/// duration: the ends of the intervals of feasible durations. Each is kept as its
+/// orientation and normalized segment durations (64 bytes, not a 600-byte profile), from
+/// which [`Extremals::profile`] builds it again exactly.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Extremals {
-    list: [f64; MAX_EXTREMALS],
+    durations: [f64; MAX_EXTREMALS],
+    shapes: [(bool, [f64; 7]); MAX_EXTREMALS],
     len: usize,
 }
 
 impl Extremals {
     pub(crate) const fn new() -> Self {
         Self {
-            list: [0.0; MAX_EXTREMALS],
+            durations: [0.0; MAX_EXTREMALS],
+            shapes: [(true, [0.0; 7]); MAX_EXTREMALS],
             len: 0,
         }
     }
 
     /// The durations, increasing.
     pub(crate) fn durations(&self) -> &[f64] {
-        self.list.get(..self.len).unwrap_or(&[])
+        self.durations.get(..self.len).unwrap_or(&[])
     }
 
-    /// Inserts `t` in order unless a duration the same within
-    /// [`tolerance::PRECISE_WINDOW`] is there already. When full, the longest is dropped.
-    pub(crate) fn insert(&mut self, t: f64) {
+    /// Inserts the profile of duration `t` (orientation `up`, normalized segments `shape`;
+    /// all zero for the empty profile at the target) in order, unless one of the same
+    /// duration within [`tolerance::PRECISE_WINDOW`] is there already. When full, the
+    /// longest is dropped.
+    pub(crate) fn insert(&mut self, t: f64, up: bool, shape: [f64; 7]) {
         let same = |&d: &f64| abs(d - t) <= tolerance::PRECISE_WINDOW * t.max(d);
         if self.durations().iter().any(same) {
             return;
@@ -211,24 +215,55 @@ impl Extremals {
         // Shift the longer ones up by one (the last falls off when full).
         let mut k = self.len.min(MAX_EXTREMALS - 1);
         while k > at {
-            if let Some(&prev) = self.list.get(k - 1)
-                && let Some(slot) = self.list.get_mut(k)
+            if let Some(&prev) = self.durations.get(k - 1)
+                && let Some(slot) = self.durations.get_mut(k)
+            {
+                *slot = prev;
+            }
+            if let Some(&prev) = self.shapes.get(k - 1)
+                && let Some(slot) = self.shapes.get_mut(k)
             {
                 *slot = prev;
             }
             k -= 1;
         }
-        if let Some(slot) = self.list.get_mut(at) {
+        if let Some(slot) = self.durations.get_mut(at) {
             *slot = t;
+        }
+        if let Some(slot) = self.shapes.get_mut(at) {
+            *slot = (up, shape);
         }
         self.len = (self.len + 1).min(MAX_EXTREMALS);
     }
+
+    /// The extremal profile of problem `pr` (the one these were found for) whose duration
+    /// is `d` (one of [`Extremals::durations`]), ending exactly on the target.
+    pub(crate) fn profile(&self, pr: &DofProblem, d: f64) -> Option<Profile> {
+        let k = self
+            .durations()
+            .iter()
+            .position(|&x| x.to_bits() == d.to_bits())?;
+        let &(up, t) = self.shapes.get(k)?;
+        if !(d > 0.0) {
+            return Some(Profile::idle(pr.pf, pr.vf, pr.af));
+        }
+        let mut p = build(pr, &pr.units(), up, &t);
+        p.snap_end(pr.pf, pr.vf, pr.af);
+        Some(p)
+    }
 }
 
-/// The valid candidate whose duration is nearest to `want`.
-struct Pick {
-    want: f64,
-    profile: Option<Profile>,
+/// The profile of normalized segment durations `t` in orientation `up`, in real units.
+fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
+    let j = if up { pr.jmax } else { -pr.jmax };
+    Profile::from_segments(
+        pr.p0,
+        pr.v0,
+        pr.a0,
+        t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * u.t, pj * j)),
+        kind_of(up, t),
+        &pr.bounds,
+    )
 }
 
 /// Relative margin on the best duration within which a family is still searched: the
@@ -243,7 +278,7 @@ impl Best<'_> {
     /// [`PRUNE_MARGIN`]); the whole of it while collecting every candidate or before any;
     /// `None` where no such x exists.
     fn shorter_where(&self, c2: f64, c1: f64, c0: f64, lo: f64, hi: f64) -> Option<(f64, f64)> {
-        let collecting = self.all.is_some() || self.pick.is_some();
+        let collecting = self.all.is_some();
         let best = match (&self.precise, &self.loose) {
             (Some(p), Some(l)) => p.duration().min(l.duration()),
             (Some(p), None) => p.duration(),
@@ -273,17 +308,7 @@ impl Best<'_> {
             && self.loose.is_none()
             && let Some((_, up, t)) = self.rescue
         {
-            let pr = self.problem;
-            let j = if up { pr.jmax } else { -pr.jmax };
-            let ts = self.units.t;
-            return Some(Profile::from_segments(
-                pr.p0,
-                pr.v0,
-                pr.a0,
-                t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
-                kind_of(up, &t),
-                &pr.bounds,
-            ));
+            return Some(build(self.problem, &self.units, up, &t));
         }
         match (self.precise, self.loose) {
             // A merely tolerable candidate that is clearly shorter is a real solution the
@@ -319,7 +344,7 @@ impl Best<'_> {
         }
         let pr = self.problem;
         let ts = self.units.t;
-        let collecting = self.all.is_some() || self.pick.is_some();
+        let collecting = self.all.is_some();
         // Clearly longer than the best exact candidate: not worth building (the ramps into
         // plateaus may still be adjusted by rounding when built, hence the margin).
         if !collecting
@@ -336,16 +361,7 @@ impl Best<'_> {
         if !plausible(o, &t) {
             return false;
         }
-        let j = if up { pr.jmax } else { -pr.jmax };
-        let kind = kind_of(up, &t);
-        let prof = Profile::from_segments(
-            pr.p0,
-            pr.v0,
-            pr.a0,
-            t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
-            kind,
-            &pr.bounds,
-        );
+        let prof = build(pr, &self.units, up, &t);
         // A profile of zero duration would have to start and end on the same state; only
         // the exact case qualifies (handled before the families). Within tolerance it
         // would let the snapped end contradict the start.
@@ -360,18 +376,10 @@ impl Best<'_> {
         let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
             return false;
         };
-        if err <= 1.0 {
-            if let Some(all) = self.all.as_deref_mut() {
-                all.insert(prof.duration());
-            }
-            if let Some(pick) = self.pick.as_deref_mut() {
-                let dist = |p: &Profile| abs(p.duration() - pick.want);
-                if pick.profile.as_ref().is_none_or(|p| dist(&prof) < dist(p)) {
-                    let mut snapped = prof;
-                    snapped.snap_end(pr.pf, pr.vf, pr.af);
-                    pick.profile = Some(snapped);
-                }
-            }
+        if err <= 1.0
+            && let Some(all) = self.all.as_deref_mut()
+        {
+            all.insert(prof.duration(), up, t);
         }
         if !shorter(&self.precise) {
             return false;
@@ -851,40 +859,19 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
 /// candidate passed the checks (a numerical failure).
 #[must_use]
 pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
-    solve(pr, true, None, None)
+    solve(pr, true, None)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
 pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Profile> {
-    solve(pr, false, Some(all), None)
-}
-
-/// The extremal profile whose duration is nearest to `want` (one of those whose durations
-/// [`min_time_all`] lists).
-#[must_use]
-pub(crate) fn extremal_near(pr: &DofProblem, want: f64) -> Option<Profile> {
-    let mut pick = Pick {
-        want,
-        profile: None,
-    };
-    #[allow(clippy::float_cmp)] // exact, as in `solve`
-    if want == 0.0 && pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af {
-        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
-    }
-    let _ = solve(pr, false, None, Some(&mut pick));
-    pick.profile
+    solve(pr, false, Some(all))
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
 /// search (the tests compare both).
-fn solve(
-    pr: &DofProblem,
-    decide: bool,
-    mut all: Option<&mut Extremals>,
-    pick: Option<&mut Pick>,
-) -> Option<Profile> {
+fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Profile> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
@@ -892,12 +879,11 @@ fn solve(
         let idle = Profile::idle(pr.pf, pr.vf, pr.af);
         match all.as_deref_mut() {
             // At rest on a resting target every duration is feasible.
-            None if pick.is_none() => return Some(idle),
+            None => return Some(idle),
             Some(_) if pr.vf == 0.0 && pr.af == 0.0 => return Some(idle),
             // A moving target: later arrivals need a loop away and back, whose durations
             // the families give.
-            Some(a) => a.insert(0.0),
-            None => {}
+            Some(a) => a.insert(0.0, true, [0.0; 7]),
         }
     }
     let units = pr.units();
@@ -908,7 +894,6 @@ fn solve(
         loose: None,
         rescue: None,
         all,
-        pick,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
@@ -1011,9 +996,7 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (Some(fast), Some(full)) =
-                (solve(&pr, true, None, None), solve(&pr, false, None, None))
-            else {
+            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
                 panic!("no profile for {pr:?}");
             };
             if fast.kind() == full.kind() {

@@ -136,14 +136,13 @@ impl Plan {
         if same(t, self.min.duration()) {
             return Ok(self.min);
         }
-        // The end of an inoperative interval: that extremal profile, solved again (rare: the
-        // durations alone are kept, a profile is ~600 bytes).
+        // The end of an inoperative interval: that extremal profile.
         if let Some(&d) = self
             .extremals
             .durations()
             .iter()
             .find(|&&d| same(t, self.t_brake + d))
-            && let Some(p) = step1::extremal_near(&self.inner, d)
+            && let Some(p) = self.extremals.profile(&self.inner, d)
         {
             return Ok(self.compose(&p));
         }
@@ -162,7 +161,7 @@ impl Plan {
             .durations()
             .iter()
             .find(|&&d| near(self.t_brake + d))
-            && let Some(p) = step1::extremal_near(&self.inner, d)
+            && let Some(p) = self.extremals.profile(&self.inner, d)
         {
             return Ok(self.compose(&p));
         }
