@@ -30,37 +30,15 @@ const SEED: u64 = 0x5EED_07C0_2026_0001;
 /// Control cycle of the generators [s].
 const CYCLE: f64 = 0.001;
 
-/// Xorshift64* generator: deterministic, tiny, good enough to spread test inputs.
-struct Rng(u64);
+#[path = "../examples/common/inputs.rs"]
+mod inputs;
 
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
+use inputs::Rng;
 
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1_u64 << 53) as f64
-    }
-
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Log-uniform in [lo, hi).
-    fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-
-    /// Uniform in ±[0.05, 1): a non-zero fraction.
-    fn fraction(&mut self) -> f64 {
-        let m = self.uniform(0.05, 1.0);
-        if self.next_u64() & 1 == 0 { m } else { -m }
-    }
+/// Uniform in ±[0.05, 1): a non-zero fraction.
+fn fraction(rng: &mut Rng) -> f64 {
+    let m = rng.uniform(0.05, 1.0);
+    if rng.next_u64() & 1 == 0 { m } else { -m }
 }
 
 /// Fills DOF `i` of `input` with a random Type V problem inside the limits.
@@ -72,21 +50,21 @@ fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize) {
     // Current state: |v|, |a| and the braking velocity inside the limits (with a margin, so
     // that no case sits on the border of the supported states by chance).
     let (v0, a0) = loop {
-        let (v, a) = (rng.fraction() * vmax, rng.fraction() * amax);
+        let (v, a) = (fraction(rng) * vmax, fraction(rng) * amax);
         if braking(v, a).abs() < 0.99 * vmax {
             break (v, a);
         }
     };
     // Target: reachable, i.e. arriving with `af` means coming from a velocity inside the limit.
     let (vf, af) = loop {
-        let (v, a) = (rng.fraction() * vmax, rng.fraction() * amax);
+        let (v, a) = (fraction(rng) * vmax, fraction(rng) * amax);
         if braking(v, -a).abs() < 0.99 * vmax {
             break (v, a);
         }
     };
     // Displacements from short (no velocity plateau) to long (plateau at the limit).
     let p0 = rng.uniform(-1.0, 1.0);
-    let pf = p0 + rng.fraction() * rng.log_uniform(0.01, 10.0);
+    let pf = p0 + fraction(rng) * rng.log_uniform(0.01, 10.0);
     input.max_velocity[i] = vmax;
     input.max_acceleration[i] = amax;
     input.max_jerk[i] = jmax;

@@ -69,17 +69,17 @@ pub(crate) struct DofProblem {
 
 /// The problem in normalized units and one orientation (J = 1).
 #[derive(Clone, Copy, Debug)]
-struct Oriented {
-    up: bool,
-    v0: f64,
-    a0: f64,
-    d: f64,
-    vf: f64,
-    af: f64,
-    vmax: f64,
-    vmin: f64,
-    amax: f64,
-    amin: f64,
+pub(crate) struct Oriented {
+    pub up: bool,
+    pub v0: f64,
+    pub a0: f64,
+    pub d: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub vmax: f64,
+    pub vmin: f64,
+    pub amax: f64,
+    pub amin: f64,
     /// The larger |position| of start and target.
     p_abs: f64,
 }
@@ -121,7 +121,7 @@ impl DofProblem {
         Units { a, t, v, p: v * t }
     }
 
-    fn oriented(&self, u: &Units, up: bool) -> Oriented {
+    pub(crate) fn oriented(&self, u: &Units, up: bool) -> Oriented {
         let s = if up { 1.0 } else { -1.0 };
         let b = &self.bounds;
         let (vmax, vmin, amax, amin) = if up {

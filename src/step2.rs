@@ -71,25 +71,20 @@ struct Frame {
 }
 
 impl Frame {
+    /// The problem in step 1's normalized frame of orientation `up`, with the duration.
     fn new(pr: &DofProblem, u: &Units, up: bool, t: f64) -> Self {
-        let s = if up { 1.0 } else { -1.0 };
-        let b = &pr.bounds;
-        let (vmax, vmin, amax, amin) = if up {
-            (b.vmax, b.vmin, b.amax, b.amin)
-        } else {
-            (-b.vmin, -b.vmax, -b.amin, -b.amax)
-        };
+        let o = pr.oriented(u, up);
         Self {
             up,
-            v0: s * pr.v0 / u.v,
-            a0: s * pr.a0 / u.a,
-            d: s * (pr.pf - pr.p0) / u.p,
-            vf: s * pr.vf / u.v,
-            af: s * pr.af / u.a,
-            vmax: vmax / u.v,
-            vmin: vmin / u.v,
-            amax: amax / u.a,
-            amin: amin / u.a,
+            v0: o.v0,
+            a0: o.a0,
+            d: o.d,
+            vf: o.vf,
+            af: o.af,
+            vmax: o.vmax,
+            vmin: o.vmin,
+            amax: o.amax,
+            amin: o.amin,
             t: t / u.t,
         }
     }
