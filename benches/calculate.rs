@@ -65,15 +65,7 @@ fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize) {
     // Displacements from short (no velocity plateau) to long (plateau at the limit).
     let p0 = rng.uniform(-1.0, 1.0);
     let pf = p0 + fraction(rng) * rng.log_uniform(0.01, 10.0);
-    input.max_velocity[i] = vmax;
-    input.max_acceleration[i] = amax;
-    input.max_jerk[i] = jmax;
-    input.current_position[i] = p0;
-    input.current_velocity[i] = v0;
-    input.current_acceleration[i] = a0;
-    input.target_position[i] = pf;
-    input.target_velocity[i] = vf;
-    input.target_acceleration[i] = af;
+    inputs::set_dof(input, i, [p0, v0, a0, pf, vf, af], [vmax, amax, jmax]);
 }
 
 /// [`SET`] random inputs of `N` DOFs, each of which the generator accepts (a rejected one,

@@ -343,6 +343,22 @@ def stats(xs: list[float]) -> str:
 # Main
 # ---------------------------------------------------------------------------
 
+def run_cli(cli: str, inputs: list[dict], sample: int, timing: int | None) -> list[str] | None:
+    """The CLI's output lines for `inputs` (one subprocess call), or None (reported) when
+    it fails or answers with the wrong number of lines."""
+    cmd = [cli, "--sample", str(sample)]
+    if timing is not None:
+        cmd += ["--timing", str(timing)]
+    payload = "".join(json.dumps(x) + "\n" for x in inputs)
+    proc = subprocess.run(cmd, input=payload, capture_output=True, text=True, check=False)
+    lines = proc.stdout.splitlines()
+    if proc.returncode != 0 or len(lines) != len(inputs):
+        print(f"error: {' '.join(cmd)} exited with {proc.returncode} and {len(lines)} lines "
+              f"for {len(inputs)} inputs\n{proc.stderr}", file=sys.stderr)
+        return None
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=3000)
@@ -369,15 +385,8 @@ def main(argv: list[str] | None = None) -> int:
     cases = gr.generate(gr.Sampler(args.seed), args.kind, args.count)
     inputs = [case_json(c) for c in cases]
 
-    cmd = [args.cli, "--sample", str(args.sample)]
-    if args.timing is not None:
-        cmd += ["--timing", str(args.timing)]
-    payload = "".join(json.dumps(x) + "\n" for x in inputs)
-    proc = subprocess.run(cmd, input=payload, capture_output=True, text=True, check=False)
-    lines = proc.stdout.splitlines()
-    if proc.returncode != 0 or len(lines) != len(cases):
-        print(f"error: {' '.join(cmd)} exited with {proc.returncode} and {len(lines)} lines "
-              f"for {len(cases)} inputs\n{proc.stderr}", file=sys.stderr)
+    lines = run_cli(args.cli, inputs, args.sample, args.timing)
+    if lines is None:
         return 1
 
     otg = Ruckig(1)

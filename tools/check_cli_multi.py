@@ -30,7 +30,6 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -114,15 +113,8 @@ def main(argv: list[str] | None = None) -> int:
     edge_i = [0]
     cases = [gm.draw_case(s, args.kind, n, edge_i) for _ in range(args.count)]
     inputs = [case_json(c) for c in cases]
-    cmd = [args.cli, "--sample", str(args.sample)]
-    if args.timing is not None:
-        cmd += ["--timing", str(args.timing)]
-    payload = "".join(json.dumps(x) + "\n" for x in inputs)
-    proc = subprocess.run(cmd, input=payload, capture_output=True, text=True, check=False)
-    lines = proc.stdout.splitlines()
-    if proc.returncode != 0 or len(lines) != len(cases):
-        print(f"error: {' '.join(cmd)} exited with {proc.returncode}, {len(lines)} lines "
-              f"for {len(cases)} inputs\n{proc.stderr}", file=sys.stderr)
+    lines = cc.run_cli(args.cli, inputs, args.sample, args.timing)
+    if lines is None:
         return 1
 
     otg = Ruckig(n)

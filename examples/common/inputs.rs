@@ -86,6 +86,14 @@ pub fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize,
     };
     let p0 = rng.sym() * rng.log_uniform(0.01, 10.0);
     let pf = rng.sym() * rng.log_uniform(0.01, 10.0);
+    set_dof(input, i, [p0, v0, a0, pf, vf, af], [vmax, amax, jmax]);
+}
+
+/// Sets DOF `i` of `input`: its state and target `[p0, v0, a0, pf, vf, af]` and its limits
+/// `[vmax, amax, jmax]`.
+pub fn set_dof<const N: usize>(input: &mut Input<N>, i: usize, s: [f64; 6], l: [f64; 3]) {
+    let [p0, v0, a0, pf, vf, af] = s;
+    let [vmax, amax, jmax] = l;
     input.max_velocity[i] = vmax;
     input.max_acceleration[i] = amax;
     input.max_jerk[i] = jmax;
