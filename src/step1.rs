@@ -176,17 +176,19 @@ pub(crate) const MAX_EXTREMALS: usize = 8;
 /// which [`Extremals::profile`] builds it again exactly.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Extremals {
-    durations: [f64; MAX_EXTREMALS],
-    shapes: [(bool, [f64; 7]); MAX_EXTREMALS],
+    /// (duration, orientation, normalized segments), by increasing duration.
+    list: [(f64, bool, [f64; 7]); MAX_EXTREMALS],
     len: usize,
+    /// The durations alone, in the same order.
+    durations: [f64; MAX_EXTREMALS],
 }
 
 impl Extremals {
     pub(crate) const fn new() -> Self {
         Self {
-            durations: [0.0; MAX_EXTREMALS],
-            shapes: [(true, [0.0; 7]); MAX_EXTREMALS],
+            list: [(0.0, true, [0.0; 7]); MAX_EXTREMALS],
             len: 0,
+            durations: [0.0; MAX_EXTREMALS],
         }
     }
 
@@ -209,31 +211,18 @@ impl Extremals {
             .iter()
             .position(|&d| d > t)
             .unwrap_or(self.len);
-        if at >= MAX_EXTREMALS {
+        let Some(tail) = self.list.get_mut(at..) else {
             return;
-        }
+        };
         // Shift the longer ones up by one (the last falls off when full).
-        let mut k = self.len.min(MAX_EXTREMALS - 1);
-        while k > at {
-            if let Some(&prev) = self.durations.get(k - 1)
-                && let Some(slot) = self.durations.get_mut(k)
-            {
-                *slot = prev;
-            }
-            if let Some(&prev) = self.shapes.get(k - 1)
-                && let Some(slot) = self.shapes.get_mut(k)
-            {
-                *slot = prev;
-            }
-            k -= 1;
-        }
-        if let Some(slot) = self.durations.get_mut(at) {
-            *slot = t;
-        }
-        if let Some(slot) = self.shapes.get_mut(at) {
-            *slot = (up, shape);
+        tail.rotate_right(1);
+        if let Some(slot) = tail.first_mut() {
+            *slot = (t, up, shape);
         }
         self.len = (self.len + 1).min(MAX_EXTREMALS);
+        for (d, e) in self.durations.iter_mut().zip(self.list.iter()) {
+            *d = e.0;
+        }
     }
 
     /// The extremal profile of problem `pr` (the one these were found for) whose duration
@@ -243,7 +232,7 @@ impl Extremals {
             .durations()
             .iter()
             .position(|&x| x.to_bits() == d.to_bits())?;
-        let &(up, t) = self.shapes.get(k)?;
+        let &(_, up, t) = self.list.get(k)?;
         if !(d > 0.0) {
             return Some(Profile::idle(pr.pf, pr.vf, pr.af));
         }

@@ -295,13 +295,19 @@ pub(crate) fn calculate<const N: usize>(
     traj.limiting_dof = limiting;
     // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
     // minimum duration or the cycle rounding set the time) the slowest.
-    let slowest = (0..N).fold(None, |best: Option<usize>, i| {
-        match (best, min_durations.get(i)) {
-            (Some(b), Some(&ti)) if min_durations.get(b).is_some_and(|&tb| tb >= ti) => Some(b),
-            (_, Some(_)) if plans.get(i).is_some_and(Option::is_some) => Some(i),
-            (b, _) => b,
-        }
-    });
+    let slowest = plans
+        .iter()
+        .zip(min_durations.iter())
+        .enumerate()
+        .filter(|(_, (plan, _))| plan.is_some())
+        .fold(
+            None,
+            |best: Option<(usize, f64)>, (i, (_, &ti))| match best {
+                Some((_, tb)) if tb >= ti => best,
+                _ => Some((i, ti)),
+            },
+        )
+        .map(|(i, _)| i);
     if sync == Synchronization::Phase
         && let Some(k) = limiting.or(slowest)
         && let Some(lead) = plans.get(k).and_then(Option::as_ref)
