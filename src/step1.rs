@@ -211,7 +211,9 @@ impl Extremals {
             .iter()
             .position(|&d| d > t)
             .unwrap_or(self.len);
-        let Some(tail) = self.list.get_mut(at..) else {
+        // Past the end when full and longest: dropped. (An empty tail would make
+        // `rotate_right` panic.)
+        let Some(tail) = self.list.get_mut(at..).filter(|tail| !tail.is_empty()) else {
             return;
         };
         // Shift the longer ones up by one (the last falls off when full).
