@@ -8,7 +8,9 @@
 //! ```
 //!
 //! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7);
-//! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set).
+//! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set). Built
+//! with `--features stats`, it also prints the mean and largest iteration counts of the
+//! solver's bounded loops.
 
 #[path = "common/inputs.rs"]
 mod inputs;
@@ -70,5 +72,16 @@ fn main() {
         6 => run::<6>(index, all),
         7 => run::<7>(index, all),
         _ => panic!("--dofs must be 1, 3, 6 or 7"),
+    }
+    // With `--features stats`: the mean and largest iteration counts of the bounded loops.
+    for l in otg::stats::LOOPS {
+        let (total, runs) = otg::stats::total(l);
+        if runs > 0 {
+            println!(
+                "{l:?}: {runs} runs, mean {:.2}, max {} iterations",
+                total as f64 / runs as f64,
+                otg::stats::max(l)
+            );
+        }
     }
 }

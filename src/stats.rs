@@ -57,6 +57,31 @@ impl Loop {
 #[cfg(feature = "stats")]
 static MAX: [core::sync::atomic::AtomicUsize; 5] =
     [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+#[cfg(feature = "stats")]
+static TOTAL: [core::sync::atomic::AtomicUsize; 5] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+#[cfg(feature = "stats")]
+static RUNS: [core::sync::atomic::AtomicUsize; 5] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+
+/// The iterations of `l` summed over all its runs, and the number of runs, since the last
+/// [`reset`] (their ratio is the mean; always (0, 0) without the `stats` feature).
+#[must_use]
+pub fn total(l: Loop) -> (usize, usize) {
+    #[cfg(feature = "stats")]
+    {
+        let load = |a: &[core::sync::atomic::AtomicUsize; 5]| {
+            a.get(l.index())
+                .map_or(0, |m| m.load(core::sync::atomic::Ordering::Relaxed))
+        };
+        (load(&TOTAL), load(&RUNS))
+    }
+    #[cfg(not(feature = "stats"))]
+    {
+        let _ = l.index();
+        (0, 0)
+    }
+}
 
 /// The largest iteration count recorded for `l` since the last [`reset`] (always 0 without
 /// the `stats` feature).
@@ -77,7 +102,7 @@ pub fn max(l: Loop) -> usize {
 /// Forgets the recorded counts.
 pub fn reset() {
     #[cfg(feature = "stats")]
-    for m in &MAX {
+    for m in MAX.iter().chain(&TOTAL).chain(&RUNS) {
         m.store(0, core::sync::atomic::Ordering::Relaxed);
     }
 }
@@ -115,8 +140,11 @@ impl Tally {
 #[cfg(feature = "stats")]
 impl Drop for Tally {
     fn drop(&mut self) {
-        if let Some(m) = MAX.get(self.which.index()) {
+        let i = self.which.index();
+        if let (Some(m), Some(t), Some(r)) = (MAX.get(i), TOTAL.get(i), RUNS.get(i)) {
             m.fetch_max(self.n, core::sync::atomic::Ordering::Relaxed);
+            t.fetch_add(self.n, core::sync::atomic::Ordering::Relaxed);
+            r.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
         }
     }
 }

@@ -222,6 +222,37 @@ fn cruise(f: &Frame, vc: f64) -> Option<Shape> {
     })
 }
 
+/// The cruise family's displacement residual at `vc` and its slope; `None` where the ramps
+/// alone outlast the duration.
+///
+/// The slope in closed form: with both ramps' durations τ1, τ2 and the deficits
+/// Ek = ∫ (vc − v) dt over ramp k, the displacement is D = vc·T − E1 − E2. Raising vc
+/// leaves the first segment of a ramp unchanged and shifts its last one, in which
+/// v = vc ∓ s²/2 at time s before the ramp's end, so that ∂v/∂vc = 1 − s/|p| over
+/// s ∈ [0, |p|] (p the ramp's peak or held acceleration): dEk/dvc = τk − |pk|/2, and
+/// dD/dvc = T − τ1 − τ2 + (|p1| + |p2|)/2 = t_cruise + (|p1| + |p2|)/2 > 0. The
+/// displacement grows strictly with vc wherever the family exists.
+fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
+    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
+    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
+    let t4 = f.t - r1.duration() - r2.duration();
+    if !(t4 >= 0.0) {
+        return None;
+    }
+    // The ramps integrated (their holds exactly at the limit), the cruise exactly at vc.
+    let ramp = |v: f64, a: f64, r: &Ramp, level: f64| {
+        let [t1, h, t3] = r.t;
+        let (p, v, a) = crate::profile::integrate(0.0, v, a, r.s, t1);
+        let a = if h > 0.0 { level } else { a };
+        let (p, v, a) = crate::profile::integrate(p, v, a, 0.0, h);
+        crate::profile::integrate(p, v, a, -r.s, t3).0
+    };
+    let d = ramp(f.v0, f.a0, &r1, r1.level(f)) + vc * t4 + ramp(vc, 0.0, &r2, r2.level(f));
+    let p1 = abs(f.a0 + r1.s * r1.t[0]);
+    let p2 = r2.t[0];
+    Some((d - f.d, t4 + 0.5 * (p1 + p2)))
+}
+
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
 /// with the variable that starts at a corner of the family (a zero-length first or last
 /// ramp, or a zero hold), so that the scan starts on the family's edge.
@@ -411,9 +442,10 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
 /// full check of the profile) holds; see the module documentation.
 fn scan(
     xs: &[f64],
-    residual: &impl Fn(f64) -> Option<f64>,
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
+    let residual = &|x: f64| sloped(x).map(|(r, _)| r);
     let mut prev: Option<(f64, Option<f64>)> = None;
     // The sample closest to a root: a tangency (a double root, as on the edge of the
     // feasible durations, just above an extremal one) shows no sign change.
@@ -429,14 +461,14 @@ fn scan(
             && xp < x
         {
             let hit = match (fp, fx) {
-                (Some(a), Some(b)) => bracket(xp, a, x, b, residual, accept),
+                (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, accept),
                 (Some(a), None) => {
                     let (xe, fe) = edge(xp, x, residual);
-                    bracket(xp, a, xe, fe, residual, accept) || (xe > xp && accept(xe))
+                    bracket(xp, a, xe, fe, sloped, accept) || (xe > xp && accept(xe))
                 }
                 (None, Some(b)) => {
                     let (xe, fe) = edge(x, xp, residual);
-                    bracket(xe, fe, x, b, residual, accept) || (xe < x && accept(xe))
+                    bracket(xe, fe, x, b, sloped, accept) || (xe < x && accept(xe))
                 }
                 (None, None) => false,
             };
@@ -478,11 +510,11 @@ fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f6
 
 /// Bisects a sign change of `residual` on [lo, hi] and offers the root to `accept`.
 fn bracket(
-    mut lo: f64,
-    mut flo: f64,
-    mut hi: f64,
+    lo: f64,
+    flo: f64,
+    hi: f64,
     fhi: f64,
-    residual: &impl Fn(f64) -> Option<f64>,
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     if flo == 0.0 {
@@ -494,6 +526,84 @@ fn bracket(
     if (flo < 0.0) == (fhi < 0.0) {
         return false;
     }
+    // A residual that knows its slope (the cruise family) converges by Newton.
+    if sloped(0.5 * (lo + hi)).is_some_and(|(_, d)| d.is_finite()) {
+        return newton(lo, flo, hi, fhi, sloped, accept);
+    }
+    illinois(lo, flo, hi, fhi, &|x| sloped(x).map(|(r, _)| r), accept)
+}
+
+/// Safeguarded Newton on a sign change of a residual with a known slope: a Newton step is
+/// taken while it stays inside the bracket and at least halves the step before, a
+/// (geometric) bisection otherwise, so the bracket at least halves every other step and
+/// [`ROOT_BISECTIONS`] bounds the loop as for [`illinois`]. It stops once a step moves the
+/// iterate by less than two ulp.
+fn newton(
+    mut lo: f64,
+    flo: f64,
+    mut hi: f64,
+    fhi: f64,
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    let rising = flo < 0.0;
+    let secant = lo - flo * (hi - lo) / (fhi - flo);
+    let mut x = if strictly_between(secant, lo, hi) {
+        secant
+    } else {
+        crate::roots::midpoint(lo.min(hi), lo.max(hi))
+    };
+    let mut best = if abs(flo) <= abs(fhi) {
+        (abs(flo), lo)
+    } else {
+        (abs(fhi), hi)
+    };
+    let mut last_step = abs(hi - lo);
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
+    for _ in 0..ROOT_BISECTIONS {
+        tally.tick();
+        let Some((fx, dx)) = sloped(x) else {
+            break;
+        };
+        if abs(fx) < best.0 {
+            best = (abs(fx), x);
+        }
+        if fx == 0.0 {
+            break;
+        }
+        if (fx < 0.0) == rising {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let step = fx / dx;
+        if abs(step) <= 2.0 * f64::EPSILON * abs(x) {
+            break;
+        }
+        let stepped = x - step;
+        let next = if strictly_between(stepped, lo, hi) && 2.0 * abs(step) <= last_step {
+            stepped
+        } else {
+            crate::roots::midpoint(lo.min(hi), lo.max(hi))
+        };
+        if !strictly_between(next, lo, hi) {
+            break;
+        }
+        last_step = abs(next - x);
+        x = next;
+    }
+    accept(best.1)
+}
+
+/// Illinois search of a sign change (for residuals without a known slope).
+fn illinois(
+    mut lo: f64,
+    mut flo: f64,
+    mut hi: f64,
+    fhi: f64,
+    residual: &impl Fn(f64) -> Option<f64>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
     // Illinois (regula falsi that halves the weight of an end kept twice), with a
     // bisection step whenever an interpolation step fails to halve the interval: the
     // residual is smooth on most brackets (a few steps), merely continuous on some (the
@@ -711,7 +821,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     }
     let breaks = n;
     sort(xs.get_mut(..breaks).unwrap_or(&mut []));
-    let residual = |vc: f64| cruise(&f, vc).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+    let residual = |vc: f64| cruise_residual(&f, vc);
     // First the breakpoints alone: any root will do, and most are bracketed there; the
     // subdivisions (two roots within one smooth piece) only where that finds none.
     if scan(xs.get(..breaks).unwrap_or(&[]), &residual, &mut |vc| {
@@ -772,7 +882,9 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
                 } else {
                     corner_points(lo, hi, corners, &mut xs)
                 };
-                let residual = |x: f64| dip(&f, variant, x).map(|sh| sh.travel(f.v0, f.a0) - f.d);
+                let residual = |x: f64| {
+                    dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN))
+                };
                 if scan(xs.get(..n).unwrap_or(&[]), &residual, &mut |x| {
                     keep(build(&f, dip(&f, variant, x)))
                 }) {
@@ -782,4 +894,49 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed-form slope of the cruise residual matches a central difference, on every
+    /// piece (rising and falling ramps, triangles and trapezoids).
+    #[test]
+    fn cruise_slope_is_the_derivative() {
+        let mut checked = 0;
+        for k in 0..4000_u32 {
+            let h = |m: u32| (f64::from((k.wrapping_mul(m) >> 3) % 1000) / 500.0) - 1.0;
+            let f = Frame {
+                up: true,
+                v0: 1.5 * h(2_654_435_761),
+                a0: 0.9 * h(2_246_822_519),
+                d: 0.0,
+                vf: 1.5 * h(3_266_489_917),
+                af: 0.9 * h(668_265_263),
+                vmax: 2.0,
+                vmin: -2.0,
+                amax: 1.0,
+                amin: -1.0,
+                t: 20.0 + 10.0 * h(374_761_393),
+            };
+            let vc = 1.9 * h(1_103_515_245);
+            let e = 1e-6;
+            let (Some((_, slope)), Some((lo, _)), Some((hi, _))) = (
+                cruise_residual(&f, vc),
+                cruise_residual(&f, vc - e),
+                cruise_residual(&f, vc + e),
+            ) else {
+                continue;
+            };
+            let fd = (hi - lo) / (2.0 * e);
+            assert!(slope > 0.0, "slope {slope} at vc {vc} for {f:?}");
+            assert!(
+                (fd - slope).abs() <= 1e-4 * (1.0 + slope),
+                "slope {slope}, difference {fd}, vc {vc}, {f:?}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 3000, "only {checked} points checked");
+    }
 }
