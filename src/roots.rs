@@ -117,6 +117,11 @@ fn refine(
             hi = x;
         }
         let newton = x - f / df;
+        // Converged: the step is within rounding of the iterate (further steps would only
+        // oscillate by an ulp, and the safeguard would turn them into bisections).
+        if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
+            return if abs(f) <= best.0 { x } else { best.1 };
+        }
         // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
         let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
             newton

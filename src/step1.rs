@@ -437,6 +437,36 @@ fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
     abs(v - o.vf) <= vs && abs(a - o.af) <= as_ && abs(p - o.d) <= PLAUSIBLE * travel + vs
 }
 
+/// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
+/// velocity limit alone (with [`PLAUSIBLE`] slack, so they only ever widen an interval).
+///
+/// Up, the velocity rises while the acceleration is positive. With peak a1 ≥ 0 reached
+/// from a0 and the acceleration back at zero, the velocity is v0 + a1² − a0²/2 ≤ V. If
+/// the trough a2 stays positive instead (only where af > a2), the velocity at a2 is
+/// a2²/2 lower and still at most vf − (af² − a2²)/2 ≤ V. Either way
+/// a1² ≤ V − v0 + a0²/2 + max(af, 0)²/2. Mirrored in time, the trough obeys
+/// a2² ≤ V − vf + af²/2 + max(−a0, 0)²/2. A peak held at the limit A (the `…Trap…`
+/// first lobe) is therefore impossible where A exceeds the peak bound, and likewise a
+/// trough held at Am.
+#[derive(Clone, Copy, Debug)]
+struct Caps {
+    /// Largest peak a1.
+    peak: f64,
+    /// Lowest trough a2 (negative).
+    trough: f64,
+}
+
+fn caps(o: &Oriented) -> Caps {
+    let slack = PLAUSIBLE * (o.vmax - o.vmin).max(abs(o.v0)).max(abs(o.vf));
+    let (a0, af) = (o.a0, o.af);
+    let over_start = 0.5 * a0 * a0 + 0.5 * af.max(0.0) * af.max(0.0);
+    let over_end = 0.5 * af * af + 0.5 * (-a0).max(0.0) * (-a0).max(0.0);
+    Caps {
+        peak: sqrt_pos(o.vmax - o.v0 + over_start + slack),
+        trough: -sqrt_pos(o.vmax - o.vf + over_end + slack),
+    }
+}
+
 /// Position reached from (0, v, a) through the normalized segments `range` of `t`, with
 /// the seven-segment jerk pattern (J = 1).
 fn travel(v: f64, a: f64, range: core::ops::Range<usize>, t: &[f64; 7]) -> f64 {
@@ -597,8 +627,11 @@ fn plateau(o: &Oriented) -> [f64; 7] {
 }
 
 /// `PosTrapNegTrap` without plateau: peak held at A for h1, trough held at Am for h2.
-fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
+fn acc0_acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf, d) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf, o.d);
+    if a > caps.peak || am < caps.trough {
+        return;
+    }
     let (a2, a3, a4) = (a * a, a * a * a, a * a * a * a);
     let q2 = a * (a - am);
     let q1 = (a - am) * (2.0 * a2 - a * am - a0 * a0 + 2.0 * v0);
@@ -637,8 +670,11 @@ fn acc0_acc1(o: &Oriented, best: &mut Best<'_>) {
 }
 
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
-fn acc0(o: &Oriented, best: &mut Best<'_>) {
+fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (a, a0, af, v0, vf, d) = (o.amax, o.a0, o.af, o.v0, o.vf, o.d);
+    if a > caps.peak {
+        return;
+    }
     let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0
         + vf * vf
         + (2.0 / 3.0) * a * a0 * a0 * a0
@@ -668,7 +704,8 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
-    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, o.amin - s, a.min(af) + s) else {
+    let lowest = o.amin.max(caps.trough);
+    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
         return;
     };
     for a2 in roots_in(c, lo, hi) {
@@ -679,8 +716,11 @@ fn acc0(o: &Oriented, best: &mut Best<'_>) {
 }
 
 /// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
-fn acc1(o: &Oriented, best: &mut Best<'_>) {
+fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
+    if am < caps.trough {
+        return;
+    }
     let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0
         - vf * vf
         - (2.0 / 3.0) * am * a0 * a0 * a0
@@ -710,7 +750,8 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
     // Only peaks whose profile would beat the best so far: the duration
     // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
     let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, o.amax + s) else {
+    let highest = o.amax.min(caps.peak);
+    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
         return;
     };
     for a1 in roots_in(c, lo, hi) {
@@ -722,7 +763,7 @@ fn acc1(o: &Oriented, best: &mut Best<'_>) {
 
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
-fn none(o: &Oriented, best: &mut Best<'_>) {
+fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
@@ -771,7 +812,7 @@ fn none(o: &Oriented, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax + s) {
+    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax.min(caps.peak) + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root
         // can amplify; the polish restores the pair, and `offer` rejects what then lies
@@ -906,10 +947,11 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
             loop_back(o, &mut best);
         }
         corners(o, &mut best);
-        acc0_acc1(o, &mut best);
-        acc0(o, &mut best);
-        acc1(o, &mut best);
-        none(o, &mut best);
+        let caps = caps(o);
+        acc0_acc1(o, &caps, &mut best);
+        acc0(o, &caps, &mut best);
+        acc1(o, &caps, &mut best);
+        none(o, &caps, &mut best);
     }
     if at_target {
         return Some(Profile::idle(pr.pf, pr.vf, pr.af));
