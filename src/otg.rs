@@ -80,16 +80,24 @@ impl<const N: usize> Otg<N> {
         if !(self.cycle_time.is_finite() && self.cycle_time > 0.0) {
             return Err(Error::InvalidCycleTime);
         }
-        // The cached trajectory is advanced in place (a trajectory is some 600 bytes per
-        // DOF; a cycle on the cache copies none of it).
+        // The cached trajectory is advanced in place, and calculated in place (a trajectory
+        // is some 600 bytes per DOF; neither a cycle on the cache nor a new calculation
+        // copies it). An invalid input is rejected before anything is written, so the
+        // cache survives it; a solver failure after validation leaves no cache.
         let new_calculation = !matches!(&self.cache, Some(c) if c.expected == *input);
         if new_calculation {
-            let trajectory = sync::calculate(input, self.cycle_time)?;
-            self.cache = Some(Cache {
+            let checked = sync::check(input)?;
+            let cache = self.cache.get_or_insert_with(|| Cache {
                 expected: *input,
-                trajectory,
+                trajectory: Trajectory::idle(),
                 time: 0.0,
             });
+            if let Err(e) = sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory) {
+                self.cache = None;
+                return Err(e);
+            }
+            cache.expected = *input;
+            cache.time = 0.0;
         }
         let Some(cache) = self.cache.as_mut() else {
             return Err(Error::NoProfile { dof: 0 });

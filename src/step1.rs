@@ -227,20 +227,27 @@ impl Extremals {
         }
     }
 
-    /// The extremal profile of problem `pr` (the one these were found for) whose duration
-    /// is `d` (one of [`Extremals::durations`]), ending exactly on the target.
-    pub(crate) fn profile(&self, pr: &DofProblem, d: f64) -> Option<Profile> {
-        let k = self
+    /// Writes to `out` the extremal profile of problem `pr` (the one these were found for)
+    /// whose duration is `d` (one of [`Extremals::durations`]), ending exactly on the
+    /// target; `false` if none has that duration.
+    pub(crate) fn profile(&self, pr: &DofProblem, d: f64, out: &mut Profile) -> bool {
+        let Some(k) = self
             .durations()
             .iter()
-            .position(|&x| x.to_bits() == d.to_bits())?;
-        let &(_, up, t) = self.list.get(k)?;
-        if !(d > 0.0) {
-            return Some(Profile::idle(pr.pf, pr.vf, pr.af));
-        }
-        let mut p = build(pr, &pr.units(), up, &t);
-        p.snap_end(pr.pf, pr.vf, pr.af);
-        Some(p)
+            .position(|&x| x.to_bits() == d.to_bits())
+        else {
+            return false;
+        };
+        let Some(&(_, up, t)) = self.list.get(k) else {
+            return false;
+        };
+        *out = if d > 0.0 {
+            build(pr, &pr.units(), up, &t)
+        } else {
+            Profile::idle(pr.pf, pr.vf, pr.af)
+        };
+        out.snap_end(pr.pf, pr.vf, pr.af);
+        true
     }
 }
 
@@ -294,14 +301,9 @@ impl Best<'_> {
 }
 
 impl Best<'_> {
-    fn result(self) -> Option<Profile> {
-        if self.precise.is_none()
-            && self.loose.is_none()
-            && let Some((_, up, t)) = self.rescue
-        {
-            return Some(build(self.problem, &self.units, up, &t));
-        }
-        match (self.precise, self.loose) {
+    /// Writes the winner to `out`; `false` if there is none.
+    fn finish(&self, out: &mut Profile) -> bool {
+        let chosen = match (&self.precise, &self.loose) {
             // A merely tolerable candidate that is clearly shorter is a real solution the
             // polish could not take further (a state within rounding of a limit, say); only
             // within the near-tangency window does the exact candidate win.
@@ -310,8 +312,14 @@ impl Best<'_> {
             {
                 Some(l)
             }
-            (p, l) => p.or(l),
+            (p, l) => p.as_ref().or(l.as_ref()),
+        };
+        match (chosen, self.rescue) {
+            (Some(p), _) => *out = *p,
+            (None, Some((_, up, t))) => *out = build(self.problem, &self.units, up, &t),
+            (None, None) => return false,
         }
+        true
     }
 }
 
@@ -887,32 +895,43 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
-/// The time-optimal profile of one DOF whose state is inside the limits, or `None` if no
-/// candidate passed the checks (a numerical failure).
+/// Writes the time-optimal profile of one DOF whose state is inside the limits to `out`;
+/// `false` if no candidate passed the checks (a numerical failure).
 #[must_use]
-pub(crate) fn min_time(pr: &DofProblem) -> Option<Profile> {
-    solve(pr, true, None)
+pub(crate) fn min_time(pr: &DofProblem, out: &mut Profile) -> bool {
+    solve(pr, true, None, out)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
-pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Profile> {
-    solve(pr, false, Some(all))
+pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals, out: &mut Profile) -> bool {
+    solve(pr, false, Some(all), out)
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
-/// search (the tests compare both).
-fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Profile> {
+/// search (the tests compare both). The profile is written to `out` in place (a profile
+/// is some 600 bytes; returning it by value would copy it at every level).
+fn solve(
+    pr: &DofProblem,
+    decide: bool,
+    mut all: Option<&mut Extremals>,
+    out: &mut Profile,
+) -> bool {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
     if at_target {
-        let idle = Profile::idle(pr.pf, pr.vf, pr.af);
         match all.as_deref_mut() {
             // At rest on a resting target every duration is feasible.
-            None => return Some(idle),
-            Some(_) if pr.vf == 0.0 && pr.af == 0.0 => return Some(idle),
+            None => {
+                *out = Profile::idle(pr.pf, pr.vf, pr.af);
+                return true;
+            }
+            Some(_) if pr.vf == 0.0 && pr.af == 0.0 => {
+                *out = Profile::idle(pr.pf, pr.vf, pr.af);
+                return true;
+            }
             // A moving target: later arrivals need a loop away and back, whose durations
             // the families give.
             Some(a) => a.insert(0.0, true, [0.0; 7]),
@@ -936,10 +955,11 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
         if decide
             && exact
             && plateau_decides(o)
-            && let Some(mut p) = best.precise
+            && let Some(p) = &best.precise
         {
-            p.snap_end(pr.pf, pr.vf, pr.af);
-            return Some(p);
+            *out = *p;
+            out.snap_end(pr.pf, pr.vf, pr.af);
+            return true;
         }
     }
     for o in &orient {
@@ -954,11 +974,14 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
         none(o, &caps, &mut best);
     }
     if at_target {
-        return Some(Profile::idle(pr.pf, pr.vf, pr.af));
+        *out = Profile::idle(pr.pf, pr.vf, pr.af);
+        return true;
     }
-    let mut p = best.result()?;
-    p.snap_end(pr.pf, pr.vf, pr.af);
-    Some(p)
+    if !best.finish(out) {
+        return false;
+    }
+    out.snap_end(pr.pf, pr.vf, pr.af);
+    true
 }
 
 #[cfg(test)]
@@ -1029,9 +1052,10 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
+            let (mut fast, mut full) = (Profile::idle(0.0, 0.0, 0.0), Profile::idle(0.0, 0.0, 0.0));
+            if !solve(&pr, true, None, &mut fast) || !solve(&pr, false, None, &mut full) {
                 panic!("no profile for {pr:?}");
-            };
+            }
             if fast.kind() == full.kind() {
                 decided += 1;
             }

@@ -740,16 +740,20 @@ fn corner_points(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) 
 /// Most sample points of a scan.
 const MAX_POINTS: usize = 64;
 
-/// A profile of DOF problem `pr` (its state inside the limits) that lasts exactly
-/// `duration` \[s\], or `None` if neither family finds one.
+/// Writes to `out` a profile of DOF problem `pr` (its state inside the limits) that lasts
+/// exactly `duration` \[s\]; `false` if neither family finds one (`out` is then
+/// unspecified).
 #[must_use]
-pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> {
+pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) -> bool {
     if !(duration > 0.0) {
-        return None;
+        return false;
     }
     let u = pr.units();
-    let build = |f: &Frame, shape: Option<Shape>| -> Option<Profile> {
-        let sh = shape?;
+    // Builds the candidate in `out` and checks it.
+    let mut build = |f: &Frame, shape: Option<Shape>| -> bool {
+        let Some(sh) = shape else {
+            return false;
+        };
         let sgn = if f.up { 1.0 } else { -1.0 };
         let kind = ProfileKind::from_lobes(
             f.up == sh.first_up,
@@ -758,7 +762,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
             sh.t[3] > 0.0,
             sh.t[5] > 0.0,
         );
-        let prof = Profile::from_segments(
+        *out = Profile::from_segments(
             pr.p0,
             pr.v0,
             pr.a0,
@@ -769,25 +773,16 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
             &pr.bounds,
         );
         // Clamped segments (a slightly negative one set to zero) shorten the profile.
-        if !(abs(prof.duration() - duration) <= tolerance::SAME_DURATION * duration) {
-            return None;
+        if !(abs(out.duration() - duration) <= tolerance::SAME_DURATION * duration) {
+            return false;
         }
-        match prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) {
+        match out.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) {
             Some(err) if err <= 1.0 => {
-                let mut p = prof;
-                p.snap_end(pr.pf, pr.vf, pr.af);
-                Some(p)
+                out.snap_end(pr.pf, pr.vf, pr.af);
+                true
             }
-            _ => None,
+            _ => false,
         }
-    };
-    let mut found: Option<Profile> = None;
-    let mut keep = |p: Option<Profile>| {
-        let ok = p.is_some();
-        if ok {
-            found = p;
-        }
-        ok
     };
 
     // Cruise family, in the given orientation (its ramps turn either way by themselves).
@@ -825,9 +820,9 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     // First the breakpoints alone: any root will do, and most are bracketed there; the
     // subdivisions (two roots within one smooth piece) only where that finds none.
     if scan(xs.get(..breaks).unwrap_or(&[]), &residual, &mut |vc| {
-        keep(build(&f, cruise(&f, vc)))
+        build(&f, cruise(&f, vc))
     }) {
-        return found;
+        return true;
     }
     for k in 1..breaks {
         let (Some(&lo), Some(&hi)) = (xs.get(k - 1), xs.get(k)) else {
@@ -842,8 +837,8 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    if scan(pts, &residual, &mut |vc| keep(build(&f, cruise(&f, vc)))) {
-        return found;
+    if scan(pts, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+        return true;
     }
 
     // Dip family, both orientations: first every variant's ends and corners (cheap, and
@@ -882,18 +877,17 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64) -> Option<Profile> 
                 } else {
                     corner_points(lo, hi, corners, &mut xs)
                 };
-                let residual = |x: f64| {
-                    dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN))
-                };
+                let residual =
+                    |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
                 if scan(xs.get(..n).unwrap_or(&[]), &residual, &mut |x| {
-                    keep(build(&f, dip(&f, variant, x)))
+                    build(&f, dip(&f, variant, x))
                 }) {
-                    return found;
+                    return true;
                 }
             }
         }
     }
-    None
+    false
 }
 
 #[cfg(test)]

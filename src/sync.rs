@@ -44,7 +44,8 @@ struct Plan {
 }
 
 impl Plan {
-    fn new(pr: &DofProblem, all: bool) -> Option<Self> {
+    /// Plans DOF problem `pr` into `slot`; `false` if step 1 finds no profile.
+    fn fill(slot: &mut Option<Self>, pr: &DofProblem, all: bool) -> bool {
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -60,17 +61,6 @@ impl Plan {
         let t_brake = brake
             .as_ref()
             .map_or(0.0, |b| b.segments.iter().map(|s| s.0).sum());
-        let mut extremals = Extremals::new();
-        // A target at rest has no inoperative interval (the DOF can always come to rest on
-        // it later: every duration from the minimum on is feasible), so its minimum alone
-        // matters and the decisions of step 1 may end the search early.
-        #[allow(clippy::float_cmp)] // exact zero: a target at rest
-        let moving_target = pr.vf != 0.0 || pr.af != 0.0;
-        let main = if all && moving_target {
-            step1::min_time_all(&inner, &mut extremals)?
-        } else {
-            step1::min_time(&inner)?
-        };
         #[allow(clippy::float_cmp)] // exact: a bit-identical state needs no motion
         let resting = brake.is_none()
             && pr.p0 == pr.pf
@@ -78,36 +68,29 @@ impl Plan {
             && pr.a0 == 0.0
             && pr.vf == 0.0
             && pr.af == 0.0;
-        let mut plan = Self {
+        let plan = slot.insert(Self {
             problem: *pr,
             inner,
             brake,
             t_brake,
-            min: main,
-            extremals,
+            min: Profile::idle(0.0, 0.0, 0.0),
+            extremals: Extremals::new(),
             resting,
-        };
-        if plan.brake.is_some() {
-            plan.min = plan.compose(&main);
-        }
-        Some(plan)
-    }
-
-    /// `main` (from the state after the brake) preceded by the brake.
-    fn compose(&self, main: &Profile) -> Profile {
-        let pr = &self.problem;
-        match &self.brake {
-            None => *main,
-            Some(br) => Profile::compose(
-                pr.p0,
-                pr.v0,
-                pr.a0,
-                &br.segments,
-                &br.pieces,
-                main,
-                &pr.bounds,
-            ),
-        }
+        });
+        // A target at rest has no inoperative interval (the DOF can always come to rest on
+        // it later: every duration from the minimum on is feasible), so its minimum alone
+        // matters and the decisions of step 1 may end the search early.
+        #[allow(clippy::float_cmp)] // exact zero: a target at rest
+        let moving_target = pr.vf != 0.0 || pr.af != 0.0;
+        let (problem, brake, inner) = (&plan.problem, plan.brake.as_ref(), &plan.inner);
+        let extremals = &mut plan.extremals;
+        after_brake(problem, brake, &mut plan.min, |m| {
+            if all && moving_target {
+                step1::min_time_all(inner, extremals, m)
+            } else {
+                step1::min_time(inner, m)
+            }
+        })
     }
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
@@ -127,57 +110,91 @@ impl Plan {
         None
     }
 
-    /// The profile of duration `t` (at least the minimum, outside the inoperative
-    /// intervals).
-    fn profile_of(&self, t: f64, dof: usize) -> Result<Profile, Error> {
-        if self.resting {
-            return Ok(self.min);
+    /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
+    /// intervals) to `out`.
+    fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Error> {
+        if self.resting || same(t, self.min.duration()) {
+            *out = self.min;
+            return Ok(());
         }
-        if same(t, self.min.duration()) {
-            return Ok(self.min);
-        }
+        let (pr, brake) = (&self.problem, self.brake.as_ref());
+        let extremal = |out: &mut Profile, d: f64| {
+            after_brake(pr, brake, out, |m| {
+                self.extremals.profile(&self.inner, d, m)
+            })
+        };
         // The end of an inoperative interval: that extremal profile.
         if let Some(&d) = self
             .extremals
             .durations()
             .iter()
             .find(|&&d| same(t, self.t_brake + d))
-            && let Some(p) = self.extremals.profile(&self.inner, d)
+            && extremal(out, d)
         {
-            return Ok(self.compose(&p));
+            return Ok(());
         }
-        if let Some(p) = step2::fixed_duration(&self.inner, t - self.t_brake) {
-            return Ok(self.compose(&p));
+        if after_brake(pr, brake, out, |m| {
+            step2::fixed_duration(&self.inner, t - self.t_brake, m)
+        }) {
+            return Ok(());
         }
         // Just above an extremal duration the step-2 equation has a near-double root that
         // rounding can lift off zero; the extremal profile itself ends within
         // [`tolerance::NEAR_DURATION`] of `t`.
         let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
         if near(self.min.duration()) {
-            return Ok(self.min);
+            *out = self.min;
+            return Ok(());
         }
         if let Some(&d) = self
             .extremals
             .durations()
             .iter()
             .find(|&&d| near(self.t_brake + d))
-            && let Some(p) = self.extremals.profile(&self.inner, d)
+            && extremal(out, d)
         {
-            return Ok(self.compose(&p));
+            return Ok(());
         }
         // A target at rest can be reached early and held: the last resort just above the
         // minimum (see `tolerance::REST_PAD`).
-        let pr = &self.problem;
         #[allow(clippy::float_cmp)] // exact: only a target exactly at rest can be held
         let at_rest = pr.vf == 0.0 && pr.af == 0.0;
         let d = self.min.duration();
         if at_rest && d <= t && t - d <= tolerance::REST_PAD * t {
-            let mut p = self.min;
-            p.append_rest(t - d);
-            return Ok(p);
+            *out = self.min;
+            out.append_rest(t - d);
+            return Ok(());
         }
         Err(Error::NoProfile { dof })
     }
+}
+
+/// Writes to `out` the profile that `solve` finds from the state after the brake (if
+/// any), preceded by the brake; `false` if `solve` finds none. Without a brake, `solve`
+/// writes to `out` directly.
+fn after_brake(
+    pr: &DofProblem,
+    brake: Option<&Brake>,
+    out: &mut Profile,
+    solve: impl FnOnce(&mut Profile) -> bool,
+) -> bool {
+    let Some(br) = brake else {
+        return solve(out);
+    };
+    let mut main = Profile::idle(0.0, 0.0, 0.0);
+    if !solve(&mut main) {
+        return false;
+    }
+    *out = Profile::compose(
+        pr.p0,
+        pr.v0,
+        pr.a0,
+        &br.segments,
+        &br.pieces,
+        &main,
+        &pr.bounds,
+    );
+    true
 }
 
 /// Whether two durations are the same instant (see [`tolerance::SAME_DURATION`]).
@@ -198,61 +215,91 @@ fn whole_cycles(t: f64, dt: f64) -> f64 {
     }
 }
 
-/// Validates the input and calculates the trajectory of all DOFs.
-pub(crate) fn calculate<const N: usize>(
-    input: &Input<N>,
-    cycle_time: f64,
-) -> Result<Trajectory<N>, Error> {
+/// A validated input: the problem of every enabled DOF, the held state of every disabled
+/// one, and the minimum duration.
+pub(crate) struct Checked<const N: usize> {
+    problems: [Option<DofProblem>; N],
+    held: [(f64, f64, f64); N],
+    min_duration: f64,
+}
+
+/// Validates every DOF of the input (so that an error never depends on the solver).
+pub(crate) fn check<const N: usize>(input: &Input<N>) -> Result<Checked<N>, Error> {
     let min_duration = match input.minimum_duration {
         None => 0.0,
         Some(t) if (0.0..=tolerance::MAX_MAGNITUDE).contains(&t) => t,
         Some(_) => return Err(Error::InvalidMinimumDuration),
     };
+    let mut c = Checked {
+        problems: [None; N],
+        held: [(0.0, 0.0, 0.0); N],
+        min_duration,
+    };
+    for (i, (slot, held)) in c.problems.iter_mut().zip(c.held.iter_mut()).enumerate() {
+        if input.enabled.get(i).copied().unwrap_or(true) {
+            *slot = Some(validate::dof(input, i)?);
+        } else {
+            *held = validate::current_state(input, i)?;
+        }
+    }
+    Ok(c)
+}
+
+/// Validates the input and calculates the trajectory of all DOFs.
+pub(crate) fn calculate<const N: usize>(
+    input: &Input<N>,
+    cycle_time: f64,
+) -> Result<Trajectory<N>, Error> {
+    let checked = check(input)?;
+    let mut traj = Trajectory::idle();
+    solve(input, &checked, cycle_time, &mut traj)?;
+    Ok(traj)
+}
+
+/// Calculates the trajectory of the validated input `c` (of `input`) into `traj`, in place
+/// (a trajectory is some 600 bytes per DOF). On an error `traj` is unspecified.
+pub(crate) fn solve<const N: usize>(
+    input: &Input<N>,
+    c: &Checked<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+) -> Result<(), Error> {
     let sync = input.synchronization;
-    let enabled = |i: usize| input.enabled.get(i).copied().unwrap_or(true);
     let discrete = input.duration_discretization == DurationDiscretization::Discrete;
     // The extremal profiles matter only where a DOF may have to take a duration other than
     // its minimum: several DOFs, a minimum duration, or whole cycles.
-    let n_enabled = (0..N).filter(|&i| enabled(i)).count();
+    let n_enabled = c.problems.iter().filter(|p| p.is_some()).count();
     let all = sync != Synchronization::None
         && (n_enabled > 1 || input.minimum_duration.is_some() || discrete);
-    // Validation first, of every DOF, so that an error never depends on the solver.
-    let mut problems: [Option<DofProblem>; N] = [None; N];
-    let mut profiles = [Profile::idle(0.0, 0.0, 0.0); N];
-    for (i, (slot, prof)) in problems.iter_mut().zip(profiles.iter_mut()).enumerate() {
-        if enabled(i) {
-            *slot = Some(validate::dof(input, i)?);
-        } else {
-            let (p, v, a) = validate::current_state(input, i)?;
+    let problems = &c.problems;
+    for ((prof, pr), &(p, v, a)) in traj.profiles.iter_mut().zip(problems).zip(&c.held) {
+        if pr.is_none() {
             *prof = Profile::idle(p, v, a);
         }
     }
     let mut plans: [Option<Plan>; N] = [const { None }; N];
-    let mut min_durations = [0.0; N];
-    let mut lower = min_duration;
+    let mut lower = c.min_duration;
     let mut limiting = None;
+    traj.min_durations = [0.0; N];
     for (i, ((slot, pr), t_min)) in plans
         .iter_mut()
         .zip(problems.iter())
-        .zip(min_durations.iter_mut())
+        .zip(traj.min_durations.iter_mut())
         .enumerate()
     {
         let Some(pr) = pr else { continue };
-        let plan = Plan::new(pr, all).ok_or(Error::NoProfile { dof: i })?;
-        *t_min = plan.min.duration();
+        if !Plan::fill(slot, pr, all) {
+            return Err(Error::NoProfile { dof: i });
+        }
+        *t_min = slot.as_ref().map_or(0.0, |p| p.min.duration());
         if *t_min > lower {
             lower = *t_min;
             limiting = Some(i);
         }
-        *slot = Some(plan);
     }
-    let mut traj = Trajectory {
-        profiles,
-        duration: 0.0,
-        min_durations,
-        limiting_dof: limiting,
-        phase_synchronized: false,
-    };
+    traj.duration = 0.0;
+    traj.limiting_dof = limiting;
+    traj.phase_synchronized = false;
     if sync == Synchronization::None {
         for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
@@ -260,7 +307,7 @@ pub(crate) fn calculate<const N: usize>(
                 traj.duration = traj.duration.max(prof.duration());
             }
         }
-        return Ok(traj);
+        return Ok(());
     }
     // The synchronization time: up from the largest minimum past every inoperative
     // interval (each pass moves past at least one interval, of at most MAX_EXTREMALS / 2
@@ -297,7 +344,7 @@ pub(crate) fn calculate<const N: usize>(
     // minimum duration or the cycle rounding set the time) the slowest.
     let slowest = plans
         .iter()
-        .zip(min_durations.iter())
+        .zip(traj.min_durations.iter())
         .enumerate()
         .filter(|(_, (plan, _))| plan.is_some())
         .fold(
@@ -308,18 +355,18 @@ pub(crate) fn calculate<const N: usize>(
             },
         )
         .map(|(i, _)| i);
+    let mut lead_profile = Profile::idle(0.0, 0.0, 0.0);
     if sync == Synchronization::Phase
         && let Some(k) = limiting.or(slowest)
         && let Some(lead) = plans.get(k).and_then(Option::as_ref)
-        && let Ok(lead_profile) = lead.profile_of(t, k)
-        && let Some(scaled) = phase(&plans, &traj.profiles, &lead_profile, lead)
+        && lead.profile_of(t, k, &mut lead_profile).is_ok()
+        && phase(&plans, &mut traj.profiles, &lead_profile, lead)
     {
-        traj.profiles = scaled;
         traj.phase_synchronized = true;
     } else {
         for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
             if let Some(plan) = plan {
-                *prof = plan.profile_of(t, i)?;
+                plan.profile_of(t, i, prof)?;
             }
         }
     }
@@ -337,17 +384,19 @@ pub(crate) fn calculate<const N: usize>(
             prof.end_at(traj.duration);
         }
     }
-    Ok(traj)
+    Ok(())
 }
 
-/// The phase-synchronized profiles: every enabled DOF's as the leading profile scaled, if
-/// the boundary states are collinear and every scaled copy respects its DOF's limits.
+/// Writes the phase-synchronized profiles to `out` (every enabled DOF's as the leading
+/// profile scaled) and returns `true` if the boundary states are collinear and every
+/// scaled copy respects its DOF's limits; on `false` the enabled DOFs' entries of `out`
+/// are unspecified.
 fn phase<const N: usize>(
     plans: &[Option<Plan>; N],
-    base: &[Profile; N],
+    out: &mut [Profile; N],
     lead_profile: &Profile,
     lead: &Plan,
-) -> Option<[Profile; N]> {
+) -> bool {
     let l = &lead.problem;
     let lead_vec = [l.pf - l.p0, l.v0, l.a0, l.vf, l.af];
     // The factor from the leading DOF's largest component.
@@ -359,15 +408,13 @@ fn phase<const N: usize>(
     let lead_ref = lead_vec.get(kmax).copied().unwrap_or(0.0);
     if !(abs(lead_ref) > 0.0) {
         // The slowest DOF does not move at all, so none does: trivially on the line.
-        let mut out = *base;
         for (prof, plan) in out.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
                 *prof = plan.min;
             }
         }
-        return Some(out);
+        return true;
     }
-    let mut out = *base;
     for (prof, plan) in out.iter_mut().zip(plans.iter()) {
         let Some(plan) = plan else {
             continue;
@@ -391,14 +438,14 @@ fn phase<const N: usize>(
                 abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
             });
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
-            return None;
+            return false;
         }
         if plan.resting {
             // λ = 0: it stays where it is, as its own (idle) profile.
             *prof = plan.min;
             continue;
         }
-        let scaled = Profile::from_segments(
+        *prof = Profile::from_segments(
             p.p0,
             p.v0,
             p.a0,
@@ -409,14 +456,10 @@ fn phase<const N: usize>(
             lead_profile.kind(),
             &p.bounds,
         );
-        match scaled.end_error(p.pf, p.vf, p.af, &p.bounds) {
-            Some(err) if err <= 1.0 => {
-                let mut s = scaled;
-                s.snap_end(p.pf, p.vf, p.af);
-                *prof = s;
-            }
-            _ => return None,
+        match prof.end_error(p.pf, p.vf, p.af, &p.bounds) {
+            Some(err) if err <= 1.0 => prof.snap_end(p.pf, p.vf, p.af),
+            _ => return false,
         }
     }
-    Some(out)
+    true
 }

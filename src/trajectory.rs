@@ -26,6 +26,17 @@ pub struct Trajectory<const N: usize> {
 }
 
 impl<const N: usize> Trajectory<N> {
+    /// Every DOF idle at the origin (the storage a calculation fills in place).
+    pub(crate) const fn idle() -> Self {
+        Self {
+            profiles: [Profile::idle(0.0, 0.0, 0.0); N],
+            duration: 0.0,
+            min_durations: [0.0; N],
+            limiting_dof: None,
+            phase_synchronized: false,
+        }
+    }
+
     /// Duration until every DOF has reached its target \[s\].
     #[must_use]
     pub fn duration(&self) -> f64 {
