@@ -74,8 +74,11 @@ impl<const N: usize> Otg<N> {
     /// state on the time-optimal trajectory to the target.
     ///
     /// # Errors
-    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`]. On an error the generator
-    /// keeps its cached trajectory unchanged.
+    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`]. A rejected input (every
+    /// error but [`Error::NoProfile`]) leaves the cached trajectory unchanged. The new
+    /// trajectory is calculated in place of the cached one, so a solver failure
+    /// ([`Error::NoProfile`], a numerical failure after validation) leaves no cache: the
+    /// next step calculates anew.
     pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
         if !(self.cycle_time.is_finite() && self.cycle_time > 0.0) {
             return Err(Error::InvalidCycleTime);
