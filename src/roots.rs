@@ -239,6 +239,18 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
     if root_free(&c, n, lo, hi) {
         return out;
     }
+    if n == 2 {
+        // In closed form, plus an end within rounding of a root (a root a hair outside).
+        quadratic_in(&c, lo, hi, &mut out);
+        for x in [lo, hi] {
+            let (f, m) = eval(&c, n, x);
+            #[allow(clippy::float_cmp)] // exact: the same point found twice
+            if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.iter().any(|&r| r == x) {
+                let _ = out.push(x);
+            }
+        }
+        return out;
+    }
     roots_rec(&c, n, lo, hi, &mut out);
     out
 }

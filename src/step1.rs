@@ -664,7 +664,9 @@ fn acc0_acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         - 12.0 * vf * vf)
         / 12.0;
     let c = [q0, q1, q2, 0.0, 0.0];
-    let hi = roots::cauchy_bound(&c);
+    // The peak velocity v0 + A² − a0²/2 + A·h1 stays within V (see `Caps`).
+    let h1_cap = (caps.peak * caps.peak - a * a) / a;
+    let hi = roots::cauchy_bound(&c).min(h1_cap);
     let fam = Affine {
         base: [a - a0, 0.0, a - am, 0.0, 0.0, 0.0, af - am],
         dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
