@@ -244,8 +244,8 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
         quadratic_in(&c, lo, hi, &mut out);
         for x in [lo, hi] {
             let (f, m) = eval(&c, n, x);
-            #[allow(clippy::float_cmp)] // exact: the same point found twice
-            if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.iter().any(|&r| r == x) {
+            // (Not twice: a root found exactly on the end.)
+            if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.contains(&x) {
                 let _ = out.push(x);
             }
         }
