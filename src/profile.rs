@@ -327,18 +327,15 @@ impl Profile {
         prof.kind = kind;
         let (mut p, mut v, mut a) = (p, v, a);
         let mut total = 0.0;
-        let mut list = [(0.0, 0.0); MAX_SEGMENTS];
-        let mut n = 0;
-        for (slot, seg) in list.iter_mut().zip(segments) {
-            *slot = seg;
-            n += 1;
-        }
-        let list = list.get(..n).unwrap_or(&[]);
-        let next_is_plateau = |k: usize| list.get(k + 1).is_some_and(|&(_, j)| j == 0.0);
+        let mut list = segments.into_iter().peekable();
         // Rounding scale of the acceleration reached: the magnitudes that produced it.
         let mut a_terms = crate::math::abs(a);
-        for (k, (slot, &(mut t, j))) in prof.segments.iter_mut().zip(list).enumerate() {
-            if j != 0.0 && next_is_plateau(k) {
+        for slot in prof.segments.iter_mut() {
+            let Some((mut t, j)) = list.next() else {
+                break;
+            };
+            let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
+            if j != 0.0 && next_is_plateau {
                 // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
                 // when it ends within rounding of it: its duration is adjusted, so the
                 // motion stays continuous and the plateau exact.
@@ -346,9 +343,11 @@ impl Profile {
                 let snap =
                     tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
                 for level in [0.0, bounds.amax, bounds.amin] {
-                    let t_level = (level - a) / j;
-                    if crate::math::abs(a_end - level) <= snap && t_level >= 0.0 {
-                        t = t_level;
+                    if crate::math::abs(a_end - level) <= snap {
+                        let t_level = (level - a) / j;
+                        if t_level >= 0.0 {
+                            t = t_level;
+                        }
                     }
                 }
             }
