@@ -800,12 +800,17 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
             }
         };
         let (v0, a0, vf, af) = (f.v0, f.a0, f.vf, f.af);
+        // The ends, and the velocities at which a ramp turns direction: there the ramps'
+        // time τ1 + τ2 is least (it falls below the lower one, rises above the upper
+        // one, and is concave between them), so each of the at most two pieces of the
+        // family's domain holds one of them. Then the kinks where a ramp reaches the
+        // acceleration limit, and zero.
         for x in [
             f.vmin,
             f.vmax,
-            0.0,
             v0 + 0.5 * a0 * abs(a0),
             vf - 0.5 * af * abs(af),
+            0.0,
             v0 - 0.5 * a0 * a0 + f.amax * f.amax,
             v0 + 0.5 * a0 * a0 - f.amin * f.amin,
             vf + 0.5 * af * af - f.amax * f.amax,
@@ -815,15 +820,21 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
         }
     }
     let breaks = n;
-    sort(xs.get_mut(..breaks).unwrap_or(&mut []));
     let residual = |vc: f64| cruise_residual(&f, vc);
-    // First the breakpoints alone: any root will do, and most are bracketed there; the
-    // subdivisions (two roots within one smooth piece) only where that finds none.
-    if scan(xs.get(..breaks).unwrap_or(&[]), &residual, &mut |vc| {
-        build(&f, cruise(&f, vc))
-    }) {
+    // The displacement grows with vc on each piece of the domain (`cruise_residual`), so
+    // the ends and the turning velocities bracket the root of either piece: they are
+    // tried first. The kinks and the subdivisions between them only where that finds
+    // none (a piece of the domain between two samples, a tangency).
+    let mut few = [0.0; 4];
+    for (slot, &x) in few.iter_mut().zip(xs.iter()) {
+        *slot = x;
+    }
+    let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
+    sort(few);
+    if scan(few, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
         return true;
     }
+    sort(xs.get_mut(..breaks).unwrap_or(&mut []));
     for k in 1..breaks {
         let (Some(&lo), Some(&hi)) = (xs.get(k - 1), xs.get(k)) else {
             break;
