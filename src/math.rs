@@ -12,3 +12,21 @@ pub(crate) fn sqrt_pos(x: f64) -> f64 {
 pub(crate) fn abs(x: f64) -> f64 {
     libm::fabs(x)
 }
+
+/// Sorts a few points in place (insertion sort: at most a few dozen points; a NaN stops
+/// where it stands).
+pub(crate) fn sort(xs: &mut [f64]) {
+    for i in 1..xs.len() {
+        let mut k = i;
+        while k > 0 {
+            let (Some(&a), Some(&b)) = (xs.get(k - 1), xs.get(k)) else {
+                break;
+            };
+            if !(b < a) {
+                break;
+            }
+            xs.swap(k - 1, k);
+            k -= 1;
+        }
+    }
+}

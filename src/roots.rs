@@ -287,19 +287,65 @@ fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
     q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * f64::EPSILON * (q0 + bound)
 }
 
-/// Cauchy's bound: every real root of the polynomial lies in `[-b, b]`.
-#[must_use]
-pub(crate) fn cauchy_bound(c: &[f64; MAX_DEGREE + 1]) -> f64 {
-    let mut n = MAX_DEGREE;
-    while n > 0 && c.get(n).copied().unwrap_or(0.0) == 0.0 {
-        n -= 1;
+/// The root of a function `f` (value and slope) that is monotone on `[lo, hi]` with `f_lo`
+/// and `f_hi` of opposite signs: safeguarded Newton as in [`refine`] (a bisection
+/// whenever a step leaves the bracket, fails to halve the step before, or the slope is not
+/// finite), at most [`MAX_ITERATIONS`] steps; a NaN value (outside the function's domain)
+/// ends the search. Returns the iterate with the smallest |f|.
+pub(crate) fn monotone_root(
+    mut lo: f64,
+    f_lo: f64,
+    mut hi: f64,
+    f_hi: f64,
+    f: &impl Fn(f64) -> (f64, f64),
+) -> f64 {
+    let rising = f_lo < 0.0;
+    let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    let mut x = if secant > lo && secant < hi {
+        secant
+    } else {
+        midpoint(lo, hi)
+    };
+    let mut best = if abs(f_lo) <= abs(f_hi) {
+        (abs(f_lo), lo)
+    } else {
+        (abs(f_hi), hi)
+    };
+    let mut last_step = hi - lo;
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
+    for _ in 0..MAX_ITERATIONS {
+        tally.tick();
+        let (fx, dfx) = f(x);
+        if fx.is_nan() {
+            break;
+        }
+        if abs(fx) < best.0 {
+            best = (abs(fx), x);
+        }
+        if fx == 0.0 {
+            return x;
+        }
+        if (fx < 0.0) == rising {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - fx / dfx;
+        if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
+            break;
+        }
+        let next = if newton > lo && newton < hi && 2.0 * abs(newton - x) <= last_step {
+            newton
+        } else {
+            midpoint(lo, hi)
+        };
+        if !(next > lo && next < hi) {
+            break;
+        }
+        last_step = abs(next - x);
+        x = next;
     }
-    let lead = abs(c.get(n).copied().unwrap_or(1.0));
-    let mut m: f64 = 0.0;
-    for k in 0..n {
-        m = m.max(abs(c.get(k).copied().unwrap_or(0.0)) / lead);
-    }
-    1.0 + m
+    best.1
 }
 
 #[cfg(test)]

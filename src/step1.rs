@@ -14,22 +14,27 @@
 //! acceleration), and a lobe down (held at the minimum acceleration `Am` if it reaches it)
 //! ending on a +J ramp to the target acceleration. Pontryagin's principle allows at most
 //! two jerk switches on unconstrained arcs; the holds and the plateau are the constrained
-//! arcs. The families, and the one equation each needs:
+//! arcs. The plateau-free profiles split by whether the acceleration crosses zero between
+//! the lobes (peak a1 ≥ 0 ≥ trough a2), and the equations they need:
 //!
-//! | family | free variables | equation |
+//! | profiles | free variable | equation |
 //! |---|---|---|
 //! | plateau (`…Zero…`) | none | closed form: both lobes are fixed by `V` |
-//! | `PosTrapNegTrap` | hold times h1, h2 | quadratic in h1 |
-//! | `PosTrapNegTri` | hold h1, trough a2 | quartic in a2 |
-//! | `PosTriNegTrap` | peak a1, hold h2 | quartic in a1 |
-//! | `PosTriNegTri` | peak a1, trough a2 | quartic in a1 (resultant) |
+//! | crossing (every family, held or not) | velocity vp at the crossing | D(vp) = d, monotone between closed-form turning points ([`crossing`]) |
+//! | `PosTrapNegTri`, trough above zero | trough a2 | quartic in a2 |
+//! | `PosTriNegTrap`, peak below zero | peak a1 | quartic in a1 |
+//! | `PosTriNegTri`, no crossing | peak a1 | quartic in a1 (resultant) |
 //! | corners | none | closed form: a ramp of zero length fixes one variable |
 //!
-//! The velocity equation is linear in the hold times and in the squares of the
-//! acceleration levels; eliminating it leaves one polynomial per family whose real roots,
-//! in the interval the variable must lie in, are the candidates. Each candidate is built
-//! in real units by integration and kept if it ends on the target and stays inside the
-//! limits; the shortest one wins.
+//! A crossing profile is a rise to (vp, 0) and a fall from there, so one scalar equation in
+//! vp covers every family at once; its displacement has a closed-form slope, and the
+//! kinks where a ramp reaches its limit mark which family a root belongs to. The profiles
+//! without a crossing exist only from a0 < 0 or towards af > 0 (in the orientation's
+//! frame); for them the velocity equation, linear in the hold times and in the squares
+//! of the acceleration levels, is eliminated, leaving one polynomial per family whose real
+//! roots in the (narrow) interval the variable must lie in are the candidates. Each
+//! candidate is built in real units by integration and kept if it ends on the target and
+//! stays inside the limits; the shortest one wins.
 //!
 //! # Selection
 //! One decision is proven and taken first: where the motion runs forward at both ends of
@@ -38,18 +43,20 @@
 //! closed-form ones first (the plateau, and the corners of the plateau-free families: a
 //! first or last ramp of zero length), so that their durations are an early bound that
 //! spares the work on longer candidates; every valid candidate competes. Work is skipped
-//! where it provably cannot win: a candidate that fails a cheap normalized check
-//! (`plausible`) is not built; the `PosTrapNegTri` and `PosTriNegTrap` roots are searched
-//! only where the family's duration, a convex quadratic in its variable, beats the best so
-//! far (`Best::shorter_where`); `roots.rs` proves most intervals root-free by a Taylor
-//! bound before finding critical points. For synchronization (`min_time_all`) nothing is
+//! where it provably cannot win: the velocity limit caps the peak and the trough (`Caps`),
+//! which excludes the held lobes where they cannot fit and narrows the root intervals;
+//! a candidate that fails a cheap normalized check (`plausible`) is not built; the
+//! `PosTrapNegTri` and `PosTriNegTrap` roots are searched only where the family's
+//! duration, a convex quadratic in its variable, beats the best so far
+//! (`Best::shorter_where`); `roots.rs` proves most intervals root-free by a Taylor bound
+//! before finding critical points. For synchronization (`min_time_all`) nothing is
 //! pruned: every valid candidate's duration is wanted. If no candidate meets the end
 //! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
 //! decision that was tried (a valid plateau profile excludes the plateau-free families of
 //! its orientation) is false where the acceleration of the faster profile never changes
 //! sign; see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
 
-use crate::math::{abs, sqrt_pos};
+use crate::math::{abs, sort, sqrt_pos};
 use crate::profile::{Bounds, Profile, ProfileKind};
 use crate::roots::{self, roots_in};
 use crate::tolerance;
@@ -634,50 +641,152 @@ fn plateau(o: &Oriented) -> [f64; 7] {
     t
 }
 
-/// `PosTrapNegTrap` without plateau: peak held at A for h1, trough held at Am for h2.
-fn acc0_acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
-    let (a, am, a0, af, v0, vf, d) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf, o.d);
-    if a > caps.peak || am < caps.trough {
+/// The profile of orientation `o` that rises to (vp, 0) and falls from there to the target
+/// with no cruise between: its normalized durations, and the magnitudes of its peak and
+/// trough accelerations (either held at its limit where the ramp needs it). Defined for
+/// vp ≥ max(b0, bf), where the rise ramps up first and the fall down first.
+fn through_peak(o: &Oriented, vp: f64) -> ([f64; 7], f64, f64) {
+    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
+    // Rise: peak p1 with p1² = vp − v0 + a0²/2 (at least a0: rounding at vp = b0).
+    let p1 = sqrt_pos(vp - v0 + 0.5 * a0 * a0).max(a0);
+    let (t1, h1, t3, p1) = if p1 > a {
+        (
+            a - a0,
+            ((vp - v0 - a * a + 0.5 * a0 * a0) / a).max(0.0),
+            a,
+            a,
+        )
+    } else {
+        (p1 - a0, 0.0, p1, p1)
+    };
+    // Fall: trough p2 with p2² = vp − vf + af²/2 (at most af).
+    let p2 = (-sqrt_pos(vp - vf + 0.5 * af * af)).min(af);
+    let (t5, h2, t7, p2) = if p2 < am {
+        (
+            -am,
+            ((vp - vf - am * am + 0.5 * af * af) / -am).max(0.0),
+            af - am,
+            am,
+        )
+    } else {
+        (-p2, 0.0, af - p2, p2)
+    };
+    ([t1, h1, t3, 0.0, t5, h2, t7], p1, -p2)
+}
+
+/// The displacement of the profile [`through_peak`] gives for `vp` (durations `t`, peak
+/// and trough magnitudes `p1`, `p2`), in closed form: with J = 1, a ramp of duration τ
+/// from (v, a) at jerk s covers v·τ + a·τ²/2 + s·τ³/6, and the holds move at constant
+/// acceleration; the rise ends at vp, the fall starts there.
+fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
+    let [t1, h1, t3, _, t5, h2, t7] = *t;
+    let (v0, a0) = (o.v0, o.a0);
+    // Rise: +J from a0 to p1, hold at p1, −J from p1 to zero (ending at vp, so the last
+    // ramp covers vp·t3 − t3³/6 backwards from its end).
+    let rise = t1 * (v0 + t1 * (0.5 * a0 + t1 / 6.0))
+        + h1 * (v0 + 0.5 * (p1 * p1 - a0 * a0) + 0.5 * p1 * h1)
+        + t3 * (vp - t3 * t3 / 6.0);
+    // Fall: −J from zero to −p2 (starting at vp), hold, +J from −p2 to af.
+    let v5 = vp - 0.5 * t5 * t5;
+    let v6 = v5 - p2 * h2;
+    let fall = t5 * (vp - t5 * t5 / 6.0)
+        + h2 * (v5 - 0.5 * p2 * h2)
+        + t7 * (v6 + t7 * (-0.5 * p2 + t7 / 6.0));
+    rise + fall
+}
+
+/// The plateau-free profiles of orientation `o` whose acceleration crosses zero once, from
+/// the peak down to the trough (peak a1 ≥ 0 ≥ trough a2; every family, held or not): the
+/// roots of one equation in the velocity vp at the crossing.
+///
+/// Such a profile is a rise to (vp, 0) and a fall from there ([`through_peak`]), one for
+/// every vp in [max(b0, bf), V], and its displacement D(vp) is continuously
+/// differentiable: with the ramps' durations τk and their deficits Ek = ∫ (vp − v) dt,
+/// D = vp·(τ1 + τ2) − E1 − E2, dEk/dvp = τk − pk/2 (see `step2::cruise_residual`) and
+/// dτk/dvp = 1/pk (a triangle's peak grows as the square root of the velocity change,
+/// a hold linearly), so D′(vp) = vp·(1/p1 + 1/p2) + (p1 + p2)/2 (p1, p2 the peak and
+/// trough magnitudes). D grows wherever vp ≥ 0; for vp < 0 it turns where
+/// vp = −p1·p2/2, which on each piece (each ramp a triangle or held) is a quadratic
+/// equation in vp. Between the ends, the kinks where a ramp reaches its limit and those
+/// turning points, D is monotone: each sign change of D − d holds one root, found by a
+/// safeguarded Newton iteration; a sample within rounding of d (a tangency) is offered as
+/// it is. The candidates meet the target velocity and acceleration by construction.
+fn crossing(o: &Oriented, best: &mut Best<'_>) {
+    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
+    let lo = (v0 + 0.5 * a0 * abs(a0)).max(vf - 0.5 * af * abs(af));
+    let hi = o.vmax;
+    if !(lo <= hi) {
         return;
     }
-    let (a2, a3, a4) = (a * a, a * a * a, a * a * a * a);
-    let q2 = a * (a - am);
-    let q1 = (a - am) * (2.0 * a2 - a * am - a0 * a0 + 2.0 * v0);
-    let q0 = (12.0 * a4 - 24.0 * a3 * am + 12.0 * a2 * am * am - 12.0 * a2 * a0 * a0
-        + 24.0 * a2 * v0
-        + 24.0 * a * am * a0 * a0
-        - 48.0 * a * am * v0
-        - 6.0 * am * am * a0 * a0
-        - 6.0 * am * am * af * af
-        + 12.0 * am * am * v0
-        + 12.0 * am * am * vf
-        - 8.0 * am * a0 * a0 * a0
-        + 24.0 * am * a0 * v0
-        + 8.0 * am * af * af * af
-        - 24.0 * am * af * vf
-        + 24.0 * am * d
-        + 3.0 * (a0 * a0 * a0 * a0)
-        - 12.0 * a0 * a0 * v0
-        - 3.0 * (af * af * af * af)
-        + 12.0 * af * af * vf
-        + 12.0 * v0 * v0
-        - 12.0 * vf * vf)
-        / 12.0;
-    let c = [q0, q1, q2, 0.0, 0.0];
-    // The peak velocity v0 + A² − a0²/2 + A·h1 stays within V (see `Caps`).
-    let h1_cap = (caps.peak * caps.peak - a * a) / a;
-    let hi = roots::cauchy_bound(&c).min(h1_cap);
-    let fam = Affine {
-        base: [a - a0, 0.0, a - am, 0.0, 0.0, 0.0, af - am],
-        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    let (c1, c2) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
+    let mut xs = [0.0; CROSSING_SAMPLES];
+    let mut n = 0;
+    let mut push = |x: f64| {
+        if x >= lo
+            && x <= hi
+            && let Some(slot) = xs.get_mut(n)
+        {
+            *slot = x;
+            n += 1;
+        }
     };
-    for h1 in roots_in(c, -tolerance::ROOT_INTERVAL, hi) {
-        let h2 = (-a2 - a * h1 + am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-        let (x, y) = polish(o, &fam, h1, h2);
-        let _ = best.offer(o, fam.at(x, y));
+    push(lo);
+    push(hi);
+    // The kinks: the rise, then the fall, reach the acceleration limit.
+    push(c1 + a * a);
+    push(c2 + am * am);
+    // The turning points vp = −p1·p2/2 < 0, squared: triangle and triangle
+    // (p1² = vp − c1, p2² = vp − c2), held and triangle, triangle and held, held and held.
+    for (q2, q1, q0) in [
+        (3.0, c1 + c2, -c1 * c2),
+        (4.0, -a * a, a * a * c2),
+        (4.0, -am * am, am * am * c1),
+    ] {
+        let disc = q1 * q1 - 4.0 * q2 * q0;
+        if disc >= 0.0 {
+            let r = sqrt_pos(disc);
+            for x in [(-q1 - r) / (2.0 * q2), (-q1 + r) / (2.0 * q2)] {
+                if x < 0.0 {
+                    push(x);
+                }
+            }
+        }
+    }
+    push(0.5 * a * am);
+    let pts = xs.get_mut(..n).unwrap_or(&mut []);
+    sort(pts);
+    let residual = |vp: f64| {
+        let (t, p1, p2) = through_peak(o, vp);
+        (
+            peak_travel(o, vp, &t, p1, p2) - o.d,
+            vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2),
+        )
+    };
+    // The scale of the displacement's rounding: its terms (velocities over the duration).
+    let scale =
+        |vp: f64, t: &[f64; 7]| abs(o.d) + (abs(v0) + abs(vp) + abs(vf)) * t.iter().sum::<f64>();
+    let mut prev: Option<(f64, f64)> = None;
+    for &x in pts.iter() {
+        let (t, _, _) = through_peak(o, x);
+        let (r, _) = residual(x);
+        if abs(r) <= tolerance::DOUBLE_ROOT * scale(x, &t) {
+            let _ = best.offer(o, t);
+        }
+        if let Some((xp, rp)) = prev
+            && xp < x
+            && rp != 0.0
+            && r != 0.0
+            && (rp < 0.0) != (r < 0.0)
+        {
+            let root = roots::monotone_root(xp, rp, x, r, &residual);
+            let _ = best.offer(o, through_peak(o, root).0);
+        }
+        prev = Some((x, r));
     }
 }
+
+/// Sample points of [`crossing`]: two ends, two kinks, seven turning-point candidates.
+const CROSSING_SAMPLES: usize = 12;
 
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
 fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
@@ -714,7 +823,11 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
-    let lowest = o.amin.max(caps.trough);
+    // Crossing profiles (a2 ≤ 0) are `crossing`'s; here a trough above zero (af > 0).
+    if !(af > 0.0) {
+        return;
+    }
+    let lowest = o.amin.max(caps.trough).max(0.0);
     let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
         return;
     };
@@ -760,7 +873,11 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only peaks whose profile would beat the best so far: the duration
     // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
     let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    let highest = o.amax.min(caps.peak);
+    // Crossing profiles (a1 ≥ 0) are `crossing`'s; here a peak below zero (a0 < 0).
+    if !(a0 < 0.0) {
+        return;
+    }
+    let highest = o.amax.min(caps.peak).min(0.0);
     let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
         return;
     };
@@ -822,7 +939,20 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax.min(caps.peak) + s) {
+    // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
+    // below zero (from a0 < 0), or a trough above it (up to af > 0, so that
+    // a1² = a2² − k ≤ af² − k).
+    let mut top = f64::NEG_INFINITY;
+    if a0 < 0.0 {
+        top = 0.0;
+    }
+    if af > 0.0 && af * af - k >= 0.0 {
+        top = top.max(sqrt_pos(af * af - k));
+    }
+    if top == f64::NEG_INFINITY {
+        return;
+    }
+    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax.min(caps.peak).min(top) + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root
         // can amplify; the polish restores the pair, and `offer` rejects what then lies
@@ -970,7 +1100,7 @@ fn solve(
         }
         corners(o, &mut best);
         let caps = caps(o);
-        acc0_acc1(o, &caps, &mut best);
+        crossing(o, &mut best);
         acc0(o, &caps, &mut best);
         acc1(o, &caps, &mut best);
         none(o, &caps, &mut best);

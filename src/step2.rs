@@ -28,7 +28,7 @@
 //! profile built from it in real units meets the target within the end tolerances and
 //! stays inside the limits.
 
-use crate::math::{abs, sqrt_pos};
+use crate::math::{abs, sort, sqrt_pos};
 use crate::profile::{Profile, ProfileKind};
 use crate::step1::{DofProblem, Units};
 use crate::tolerance;
@@ -527,72 +527,12 @@ fn bracket(
         return false;
     }
     // A residual that knows its slope (the cruise family) converges by Newton.
+    // (Outside the family's domain the residual is NaN, which ends the search.)
     if sloped(0.5 * (lo + hi)).is_some_and(|(_, d)| d.is_finite()) {
-        return newton(lo, flo, hi, fhi, sloped, accept);
+        let f = |x: f64| sloped(x).unwrap_or((f64::NAN, f64::NAN));
+        return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &f));
     }
     illinois(lo, flo, hi, fhi, &|x| sloped(x).map(|(r, _)| r), accept)
-}
-
-/// Safeguarded Newton on a sign change of a residual with a known slope: a Newton step is
-/// taken while it stays inside the bracket and at least halves the step before, a
-/// (geometric) bisection otherwise, so the bracket at least halves every other step and
-/// [`ROOT_BISECTIONS`] bounds the loop as for [`illinois`]. It stops once a step moves the
-/// iterate by less than two ulp.
-fn newton(
-    mut lo: f64,
-    flo: f64,
-    mut hi: f64,
-    fhi: f64,
-    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
-    accept: &mut impl FnMut(f64) -> bool,
-) -> bool {
-    let rising = flo < 0.0;
-    let secant = lo - flo * (hi - lo) / (fhi - flo);
-    let mut x = if strictly_between(secant, lo, hi) {
-        secant
-    } else {
-        crate::roots::midpoint(lo.min(hi), lo.max(hi))
-    };
-    let mut best = if abs(flo) <= abs(fhi) {
-        (abs(flo), lo)
-    } else {
-        (abs(fhi), hi)
-    };
-    let mut last_step = abs(hi - lo);
-    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
-    for _ in 0..ROOT_BISECTIONS {
-        tally.tick();
-        let Some((fx, dx)) = sloped(x) else {
-            break;
-        };
-        if abs(fx) < best.0 {
-            best = (abs(fx), x);
-        }
-        if fx == 0.0 {
-            break;
-        }
-        if (fx < 0.0) == rising {
-            lo = x;
-        } else {
-            hi = x;
-        }
-        let step = fx / dx;
-        if abs(step) <= 2.0 * f64::EPSILON * abs(x) {
-            break;
-        }
-        let stepped = x - step;
-        let next = if strictly_between(stepped, lo, hi) && 2.0 * abs(step) <= last_step {
-            stepped
-        } else {
-            crate::roots::midpoint(lo.min(hi), lo.max(hi))
-        };
-        if !strictly_between(next, lo, hi) {
-            break;
-        }
-        last_step = abs(next - x);
-        x = next;
-    }
-    accept(best.1)
 }
 
 /// Illinois search of a sign change (for residuals without a known slope).
@@ -653,23 +593,6 @@ fn illinois(
     }
     let x = if abs(flo) <= abs(fhi) { lo } else { hi };
     accept(x)
-}
-
-/// Sorts the first `n` points in place (insertion sort: at most a few dozen points).
-fn sort(xs: &mut [f64]) {
-    for i in 1..xs.len() {
-        let mut k = i;
-        while k > 0 {
-            let (Some(&a), Some(&b)) = (xs.get(k - 1), xs.get(k)) else {
-                break;
-            };
-            if !(b < a) {
-                break;
-            }
-            xs.swap(k - 1, k);
-            k -= 1;
-        }
-    }
 }
 
 /// Sample points of a dip scan: uniform, geometric toward the lower end, and the corners.

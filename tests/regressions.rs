@@ -353,9 +353,11 @@ mod synchronization {
 
 /// Replanned from the last seconds of a 2450 s motion with limits of 1000 and a jerk limit
 /// of 0.007 (found by `tests/step_through.rs` at 20,000 cases): the state carries the
-/// rounding of the whole trajectory, the remaining ramp ends 1.2 tolerances off, and no
-/// family does better; the nearest candidate is taken (`tolerance::LAST_RESORT`) rather
-/// than failing.
+/// rounding of the whole trajectory, and the remaining ramp (4.414 s) ends 1.2 tolerances
+/// off. It must not fail: the nearest candidate within `tolerance::LAST_RESORT` was taken
+/// while no family found an exact profile; the crossing family now finds one that dips
+/// through a small negative acceleration around that rounding, 0.36 % longer (4.430 s).
+/// Either is a valid answer within 0.5 % of the ramp.
 #[test]
 fn replanning_near_the_end_with_wide_limits() {
     let mut input = Input::<1>::new([1000.0], [1000.0], [0.007295622046014856]);
@@ -367,7 +369,7 @@ fn replanning_near_the_end_with_wide_limits() {
         .unwrap_or_else(|e| panic!("{e}"));
     common::check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
     assert!(
-        (traj.duration() - 4.414).abs() < 1e-3,
+        traj.duration() > 4.413 && traj.duration() < 4.414 * 1.005,
         "{}",
         traj.duration()
     );
