@@ -762,14 +762,17 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
             vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2),
         )
     };
-    // The scale of the displacement's rounding: its terms (velocities over the duration).
-    let scale =
-        |vp: f64, t: &[f64; 7]| abs(o.d) + (abs(v0) + abs(vp) + abs(vf)) * t.iter().sum::<f64>();
+    // The scale of the displacement's rounding: its terms (velocities over the duration),
+    // and the magnitude of the positions it is the difference of (a state at rest a
+    // rounding error off its target needs a profile whose travel is below an ulp of them).
+    let scale = |vp: f64, t: &[f64; 7]| {
+        abs(o.d) + o.p_abs + (abs(v0) + abs(vp) + abs(vf)) * t.iter().sum::<f64>()
+    };
     let mut prev: Option<(f64, f64)> = None;
     for &x in pts.iter() {
         let (t, _, _) = through_peak(o, x);
         let (r, _) = residual(x);
-        if abs(r) <= tolerance::DOUBLE_ROOT * scale(x, &t) {
+        if abs(r) <= PLAUSIBLE * scale(x, &t) {
             let _ = best.offer(o, t);
         }
         if let Some((xp, rp)) = prev
@@ -995,23 +998,36 @@ fn plateau_decides(o: &Oriented) -> bool {
 /// with the last ramp exactly. They are roots on an interval end of the families above;
 /// from a state evaluated on a trajectory (replanning near its end) rounding can move that
 /// root a hair outside, where the polynomial route loses it.
+///
+/// A corner that crosses zero acceleration (ending on the −J ramp into af ≤ 0, or
+/// starting on the −J ramp from a0 ≥ 0) is the crossing profile at vp = bf or vp = b0,
+/// which [`crossing`] samples and offers within rounding where it is the lower end of its
+/// velocity range, max(b0, bf). The others are offered here, and those two also where the
+/// other braking velocity lies above by no more than rounding (the corner then needs a
+/// ramp a rounding error below zero, which `Best::offer` clamps).
 fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
-    // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
-    // A square a rounding error below zero is a peak of zero (a state on the braking
-    // curve of its target, replanned from the last ramp of a trajectory).
-    let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
-    let slack = 8.0 * f64::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
-    if a1_sq >= -slack {
-        let a1 = sqrt_pos(a1_sq);
-        let _ = best.offer(o, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+    let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
+    let rounding = PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
+    if af > 0.0 || (b0 >= bf && b0 - bf <= rounding) {
+        // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
+        // A square a rounding error below zero is a peak of zero (a state on the braking
+        // curve of its target, replanned from the last ramp of a trajectory).
+        let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
+        let slack = 8.0 * f64::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
+        if a1_sq >= -slack {
+            let a1 = sqrt_pos(a1_sq);
+            let _ = best.offer(o, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+        }
+        // Up to the limit, hold, down to af.
+        let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
+        let _ = best.offer(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
     }
-    // Up to the limit, hold, down to af.
-    let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
-    let _ = best.offer(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
-    // Down to the minimum, hold, up to af.
-    let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
-    let _ = best.offer(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+    if a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding) {
+        // Down to the minimum, hold, up to af.
+        let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
+        let _ = best.offer(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+    }
 }
 
 /// The shortest loop that leaves a state lying exactly on a moving target and returns to
