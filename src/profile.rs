@@ -435,12 +435,17 @@ impl Profile {
         let mut drift = 0.0;
         for s in self.segments() {
             let t = s.duration;
+            // A segment of zero length ends where it starts (where the next one starts,
+            // or at the end state, both checked).
+            if !(t > 0.0) {
+                continue;
+            }
             vpeak = vpeak.max(crate::math::abs(s.velocity));
             drift += t * vpeak;
             travel += t
                 * (crate::math::abs(s.velocity)
                     + t * (0.5 * crate::math::abs(s.acceleration)
-                        + t * crate::math::abs(s.jerk) / 6.0));
+                        + t * crate::math::abs(s.jerk) * (1.0 / 6.0)));
             pabs = pabs.max(crate::math::abs(s.position));
             // The state at the end of every segment, and any velocity extremum inside (the
             // start of the first is the caller's state, checked by validation).

@@ -755,12 +755,14 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
     push(0.5 * a * am);
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    let residual = |vp: f64| {
+    let sample = |vp: f64| {
         let (t, p1, p2) = through_peak(o, vp);
-        (
-            peak_travel(o, vp, &t, p1, p2) - o.d,
-            vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2),
-        )
+        let r = peak_travel(o, vp, &t, p1, p2) - o.d;
+        (r, vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2), t)
+    };
+    let residual = |vp: f64| {
+        let (r, slope, _) = sample(vp);
+        (r, slope)
     };
     // The scale of the displacement's rounding: its terms (velocities over the duration),
     // and the magnitude of the positions it is the difference of (a state at rest a
@@ -770,8 +772,7 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
     };
     let mut prev: Option<(f64, f64)> = None;
     for &x in pts.iter() {
-        let (t, _, _) = through_peak(o, x);
-        let (r, _) = residual(x);
+        let (r, _, t) = sample(x);
         if abs(r) <= PLAUSIBLE * scale(x, &t) {
             let _ = best.offer(o, t);
         }
