@@ -253,6 +253,14 @@ fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
     Some((d - f.d, t4 + 0.5 * (p1 + p2)))
 }
 
+/// The cruise time the ramps leave at cruise velocity `vc` (the family is realizable where
+/// it is at least zero); continuous in `vc`.
+fn cruise_margin(f: &Frame, vc: f64) -> f64 {
+    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
+    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
+    f.t - r1.duration() - r2.duration()
+}
+
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
 /// with the variable that starts at a corner of the family (a zero-length first or last
 /// ramp, or a zero hold), so that the scan starts on the family's edge.
@@ -443,6 +451,7 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
 fn scan(
     xs: &[f64],
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    margin: &impl Fn(f64) -> f64,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     let residual = &|x: f64| sloped(x).map(|(r, _)| r);
@@ -463,11 +472,11 @@ fn scan(
             let hit = match (fp, fx) {
                 (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, accept),
                 (Some(a), None) => {
-                    let (xe, fe) = edge(xp, x, residual);
+                    let (xe, fe) = edge(xp, x, residual, margin);
                     bracket(xp, a, xe, fe, sloped, accept) || (xe > xp && accept(xe))
                 }
                 (None, Some(b)) => {
-                    let (xe, fe) = edge(x, xp, residual);
+                    let (xe, fe) = edge(x, xp, residual, margin);
                     bracket(xe, fe, x, b, sloped, accept) || (xe < x && accept(xe))
                 }
                 (None, None) => false,
@@ -487,13 +496,31 @@ fn strictly_between(m: f64, a: f64, b: f64) -> bool {
 }
 
 /// The last realizable point between `good` (realizable) and `bad`, and its residual.
-fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f64) {
+/// Where the family has a continuous `margin` (its cruise time: realizable where it is at
+/// least zero; NaN where there is none), the edge is its root, found by Illinois steps;
+/// otherwise by bisection. Either way [`EDGE_BISECTIONS`] bounds the steps.
+fn edge(
+    good: f64,
+    bad: f64,
+    residual: &impl Fn(f64) -> Option<f64>,
+    margin: &impl Fn(f64) -> f64,
+) -> (f64, f64) {
     let (mut g, mut b) = (good, bad);
     let mut fg = residual(good).unwrap_or(0.0);
+    let (mut mg, mut mb) = (margin(good), margin(bad));
+    let interpolate = mg >= 0.0 && mb < 0.0;
+    let mut side = 0_i8;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Edge);
-    for _ in 0..EDGE_BISECTIONS {
+    for k in 0..EDGE_BISECTIONS {
         tally.tick();
-        let m = 0.5 * (g + b);
+        // Illinois on the margin (a bisection every other step if it stalls), else
+        // bisection.
+        let secant = g - mg * (b - g) / (mb - mg);
+        let m = if interpolate && k % 4 != 3 && strictly_between(secant, g, b) {
+            secant
+        } else {
+            0.5 * (g + b)
+        };
         if !strictly_between(m, g, b) {
             break;
         }
@@ -501,8 +528,23 @@ fn edge(good: f64, bad: f64, residual: &impl Fn(f64) -> Option<f64>) -> (f64, f6
             Some(fm) => {
                 g = m;
                 fg = fm;
+                mg = margin(m);
+                if side == 1 {
+                    mb *= 0.5;
+                }
+                side = 1;
             }
-            None => b = m,
+            None => {
+                b = m;
+                mb = margin(m);
+                if side == -1 {
+                    mg *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        if abs(b - g) <= 4.0 * f64::EPSILON * abs(g).max(abs(b)) {
+            break;
         }
     }
     (g, fg)
@@ -754,7 +796,8 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }
     let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
     sort(few);
-    if scan(few, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+    let margin = |vc: f64| cruise_margin(&f, vc);
+    if scan(few, &residual, &margin, &mut |vc| build(&f, cruise(&f, vc))) {
         return true;
     }
     sort(xs.get_mut(..breaks).unwrap_or(&mut []));
@@ -771,7 +814,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    if scan(pts, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+    if scan(pts, &residual, &margin, &mut |vc| build(&f, cruise(&f, vc))) {
         return true;
     }
 
@@ -813,9 +856,13 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
                 };
                 let residual =
                     |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
-                if scan(xs.get(..n).unwrap_or(&[]), &residual, &mut |x| {
-                    build(&f, dip(&f, variant, x))
-                }) {
+                let no_margin = |_: f64| f64::NAN;
+                if scan(
+                    xs.get(..n).unwrap_or(&[]),
+                    &residual,
+                    &no_margin,
+                    &mut |x| build(&f, dip(&f, variant, x)),
+                ) {
                     return true;
                 }
             }
