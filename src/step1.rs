@@ -795,7 +795,8 @@ const CROSSING_SAMPLES: usize = 12;
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
 fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (a, a0, af, v0, vf, d) = (o.amax, o.a0, o.af, o.v0, o.vf, o.d);
-    if a > caps.peak {
+    // Crossing profiles (a2 ≤ 0) are `crossing`'s; here a trough above zero (af > 0).
+    if a > caps.peak || !(af > 0.0) {
         return;
     }
     let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0
@@ -827,10 +828,6 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
-    // Crossing profiles (a2 ≤ 0) are `crossing`'s; here a trough above zero (af > 0).
-    if !(af > 0.0) {
-        return;
-    }
     let lowest = o.amin.max(caps.trough).max(0.0);
     let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
         return;
@@ -845,7 +842,8 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
 /// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
 fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
-    if am < caps.trough {
+    // Crossing profiles (a1 ≥ 0) are `crossing`'s; here a peak below zero (a0 < 0).
+    if am < caps.trough || !(a0 < 0.0) {
         return;
     }
     let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0
@@ -877,10 +875,6 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only peaks whose profile would beat the best so far: the duration
     // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
     let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    // Crossing profiles (a1 ≥ 0) are `crossing`'s; here a peak below zero (a0 < 0).
-    if !(a0 < 0.0) {
-        return;
-    }
     let highest = o.amax.min(caps.peak).min(0.0);
     let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
         return;
@@ -896,6 +890,21 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
 fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
+    let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
+    // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
+    // below zero (from a0 < 0), or a trough above it (up to af > 0, so that
+    // a1² = a2² − k ≤ af² − k).
+    let mut top = f64::NEG_INFINITY;
+    if a0 < 0.0 {
+        top = 0.0;
+    }
+    if af > 0.0 && af * af - k >= 0.0 {
+        top = top.max(sqrt_pos(af * af - k));
+    }
+    if top == f64::NEG_INFINITY {
+        return;
+    }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
     let (a02, af2) = (a0 * a0, af * af);
@@ -936,26 +945,11 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         36.0 * q,
     ];
     let s = tolerance::ROOT_INTERVAL;
-    // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
-    let k = v0 - vf - 0.5 * a02 + 0.5 * af2;
     let fam = Affine {
         base: [-a0, 0.0, 0.0, 0.0, 0.0, 0.0, af],
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
-    // below zero (from a0 < 0), or a trough above it (up to af > 0, so that
-    // a1² = a2² − k ≤ af² − k).
-    let mut top = f64::NEG_INFINITY;
-    if a0 < 0.0 {
-        top = 0.0;
-    }
-    if af > 0.0 && af * af - k >= 0.0 {
-        top = top.max(sqrt_pos(af * af - k));
-    }
-    if top == f64::NEG_INFINITY {
-        return;
-    }
     for a1 in roots_in(c, a0.max(o.amin) - s, o.amax.min(caps.peak).min(top) + s) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root
