@@ -462,10 +462,14 @@ impl Profile {
         }
         let e = &self.end;
         let pabs = pabs.max(crate::math::abs(e.position));
+        // (The constant factors are folded at compile time: no division at run time.)
+        const SHARE: f64 = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
+        const ULPS: f64 = tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION;
+        const DRIFT: f64 = tolerance::DRIFT_ULPS * f64::EPSILON / tolerance::END_POSITION;
         let floor = (tolerance::POSITION_FLOOR * pabs)
-            .min(tolerance::FLOOR_SHARE * travel / tolerance::END_POSITION)
-            .max(tolerance::POSITION_ULPS * f64::EPSILON * pabs / tolerance::END_POSITION)
-            .max(tolerance::DRIFT_ULPS * f64::EPSILON * drift / tolerance::END_POSITION);
+            .min(SHARE * travel)
+            .max(ULPS * pabs)
+            .max(DRIFT * drift);
         let pscale = travel + floor;
         if !in_v(e.velocity) {
             return None;

@@ -333,7 +333,14 @@ impl Best<'_> {
 impl Best<'_> {
     /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far.
-    fn offer(&mut self, o: &Oriented, mut t: [f64; 7]) -> bool {
+    fn offer(&mut self, o: &Oriented, t: [f64; 7]) -> bool {
+        self.offer_checked(o, t, true)
+    }
+
+    /// [`Best::offer`], with the normalized pre-check only where `precheck` (a candidate
+    /// of [`crossing`] stays inside the limits and meets the target velocity and
+    /// acceleration by construction, so the check would only cost time).
+    fn offer_checked(&mut self, o: &Oriented, mut t: [f64; 7], precheck: bool) -> bool {
         let up = o.up;
         // Negative durations: a segment of exact length zero comes out a little negative by
         // rounding (relative to the whole profile: a cruise of a 1e11-unit motion is the
@@ -364,7 +371,7 @@ impl Best<'_> {
         // A cheap look in normalized units first: most candidates that fail, fail grossly
         // (a root outside its family's realm overshoots a limit, or misses the target by
         // far), and are rejected without building the profile.
-        if !plausible(o, &t) {
+        if precheck && !plausible(o, &t) {
             return false;
         }
         let prof = build(pr, &self.units, up, &t);
@@ -783,7 +790,7 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
             && (rp < 0.0) != (r < 0.0)
         {
             let root = roots::monotone_root(xp, rp, x, r, &residual);
-            let _ = best.offer(o, through_peak(o, root).0);
+            let _ = best.offer_checked(o, through_peak(o, root).0, false);
         }
         prev = Some((x, r));
     }
