@@ -452,6 +452,7 @@ fn scan(
     xs: &[f64],
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
     margin: &impl Fn(f64) -> f64,
+    increasing: bool,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     let residual = &|x: f64| sloped(x).map(|(r, _)| r);
@@ -471,14 +472,18 @@ fn scan(
         {
             let hit = match (fp, fx) {
                 (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, accept),
-                (Some(a), None) => {
+                // A residual that grows over the domain has no root beyond its edge from
+                // a sample already above zero (or before it from one below): the edge
+                // search is spared.
+                (Some(a), None) if !(increasing && a > 0.0) => {
                     let (xe, fe) = edge(xp, x, residual, margin);
                     bracket(xp, a, xe, fe, sloped, accept) || (xe > xp && accept(xe))
                 }
-                (None, Some(b)) => {
+                (None, Some(b)) if !(increasing && b < 0.0) => {
                     let (xe, fe) = edge(x, xp, residual, margin);
                     bracket(xe, fe, x, b, sloped, accept) || (xe < x && accept(xe))
                 }
+                (Some(_), None) | (None, Some(_)) => false,
                 (None, None) => false,
             };
             if hit {
@@ -797,7 +802,9 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
     sort(few);
     let margin = |vc: f64| cruise_margin(&f, vc);
-    if scan(few, &residual, &margin, &mut |vc| build(&f, cruise(&f, vc))) {
+    if scan(few, &residual, &margin, true, &mut |vc| {
+        build(&f, cruise(&f, vc))
+    }) {
         return true;
     }
     sort(xs.get_mut(..breaks).unwrap_or(&mut []));
@@ -814,7 +821,9 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    if scan(pts, &residual, &margin, &mut |vc| build(&f, cruise(&f, vc))) {
+    if scan(pts, &residual, &margin, true, &mut |vc| {
+        build(&f, cruise(&f, vc))
+    }) {
         return true;
     }
 
@@ -861,6 +870,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
                     xs.get(..n).unwrap_or(&[]),
                     &residual,
                     &no_margin,
+                    false,
                     &mut |x| build(&f, dip(&f, variant, x)),
                 ) {
                     return true;
