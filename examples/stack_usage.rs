@@ -11,6 +11,13 @@ use std::hint::black_box;
 
 use otg::Otg;
 
+/// One step, kept out of `main` (inlined, its frame would count in the baseline, which runs
+/// no step).
+#[inline(never)]
+fn measured_step(otg: &mut Otg<6>, input: &otg::Input<6>) -> bool {
+    black_box(otg.step(black_box(input))).is_ok()
+}
+
 fn main() {
     let mut count = 2000;
     let mut args = std::env::args().skip(1);
@@ -29,7 +36,7 @@ fn main() {
     let mut ok = 0;
     for input in &set {
         let mut otg = Otg::<6>::new(0.001);
-        ok += usize::from(black_box(otg.step(black_box(input))).is_ok());
+        ok += usize::from(measured_step(&mut otg, input));
     }
     println!(
         "size_of::<Otg<6>>() = {} bytes; {ok} of {count} steps succeeded",
