@@ -252,7 +252,7 @@ pub struct Segment {
 #[must_use]
 pub(crate) fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f64) {
     (
-        p + t * (v + t * (0.5 * a + t * (j / 6.0))),
+        p + t * (v + t * (0.5 * a + t * (j * (1.0 / 6.0)))),
         v + t * (a + t * (0.5 * j)),
         a + t * j,
     )

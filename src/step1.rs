@@ -690,15 +690,15 @@ fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
     let (v0, a0) = (o.v0, o.a0);
     // Rise: +J from a0 to p1, hold at p1, −J from p1 to zero (ending at vp, so the last
     // ramp covers vp·t3 − t3³/6 backwards from its end).
-    let rise = t1 * (v0 + t1 * (0.5 * a0 + t1 / 6.0))
+    let rise = t1 * (v0 + t1 * (0.5 * a0 + t1 * (1.0 / 6.0)))
         + h1 * (v0 + 0.5 * (p1 * p1 - a0 * a0) + 0.5 * p1 * h1)
-        + t3 * (vp - t3 * t3 / 6.0);
+        + t3 * (vp - t3 * t3 * (1.0 / 6.0));
     // Fall: −J from zero to −p2 (starting at vp), hold, +J from −p2 to af.
     let v5 = vp - 0.5 * t5 * t5;
     let v6 = v5 - p2 * h2;
-    let fall = t5 * (vp - t5 * t5 / 6.0)
+    let fall = t5 * (vp - t5 * t5 * (1.0 / 6.0))
         + h2 * (v5 - 0.5 * p2 * h2)
-        + t7 * (v6 + t7 * (-0.5 * p2 + t7 / 6.0));
+        + t7 * (v6 + t7 * (-0.5 * p2 + t7 * (1.0 / 6.0)));
     rise + fall
 }
 
