@@ -15,6 +15,11 @@ and prints, per DOF count, mean, median, p99, p99.9 and max of each over the inp
 both solve, with the ratio ours/Ruckig of each statistic. Inputs Ruckig rejects (its
 7.6e3 s duration cap, its failures) are counted and left out of the ratios.
 
+The two are timed in alternation, chunk by chunk (ours on a chunk of inputs, then Ruckig
+on the same chunk), and the whole alternation is repeated ``--passes`` times, each input
+keeping its fastest time of all passes: a burst of load on this shared machine then hits
+both sides alike instead of one of them.
+
 Run through ``tools/timing.sh`` (builds the examples, ensures the venv).
 """
 
@@ -65,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=10000, help="inputs per DOF count")
     ap.add_argument("--reps", type=int, default=5, help="repetitions per input (fastest)")
+    ap.add_argument("--passes", type=int, default=3, help="alternating passes (fastest)")
+    ap.add_argument("--chunk", type=int, default=500, help="inputs per alternation")
     ap.add_argument("--bin", default=os.path.join(ROOT, "target", "release", "examples"))
     args = ap.parse_args(argv)
 
@@ -73,14 +80,31 @@ def main(argv: list[str] | None = None) -> int:
                     "--reps", "1", "--dump", dump], check=True, stdout=subprocess.DEVNULL)
     with open(dump) as f:
         inputs = [json.loads(line) for line in f if line.strip()]
-    payload = "".join(json.dumps(x) + "\n" for x in inputs)
-    proc = subprocess.run([os.path.join(args.bin, "cli"), "--timing", str(args.reps)],
-                          input=payload, capture_output=True, text=True, check=True)
-    outs = [json.loads(line) for line in proc.stdout.splitlines()]
-    assert len(outs) == len(inputs)
+    outs: list[dict] = [{} for _ in inputs]
+    rk: list[float | None] = [math.inf for _ in inputs]
+    for _ in range(args.passes):
+        for start in range(0, len(inputs), args.chunk):
+            chunk = inputs[start:start + args.chunk]
+            payload = "".join(json.dumps(x) + "\n" for x in chunk)
+            proc = subprocess.run([os.path.join(args.bin, "cli"), "--timing", str(args.reps)],
+                                  input=payload, capture_output=True, text=True, check=True)
+            got = [json.loads(line) for line in proc.stdout.splitlines()]
+            assert len(got) == len(chunk)
+            for k, out in enumerate(got, start):
+                best = outs[k].get("calc_ns")
+                if not outs[k] or ("calc_ns" in out and best is not None
+                                   and out["calc_ns"] < best):
+                    outs[k] = out
+            for k, inp in enumerate(chunk, start):
+                r = rk[k]
+                if r is None:
+                    continue
+                t = ruckig_ns(inp, args.reps)
+                rk[k] = None if t is None else min(r, t)
 
     print(f"timing: {args.count} inputs per DOF count (examples/worst_case.rs), fastest of "
-          f"{args.reps} per input, ours = CLI calc_ns, Ruckig = calculation_duration [ns]")
+          f"{args.reps} per input in each of {args.passes} alternating passes, "
+          f"ours = CLI calc_ns, Ruckig = calculation_duration [ns]")
     head = (f"{'dofs':>4} {'both':>6} {'rk.fail':>7} {'ours.err':>8} | {'':6} {'mean':>8} "
             f"{'median':>8} {'p99':>8} {'p99.9':>8} {'max':>8}")
     print(head)
@@ -89,13 +113,12 @@ def main(argv: list[str] | None = None) -> int:
     for n in (1, 3, 6, 7):
         ours, theirs = [], []
         rk_fail = ours_err = 0
-        for inp, out in zip(inputs, outs):
+        for inp, out, r in zip(inputs, outs, rk):
             if inp["dofs"] != n:
                 continue
             if out.get("status") == "error" or "calc_ns" not in out:
                 ours_err += 1
                 continue
-            r = ruckig_ns(inp, args.reps)
             if r is None:
                 rk_fail += 1
                 continue

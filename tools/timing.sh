@@ -2,7 +2,8 @@
 # Build the worst-case and CLI examples and time the same inputs with otg and Ruckig side
 # by side (tools/timing.py; venv tools/.venv with ruckig==0.19.4). Arguments are passed
 # through, e.g.:
-#   tools/timing.sh                      # 10,000 inputs per DOF count, fastest of 5
+#   tools/timing.sh                      # 10,000 inputs per DOF count, fastest of 5 in
+#                                        # each of 3 alternating passes
 #   tools/timing.sh --count 2000 --reps 3
 set -euo pipefail
 
