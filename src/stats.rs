@@ -9,11 +9,12 @@
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Loop {
-    /// Safeguarded Newton on one monotone piece of a polynomial (`roots.rs`).
+    /// Safeguarded Newton on one monotone piece of a polynomial, or of step 1's crossing
+    /// or step 2's cruise equation (`roots.rs`).
     RootRefine,
     /// Newton polish of a step-1 root pair (`step1.rs`).
     Polish,
-    /// Root refinement of a step-2 sign change (`step2.rs`).
+    /// Illinois refinement of a sign change of step 2's dip family (`step2.rs`).
     Step2Root,
     /// Edge search of a step-2 family's domain (`step2.rs`).
     Step2Edge,

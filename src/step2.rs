@@ -24,9 +24,13 @@
 //!
 //! The displacement equation is solved by scanning its variable's interval at fixed points
 //! (the breakpoints of the pieces, subdivided), refining the edge of the domain where the
-//! family stops being realizable, and bisecting every sign change. A root is kept when the
-//! profile built from it in real units meets the target within the end tolerances and
-//! stays inside the limits.
+//! family stops being realizable, and refining every sign change. The cruise family's
+//! displacement grows strictly with vc and has a closed-form slope (`cruise_residual`):
+//! its sign changes are refined by Newton's method (`roots::monotone_root`), its domain
+//! edges by Illinois steps on the cruise time, and an edge is searched only where the root
+//! can lie beyond it. The dip family's are refined by Illinois steps and bisection. A root
+//! is kept when the profile built from it in real units meets the target within the end
+//! tolerances and stays inside the limits.
 
 use crate::math::{abs, sort, sqrt_pos};
 use crate::profile::{Profile, ProfileKind};
