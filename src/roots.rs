@@ -79,63 +79,9 @@ pub(crate) fn midpoint(lo: f64, hi: f64) -> f64 {
 }
 
 /// The root of a polynomial that is monotone on `[lo, hi]` with `f(lo)` and `f(hi)` of
-/// opposite signs. Newton steps are taken while they stay in the bracket and at least halve
-/// the step before (a root of high multiplicity, or a start far away, makes Newton crawl);
-/// otherwise the bracket is bisected. Returns the iterate with the smallest |f| seen.
-fn refine(
-    c: &[f64; MAX_DEGREE + 1],
-    n: usize,
-    mut lo: f64,
-    mut hi: f64,
-    f_lo: f64,
-    f_hi: f64,
-) -> f64 {
-    let rising = f_lo < 0.0;
-    // Start at the secant point of the bracket (the root of the chord), not the midpoint:
-    // on a monotone piece it is the better first guess.
-    let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
-    let mut x = if secant > lo && secant < hi {
-        secant
-    } else {
-        midpoint(lo, hi)
-    };
-    let mut best = (f64::INFINITY, x);
-    let mut last_step = hi - lo;
-    let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
-    for _ in 0..MAX_ITERATIONS {
-        tally.tick();
-        let (f, df) = eval_with_derivative(c, n, x);
-        if abs(f) < best.0 {
-            best = (abs(f), x);
-        }
-        if f == 0.0 {
-            return x;
-        }
-        if (f < 0.0) == rising {
-            lo = x;
-        } else {
-            hi = x;
-        }
-        let newton = x - f / df;
-        // Converged: the step is within rounding of the iterate (further steps would only
-        // oscillate by an ulp, and the safeguard would turn them into bisections).
-        if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
-            return if abs(f) <= best.0 { x } else { best.1 };
-        }
-        // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
-        let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
-            newton
-        } else {
-            midpoint(lo, hi)
-        };
-        #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
-        if next == x || !(hi > lo) {
-            break;
-        }
-        last_step = abs(next - x);
-        x = next;
-    }
-    best.1
+/// opposite signs ([`monotone_root`] on its value and derivative).
+fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, f_lo: f64, f_hi: f64) -> f64 {
+    monotone_root(lo, f_lo, hi, f_hi, &|x| eval_with_derivative(c, n, x))
 }
 
 /// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`: every
@@ -288,10 +234,11 @@ fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
 }
 
 /// The root of a function `f` (value and slope) that is monotone on `[lo, hi]` with `f_lo`
-/// and `f_hi` of opposite signs: safeguarded Newton as in [`refine`] (a bisection
-/// whenever a step leaves the bracket, fails to halve the step before, or the slope is not
-/// finite), at most [`MAX_ITERATIONS`] steps; a NaN value (outside the function's domain)
-/// ends the search. Returns the iterate with the smallest |f|.
+/// and `f_hi` of opposite signs. Newton steps are taken while they stay in the bracket and
+/// at least halve the step before (a root of high multiplicity, or a start far away, makes
+/// Newton crawl; a slope that is not finite gives no step); otherwise the bracket is
+/// bisected; at most [`MAX_ITERATIONS`] steps. A NaN value (outside the function's domain)
+/// ends the search. Returns the iterate with the smallest |f| seen.
 pub(crate) fn monotone_root(
     mut lo: f64,
     f_lo: f64,
@@ -300,17 +247,15 @@ pub(crate) fn monotone_root(
     f: &impl Fn(f64) -> (f64, f64),
 ) -> f64 {
     let rising = f_lo < 0.0;
+    // Start at the secant point of the bracket (the root of the chord), not the midpoint:
+    // on a monotone piece it is the better first guess.
     let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
     let mut x = if secant > lo && secant < hi {
         secant
     } else {
         midpoint(lo, hi)
     };
-    let mut best = if abs(f_lo) <= abs(f_hi) {
-        (abs(f_lo), lo)
-    } else {
-        (abs(f_hi), hi)
-    };
+    let mut best = (f64::INFINITY, x);
     let mut last_step = hi - lo;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
     for _ in 0..MAX_ITERATIONS {
@@ -331,15 +276,19 @@ pub(crate) fn monotone_root(
             hi = x;
         }
         let newton = x - fx / dfx;
+        // Converged: the step is within rounding of the iterate (further steps would only
+        // oscillate by an ulp, and the safeguard would turn them into bisections).
         if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
             break;
         }
-        let next = if newton > lo && newton < hi && 2.0 * abs(newton - x) <= last_step {
+        // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
+        let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
             newton
         } else {
             midpoint(lo, hi)
         };
-        if !(next > lo && next < hi) {
+        #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
+        if next == x || !(hi > lo) {
             break;
         }
         last_step = abs(next - x);
