@@ -278,6 +278,22 @@ fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
 const PRUNE_MARGIN: f64 = 1e-6;
 
 impl Best<'_> {
+    /// Whether a candidate of normalized duration `t`, before its polish (which moves it
+    /// by at most [`POLISH_REACH`] of itself), can still beat the best so far; always
+    /// while collecting every candidate or before any.
+    fn may_win(&self, t: f64) -> bool {
+        if self.all.is_some() {
+            return true;
+        }
+        let best = match (&self.precise, &self.loose) {
+            (Some(p), Some(l)) => p.duration().min(l.duration()),
+            (Some(p), None) => p.duration(),
+            (None, Some(l)) => l.duration(),
+            (None, None) => return true,
+        };
+        t * (1.0 - 2.0 * POLISH_REACH) <= best * (1.0 + PRUNE_MARGIN) / self.units.t
+    }
+
     /// The part of [lo, hi] where a family's normalized duration
     /// T(x) = c2·x² + c1·x + c0 (c2 > 0) is shorter than the best candidate so far (with
     /// [`PRUNE_MARGIN`]); the whole of it while collecting every candidate or before any;
@@ -841,6 +857,9 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     };
     for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
+        if !best.may_win(fam.at(h1, a2).iter().sum()) {
+            continue;
+        }
         let (x, y) = polish(o, &fam, h1, a2);
         let _ = best.offer(o, fam.at(x, y));
     }
@@ -888,6 +907,9 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     };
     for a1 in roots_in(c, lo, hi) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
+        if !best.may_win(fam.at(a1, h2).iter().sum()) {
+            continue;
+        }
         let (x, y) = polish(o, &fam, a1, h2);
         let _ = best.offer(o, fam.at(x, y));
     }
@@ -968,7 +990,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
             // the root, far less than POLISH_REACH of the profile).
             let t = fam.at(a1, a2);
             let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
-            if t.iter().any(|&ti| ti < -POLISH_REACH * scale) {
+            if t.iter().any(|&ti| ti < -POLISH_REACH * scale) || !best.may_win(scale) {
                 continue;
             }
             let (x, y) = polish(o, &fam, a1, a2);
