@@ -90,7 +90,7 @@ pub struct Input<const N: usize> {
     /// Which DOFs are controlled. A disabled DOF is left out of the synchronization and
     /// keeps its current motion: it continues at its current acceleration (zero jerk), its
     /// target and limits unused and unchecked.
-    #[cfg_attr(feature = "serde", serde(with = "serde_bool_arrays"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub enabled: [bool; N],
 }
 
@@ -124,41 +124,21 @@ impl<const N: usize> Input<N> {
 
 #[cfg(feature = "serde")]
 mod serde_arrays {
+    //! `[T; N]` as a sequence (serde derives arrays only up to 32 and not for a generic `N`).
     use serde::de::Error as _;
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-    pub(super) fn serialize<S: Serializer, const N: usize>(
-        a: &[f64; N],
+    pub(super) fn serialize<S: Serializer, T: Serialize, const N: usize>(
+        a: &[T; N],
         s: S,
     ) -> Result<S::Ok, S::Error> {
         a.as_slice().serialize(s)
     }
 
-    pub(super) fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+    pub(super) fn deserialize<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
         d: D,
-    ) -> Result<[f64; N], D::Error> {
-        let v: heapless::Vec<f64, N> = heapless::Vec::deserialize(d)?;
-        v.into_array()
-            .map_err(|_| D::Error::custom("wrong array length"))
-    }
-}
-
-#[cfg(feature = "serde")]
-mod serde_bool_arrays {
-    use serde::de::Error as _;
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub(super) fn serialize<S: Serializer, const N: usize>(
-        a: &[bool; N],
-        s: S,
-    ) -> Result<S::Ok, S::Error> {
-        a.as_slice().serialize(s)
-    }
-
-    pub(super) fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
-        d: D,
-    ) -> Result<[bool; N], D::Error> {
-        let v: heapless::Vec<bool, N> = heapless::Vec::deserialize(d)?;
+    ) -> Result<[T; N], D::Error> {
+        let v: heapless::Vec<T, N> = heapless::Vec::deserialize(d)?;
         v.into_array()
             .map_err(|_| D::Error::custom("wrong array length"))
     }
