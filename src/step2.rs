@@ -475,17 +475,17 @@ fn scan(
             && xp < x
         {
             let hit = match (fp, fx) {
-                (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, accept),
+                (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, increasing, accept),
                 // A residual that grows over the domain has no root beyond its edge from
                 // a sample already above zero (or before it from one below): the edge
                 // search is spared.
                 (Some(a), None) if !(increasing && a > 0.0) => {
                     let (xe, fe) = edge(xp, x, residual, margin);
-                    bracket(xp, a, xe, fe, sloped, accept) || (xe > xp && accept(xe))
+                    bracket(xp, a, xe, fe, sloped, increasing, accept) || (xe > xp && accept(xe))
                 }
                 (None, Some(b)) if !(increasing && b < 0.0) => {
                     let (xe, fe) = edge(x, xp, residual, margin);
-                    bracket(xe, fe, x, b, sloped, accept) || (xe < x && accept(xe))
+                    bracket(xe, fe, x, b, sloped, increasing, accept) || (xe < x && accept(xe))
                 }
                 (Some(_), None) | (None, Some(_)) => false,
                 (None, None) => false,
@@ -566,6 +566,7 @@ fn bracket(
     hi: f64,
     fhi: f64,
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    newton: bool,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     if flo == 0.0 {
@@ -579,7 +580,7 @@ fn bracket(
     }
     // A residual that knows its slope (the cruise family) converges by Newton.
     // (Outside the family's domain the residual is NaN, which ends the search.)
-    if sloped(0.5 * (lo + hi)).is_some_and(|(_, d)| d.is_finite()) {
+    if newton {
         let f = |x: f64| sloped(x).unwrap_or((f64::NAN, f64::NAN));
         return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &f));
     }
