@@ -278,6 +278,16 @@ fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
 const PRUNE_MARGIN: f64 = 1e-6;
 
 impl Best<'_> {
+    /// The duration of the best candidate so far \[s\], if any.
+    fn best_duration(&self) -> Option<f64> {
+        match (&self.precise, &self.loose) {
+            (Some(p), Some(l)) => Some(p.duration().min(l.duration())),
+            (Some(p), None) => Some(p.duration()),
+            (None, Some(l)) => Some(l.duration()),
+            (None, None) => None,
+        }
+    }
+
     /// Whether a candidate of normalized duration `t`, before its polish (which moves it
     /// by at most [`POLISH_REACH`] of itself), can still beat the best so far; always
     /// while collecting every candidate or before any.
@@ -285,11 +295,8 @@ impl Best<'_> {
         if self.all.is_some() {
             return true;
         }
-        let best = match (&self.precise, &self.loose) {
-            (Some(p), Some(l)) => p.duration().min(l.duration()),
-            (Some(p), None) => p.duration(),
-            (None, Some(l)) => l.duration(),
-            (None, None) => return true,
+        let Some(best) = self.best_duration() else {
+            return true;
         };
         t * (1.0 - 2.0 * POLISH_REACH) <= best * (1.0 + PRUNE_MARGIN) / self.units.t
     }
@@ -300,11 +307,8 @@ impl Best<'_> {
     /// `None` where no such x exists.
     fn shorter_where(&self, c2: f64, c1: f64, c0: f64, lo: f64, hi: f64) -> Option<(f64, f64)> {
         let collecting = self.all.is_some();
-        let best = match (&self.precise, &self.loose) {
-            (Some(p), Some(l)) => p.duration().min(l.duration()),
-            (Some(p), None) => p.duration(),
-            (None, Some(l)) => l.duration(),
-            (None, None) => return Some((lo, hi)),
+        let Some(best) = self.best_duration() else {
+            return Some((lo, hi));
         };
         if collecting || !(c2 > 0.0) {
             return Some((lo, hi));
