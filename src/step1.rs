@@ -826,6 +826,23 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     if a > caps.peak || !(af > 0.0) {
         return;
     }
+    let s = tolerance::ROOT_INTERVAL;
+    let fam = Affine {
+        base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
+        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+    };
+    // Only troughs whose profile would beat the best so far: the duration
+    // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
+    let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
+    let lowest = o.amin.max(caps.trough).max(0.0);
+    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
+        return;
+    };
+    let longest = |x: f64| (x / a - 2.0) * x + c0;
+    if out_of_reach(o, longest(lo).max(longest(hi))) {
+        return;
+    }
     let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0
         + vf * vf
         + (2.0 / 3.0) * a * a0 * a0 * a0
@@ -846,19 +863,6 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         -2.0 * a,
         1.0,
     ];
-    let s = tolerance::ROOT_INTERVAL;
-    let fam = Affine {
-        base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
-        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
-    };
-    // Only troughs whose profile would beat the best so far: the duration
-    // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
-    let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
-    let lowest = o.amin.max(caps.trough).max(0.0);
-    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
-        return;
-    };
     for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
         if !best.may_win(fam.at(h1, a2).iter().sum()) {
@@ -874,6 +878,23 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
     // Crossing profiles (a1 ≥ 0) are `crossing`'s; here a peak below zero (a0 < 0).
     if am < caps.trough || !(a0 < 0.0) {
+        return;
+    }
+    let s = tolerance::ROOT_INTERVAL;
+    let fam = Affine {
+        base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
+        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    };
+    // Only peaks whose profile would beat the best so far: the duration
+    // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
+    let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
+    let highest = o.amax.min(caps.peak).min(0.0);
+    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
+        return;
+    };
+    let longest = |x: f64| (2.0 - x / am) * x + c0;
+    if out_of_reach(o, longest(lo).max(longest(hi))) {
         return;
     }
     let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0
@@ -896,19 +917,6 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         -2.0 * am,
         1.0,
     ];
-    let s = tolerance::ROOT_INTERVAL;
-    let fam = Affine {
-        base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
-        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
-    };
-    // Only peaks whose profile would beat the best so far: the duration
-    // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
-    let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    let highest = o.amax.min(caps.peak).min(0.0);
-    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
-        return;
-    };
     for a1 in roots_in(c, lo, hi) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
         if !best.may_win(fam.at(a1, h2).iter().sum()) {
@@ -936,6 +944,14 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         top = top.max(sqrt_pos(af * af - k));
     }
     if top == f64::NEG_INFINITY {
+        return;
+    }
+    let s = tolerance::ROOT_INTERVAL;
+    let (lo, hi) = (a0.max(o.amin) - s, o.amax.min(caps.peak).min(top) + s);
+    // The duration T = 2(a1 − a2) + af − a0, with |a2| = sqrt(a1² + k), is at most:
+    let widest = abs(lo).max(abs(hi));
+    let reach = sqrt_pos(widest * widest + k);
+    if out_of_reach(o, 2.0 * (hi + reach) + af - a0) {
         return;
     }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
@@ -977,13 +993,12 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         -48.0 * r,
         36.0 * q,
     ];
-    let s = tolerance::ROOT_INTERVAL;
     let fam = Affine {
         base: [-a0, 0.0, 0.0, 0.0, 0.0, 0.0, af],
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
-    for a1 in roots_in(c, a0.max(o.amin) - s, o.amax.min(caps.peak).min(top) + s) {
+    for a1 in roots_in(c, lo, hi) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root
         // can amplify; the polish restores the pair, and `offer` rejects what then lies
@@ -1001,6 +1016,15 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
             let _ = best.offer(o, fam.at(x, y));
         }
     }
+}
+
+/// Whether no profile of normalized duration at most `t` can cover the displacement of
+/// `o` inside the velocity limits: its displacement lies between vmin·t and vmax·t (with
+/// [`PLAUSIBLE`] slack). The profiles without a crossing are short, and most motions are
+/// far longer: their quartics are then not solved at all.
+fn out_of_reach(o: &Oriented, t: f64) -> bool {
+    let slack = PLAUSIBLE * (abs(o.d) + o.p_abs + t * (o.vmax - o.vmin));
+    o.d > t * o.vmax + slack || o.d < t * o.vmin - slack
 }
 
 /// Whether a valid plateau profile in orientation `o` is the optimum, without looking at
