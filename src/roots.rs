@@ -281,6 +281,12 @@ pub(crate) fn monotone_root(
         if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
             break;
         }
+        // Converging: a step this small, inside the bracket, leaves an error of the order
+        // of its square (Newton's quadratic convergence), below rounding; it is taken
+        // without evaluating the function once more to see it vanish.
+        if abs(newton - x) <= tolerance::FINAL_NEWTON_STEP * abs(x) && newton > lo && newton < hi {
+            return newton;
+        }
         // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
         let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
             newton

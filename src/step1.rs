@@ -759,27 +759,29 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
     };
     push(lo);
     push(hi);
-    // The kinks: the rise, then the fall, reach the acceleration limit.
-    push(c1 + a * a);
-    push(c2 + am * am);
     // The turning points vp = −p1·p2/2 < 0, squared: triangle and triangle
     // (p1² = vp − c1, p2² = vp − c2), held and triangle, triangle and held, held and held.
-    for (q2, q1, q0) in [
-        (3.0, c1 + c2, -c1 * c2),
-        (4.0, -a * a, a * a * c2),
-        (4.0, -am * am, am * am * c1),
-    ] {
-        let disc = q1 * q1 - 4.0 * q2 * q0;
-        if disc >= 0.0 {
-            let r = sqrt_pos(disc);
-            for x in [(-q1 - r) / (2.0 * q2), (-q1 + r) / (2.0 * q2)] {
-                if x < 0.0 {
-                    push(x);
+    // (D is continuously differentiable across the kinks where a ramp reaches its limit,
+    // so only the turning points split it into monotone pieces; there are none where
+    // every vp of the range is at least zero.)
+    if lo < 0.0 {
+        for (q2, q1, q0) in [
+            (3.0, c1 + c2, -c1 * c2),
+            (4.0, -a * a, a * a * c2),
+            (4.0, -am * am, am * am * c1),
+        ] {
+            let disc = q1 * q1 - 4.0 * q2 * q0;
+            if disc >= 0.0 {
+                let r = sqrt_pos(disc);
+                for x in [(-q1 - r) / (2.0 * q2), (-q1 + r) / (2.0 * q2)] {
+                    if x < 0.0 {
+                        push(x);
+                    }
                 }
             }
         }
+        push(0.5 * a * am);
     }
-    push(0.5 * a * am);
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
     let sample = |vp: f64| {

@@ -712,6 +712,56 @@ fn corner_points(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) 
     n
 }
 
+/// Newton steps of [`from_guess`] before it leaves the root to the scans.
+const GUESS_STEPS: usize = 6;
+
+/// The cruise family's root by Newton's method from the cruise velocity that would cover
+/// the displacement in the whole duration (d/T, the root when the ramps are short), with
+/// a bracketed safeguarded search once a step crosses the root; `false` (the scans take
+/// over) if a step leaves the family's domain or the velocity limits, or if no root is
+/// found within [`GUESS_STEPS`]. A synchronized DOF mostly cruises, and this takes a
+/// few evaluations where the scans' bracketing samples would take four more.
+fn from_guess(
+    f: &Frame,
+    residual: &impl Fn(f64) -> Option<(f64, f64)>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    let mut x = (f.d / f.t).max(f.vmin).min(f.vmax);
+    let Some((mut r, mut slope)) = residual(x) else {
+        return false;
+    };
+    for _ in 0..GUESS_STEPS {
+        if r == 0.0 {
+            return accept(x);
+        }
+        let next = (x - r / slope).max(f.vmin).min(f.vmax);
+        #[allow(clippy::float_cmp)] // exact: a step that the limits stop
+        if !(next != x) {
+            return false;
+        }
+        let Some((rn, sn)) = residual(next) else {
+            return false;
+        };
+        if rn == 0.0 {
+            return accept(next);
+        }
+        if (rn < 0.0) != (r < 0.0) {
+            let (lo, flo, hi, fhi) = if x < next {
+                (x, r, next, rn)
+            } else {
+                (next, rn, x, r)
+            };
+            let g = |v: f64| residual(v).unwrap_or((f64::NAN, f64::NAN));
+            return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &g));
+        }
+        if abs(next - x) <= tolerance::FINAL_NEWTON_STEP * abs(next) {
+            return accept(next);
+        }
+        (x, r, slope) = (next, rn, sn);
+    }
+    false
+}
+
 /// Most sample points of a scan.
 const MAX_POINTS: usize = 64;
 
@@ -806,6 +856,9 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }
     let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
     sort(few);
+    if from_guess(&f, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+        return true;
+    }
     let margin = |vc: f64| cruise_margin(&f, vc);
     if scan(few, &residual, &margin, true, &mut |vc| {
         build(&f, cruise(&f, vc))

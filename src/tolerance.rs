@@ -153,3 +153,12 @@ pub const MAX_MAGNITUDE: f64 = 1e12;
 
 /// Smallest limit accepted (see [`MAX_MAGNITUDE`]).
 pub const MIN_LIMIT: f64 = 1e-12;
+
+/// Relative size of a Newton step (of the iterate) below which the step is the last one
+/// (`roots::monotone_root`): on a smooth piece the error after it is of the order of its
+/// square, 1e-20, below rounding. Near a double root, where Newton converges only
+/// linearly, the error stays of the order of the step: 1e-10 keeps the duration of a
+/// crossing profile (which moves with its velocity at the crossing) well within the 1e-9
+/// at which durations are compared with Ruckig's; 1e-7 saved 1 % of the instructions and
+/// would not.
+pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
