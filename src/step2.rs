@@ -258,11 +258,18 @@ fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
 }
 
 /// The cruise time the ramps leave at cruise velocity `vc` (the family is realizable where
-/// it is at least zero); continuous in `vc`.
-fn cruise_margin(f: &Frame, vc: f64) -> f64 {
+/// it is at least zero), continuous in `vc`, and its slope.
+///
+/// A ramp's duration moves with vc as 1/|p| (p its peak or held acceleration): a
+/// triangle's peak grows as sqrt(|vc − v| + a²/2), so its two sloped segments lengthen by
+/// 1/(2|p|) each; a held ramp's hold grows as |vc − v|/A. The first ramp lengthens with vc
+/// where it rises (s = +1) and shortens where it falls; the second the other way round.
+fn cruise_margin(f: &Frame, vc: f64) -> (f64, f64) {
     let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
     let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
-    f.t - r1.duration() - r2.duration()
+    let p1 = abs(f.a0 + r1.s * r1.t[0]);
+    let p2 = r2.t[0];
+    (f.t - r1.duration() - r2.duration(), r2.s / p2 - r1.s / p1)
 }
 
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
@@ -455,7 +462,7 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
 fn scan(
     xs: &[f64],
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
-    margin: &impl Fn(f64) -> f64,
+    margin: &impl Fn(f64) -> (f64, f64),
     increasing: bool,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
@@ -505,52 +512,57 @@ fn strictly_between(m: f64, a: f64, b: f64) -> bool {
 }
 
 /// The last realizable point between `good` (realizable) and `bad`, and its residual.
-/// Where the family has a continuous `margin` (its cruise time: realizable where it is at
-/// least zero; NaN where there is none), the edge is its root, found by Illinois steps;
-/// otherwise by bisection. Either way [`EDGE_BISECTIONS`] bounds the steps.
+/// Where the family has a continuous `margin` with a slope (its cruise time: realizable
+/// where it is at least zero; NaN where there is none), the edge is its root, found by
+/// Newton steps kept inside the bracket; otherwise by bisection. Either way
+/// [`EDGE_BISECTIONS`] bounds the steps.
 fn edge(
     good: f64,
     bad: f64,
     residual: &impl Fn(f64) -> Option<f64>,
-    margin: &impl Fn(f64) -> f64,
+    margin: &impl Fn(f64) -> (f64, f64),
 ) -> (f64, f64) {
     let (mut g, mut b) = (good, bad);
     let mut fg = residual(good).unwrap_or(0.0);
-    let (mut mg, mut mb) = (margin(good), margin(bad));
-    let interpolate = mg >= 0.0 && mb < 0.0;
-    let mut side = 0_i8;
+    let (mg, sg) = margin(good);
+    let (mb, _) = margin(bad);
+    let sloped = mg >= 0.0 && mb < 0.0 && sg.is_finite();
+    // The Newton step from the last point evaluated (on either side), and the length of
+    // the step before.
+    let (mut x, mut newton) = (g, if sloped { g - mg / sg } else { f64::NAN });
+    let mut last_step = f64::INFINITY;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Edge);
-    for k in 0..EDGE_BISECTIONS {
+    for _ in 0..EDGE_BISECTIONS {
         tally.tick();
-        // Illinois on the margin (a bisection every other step if it stalls), else
-        // bisection.
-        let secant = g - mg * (b - g) / (mb - mg);
-        let m = if interpolate && k % 4 != 3 && strictly_between(secant, g, b) {
-            secant
+        // Newton while it stays in the bracket and at least halves its step; bisection
+        // otherwise.
+        let m = if strictly_between(newton, g, b) && 2.0 * abs(newton - x) <= last_step {
+            newton
         } else {
             0.5 * (g + b)
         };
+        last_step = abs(m - x);
+        x = m;
         if !strictly_between(m, g, b) {
             break;
         }
+        let (mm, sm) = if sloped {
+            margin(m)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        newton = m - mm / sm;
         match residual(m) {
             Some(fm) => {
                 g = m;
                 fg = fm;
-                mg = margin(m);
-                if side == 1 {
-                    mb *= 0.5;
+                // On the edge to rounding: Newton would not move (the bad end of the
+                // bracket may still lie far off; it need not come closer).
+                if abs(newton - m) <= 4.0 * f64::EPSILON * abs(m) {
+                    break;
                 }
-                side = 1;
             }
-            None => {
-                b = m;
-                mb = margin(m);
-                if side == -1 {
-                    mg *= 0.5;
-                }
-                side = -1;
-            }
+            None => b = m,
         }
         if abs(b - g) <= 4.0 * f64::EPSILON * abs(g).max(abs(b)) {
             break;
@@ -888,8 +900,12 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     // Dip family, both orientations: first every variant's ends and corners (cheap, and
     // where most roots are bracketed), then the dense spreads.
     let mut xs = [0.0; DIP_POINTS];
+    // The orientation whose lobes point the way the velocity changes first: a dip profile
+    // keeps its acceleration's sign but for the dip, so that is where its roots mostly lie
+    // (either orientation's root is a valid profile; the order only saves work).
+    let rising = pr.vf >= pr.v0;
     for dense in [false, true] {
-        for up in [true, false] {
+        for up in [rising, !rising] {
             let f = Frame::new(pr, &u, up, duration);
             for variant in [
                 Dip::FirstPeak,
@@ -923,7 +939,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
                 };
                 let residual =
                     |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
-                let no_margin = |_: f64| f64::NAN;
+                let no_margin = |_: f64| (f64::NAN, f64::NAN);
                 if scan(
                     xs.get(..n).unwrap_or(&[]),
                     &residual,
@@ -942,6 +958,45 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The closed-form slope of the cruise margin (the cruise time) matches a central
+    /// difference, on every piece.
+    #[test]
+    fn margin_slope_is_the_derivative() {
+        let mut checked = 0;
+        for k in 0..4000_u32 {
+            let h = |m: u32| (f64::from((k.wrapping_mul(m) >> 3) % 1000) / 500.0) - 1.0;
+            let f = Frame {
+                up: true,
+                v0: 1.5 * h(2_654_435_761),
+                a0: 0.9 * h(2_246_822_519),
+                d: 0.0,
+                vf: 1.5 * h(3_266_489_917),
+                af: 0.9 * h(668_265_263),
+                vmax: 2.0,
+                vmin: -2.0,
+                amax: 1.0,
+                amin: -1.0,
+                t: 20.0 + 10.0 * h(374_761_393),
+            };
+            let vc = 1.9 * h(1_103_515_245);
+            let e = 1e-6;
+            let (_, slope) = cruise_margin(&f, vc);
+            let fd = (cruise_margin(&f, vc + e).0 - cruise_margin(&f, vc - e).0) / (2.0 * e);
+            if (fd - slope).abs() > 1e-4 * (1.0 + slope.abs()) {
+                // A kink between the two points (a ramp turning or reaching its limit).
+                let left = (cruise_margin(&f, vc).0 - cruise_margin(&f, vc - e).0) / e;
+                let right = (cruise_margin(&f, vc + e).0 - cruise_margin(&f, vc).0) / e;
+                assert!(
+                    (left - slope).abs() <= 1e-3 * (1.0 + slope.abs())
+                        || (right - slope).abs() <= 1e-3 * (1.0 + slope.abs()),
+                    "slope {slope}, difference {fd}, vc {vc}, {f:?}"
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked > 3000, "only {checked} points checked");
+    }
 
     /// The closed-form slope of the cruise residual matches a central difference, on every
     /// piece (rising and falling ramps, triangles and trapezoids).
