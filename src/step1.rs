@@ -1021,12 +1021,19 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
 }
 
 /// Whether no profile of normalized duration at most `t` can cover the displacement of
-/// `o` inside the velocity limits: its displacement lies between vmin·t and vmax·t (with
-/// [`PLAUSIBLE`] slack). The profiles without a crossing are short, and most motions are
-/// far longer: their quartics are then not solved at all.
+/// `o` inside the limits. On a profile of duration T ≤ t the velocity is at most vmax and
+/// at most min(v0 + A·s, vf + A·(T − s)) at time s (A the larger acceleration limit), so
+/// its displacement is at most min(vmax·T, max(v0, vf)·T + A·T²/4); likewise from below.
+/// Both bounds are convex or linear in T, so their extremes over T ∈ [0, t] lie at an
+/// end. The profiles without a crossing are short, and most motions are far longer:
+/// their quartics are then not solved at all.
 fn out_of_reach(o: &Oriented, t: f64) -> bool {
+    let am = o.amax.max(-o.amin);
+    let swing = 0.25 * am * t * t;
+    let most = (t * o.vmax).min((t * o.v0.max(o.vf) + swing).max(0.0));
+    let least = (t * o.vmin).max((t * o.v0.min(o.vf) - swing).min(0.0));
     let slack = PLAUSIBLE * (abs(o.d) + o.p_abs + t * (o.vmax - o.vmin));
-    o.d > t * o.vmax + slack || o.d < t * o.vmin - slack
+    o.d > most + slack || o.d < least - slack
 }
 
 /// Whether a valid plateau profile in orientation `o` is the optimum, without looking at
