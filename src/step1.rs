@@ -136,18 +136,20 @@ impl DofProblem {
         } else {
             (-b.vmin, -b.vmax, -b.amin, -b.amax)
         };
+        // Three divisions, then products (a division costs several multiplications).
+        let (iv, ia, ip) = (1.0 / u.v, 1.0 / u.a, 1.0 / u.p);
         Oriented {
             up,
-            v0: s * self.v0 / u.v,
-            a0: s * self.a0 / u.a,
-            d: s * (self.pf - self.p0) / u.p,
-            vf: s * self.vf / u.v,
-            af: s * self.af / u.a,
-            vmax: vmax / u.v,
-            vmin: vmin / u.v,
-            amax: amax / u.a,
-            amin: amin / u.a,
-            p_abs: abs(self.p0).max(abs(self.pf)) / u.p,
+            v0: s * self.v0 * iv,
+            a0: s * self.a0 * ia,
+            d: s * (self.pf - self.p0) * ip,
+            vf: s * self.vf * iv,
+            af: s * self.af * ia,
+            vmax: vmax * iv,
+            vmin: vmin * iv,
+            amax: amax * ia,
+            amin: amin * ia,
+            p_abs: abs(self.p0).max(abs(self.pf)) * ip,
         }
     }
 }

@@ -824,6 +824,10 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
 
     // Cruise family, in the given orientation (its ramps turn either way by themselves).
     let f = Frame::new(pr, &u, true, duration);
+    let residual = |vc: f64| cruise_residual(&f, vc);
+    if from_guess(&f, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+        return true;
+    }
     let mut xs = [0.0; MAX_POINTS];
     let mut n = 0;
     {
@@ -857,7 +861,6 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
         }
     }
     let breaks = n;
-    let residual = |vc: f64| cruise_residual(&f, vc);
     // The displacement grows with vc on each piece of the domain (`cruise_residual`), so
     // the ends and the turning velocities bracket the root of either piece: they are
     // tried first. The kinks and the subdivisions between them only where that finds
@@ -868,9 +871,6 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }
     let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
     sort(few);
-    if from_guess(&f, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
-        return true;
-    }
     let margin = |vc: f64| cruise_margin(&f, vc);
     if scan(few, &residual, &margin, true, &mut |vc| {
         build(&f, cruise(&f, vc))
