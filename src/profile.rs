@@ -281,6 +281,193 @@ pub(crate) struct Bounds {
     pub amin: f64,
 }
 
+/// The integration of a profile under construction, segment by segment (shared by
+/// [`Profile::from_segments`] and [`check_segments`], so that a candidate checked without
+/// being stored is exactly the profile that would be built).
+struct Walk {
+    p: f64,
+    v: f64,
+    a: f64,
+    total: f64,
+    /// Rounding scale of the acceleration reached: the magnitudes that produced it.
+    a_terms: f64,
+}
+
+impl Walk {
+    #[inline(always)]
+    fn new(p: f64, v: f64, a: f64) -> Self {
+        Self {
+            p,
+            v,
+            a,
+            total: 0.0,
+            a_terms: crate::math::abs(a),
+        }
+    }
+
+    /// The next segment, of duration `t` and jerk `j`, from the state reached; the state
+    /// advances to its end.
+    #[inline(always)]
+    fn step(&mut self, mut t: f64, j: f64, next_is_plateau: bool, bounds: &Bounds) -> Segment {
+        let mut a = self.a;
+        if j != 0.0 && next_is_plateau {
+            // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
+            // when it ends within rounding of it: its duration is adjusted, so the
+            // motion stays continuous and the plateau exact.
+            let a_end = a + j * t;
+            let snap =
+                tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
+            for level in [0.0, bounds.amax, bounds.amin] {
+                if crate::math::abs(a_end - level) <= snap {
+                    let t_level = (level - a) / j;
+                    if t_level >= 0.0 {
+                        t = t_level;
+                    }
+                }
+            }
+        }
+        if j == 0.0 {
+            // What rounding leaves after the adjusted ramp (an ulp of its terms).
+            let snap = tolerance::SNAP_ACCELERATION * self.a_terms;
+            for level in [0.0, bounds.amax, bounds.amin] {
+                if crate::math::abs(a - level) <= snap {
+                    a = level;
+                }
+            }
+        }
+        self.a_terms = crate::math::abs(a) + crate::math::abs(j * t);
+        let seg = Segment {
+            duration: t,
+            jerk: j,
+            position: self.p,
+            velocity: self.v,
+            acceleration: a,
+        };
+        (self.p, self.v, self.a) = integrate(self.p, self.v, a, j, t);
+        self.total += t;
+        seg
+    }
+}
+
+/// The end-state check of a profile, segment by segment (see [`Profile::end_error`]).
+struct EndCheck {
+    vscale: f64,
+    ascale: f64,
+    vtol: f64,
+    atol: f64,
+    /// Position scale: the distance the motion covers (a bound on the excursion of every
+    /// segment, so a long hold that swings far and comes back counts), plus the rounding
+    /// floor of the positions themselves (see `tolerance::POSITION_FLOOR`).
+    travel: f64,
+    pabs: f64,
+    /// Drift: the velocity carried into a segment is exact only to an ulp of the largest
+    /// velocity before it, and that error grows linearly over the segment.
+    vpeak: f64,
+    drift: f64,
+}
+
+impl EndCheck {
+    /// A check against bounds `b` of a profile towards target velocity `vf`, whose
+    /// positions are at least `pabs` in magnitude (their rounding).
+    #[inline(always)]
+    fn new(b: &Bounds, vf: f64, pabs: f64) -> Self {
+        let vscale = (b.vmax - b.vmin).max(crate::math::abs(vf));
+        let ascale = b.amax - b.amin;
+        Self {
+            vscale,
+            ascale,
+            vtol: tolerance::LIMIT * vscale,
+            atol: tolerance::LIMIT * ascale,
+            travel: 0.0,
+            pabs,
+            vpeak: 0.0,
+            drift: 0.0,
+        }
+    }
+
+    /// Takes segment `s` into account; `false` if it leaves the bounds `b`.
+    #[inline(always)]
+    fn segment(&mut self, b: &Bounds, s: &Segment) -> bool {
+        let t = s.duration;
+        // A segment of zero length ends where it starts (where the next one starts, or at
+        // the end state, both checked).
+        if !(t > 0.0) {
+            return true;
+        }
+        self.vpeak = self.vpeak.max(crate::math::abs(s.velocity));
+        self.drift += t * self.vpeak;
+        self.travel += t
+            * (crate::math::abs(s.velocity)
+                + t * (0.5 * crate::math::abs(s.acceleration)
+                    + t * crate::math::abs(s.jerk) * (1.0 / 6.0)));
+        self.pabs = self.pabs.max(crate::math::abs(s.position));
+        // The state at the end of every segment, and any velocity extremum inside (the
+        // start of the first is the caller's state, checked by validation).
+        let a_end = s.acceleration + s.jerk * s.duration;
+        if !(a_end <= b.amax + self.atol && a_end >= b.amin - self.atol) {
+            return false;
+        }
+        if s.jerk != 0.0 && (s.acceleration < 0.0) != (a_end < 0.0) {
+            let v_ext = s.velocity - s.acceleration * s.acceleration / (2.0 * s.jerk);
+            if !(v_ext <= b.vmax + self.vtol && v_ext >= b.vmin - self.vtol) {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The end-state error of the end state `end` against `target` (see
+    /// [`Profile::end_error`]).
+    #[inline(always)]
+    fn finish(&self, b: &Bounds, end: (f64, f64, f64), target: (f64, f64, f64)) -> Option<f64> {
+        let (p, v, a) = end;
+        let (pf, vf, af) = target;
+        let pabs = self.pabs.max(crate::math::abs(p));
+        // (The constant factors are folded at compile time: no division at run time.)
+        const SHARE: f64 = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
+        const ULPS: f64 = tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION;
+        const DRIFT: f64 = tolerance::DRIFT_ULPS * f64::EPSILON / tolerance::END_POSITION;
+        let floor = (tolerance::POSITION_FLOOR * pabs)
+            .min(SHARE * self.travel)
+            .max(ULPS * pabs)
+            .max(DRIFT * self.drift);
+        let pscale = self.travel + floor;
+        if !(v <= b.vmax + self.vtol && v >= b.vmin - self.vtol) {
+            return None;
+        }
+        let ep = crate::math::abs(p - pf) / (tolerance::END_POSITION * pscale);
+        let ev = crate::math::abs(v - vf) / (tolerance::END_VELOCITY * self.vscale);
+        let ea = crate::math::abs(a - af) / (tolerance::END_ACCELERATION * self.ascale);
+        // NaN-safe: a NaN error compares false and yields None below.
+        let err = ep.max(ev).max(ea);
+        if err <= f64::MAX { Some(err) } else { None }
+    }
+}
+
+/// The end-state error ([`Profile::end_error`]) and the duration of the profile that
+/// [`Profile::from_segments`] would build from `start` through `segments`, computed
+/// without storing it: the same integration, bit for bit, so the profile built later from
+/// the same segments has exactly this error and duration. `None` if it leaves the bounds.
+pub(crate) fn check_segments(
+    start: (f64, f64, f64),
+    segments: &[(f64, f64); 7],
+    bounds: &Bounds,
+    target: (f64, f64, f64),
+) -> Option<(f64, f64)> {
+    let (p, v, a) = start;
+    let mut walk = Walk::new(p, v, a);
+    let mut check = EndCheck::new(bounds, target.1, crate::math::abs(target.0));
+    for (k, &(t, j)) in segments.iter().enumerate() {
+        let next_is_plateau = segments.get(k + 1).is_some_and(|&(_, jn)| jn == 0.0);
+        let seg = walk.step(t, j, next_is_plateau, bounds);
+        if !check.segment(bounds, &seg) {
+            return None;
+        }
+    }
+    let err = check.finish(bounds, (walk.p, walk.v, walk.a), target)?;
+    Some((err, walk.total))
+}
+
 impl Profile {
     /// A profile that stays at `(p, v, a)`: no segments.
     #[must_use]
@@ -325,60 +512,23 @@ impl Profile {
     ) -> Self {
         let mut prof = Self::idle(p, v, a);
         prof.kind = kind;
-        let (mut p, mut v, mut a) = (p, v, a);
-        let mut total = 0.0;
+        let mut walk = Walk::new(p, v, a);
         let mut list = segments.into_iter().peekable();
-        // Rounding scale of the acceleration reached: the magnitudes that produced it.
-        let mut a_terms = crate::math::abs(a);
         for slot in prof.segments.iter_mut() {
-            let Some((mut t, j)) = list.next() else {
+            let Some((t, j)) = list.next() else {
                 break;
             };
             let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
-            if j != 0.0 && next_is_plateau {
-                // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
-                // when it ends within rounding of it: its duration is adjusted, so the
-                // motion stays continuous and the plateau exact.
-                let a_end = a + j * t;
-                let snap =
-                    tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
-                for level in [0.0, bounds.amax, bounds.amin] {
-                    if crate::math::abs(a_end - level) <= snap {
-                        let t_level = (level - a) / j;
-                        if t_level >= 0.0 {
-                            t = t_level;
-                        }
-                    }
-                }
-            }
-            if j == 0.0 {
-                // What rounding leaves after the adjusted ramp (an ulp of its terms).
-                let snap = tolerance::SNAP_ACCELERATION * a_terms;
-                for level in [0.0, bounds.amax, bounds.amin] {
-                    if crate::math::abs(a - level) <= snap {
-                        a = level;
-                    }
-                }
-            }
-            a_terms = crate::math::abs(a) + crate::math::abs(j * t);
-            *slot = Segment {
-                duration: t,
-                jerk: j,
-                position: p,
-                velocity: v,
-                acceleration: a,
-            };
-            (p, v, a) = integrate(p, v, a, j, t);
-            total += t;
+            *slot = walk.step(t, j, next_is_plateau, bounds);
             prof.len += 1;
         }
         prof.end = DofState {
-            position: p,
-            velocity: v,
-            acceleration: a,
+            position: walk.p,
+            velocity: walk.v,
+            acceleration: walk.a,
             jerk: 0.0,
         };
-        prof.duration = total;
+        prof.duration = walk.total;
         prof
     }
 
@@ -418,68 +568,14 @@ impl Profile {
     /// so that a value up to 1 is acceptable.
     #[must_use]
     pub(crate) fn end_error(&self, pf: f64, vf: f64, af: f64, b: &Bounds) -> Option<f64> {
-        let vscale = (b.vmax - b.vmin).max(crate::math::abs(vf));
-        let ascale = b.amax - b.amin;
-        let vtol = tolerance::LIMIT * vscale;
-        let atol = tolerance::LIMIT * ascale;
-        // Position scale: the distance the motion covers (a bound on the excursion of every
-        // segment, so a long hold that swings far and comes back counts), plus the rounding
-        // floor of the positions themselves (see `tolerance::POSITION_FLOOR`).
-        let mut travel = 0.0;
-        let mut pabs = crate::math::abs(pf);
-        let in_v = |v: f64| v <= b.vmax + vtol && v >= b.vmin - vtol;
-        let in_a = |a: f64| a <= b.amax + atol && a >= b.amin - atol;
-        // Drift: the velocity carried into a segment is exact only to an ulp of the largest
-        // velocity before it, and that error grows linearly over the segment.
-        let mut vpeak: f64 = 0.0;
-        let mut drift = 0.0;
+        let mut check = EndCheck::new(b, vf, crate::math::abs(pf));
         for s in self.segments() {
-            let t = s.duration;
-            // A segment of zero length ends where it starts (where the next one starts,
-            // or at the end state, both checked).
-            if !(t > 0.0) {
-                continue;
-            }
-            vpeak = vpeak.max(crate::math::abs(s.velocity));
-            drift += t * vpeak;
-            travel += t
-                * (crate::math::abs(s.velocity)
-                    + t * (0.5 * crate::math::abs(s.acceleration)
-                        + t * crate::math::abs(s.jerk) * (1.0 / 6.0)));
-            pabs = pabs.max(crate::math::abs(s.position));
-            // The state at the end of every segment, and any velocity extremum inside (the
-            // start of the first is the caller's state, checked by validation).
-            let a_end = s.acceleration + s.jerk * s.duration;
-            if !in_a(a_end) {
+            if !check.segment(b, s) {
                 return None;
-            }
-            if s.jerk != 0.0 && (s.acceleration < 0.0) != (a_end < 0.0) {
-                let v_ext = s.velocity - s.acceleration * s.acceleration / (2.0 * s.jerk);
-                if !in_v(v_ext) {
-                    return None;
-                }
             }
         }
         let e = &self.end;
-        let pabs = pabs.max(crate::math::abs(e.position));
-        // (The constant factors are folded at compile time: no division at run time.)
-        const SHARE: f64 = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
-        const ULPS: f64 = tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION;
-        const DRIFT: f64 = tolerance::DRIFT_ULPS * f64::EPSILON / tolerance::END_POSITION;
-        let floor = (tolerance::POSITION_FLOOR * pabs)
-            .min(SHARE * travel)
-            .max(ULPS * pabs)
-            .max(DRIFT * drift);
-        let pscale = travel + floor;
-        if !in_v(e.velocity) {
-            return None;
-        }
-        let ep = crate::math::abs(e.position - pf) / (tolerance::END_POSITION * pscale);
-        let ev = crate::math::abs(e.velocity - vf) / (tolerance::END_VELOCITY * vscale);
-        let ea = crate::math::abs(e.acceleration - af) / (tolerance::END_ACCELERATION * ascale);
-        // NaN-safe: a NaN error compares false and yields None below.
-        let err = ep.max(ev).max(ea);
-        if err <= f64::MAX { Some(err) } else { None }
+        check.finish(b, (e.position, e.velocity, e.acceleration), (pf, vf, af))
     }
 
     /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::end_error`] has shown it

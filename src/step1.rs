@@ -154,21 +154,33 @@ impl DofProblem {
     }
 }
 
+/// A candidate profile: its orientation, its normalized segment durations, and its
+/// duration in seconds (as built).
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    up: bool,
+    t: [f64; 7],
+    duration: f64,
+}
+
 /// Keeps the shortest valid candidate, in two tiers: candidates that end on the target to
 /// rounding precision ([`tolerance::PRECISE_END`]) win over shorter ones that merely meet
 /// the end tolerances, as long as the difference lies within
 /// [`tolerance::PRECISE_WINDOW`]. Near a tangency a root that did not polish can pass the
 /// tolerances with a duration slightly off the true one; a precise candidate is then the
 /// true optimum.
+///
+/// Candidates are checked in real units by the integration and the check of a built
+/// profile, without storing one (`profile::check_segments`); only the winner is built.
 struct Best<'a> {
     problem: &'a DofProblem,
     units: Units,
-    precise: Option<Profile>,
-    loose: Option<Profile>,
+    precise: Option<Candidate>,
+    loose: Option<Candidate>,
     /// The candidate nearest to the target among those beyond the end tolerances but
-    /// within [`tolerance::LAST_RESORT`] of them: (error, orientation, normalized
-    /// durations), built only if nothing better turns up.
-    rescue: Option<(f64, bool, [f64; 7])>,
+    /// within [`tolerance::LAST_RESORT`] of them: (error, candidate), built only if
+    /// nothing better turns up.
+    rescue: Option<(f64, Candidate)>,
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
     all: Option<&'a mut Extremals>,
@@ -260,16 +272,37 @@ impl Extremals {
     }
 }
 
+/// The segments (duration, jerk) in real units of normalized durations `t` in orientation
+/// `up`.
+fn segments(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> [(f64, f64); 7] {
+    let j = if up { pr.jmax } else { -pr.jmax };
+    let mut segs = [(0.0, 0.0); 7];
+    for ((s, &ti), pj) in segs.iter_mut().zip(t).zip(PATTERN) {
+        *s = (ti * u.t, pj * j);
+    }
+    segs
+}
+
 /// The profile of normalized segment durations `t` in orientation `up`, in real units.
 fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
-    let j = if up { pr.jmax } else { -pr.jmax };
     Profile::from_segments(
         pr.p0,
         pr.v0,
         pr.a0,
-        t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * u.t, pj * j)),
+        segments(pr, u, up, t),
         kind_of(up, t),
         &pr.bounds,
+    )
+}
+
+/// The end error and the duration of the profile [`build`] would build, without building
+/// it (`None` if it leaves the limits).
+fn check(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Option<(f64, f64)> {
+    crate::profile::check_segments(
+        (pr.p0, pr.v0, pr.a0),
+        &segments(pr, u, up, t),
+        &pr.bounds,
+        (pr.pf, pr.vf, pr.af),
     )
 }
 
@@ -283,9 +316,9 @@ impl Best<'_> {
     /// The duration of the best candidate so far \[s\], if any.
     fn best_duration(&self) -> Option<f64> {
         match (&self.precise, &self.loose) {
-            (Some(p), Some(l)) => Some(p.duration().min(l.duration())),
-            (Some(p), None) => Some(p.duration()),
-            (None, Some(l)) => Some(l.duration()),
+            (Some(p), Some(l)) => Some(p.duration.min(l.duration)),
+            (Some(p), None) => Some(p.duration),
+            (None, Some(l)) => Some(l.duration),
             (None, None) => None,
         }
     }
@@ -330,31 +363,31 @@ impl Best<'_> {
 }
 
 impl Best<'_> {
-    /// Writes the winner to `out`; `false` if there is none.
-    fn finish(&self, out: &mut Profile) -> bool {
+    /// The winner, if any (see [`Best`]).
+    fn winner(&self) -> Option<Minimum> {
         let chosen = match (&self.precise, &self.loose) {
             // A merely tolerable candidate that is clearly shorter is a real solution the
             // polish could not take further (a state within rounding of a limit, say); only
             // within the near-tangency window does the exact candidate win.
-            (Some(p), Some(l))
-                if l.duration() < p.duration() * (1.0 - tolerance::PRECISE_WINDOW) =>
-            {
+            (Some(p), Some(l)) if l.duration < p.duration * (1.0 - tolerance::PRECISE_WINDOW) => {
                 Some(l)
             }
             (p, l) => p.as_ref().or(l.as_ref()),
         };
-        match (chosen, self.rescue) {
-            (Some(p), _) => *out = *p,
-            (None, Some((_, up, t))) => *out = build(self.problem, &self.units, up, &t),
-            (None, None) => return false,
-        }
-        true
+        chosen
+            .or(self.rescue.as_ref().map(|(_, c)| c))
+            .map(|c| Minimum {
+                duration: c.duration,
+                up: c.up,
+                t: c.t,
+            })
     }
 }
 
 impl Best<'_> {
-    /// Builds the candidate with normalized segment durations `t` in orientation `up`, and
-    /// keeps it if valid and shorter than the best so far.
+    /// Checks the candidate with normalized segment durations `t` in orientation `up`, and
+    /// keeps it if valid and shorter than the best so far; `true` if it is the new exact
+    /// best.
     fn offer(&mut self, o: &Oriented, t: [f64; 7]) -> bool {
         self.offer_checked(o, t, true)
     }
@@ -380,55 +413,51 @@ impl Best<'_> {
         let pr = self.problem;
         let ts = self.units.t;
         let collecting = self.all.is_some();
-        // Clearly longer than the best exact candidate: not worth building (the ramps into
+        // Clearly longer than the best exact candidate: not worth checking (the ramps into
         // plateaus may still be adjusted by rounding when built, hence the margin).
         if !collecting
             && self
                 .precise
                 .as_ref()
-                .is_some_and(|b| scale * ts > b.duration() * (1.0 + 1e-9))
+                .is_some_and(|b| scale * ts > b.duration * (1.0 + 1e-9))
         {
             return false;
         }
         // A cheap look in normalized units first: most candidates that fail, fail grossly
         // (a root outside its family's realm overshoots a limit, or misses the target by
-        // far), and are rejected without building the profile.
+        // far), and are rejected before the exact check.
         if precheck && !plausible(o, &t) {
             return false;
         }
-        let prof = build(pr, &self.units, up, &t);
+        let Some((err, duration)) = check(pr, &self.units, up, &t) else {
+            return false;
+        };
         // A profile of zero duration would have to start and end on the same state; only
         // the exact case qualifies (handled before the families). Within tolerance it
         // would let the snapped end contradict the start.
-        if !(prof.duration() > 0.0) {
+        if !(duration > 0.0) {
             return false;
         }
-        let shorter =
-            |b: &Option<Profile>| b.as_ref().is_none_or(|b| prof.duration() < b.duration());
-        if !collecting && !shorter(&self.precise) {
-            return false;
-        }
-        let Some(err) = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) else {
-            return false;
-        };
+        let cand = Candidate { up, t, duration };
+        let shorter = |b: &Option<Candidate>| b.as_ref().is_none_or(|b| duration < b.duration);
         if err <= 1.0
             && let Some(all) = self.all.as_deref_mut()
         {
-            all.insert(prof.duration(), up, t);
+            all.insert(duration, up, t);
         }
         if !shorter(&self.precise) {
             return false;
         }
         if err <= tolerance::PRECISE_END {
-            self.precise = Some(prof);
+            self.precise = Some(cand);
             return true;
         } else if err <= 1.0 && shorter(&self.loose) {
-            self.loose = Some(prof);
+            self.loose = Some(cand);
         } else if err > 1.0
             && err <= tolerance::LAST_RESORT
-            && self.rescue.is_none_or(|(e, _, _)| err < e)
+            && self.rescue.is_none_or(|(e, _)| err < e)
         {
-            self.rescue = Some((err, up, t));
+            self.rescue = Some((err, cand));
         }
         false
     }
@@ -1106,43 +1135,68 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
-/// Writes the time-optimal profile of one DOF whose state is inside the limits to `out`;
-/// `false` if no candidate passed the checks (a numerical failure).
+/// The time-optimal profile of one DOF, as its shape: built in real units only where it
+/// is wanted ([`Minimum::profile`]; a synchronized DOF mostly takes a step-2 profile
+/// instead).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Minimum {
+    /// Duration \[s\], that of the profile [`Minimum::profile`] builds, bit for bit.
+    duration: f64,
+    up: bool,
+    /// Normalized segment durations; all zero for the empty profile at the target.
+    t: [f64; 7],
+}
+
+impl Minimum {
+    /// The empty profile (already at the target).
+    pub(crate) const IDLE: Self = Self {
+        duration: 0.0,
+        up: true,
+        t: [0.0; 7],
+    };
+
+    /// Duration \[s\].
+    pub(crate) fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Writes the profile to `out`, for problem `pr` (the one it was found for), ending
+    /// exactly on the target.
+    pub(crate) fn profile(&self, pr: &DofProblem, out: &mut Profile) {
+        *out = if self.duration > 0.0 {
+            build(pr, &pr.units(), self.up, &self.t)
+        } else {
+            Profile::idle(pr.pf, pr.vf, pr.af)
+        };
+        out.snap_end(pr.pf, pr.vf, pr.af);
+    }
+}
+
+/// The time-optimal profile of one DOF whose state is inside the limits; `None` if no
+/// candidate passed the checks (a numerical failure).
 #[must_use]
-pub(crate) fn min_time(pr: &DofProblem, out: &mut Profile) -> bool {
-    solve(pr, true, None, out)
+pub(crate) fn min_time(pr: &DofProblem) -> Option<Minimum> {
+    solve(pr, true, None)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
-pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals, out: &mut Profile) -> bool {
-    solve(pr, false, Some(all), out)
+pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Minimum> {
+    solve(pr, false, Some(all))
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
-/// search (the tests compare both). The profile is written to `out` in place (a profile
-/// is some 600 bytes; returning it by value would copy it at every level).
-fn solve(
-    pr: &DofProblem,
-    decide: bool,
-    mut all: Option<&mut Extremals>,
-    out: &mut Profile,
-) -> bool {
+/// search (the tests compare both).
+fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Minimum> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
     if at_target {
         match all.as_deref_mut() {
             // At rest on a resting target every duration is feasible.
-            None => {
-                *out = Profile::idle(pr.pf, pr.vf, pr.af);
-                return true;
-            }
-            Some(_) if pr.vf == 0.0 && pr.af == 0.0 => {
-                *out = Profile::idle(pr.pf, pr.vf, pr.af);
-                return true;
-            }
+            None => return Some(Minimum::IDLE),
+            Some(_) if pr.vf == 0.0 && pr.af == 0.0 => return Some(Minimum::IDLE),
             // A moving target: later arrivals need a loop away and back, whose durations
             // the families give.
             Some(a) => a.insert(0.0, true, [0.0; 7]),
@@ -1163,14 +1217,8 @@ fn solve(
     // among all, and an early bound on the others.
     for o in &orient {
         let exact = best.offer(o, plateau(o));
-        if decide
-            && exact
-            && plateau_decides(o)
-            && let Some(p) = &best.precise
-        {
-            *out = *p;
-            out.snap_end(pr.pf, pr.vf, pr.af);
-            return true;
+        if decide && exact && plateau_decides(o) {
+            return best.winner();
         }
     }
     for o in &orient {
@@ -1185,14 +1233,9 @@ fn solve(
         none(o, &caps, &mut best);
     }
     if at_target {
-        *out = Profile::idle(pr.pf, pr.vf, pr.af);
-        return true;
+        return Some(Minimum::IDLE);
     }
-    if !best.finish(out) {
-        return false;
-    }
-    out.snap_end(pr.pf, pr.vf, pr.af);
-    true
+    best.winner()
 }
 
 #[cfg(test)]
@@ -1263,11 +1306,11 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (mut fast, mut full) = (Profile::idle(0.0, 0.0, 0.0), Profile::idle(0.0, 0.0, 0.0));
-            if !solve(&pr, true, None, &mut fast) || !solve(&pr, false, None, &mut full) {
+            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
                 panic!("no profile for {pr:?}");
-            }
-            if fast.kind() == full.kind() {
+            };
+            let kind = |m: &Minimum| kind_of(m.up, &m.t);
+            if kind(&fast) == kind(&full) {
                 decided += 1;
             }
             let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
@@ -1275,9 +1318,9 @@ mod tests {
                 rel <= 1e-12,
                 "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
                 fast.duration(),
-                fast.kind(),
+                kind(&fast),
                 full.duration(),
-                full.kind()
+                kind(&full)
             );
         }
         assert!(

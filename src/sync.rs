@@ -24,7 +24,7 @@ use crate::error::Error;
 use crate::input::{DurationDiscretization, Input, Synchronization};
 use crate::math::abs;
 use crate::profile::Profile;
-use crate::step1::{self, DofProblem, Extremals};
+use crate::step1::{self, DofProblem, Extremals, Minimum};
 use crate::step2;
 use crate::tolerance;
 use crate::trajectory::Trajectory;
@@ -37,7 +37,10 @@ struct Plan {
     inner: DofProblem,
     brake: Option<Brake>,
     t_brake: f64,
-    min: Profile,
+    /// Step 1's minimum from the state after the brake, as a shape (built only where a
+    /// DOF takes it), and the duration of brake and minimum together.
+    min: Minimum,
+    t_min: f64,
     extremals: Extremals,
     /// At rest on a target at rest: stays idle for any duration.
     resting: bool,
@@ -73,7 +76,8 @@ impl Plan {
             inner,
             brake,
             t_brake,
-            min: Profile::idle(0.0, 0.0, 0.0),
+            min: Minimum::IDLE,
+            t_min: 0.0,
             extremals: Extremals::new(),
             resting,
         });
@@ -82,15 +86,25 @@ impl Plan {
         // matters and the decisions of step 1 may end the search early.
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
-        let (problem, brake, inner) = (&plan.problem, plan.brake.as_ref(), &plan.inner);
-        let extremals = &mut plan.extremals;
-        after_brake(problem, brake, &mut plan.min, |m| {
-            if all && moving_target {
-                step1::min_time_all(inner, extremals, m)
-            } else {
-                step1::min_time(inner, m)
-            }
-        })
+        let min = if all && moving_target {
+            step1::min_time_all(&plan.inner, &mut plan.extremals)
+        } else {
+            step1::min_time(&plan.inner)
+        };
+        let Some(min) = min else {
+            return false;
+        };
+        plan.min = min;
+        plan.t_min = plan.t_brake + min.duration();
+        true
+    }
+
+    /// Writes the minimum profile (the brake, if any, then step 1's) to `out`.
+    fn min_profile(&self, out: &mut Profile) {
+        let _ = after_brake(&self.problem, self.brake.as_ref(), out, |m| {
+            self.min.profile(&self.inner, m);
+            true
+        });
     }
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
@@ -113,8 +127,8 @@ impl Plan {
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
     /// intervals) to `out`.
     fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Error> {
-        if self.resting || same(t, self.min.duration()) {
-            *out = self.min;
+        if self.resting || same(t, self.t_min) {
+            self.min_profile(out);
             return Ok(());
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
@@ -142,8 +156,8 @@ impl Plan {
         // rounding can lift off zero; the extremal profile itself ends within
         // [`tolerance::NEAR_DURATION`] of `t`.
         let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
-        if near(self.min.duration()) {
-            *out = self.min;
+        if near(self.t_min) {
+            self.min_profile(out);
             return Ok(());
         }
         if let Some(&d) = self
@@ -159,9 +173,9 @@ impl Plan {
         // minimum (see `tolerance::REST_PAD`).
         #[allow(clippy::float_cmp)] // exact: only a target exactly at rest can be held
         let at_rest = pr.vf == 0.0 && pr.af == 0.0;
-        let d = self.min.duration();
+        let d = self.t_min;
         if at_rest && d <= t && t - d <= tolerance::REST_PAD * t {
-            *out = self.min;
+            self.min_profile(out);
             out.append_rest(t - d);
             return Ok(());
         }
@@ -291,7 +305,7 @@ pub(crate) fn solve<const N: usize>(
         if !Plan::fill(slot, pr, all) {
             return Err(Error::NoProfile { dof: i });
         }
-        *t_min = slot.as_ref().map_or(0.0, |p| p.min.duration());
+        *t_min = slot.as_ref().map_or(0.0, |p| p.t_min);
         if *t_min > lower {
             lower = *t_min;
             limiting = Some(i);
@@ -303,7 +317,7 @@ pub(crate) fn solve<const N: usize>(
     if sync == Synchronization::None {
         for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
-                *prof = plan.min;
+                plan.min_profile(prof);
                 traj.duration = traj.duration.max(prof.duration());
             }
         }
@@ -410,7 +424,7 @@ fn phase<const N: usize>(
         // The slowest DOF does not move at all, so none does: trivially on the line.
         for (prof, plan) in out.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
-                *prof = plan.min;
+                plan.min_profile(prof);
             }
         }
         return true;
@@ -442,7 +456,7 @@ fn phase<const N: usize>(
         }
         if plan.resting {
             // λ = 0: it stays where it is, as its own (idle) profile.
-            *prof = plan.min;
+            plan.min_profile(prof);
             continue;
         }
         *prof = Profile::from_segments(
