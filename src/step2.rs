@@ -877,6 +877,12 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }) {
         return true;
     }
+    // The dip family's ends and corners (cheap, and where its roots mostly lie) before the
+    // cruise family's dense samples: where neither the guess nor the ends bracket a cruise
+    // root, the duration is mostly one only a dip profile takes.
+    if dips(pr, &u, duration, false, &mut build) {
+        return true;
+    }
     sort(xs.get_mut(..breaks).unwrap_or(&mut []));
     for k in 1..breaks {
         let (Some(&lo), Some(&hi)) = (xs.get(k - 1), xs.get(k)) else {
@@ -896,59 +902,66 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
     }) {
         return true;
     }
+    dips(pr, &u, duration, true, &mut build)
+}
 
-    // Dip family, both orientations: first every variant's ends and corners (cheap, and
-    // where most roots are bracketed), then the dense spreads.
+/// The dip family, both orientations, every variant: at its ends and corners, or (with
+/// `dense`) at the dense spreads; `build` checks a root's profile.
+fn dips(
+    pr: &DofProblem,
+    u: &Units,
+    duration: f64,
+    dense: bool,
+    build: &mut impl FnMut(&Frame, Option<Shape>) -> bool,
+) -> bool {
     let mut xs = [0.0; DIP_POINTS];
     // The orientation whose lobes point the way the velocity changes first: a dip profile
     // keeps its acceleration's sign but for the dip, so that is where its roots mostly lie
     // (either orientation's root is a valid profile; the order only saves work).
     let rising = pr.vf >= pr.v0;
-    for dense in [false, true] {
-        for up in [rising, !rising] {
-            let f = Frame::new(pr, &u, up, duration);
-            for variant in [
-                Dip::FirstPeak,
-                Dip::SecondPeak,
-                Dip::Acc0,
-                Dip::Acc1,
-                Dip::Acc0Acc1,
-            ] {
-                // Peaks from their lower end (the corner of a zero-length ramp) to the
-                // limit; holds from zero up to the whole duration (or both holds' sum).
-                let (lo, hi) = match variant {
-                    Dip::FirstPeak => (f.a0, f.amax),
-                    Dip::SecondPeak => (f.af, f.amax),
-                    Dip::Acc0 | Dip::Acc1 => (0.0, f.t),
-                    Dip::Acc0Acc1 => match dip(&f, Dip::Acc0Acc1, 0.0) {
-                        Some(sh) => (0.0, sh.t[5]),
-                        None => continue,
-                    },
-                };
-                if !(hi > lo) {
-                    continue;
-                }
-                let mut corners = [0.0; MAX_CORNERS];
-                let nc = dip_corners(&f, variant, &mut corners);
-                let corners = corners.get(..nc).unwrap_or(&[]);
-                let n = if dense {
-                    spread(lo, hi, corners, &mut xs);
-                    DIP_POINTS
-                } else {
-                    corner_points(lo, hi, corners, &mut xs)
-                };
-                let residual =
-                    |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
-                let no_margin = |_: f64| (f64::NAN, f64::NAN);
-                if scan(
-                    xs.get(..n).unwrap_or(&[]),
-                    &residual,
-                    &no_margin,
-                    false,
-                    &mut |x| build(&f, dip(&f, variant, x)),
-                ) {
-                    return true;
-                }
+    for up in [rising, !rising] {
+        let f = Frame::new(pr, u, up, duration);
+        for variant in [
+            Dip::FirstPeak,
+            Dip::SecondPeak,
+            Dip::Acc0,
+            Dip::Acc1,
+            Dip::Acc0Acc1,
+        ] {
+            // Peaks from their lower end (the corner of a zero-length ramp) to the
+            // limit; holds from zero up to the whole duration (or both holds' sum).
+            let (lo, hi) = match variant {
+                Dip::FirstPeak => (f.a0, f.amax),
+                Dip::SecondPeak => (f.af, f.amax),
+                Dip::Acc0 | Dip::Acc1 => (0.0, f.t),
+                Dip::Acc0Acc1 => match dip(&f, Dip::Acc0Acc1, 0.0) {
+                    Some(sh) => (0.0, sh.t[5]),
+                    None => continue,
+                },
+            };
+            if !(hi > lo) {
+                continue;
+            }
+            let mut corners = [0.0; MAX_CORNERS];
+            let nc = dip_corners(&f, variant, &mut corners);
+            let corners = corners.get(..nc).unwrap_or(&[]);
+            let n = if dense {
+                spread(lo, hi, corners, &mut xs);
+                DIP_POINTS
+            } else {
+                corner_points(lo, hi, corners, &mut xs)
+            };
+            let residual =
+                |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
+            let no_margin = |_: f64| (f64::NAN, f64::NAN);
+            if scan(
+                xs.get(..n).unwrap_or(&[]),
+                &residual,
+                &no_margin,
+                false,
+                &mut |x| build(&f, dip(&f, variant, x)),
+            ) {
+                return true;
             }
         }
     }
