@@ -511,25 +511,39 @@ impl Profile {
         bounds: &Bounds,
     ) -> Self {
         let mut prof = Self::idle(p, v, a);
-        prof.kind = kind;
+        prof.set_segments(p, v, a, segments, kind, bounds);
+        prof
+    }
+
+    /// [`Profile::from_segments`], in place.
+    pub(crate) fn set_segments(
+        &mut self,
+        p: f64,
+        v: f64,
+        a: f64,
+        segments: impl IntoIterator<Item = (f64, f64)>,
+        kind: ProfileKind,
+        bounds: &Bounds,
+    ) {
+        *self = Self::idle(p, v, a);
+        self.kind = kind;
         let mut walk = Walk::new(p, v, a);
         let mut list = segments.into_iter().peekable();
-        for slot in prof.segments.iter_mut() {
+        for slot in self.segments.iter_mut() {
             let Some((t, j)) = list.next() else {
                 break;
             };
             let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
             *slot = walk.step(t, j, next_is_plateau, bounds);
-            prof.len += 1;
+            self.len += 1;
         }
-        prof.end = DofState {
+        self.end = DofState {
             position: walk.p,
             velocity: walk.v,
             acceleration: walk.a,
             jerk: 0.0,
         };
-        prof.duration = walk.total;
-        prof
+        self.duration = walk.total;
     }
 
     /// The profile that runs `brake` (intermediate segments of the X.001–X.009 tree, from

@@ -285,14 +285,22 @@ fn segments(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> [(f64, f64); 
 
 /// The profile of normalized segment durations `t` in orientation `up`, in real units.
 fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
-    Profile::from_segments(
+    let mut prof = Profile::idle(pr.p0, pr.v0, pr.a0);
+    build_into(&mut prof, pr, u.t, up, t);
+    prof
+}
+
+/// [`build`] into `out`, with `ts` the time unit.
+fn build_into(out: &mut Profile, pr: &DofProblem, ts: f64, up: bool, t: &[f64; 7]) {
+    let j = if up { pr.jmax } else { -pr.jmax };
+    out.set_segments(
         pr.p0,
         pr.v0,
         pr.a0,
-        segments(pr, u, up, t),
+        t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
         kind_of(up, t),
         &pr.bounds,
-    )
+    );
 }
 
 /// The end error and the duration of the profile [`build`] would build, without building
@@ -380,6 +388,7 @@ impl Best<'_> {
                 duration: c.duration,
                 up: c.up,
                 t: c.t,
+                ts: self.units.t,
             })
     }
 }
@@ -1145,6 +1154,8 @@ pub(crate) struct Minimum {
     up: bool,
     /// Normalized segment durations; all zero for the empty profile at the target.
     t: [f64; 7],
+    /// The time unit of the normalization \[s\].
+    ts: f64,
 }
 
 impl Minimum {
@@ -1153,6 +1164,7 @@ impl Minimum {
         duration: 0.0,
         up: true,
         t: [0.0; 7],
+        ts: 0.0,
     };
 
     /// Duration \[s\].
@@ -1163,11 +1175,11 @@ impl Minimum {
     /// Writes the profile to `out`, for problem `pr` (the one it was found for), ending
     /// exactly on the target.
     pub(crate) fn profile(&self, pr: &DofProblem, out: &mut Profile) {
-        *out = if self.duration > 0.0 {
-            build(pr, &pr.units(), self.up, &self.t)
+        if self.duration > 0.0 {
+            build_into(out, pr, self.ts, self.up, &self.t);
         } else {
-            Profile::idle(pr.pf, pr.vf, pr.af)
-        };
+            *out = Profile::idle(pr.pf, pr.vf, pr.af);
+        }
         out.snap_end(pr.pf, pr.vf, pr.af);
     }
 }
