@@ -33,8 +33,10 @@
 //! frame); for them the velocity equation, linear in the hold times and in the squares
 //! of the acceleration levels, is eliminated, leaving one polynomial per family whose real
 //! roots in the (narrow) interval the variable must lie in are the candidates. Each
-//! candidate is built in real units by integration and kept if it ends on the target and
-//! stays inside the limits; the shortest one wins.
+//! candidate is integrated in real units, exactly as its profile would be built, and kept
+//! if it ends on the target and stays inside the limits (`profile::check_segments`, which
+//! stores no profile); the shortest one wins, and is returned as its shape ([`Minimum`]),
+//! built only where it is wanted (a synchronized DOF mostly takes a step-2 profile).
 //!
 //! # Selection
 //! One decision is proven and taken first: where the motion runs forward at both ends of
@@ -45,11 +47,15 @@
 //! spares the work on longer candidates; every valid candidate competes. Work is skipped
 //! where it provably cannot win: the velocity limit caps the peak and the trough (`Caps`),
 //! which excludes the held lobes where they cannot fit and narrows the root intervals;
-//! a candidate that fails a cheap normalized check (`plausible`) is not built; the
-//! `PosTrapNegTri` and `PosTriNegTrap` roots are searched only where the family's
-//! duration, a convex quadratic in its variable, beats the best so far
-//! (`Best::shorter_where`); `roots.rs` proves most intervals root-free by a Taylor bound
-//! before finding critical points. For synchronization (`min_time_all`) nothing is
+//! a candidate that fails a cheap normalized check (`plausible`) is not integrated in real
+//! units; the `PosTrapNegTri` and `PosTriNegTrap` roots are searched only where the
+//! family's duration, a convex quadratic in its variable, beats the best so far
+//! (`Best::shorter_where`); the quartic families are not solved where their profiles are
+//! too short to cover the displacement (`out_of_reach`: the velocity drifts by at most
+//! A·T from either end); `roots.rs` proves most intervals root-free by a Taylor bound
+//! before finding critical points. The crossing equation is sampled only at its ends and
+//! turning points (it is continuously differentiable across the kinks where a ramp
+//! reaches its limit). For synchronization (`min_time_all`) nothing is
 //! pruned: every valid candidate's duration is wanted. If no candidate meets the end
 //! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
 //! decision that was tried (a valid plateau profile excludes the plateau-free families of
@@ -549,19 +555,6 @@ fn caps(o: &Oriented) -> Caps {
     }
 }
 
-/// Position reached from (0, v, a) through the normalized segments `range` of `t`, with
-/// the seven-segment jerk pattern (J = 1).
-fn travel(v: f64, a: f64, range: core::ops::Range<usize>, t: &[f64; 7]) -> f64 {
-    let (mut p, mut v, mut a) = (0.0, v, a);
-    for k in range {
-        let (Some(&ti), Some(&j)) = (t.get(k), PATTERN.get(k)) else {
-            break;
-        };
-        (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
-    }
-    p
-}
-
 /// A plateau-free family: segment durations affine in two free variables,
 /// `t = base + x·dx + y·dy` (normalized).
 #[derive(Clone, Copy, Debug)]
@@ -672,39 +665,12 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
     (x, y)
 }
 
-/// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form.
+/// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form: the
+/// profile [`through_peak`] gives at vp = V, with the cruise that covers the rest of the
+/// displacement ([`peak_travel`] covers the ramps).
 fn plateau(o: &Oriented) -> [f64; 7] {
-    let (a_up, a_dn) = (o.amax, o.amin);
-    // Rise from (v0, a0) to (V, 0): peak ap with ap² = (V − v0) + a0²/2.
-    // The peak is at least a0 (b0 <= V); rounding may put it a hair below, and then the rise
-    // must be the bare −J ramp from a0, so that the plateau starts at exactly zero
-    // acceleration (a residual would integrate over a long plateau).
-    let peak = sqrt_pos(o.vmax - o.v0 + 0.5 * o.a0 * o.a0).max(o.a0);
-    let (t1, h1, t3) = if peak > a_up {
-        (
-            a_up - o.a0,
-            (o.vmax - o.v0 - a_up * a_up + 0.5 * o.a0 * o.a0) / a_up,
-            a_up,
-        )
-    } else {
-        (peak - o.a0, 0.0, peak)
-    };
-    // Fall from (V, 0) to (vf, af): trough am with am² = (V − vf) + af²/2.
-    // Likewise the trough is at most af (bf <= V).
-    let trough = (-sqrt_pos(o.vmax - o.vf + 0.5 * o.af * o.af)).min(o.af);
-    let (t5, h2, t7) = if trough < a_dn {
-        (
-            -a_dn,
-            (o.vf - o.vmax + a_dn * a_dn - 0.5 * o.af * o.af) / a_dn,
-            o.af - a_dn,
-        )
-    } else {
-        (-trough, 0.0, o.af - trough)
-    };
-    let mut t = [t1, h1, t3, 0.0, t5, h2, t7];
-    let rise = travel(o.v0, o.a0, 0..3, &t);
-    let fall = travel(o.vmax, 0.0, 4..7, &t);
-    t[3] = (o.d - rise - fall) / o.vmax;
+    let (mut t, p1, p2) = through_peak(o, o.vmax);
+    t[3] = (o.d - peak_travel(o, o.vmax, &t, p1, p2)) / o.vmax;
     t
 }
 
@@ -774,10 +740,11 @@ fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
 /// a hold linearly), so D′(vp) = vp·(1/p1 + 1/p2) + (p1 + p2)/2 (p1, p2 the peak and
 /// trough magnitudes). D grows wherever vp ≥ 0; for vp < 0 it turns where
 /// vp = −p1·p2/2, which on each piece (each ramp a triangle or held) is a quadratic
-/// equation in vp. Between the ends, the kinks where a ramp reaches its limit and those
-/// turning points, D is monotone: each sign change of D − d holds one root, found by a
-/// safeguarded Newton iteration; a sample within rounding of d (a tangency) is offered as
-/// it is. The candidates meet the target velocity and acceleration by construction.
+/// equation in vp (the candidates of a piece that lie outside it are harmless extra
+/// samples). D′ is continuous across the kinks where a ramp reaches its limit, so between
+/// the ends and those turning points D is monotone: each sign change of D − d holds one
+/// root, found by a safeguarded Newton iteration; a sample within rounding of d (a
+/// tangency) is offered as it is. The candidates meet the target velocity and acceleration by construction.
 fn crossing(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let lo = (v0 + 0.5 * a0 * abs(a0)).max(vf - 0.5 * af * abs(af));
@@ -858,7 +825,8 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
-/// Sample points of [`crossing`]: two ends, two kinks, seven turning-point candidates.
+/// Sample points of [`crossing`]: two ends and seven turning-point candidates (room to
+/// spare).
 const CROSSING_SAMPLES: usize = 12;
 
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.

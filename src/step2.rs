@@ -26,11 +26,15 @@
 //! (the breakpoints of the pieces, subdivided), refining the edge of the domain where the
 //! family stops being realizable, and refining every sign change. The cruise family's
 //! displacement grows strictly with vc and has a closed-form slope (`cruise_residual`):
-//! its sign changes are refined by Newton's method (`roots::monotone_root`), its domain
-//! edges by Illinois steps on the cruise time, and an edge is searched only where the root
-//! can lie beyond it. The dip family's are refined by Illinois steps and bisection. A root
-//! is kept when the profile built from it in real units meets the target within the end
-//! tolerances and stays inside the limits.
+//! Newton's method from vc = d/T finds almost every root before any scan (`from_guess`);
+//! otherwise its sign changes are refined by Newton's method (`roots::monotone_root`), its
+//! domain edges by Newton steps on the cruise time (`cruise_margin`, whose slope is in
+//! closed form too), and an edge is searched only where the root can lie beyond it. The
+//! dip family's are refined by Illinois steps and bisection. The order: the guess, the
+//! cruise family's ends and turning velocities, the dip family's ends and corners (in the
+//! orientation the velocity changes in first), the cruise family's dense samples, the
+//! dip family's dense spreads. A root is kept when the profile built from it in real
+//! units meets the target within the end tolerances and stays inside the limits.
 
 use crate::math::{abs, sort, sqrt_pos};
 use crate::profile::{Profile, ProfileKind};
@@ -799,7 +803,7 @@ pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) 
             sh.t[3] > 0.0,
             sh.t[5] > 0.0,
         );
-        *out = Profile::from_segments(
+        out.set_segments(
             pr.p0,
             pr.v0,
             pr.a0,
