@@ -233,6 +233,15 @@ fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
     q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * f64::EPSILON * (q0 + bound)
 }
 
+/// Whether a Newton `step` from `x`, after a Newton step of length `before` (0 if the
+/// last step was none), ends the iteration: it is below
+/// [`tolerance::FINAL_NEWTON_STEP`] of the iterate and under a thousandth of the step
+/// before (quadratic convergence shows as the square; a crawl along a square-root corner,
+/// where the slope grows without bound and the steps shrink slowly, does not qualify).
+pub(crate) fn converged(step: f64, before: f64, x: f64) -> bool {
+    abs(step) <= tolerance::FINAL_NEWTON_STEP * abs(x) && abs(step) <= 1e-3 * before
+}
+
 /// The root of a function `f` (value and slope) that is monotone on `[lo, hi]` with `f_lo`
 /// and `f_hi` of opposite signs. Newton steps are taken while they stay in the bracket and
 /// at least halve the step before (a root of high multiplicity, or a start far away, makes
@@ -257,6 +266,8 @@ pub(crate) fn monotone_root(
     };
     let mut best = (f64::INFINITY, x);
     let mut last_step = hi - lo;
+    // The last Newton step taken (0 before the first): the evidence of convergence.
+    let mut last_newton = 0.0;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
     for _ in 0..MAX_ITERATIONS {
         tally.tick();
@@ -281,10 +292,12 @@ pub(crate) fn monotone_root(
         if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
             break;
         }
-        // Converging: a step this small, inside the bracket, leaves an error of the order
-        // of its square (Newton's quadratic convergence), below rounding; it is taken
-        // without evaluating the function once more to see it vanish.
-        if abs(newton - x) <= tolerance::FINAL_NEWTON_STEP * abs(x) && newton > lo && newton < hi {
+        // Converging: a step this small, inside the bracket, after one that was far longer
+        // (the iteration converges quadratically there, not crawling along a square-root
+        // corner where a steep slope makes every step look small), leaves an error of the
+        // order of its square, below rounding; it is taken without evaluating the
+        // function once more to see it vanish.
+        if converged(newton - x, last_newton, x) && newton > lo && newton < hi {
             return newton;
         }
         // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
@@ -296,6 +309,10 @@ pub(crate) fn monotone_root(
         #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
         if next == x || !(hi > lo) {
             break;
+        }
+        #[allow(clippy::float_cmp)] // exact: whether the Newton step was the one taken
+        {
+            last_newton = if next == newton { abs(next - x) } else { 0.0 };
         }
         last_step = abs(next - x);
         x = next;

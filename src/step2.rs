@@ -746,6 +746,8 @@ fn from_guess(
     let Some((mut r, mut slope)) = residual(x) else {
         return false;
     };
+    // The last step (0 before the first; see `roots::converged`).
+    let mut last = 0.0;
     for _ in 0..GUESS_STEPS {
         if r == 0.0 {
             return accept(x);
@@ -770,9 +772,10 @@ fn from_guess(
             let g = |v: f64| residual(v).unwrap_or((f64::NAN, f64::NAN));
             return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &g));
         }
-        if abs(next - x) <= tolerance::FINAL_NEWTON_STEP * abs(next) {
+        if crate::roots::converged(next - x, last, x) {
             return accept(next);
         }
+        last = abs(next - x);
         (x, r, slope) = (next, rn, sn);
     }
     false

@@ -155,7 +155,10 @@ pub const MAX_MAGNITUDE: f64 = 1e12;
 pub const MIN_LIMIT: f64 = 1e-12;
 
 /// Relative size of a Newton step (of the iterate) below which the step is the last one
-/// (`roots::monotone_root`): on a smooth piece the error after it is of the order of its
+/// (`roots::converged`, which also asks that the step before was a thousand times longer:
+/// beside a square-root corner, where the slope grows without bound, every step looks
+/// small; taking such a step as the last once cost a profile its root, 1e-7 of its
+/// displacement short): on a smooth piece the error after it is of the order of its
 /// square, 1e-20, below rounding. Near a double root, where Newton converges only
 /// linearly, the error stays of the order of the step: 1e-10 keeps the duration of a
 /// crossing profile (which moves with its velocity at the crossing) well within the 1e-9

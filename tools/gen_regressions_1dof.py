@@ -134,6 +134,9 @@ note("Zero displacement from a0 != 0: exact optimum (60 digits); Ruckig's 2.80e-
 sym('zero_disp_a0_exact', 10.372510596374818, 0.0, 0.001833294200307509, 10.372510596374818, 0.0, 0.0, 0.11881313007023751, 0.07121259002055082, 31.23519788655048, ref=0.0002576815687099189)
 sym('found_replan_slow_typeIII', -0.19739793114854137, 0.0012847501590508847, -0.1, -0.19738692726206633, 0.0, 0.0, 4.332691616495845, 0.1, 3.891807262895081)
 sym('found_replan_slow_typeIII_2', -0.0019953136368107685, -0.016378674515662182, 0.4792340198001203, -0.0023684938477397124, 0.0, 0.0, 0.14045180860895382, 3.153936674851398, 7.011105981566569)
+note('A crossing root beside a square-root corner (trough 1.2e-5 deep, slope 4.7e4): a Newton')
+note('step that looked final there left the root 1e-7 of the displacement short (NoProfile).')
+sym('found_newton_crawl_sqrt_corner', 0.0, 9.601145042313375, 2.2051561198183243, 0.0, -10.0, -4.914738479291844, 10.0, 9.351480737682957, 6.095841883195021)
 
 for i, (kind, p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, ref, notes) in enumerate(C):
     lim = Limits(vmax, vmin, amax, amin, jmax, not (vmin == -vmax and amin == -amax))
