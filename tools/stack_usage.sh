@@ -2,11 +2,12 @@
 # Stack used by Otg::<6>::step (a full calculation per call) on x86-64, release build,
 # measured by valgrind's massif (--stacks=yes): the peak stack of examples/stack_usage over
 # 2000 inputs of the worst-case set minus that of the same program with none. Fails above
-# the budget: measured 15,232 bytes (2026-12-13, rustc 1.95, after profiles came to be
-# written in place; 34,056 before), budget that plus 20 % headroom. (The Cortex-M build
-# differs in detail: 32-bit pointers, soft calls for f64.)
+# the budget: measured 10,248 bytes (2026-12-13, rustc 1.95, once step 1 kept its
+# candidates and its minimum as shapes; 15,232 with profiles written in place, 34,056
+# before), budget that plus 20 % headroom. (The Cortex-M build differs in detail: 32-bit
+# pointers, soft calls for f64.)
 set -euo pipefail
-STACK_BUDGET=18278
+STACK_BUDGET=12298
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
