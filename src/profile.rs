@@ -698,3 +698,54 @@ impl Profile {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `check_segments` gives exactly the end error and the duration of the profile that
+    /// `from_segments` builds from the same segments (bit for bit), over random seven-segment
+    /// jerk patterns, including ramps that end within rounding of a plateau's level.
+    #[test]
+    fn check_segments_is_the_built_profile() {
+        let mut state = 0x1234_5678_9abc_def0_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let bounds = Bounds {
+            vmax: 2.0,
+            vmin: -1.5,
+            amax: 1.0,
+            amin: -0.8,
+        };
+        let pattern = [1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0];
+        let mut compared = 0;
+        for k in 0..5000 {
+            let j = if k % 2 == 0 { 3.0 } else { -3.0 };
+            let (p, v, a) = (next() * 10.0 - 5.0, next() * 2.0 - 1.0, next() * 1.6 - 0.8);
+            let mut segs = [(0.0, 0.0); 7];
+            for (s, pj) in segs.iter_mut().zip(pattern) {
+                // Some segments of zero length, some ramps that land on a level.
+                let t = if next() < 0.2 { 0.0 } else { next() * 0.5 };
+                *s = (t, pj * j);
+            }
+            if k % 3 == 0 {
+                // The first ramp ends a rounding error off the acceleration limit.
+                segs[0].0 = ((bounds.amax - a) / j).abs() * (1.0 + 1e-14);
+            }
+            let target = (next(), next() - 0.5, next() - 0.5);
+            let prof = Profile::from_segments(p, v, a, segs, ProfileKind::Idle, &bounds);
+            let built = prof
+                .end_error(target.0, target.1, target.2, &bounds)
+                .map(|e| (e.to_bits(), prof.duration().to_bits()));
+            let checked = check_segments((p, v, a), &segs, &bounds, target)
+                .map(|(e, d)| (e.to_bits(), d.to_bits()));
+            assert_eq!(built, checked, "case {k}: {segs:?} from {:?}", (p, v, a));
+            compared += usize::from(built.is_some());
+        }
+        assert!(compared > 100, "only {compared} profiles inside the bounds");
+    }
+}

@@ -1238,6 +1238,60 @@ mod tests {
         }
     }
 
+    /// The minimum's profile, built from its shape, is the candidate that was checked: the
+    /// same duration bit for bit, and an end within the tolerances (random in-limit
+    /// problems of Types III to V).
+    #[test]
+    fn minimum_profile_is_the_checked_candidate() {
+        let mut rng = Rng(0x0dd_ba11_cafe_f00d);
+        let mut built = 0;
+        for _ in 0..5000 {
+            let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
+            let pr = DofProblem {
+                p0: rng.sym() * 10.0,
+                v0: rng.sym() * vmax * 0.7,
+                a0: rng.sym() * amax * 0.5,
+                pf: rng.sym() * 10.0,
+                vf: if rng.next() < 0.3 {
+                    0.0
+                } else {
+                    rng.sym() * vmax * 0.7
+                },
+                af: if rng.next() < 0.5 {
+                    0.0
+                } else {
+                    rng.sym() * amax * 0.3
+                },
+                bounds: Bounds {
+                    vmax,
+                    vmin: -vmax,
+                    amax,
+                    amin: -amax,
+                },
+                jmax,
+            };
+            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
+            if !crate::validate::state_inside(&pr) || bf.abs() > vmax {
+                continue;
+            }
+            let Some(m) = min_time(&pr) else {
+                panic!("no profile for {pr:?}");
+            };
+            if !(m.duration() > 0.0) {
+                continue;
+            }
+            let prof = build(&pr, &pr.units(), m.up, &m.t);
+            assert_eq!(prof.duration().to_bits(), m.duration().to_bits(), "{pr:?}");
+            let err = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds);
+            assert!(
+                err.is_some_and(|e| e <= tolerance::LAST_RESORT),
+                "{pr:?}: end error {err:?}"
+            );
+            built += 1;
+        }
+        assert!(built > 2000, "only {built} problems built");
+    }
+
     /// Where the plateau decision ends the search, the exhaustive search finds nothing
     /// shorter: random in-limit problems, forward at both ends (in either orientation),
     /// symmetric and directional limits.
