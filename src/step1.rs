@@ -1016,10 +1016,18 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         for a2 in [-m, m] {
             // A sign whose segments come out clearly negative before the polish lies
             // outside the family (the polish only moves the pair by the conditioning of
-            // the root, far less than POLISH_REACH of the profile).
+            // the root, far less than POLISH_REACH of the profile); so does a peak or a
+            // trough clearly beyond the acceleration limits (this family holds neither),
+            // and a pair that clearly crosses zero between them is `crossing`'s.
             let t = fam.at(a1, a2);
             let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
-            if t.iter().any(|&ti| ti < -POLISH_REACH * scale) || !best.may_win(scale) {
+            let reach = POLISH_REACH * scale;
+            if t.iter().any(|&ti| ti < -reach)
+                || a1 > o.amax + reach
+                || a2 < o.amin - reach
+                || (a1 > reach && a2 < -reach)
+                || !best.may_win(scale)
+            {
                 continue;
             }
             let (x, y) = polish(o, &fam, a1, a2);
