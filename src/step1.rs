@@ -1053,7 +1053,8 @@ fn out_of_reach(o: &Oriented, t: f64) -> bool {
 }
 
 /// Whether a valid plateau profile in orientation `o` is the optimum, without looking at
-/// any other family: the motion starts forward and speeding up (v0 ≥ 0, a0 ≥ 0) and
+/// any other family: the motion never runs backward on its fastest rise (v0 ≥ 0 where
+/// a0 ≥ 0; the velocity at which a0 < 0 is braked to zero, v0 − a0²/2, at least 0) and
 /// arrives forward and slowing down (vf ≥ 0, af ≤ 0).
 ///
 /// Proof. Let R(t) be the velocity of the rise (full jerk up, hold, full jerk down onto V,
@@ -1062,12 +1063,19 @@ fn out_of_reach(o: &Oriented, t: f64) -> bool {
 /// possible; while it ramps down it brakes exactly onto V, and a trajectory above it would
 /// need less acceleration there, so the gap could only have opened earlier. Likewise
 /// v(t) ≤ F(T − t) for a trajectory of duration T. Hence its displacement is at most
-/// Φ(T) = ∫₀ᵀ min(R(t), F(T − t)) dt. Under the conditions R and F are non-negative and
-/// non-decreasing (a0 ≥ 0: the rise never decelerates; af ≤ 0: the fall never
-/// accelerates), so Φ grows with T; the plateau profile attains Φ at its own duration, so
-/// no shorter trajectory covers the displacement.
+/// Φ(T) = ∫₀ᵀ min(R(t), F(T − t)) dt, and
+/// Φ′(T) = min(R(T), F(0)) + ∫ F′(T − t) dt over the t where F(T − t) < R(t). Under the
+/// conditions R ≥ 0 (its least value is v0, or v0 − a0²/2 where it first brakes a0 < 0),
+/// F(0) = vf ≥ 0 and F is non-decreasing (af ≤ 0: read backward, the fall never
+/// decelerates), so Φ′ ≥ 0; the plateau profile's velocity is min(R(t), F(T − t)), so it
+/// attains Φ at its own duration, and no shorter trajectory covers the displacement.
 fn plateau_decides(o: &Oriented) -> bool {
-    o.v0 >= 0.0 && o.a0 >= 0.0 && o.vf >= 0.0 && o.af <= 0.0
+    let rise_forward = if o.a0 >= 0.0 {
+        o.v0 >= 0.0
+    } else {
+        o.v0 - 0.5 * o.a0 * o.a0 >= 0.0
+    };
+    rise_forward && o.vf >= 0.0 && o.af <= 0.0
 }
 
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
@@ -1315,18 +1323,25 @@ mod tests {
             let s = if rng.next() < 0.5 { 1.0 } else { -1.0 };
             // Forward at both ends in orientation s (the decision's condition), sometimes
             // exactly on its boundary.
-            let mut draw = |range: f64| {
-                let x = rng.next() * range;
-                if rng.next() < 0.1 { 0.0 } else { x }
-            };
             let (up_a, dn_a, up_v) = if s > 0.0 {
                 (amax, -amin, vmax)
             } else {
                 (-amin, amax, -vmin)
             };
-            let a0 = s * draw(up_a);
+            // Half the starts brake a negative acceleration first, from a velocity that
+            // stays forward (at least a0²/(2J)).
+            let braking_start = rng.next() < 0.5;
+            let mut draw = |range: f64| {
+                let x = rng.next() * range;
+                if rng.next() < 0.1 { 0.0 } else { x }
+            };
+            let (a0, v0) = if !braking_start {
+                (s * draw(up_a), s * draw(up_v))
+            } else {
+                let a = -s * draw(dn_a);
+                (a, s * (a * a / (2.0 * jmax) + draw(up_v)))
+            };
             let af = -s * draw(dn_a);
-            let v0 = s * draw(up_v);
             let vf = s * draw(up_v);
             let pr = DofProblem {
                 p0: rng.sym() * 10.0,
