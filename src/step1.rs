@@ -40,7 +40,8 @@
 //!
 //! # Selection
 //! One decision is proven and taken first: where the motion runs forward at both ends of
-//! an orientation and the plateau profile fits, it is the optimum (`plateau_decides`), and
+//! an orientation (its fastest rise never runs backward, and it arrives forward, slowing
+//! down) and the plateau profile fits, it is the optimum (`plateau_decides`), and
 //! nothing else is solved. Otherwise every family is solved in both orientations, the
 //! closed-form ones first (the plateau, and the corners of the plateau-free families: a
 //! first or last ramp of zero length), so that their durations are an early bound that
