@@ -957,8 +957,21 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     if top == f64::NEG_INFINITY {
         return;
     }
+    // The trough within the limits (this family holds no acceleration): below zero
+    // (from a0 < 0) a2 ≥ amin, so a1² = a2² − k ≤ amin² − k; above zero a2 ≤ af.
+    let mut widest_sq = f64::NEG_INFINITY;
+    if a0 < 0.0 {
+        widest_sq = o.amin * o.amin - k;
+    }
+    if af > 0.0 {
+        widest_sq = widest_sq.max(af * af - k);
+    }
+    if !(widest_sq >= 0.0) {
+        return;
+    }
     let s = tolerance::ROOT_INTERVAL;
-    let (lo, hi) = (a0.max(o.amin) - s, o.amax.min(caps.peak).min(top) + s);
+    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)) - s;
+    let hi = o.amax.min(caps.peak).min(top) + s;
     // The duration T = 2(a1 − a2) + af − a0, with |a2| = sqrt(a1² + k), is at most:
     let widest = abs(lo).max(abs(hi));
     let reach = sqrt_pos(widest * widest + k);
