@@ -1226,7 +1226,9 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
     for o in &orient {
-        let exact = best.offer(o, plateau(o));
+        // (No normalized pre-check: the plateau meets the limits and the end velocity and
+        // acceleration by construction, and its cruise time is the displacement's.)
+        let exact = best.offer_checked(o, plateau(o), false);
         if decide && exact && plateau_decides(o) {
             return best.winner();
         }
