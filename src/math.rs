@@ -8,9 +8,10 @@ pub(crate) fn sqrt_pos(x: f64) -> f64 {
     if x > 0.0 { libm::sqrt(x) } else { 0.0 }
 }
 
+/// |x| (core's, one instruction; exact, so identical everywhere).
 #[inline]
 pub(crate) fn abs(x: f64) -> f64 {
-    libm::fabs(x)
+    x.abs()
 }
 
 /// Sorts a few points in place (insertion sort: at most a few dozen points; a NaN stops
