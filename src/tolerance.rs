@@ -159,9 +159,9 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// beside a square-root corner, where the slope grows without bound, every step looks
 /// small; taking such a step as the last once cost a profile its root, 1e-7 of its
 /// displacement short): on a smooth piece the error after it is of the order of its
-/// square, 1e-20, below rounding. Near a double root, where Newton converges only
-/// linearly, the error stays of the order of the step: 1e-10 keeps the duration of a
-/// crossing profile (which moves with its velocity at the crossing) well within the 1e-9
-/// at which durations are compared with Ruckig's; 1e-7 saved 1 % of the instructions and
-/// would not.
+/// square, 1e-20, below rounding. Near a double root Newton converges only linearly (the
+/// steps shrink by halves), so the rule does not fire there; were it to, the error would
+/// be of the order of the step, and 1e-10 keeps the duration of a crossing profile (which
+/// moves with its velocity at the crossing) well within the 1e-9 at which durations are
+/// compared with Ruckig's (1e-7 saved another 1 % of the instructions and would not).
 pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
