@@ -511,7 +511,7 @@ impl Profile {
         bounds: &Bounds,
     ) -> Self {
         let mut prof = Self::idle(p, v, a);
-        prof.set_segments(p, v, a, segments, kind, bounds);
+        prof.append_segments(p, v, a, segments, kind, bounds);
         prof
     }
 
@@ -526,6 +526,20 @@ impl Profile {
         bounds: &Bounds,
     ) {
         *self = Self::idle(p, v, a);
+        self.append_segments(p, v, a, segments, kind, bounds);
+    }
+
+    /// The build of [`Profile::from_segments`] into this profile, which is idle at
+    /// (p, v, a).
+    fn append_segments(
+        &mut self,
+        p: f64,
+        v: f64,
+        a: f64,
+        segments: impl IntoIterator<Item = (f64, f64)>,
+        kind: ProfileKind,
+        bounds: &Bounds,
+    ) {
         self.kind = kind;
         let mut walk = Walk::new(p, v, a);
         let mut list = segments.into_iter().peekable();

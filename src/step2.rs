@@ -212,12 +212,33 @@ impl Shape {
     }
 }
 
+/// The two ramps of the cruise family at cruise velocity `vc`, the cruise time they leave,
+/// and the magnitudes of their peak (or held) accelerations.
+struct Ramps {
+    r1: Ramp,
+    r2: Ramp,
+    t4: f64,
+    p1: f64,
+    p2: f64,
+}
+
+#[inline(always)]
+fn ramps(f: &Frame, vc: f64) -> Ramps {
+    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
+    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
+    Ramps {
+        t4: f.t - r1.duration() - r2.duration(),
+        p1: abs(f.a0 + r1.s * r1.t[0]),
+        p2: r2.t[0],
+        r1,
+        r2,
+    }
+}
+
 /// The cruise family at cruise velocity `vc`: `None` where the ramps alone outlast the
 /// duration.
 fn cruise(f: &Frame, vc: f64) -> Option<Shape> {
-    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
-    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
-    let t4 = f.t - r1.duration() - r2.duration();
+    let Ramps { r1, r2, t4, .. } = ramps(f, vc);
     if !(t4 >= 0.0) {
         return None;
     }
@@ -241,9 +262,7 @@ fn cruise(f: &Frame, vc: f64) -> Option<Shape> {
 /// dD/dvc = T − τ1 − τ2 + (|p1| + |p2|)/2 = t_cruise + (|p1| + |p2|)/2 > 0. The
 /// displacement grows strictly with vc wherever the family exists.
 fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
-    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
-    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
-    let t4 = f.t - r1.duration() - r2.duration();
+    let Ramps { r1, r2, t4, p1, p2 } = ramps(f, vc);
     if !(t4 >= 0.0) {
         return None;
     }
@@ -256,8 +275,6 @@ fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
         crate::profile::integrate(p, v, a, -r.s, t3).0
     };
     let d = ramp(f.v0, f.a0, &r1, r1.level(f)) + vc * t4 + ramp(vc, 0.0, &r2, r2.level(f));
-    let p1 = abs(f.a0 + r1.s * r1.t[0]);
-    let p2 = r2.t[0];
     Some((d - f.d, t4 + 0.5 * (p1 + p2)))
 }
 
@@ -269,11 +286,8 @@ fn cruise_residual(f: &Frame, vc: f64) -> Option<(f64, f64)> {
 /// 1/(2|p|) each; a held ramp's hold grows as |vc − v|/A. The first ramp lengthens with vc
 /// where it rises (s = +1) and shortens where it falls; the second the other way round.
 fn cruise_margin(f: &Frame, vc: f64) -> (f64, f64) {
-    let r1 = ramp_to(f.v0, f.a0, vc, f.amax, f.amin);
-    let r2 = ramp_from(vc, f.vf, f.af, f.amax, f.amin);
-    let p1 = abs(f.a0 + r1.s * r1.t[0]);
-    let p2 = r2.t[0];
-    (f.t - r1.duration() - r2.duration(), r2.s / p2 - r1.s / p1)
+    let Ramps { r1, r2, t4, p1, p2 } = ramps(f, vc);
+    (t4, r2.s / p2 - r1.s / p1)
 }
 
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
@@ -979,27 +993,33 @@ fn dips(
 mod tests {
     use super::*;
 
+    /// Frame and cruise velocity number `k` of a fixed pseudo-random set: both ramps rising
+    /// or falling, triangles and trapezoids.
+    fn sample_frame(k: u32) -> (Frame, f64) {
+        let h = |m: u32| (f64::from((k.wrapping_mul(m) >> 3) % 1000) / 500.0) - 1.0;
+        let f = Frame {
+            up: true,
+            v0: 1.5 * h(2_654_435_761),
+            a0: 0.9 * h(2_246_822_519),
+            d: 0.0,
+            vf: 1.5 * h(3_266_489_917),
+            af: 0.9 * h(668_265_263),
+            vmax: 2.0,
+            vmin: -2.0,
+            amax: 1.0,
+            amin: -1.0,
+            t: 20.0 + 10.0 * h(374_761_393),
+        };
+        (f, 1.9 * h(1_103_515_245))
+    }
+
     /// The closed-form slope of the cruise margin (the cruise time) matches a central
     /// difference, on every piece.
     #[test]
     fn margin_slope_is_the_derivative() {
         let mut checked = 0;
         for k in 0..4000_u32 {
-            let h = |m: u32| (f64::from((k.wrapping_mul(m) >> 3) % 1000) / 500.0) - 1.0;
-            let f = Frame {
-                up: true,
-                v0: 1.5 * h(2_654_435_761),
-                a0: 0.9 * h(2_246_822_519),
-                d: 0.0,
-                vf: 1.5 * h(3_266_489_917),
-                af: 0.9 * h(668_265_263),
-                vmax: 2.0,
-                vmin: -2.0,
-                amax: 1.0,
-                amin: -1.0,
-                t: 20.0 + 10.0 * h(374_761_393),
-            };
-            let vc = 1.9 * h(1_103_515_245);
+            let (f, vc) = sample_frame(k);
             let e = 1e-6;
             let (_, slope) = cruise_margin(&f, vc);
             let fd = (cruise_margin(&f, vc + e).0 - cruise_margin(&f, vc - e).0) / (2.0 * e);
@@ -1024,21 +1044,7 @@ mod tests {
     fn cruise_slope_is_the_derivative() {
         let mut checked = 0;
         for k in 0..4000_u32 {
-            let h = |m: u32| (f64::from((k.wrapping_mul(m) >> 3) % 1000) / 500.0) - 1.0;
-            let f = Frame {
-                up: true,
-                v0: 1.5 * h(2_654_435_761),
-                a0: 0.9 * h(2_246_822_519),
-                d: 0.0,
-                vf: 1.5 * h(3_266_489_917),
-                af: 0.9 * h(668_265_263),
-                vmax: 2.0,
-                vmin: -2.0,
-                amax: 1.0,
-                amin: -1.0,
-                t: 20.0 + 10.0 * h(374_761_393),
-            };
-            let vc = 1.9 * h(1_103_515_245);
+            let (f, vc) = sample_frame(k);
             let e = 1e-6;
             let (Some((_, slope)), Some((lo, _)), Some((hi, _))) = (
                 cruise_residual(&f, vc),
