@@ -249,18 +249,30 @@ pub(crate) fn converged(step: f64, before: f64, x: f64) -> bool {
 /// bisected; at most [`MAX_ITERATIONS`] steps. A NaN value (outside the function's domain)
 /// ends the search. Returns the iterate with the smallest |f| seen.
 pub(crate) fn monotone_root(
-    mut lo: f64,
+    lo: f64,
     f_lo: f64,
-    mut hi: f64,
+    hi: f64,
     f_hi: f64,
     f: &impl Fn(f64) -> (f64, f64),
 ) -> f64 {
-    let rising = f_lo < 0.0;
     // Start at the secant point of the bracket (the root of the chord), not the midpoint:
     // on a monotone piece it is the better first guess.
     let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
-    let mut x = if secant > lo && secant < hi {
-        secant
+    monotone_root_from(lo, f_lo, hi, secant, f)
+}
+
+/// [`monotone_root`] from the first guess `start` (the midpoint if it is not strictly
+/// inside the bracket; the value at `hi` is not needed, only the sign of `f_lo`).
+pub(crate) fn monotone_root_from(
+    mut lo: f64,
+    f_lo: f64,
+    mut hi: f64,
+    start: f64,
+    f: &impl Fn(f64) -> (f64, f64),
+) -> f64 {
+    let rising = f_lo < 0.0;
+    let mut x = if start > lo && start < hi {
+        start
     } else {
         midpoint(lo, hi)
     };

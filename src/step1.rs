@@ -526,6 +526,32 @@ fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
     abs(v - o.vf) <= vs && abs(a - o.af) <= as_ && abs(p - o.d) <= PLAUSIBLE * travel + vs
 }
 
+/// Whether the normalized candidate `t` may end near the target position, a cheaper test
+/// than [`plausible`] (no limits, no snapping): its end position within twice
+/// [`plausible`]'s slack, taken over a bound on that check's position scale (the
+/// displacement, the positions, and the duration T times twice the largest velocity, plus
+/// T² times the largest acceleration, plus T³: each segment's terms), and over what its
+/// snapping of a hold onto its level can move the position (the acceleration slack times
+/// T²). It never rejects a candidate [`plausible`] would pass.
+fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
+    let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+    let (mut w, mut aa, mut total) = (abs(v), abs(a), 0.0);
+    for (&ti, &j) in t.iter().zip(PATTERN.iter()) {
+        if ti > 0.0 {
+            (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
+            w = w.max(abs(v));
+            aa = aa.max(abs(a));
+            total += ti;
+        }
+    }
+    let (vr, ar) = (
+        (o.vmax - o.vmin).max(abs(o.v0)),
+        (o.amax - o.amin).max(abs(o.a0)),
+    );
+    let scale = abs(o.d) + o.p_abs + total * (2.0 * w + total * (aa + total));
+    abs(p - o.d) <= 2.0 * PLAUSIBLE * (scale + vr + ar * total * total)
+}
+
 /// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
 /// velocity limit alone (with [`PLAUSIBLE`] slack, so they only ever widen an interval).
 ///
@@ -669,10 +695,41 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
 /// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form: the
 /// profile [`through_peak`] gives at vp = V, with the cruise that covers the rest of the
 /// displacement ([`peak_travel`] covers the ramps).
-fn plateau(o: &Oriented) -> [f64; 7] {
-    let (mut t, p1, p2) = through_peak(o, o.vmax);
-    t[3] = (o.d - peak_travel(o, o.vmax, &t, p1, p2)) / o.vmax;
+fn plateau(top: &Sample) -> [f64; 7] {
+    let mut t = top.t;
+    t[3] = -top.r / top.vp;
     t
+}
+
+/// The crossing profile of one velocity vp ([`through_peak`]): its durations, its
+/// displacement less the target's, `r`, and the slope of `r` in vp.
+#[derive(Clone, Copy, Debug)]
+struct Sample {
+    vp: f64,
+    t: [f64; 7],
+    r: f64,
+    slope: f64,
+}
+
+impl Sample {
+    /// A placeholder, before the sample is taken.
+    const NONE: Self = Self {
+        vp: 0.0,
+        t: [0.0; 7],
+        r: 0.0,
+        slope: 0.0,
+    };
+}
+
+/// The [`Sample`] of orientation `o` at `vp`.
+fn sample(o: &Oriented, vp: f64) -> Sample {
+    let (t, p1, p2) = through_peak(o, vp);
+    Sample {
+        vp,
+        t,
+        r: peak_travel(o, vp, &t, p1, p2) - o.d,
+        slope: vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2),
+    }
 }
 
 /// The profile of orientation `o` that rises to (vp, 0) and falls from there to the target
@@ -746,7 +803,11 @@ fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
 /// the ends and those turning points D is monotone: each sign change of D − d holds one
 /// root, found by a safeguarded Newton iteration; a sample within rounding of d (a
 /// tangency) is offered as it is. The candidates meet the target velocity and acceleration by construction.
-fn crossing(o: &Oriented, best: &mut Best<'_>) {
+///
+/// `top` is the sample at vp = V, which the plateau profile is built from. Where the whole
+/// range is vp ≥ 0 (D grows) and D(V) falls short of d by more than rounding, there is no
+/// root and no tangency (the plateau covers the rest), and nothing else is sampled.
+fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let lo = (v0 + 0.5 * a0 * abs(a0)).max(vf - 0.5 * af * abs(af));
     let hi = o.vmax;
@@ -790,39 +851,49 @@ fn crossing(o: &Oriented, best: &mut Best<'_>) {
         }
         push(0.5 * a * am);
     }
-    let pts = xs.get_mut(..n).unwrap_or(&mut []);
-    sort(pts);
-    let sample = |vp: f64| {
-        let (t, p1, p2) = through_peak(o, vp);
-        let r = peak_travel(o, vp, &t, p1, p2) - o.d;
-        (r, vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2), t)
-    };
-    let residual = |vp: f64| {
-        let (r, slope, _) = sample(vp);
-        (r, slope)
-    };
     // The scale of the displacement's rounding: its terms (velocities over the duration),
     // and the magnitude of the positions it is the difference of (a state at rest a
     // rounding error off its target needs a profile whose travel is below an ulp of them).
-    let scale = |vp: f64, t: &[f64; 7]| {
-        abs(o.d) + o.p_abs + (abs(v0) + abs(vp) + abs(vf)) * t.iter().sum::<f64>()
+    let tangent = |s: &Sample| {
+        abs(s.r)
+            <= PLAUSIBLE
+                * (abs(o.d) + o.p_abs + (abs(v0) + abs(s.vp) + abs(vf)) * s.t.iter().sum::<f64>())
     };
-    let mut prev: Option<(f64, f64)> = None;
+    if lo >= 0.0 && top.r < 0.0 && !tangent(top) {
+        return;
+    }
+    let pts = xs.get_mut(..n).unwrap_or(&mut []);
+    sort(pts);
+    let residual = |vp: f64| {
+        let s = sample(o, vp);
+        (s.r, s.slope)
+    };
+    let mut prev: Option<Sample> = None;
     for &x in pts.iter() {
-        let (r, _, t) = sample(x);
-        if abs(r) <= PLAUSIBLE * scale(x, &t) {
-            let _ = best.offer(o, t);
+        #[allow(clippy::float_cmp)] // exact: the top sample is this one, already computed
+        let s = if x == top.vp { *top } else { sample(o, x) };
+        if tangent(&s) {
+            let _ = best.offer(o, s.t);
         }
-        if let Some((xp, rp)) = prev
-            && xp < x
-            && rp != 0.0
-            && r != 0.0
-            && (rp < 0.0) != (r < 0.0)
+        if let Some(p) = prev
+            && p.vp < x
+            && p.r != 0.0
+            && s.r != 0.0
+            && (p.r < 0.0) != (s.r < 0.0)
         {
-            let root = roots::monotone_root(xp, rp, x, r, &residual);
+            // From Newton's first step off the upper end (on 500 6-DOF inputs 6 % fewer
+            // evaluations than from the chord's root), the chord's root where that step
+            // leaves the bracket.
+            let newton = x - s.r / s.slope;
+            let start = if newton > p.vp && newton < x {
+                newton
+            } else {
+                p.vp - p.r * (x - p.vp) / (s.r - p.r)
+            };
+            let root = roots::monotone_root_from(p.vp, p.r, x, start, &residual);
             let _ = best.offer_checked(o, through_peak(o, root).0, false);
         }
-        prev = Some((x, r));
+        prev = Some(s);
     }
 }
 
@@ -1108,6 +1179,12 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
     let rounding = PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
+    // Most corners miss the displacement by far: they are not offered then.
+    let offer = |best: &mut Best<'_>, t: [f64; 7]| {
+        if may_reach(o, &t) {
+            let _ = best.offer(o, t);
+        }
+    };
     if af > 0.0 || (b0 >= bf && b0 - bf <= rounding) {
         // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
         // A square a rounding error below zero is a peak of zero (a state on the braking
@@ -1116,16 +1193,16 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
         let slack = 8.0 * f64::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
         if a1_sq >= -slack {
             let a1 = sqrt_pos(a1_sq);
-            let _ = best.offer(o, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+            offer(best, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
         }
         // Up to the limit, hold, down to af.
         let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
-        let _ = best.offer(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
+        offer(best, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
     }
     if a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding) {
         // Down to the minimum, hold, up to af.
         let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
-        let _ = best.offer(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+        offer(best, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
     }
 }
 
@@ -1225,21 +1302,25 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
-    for o in &orient {
+    // The crossing profile at vp = V of each orientation: the plateau's ramps, and the
+    // upper end of `crossing`'s range.
+    let mut tops = [Sample::NONE; 2];
+    for (o, top) in orient.iter().zip(tops.iter_mut()) {
+        *top = sample(o, o.vmax);
         // (No normalized pre-check: the plateau meets the limits and the end velocity and
         // acceleration by construction, and its cruise time is the displacement's.)
-        let exact = best.offer_checked(o, plateau(o), false);
+        let exact = best.offer_checked(o, plateau(top), false);
         if decide && exact && plateau_decides(o) {
             return best.winner();
         }
     }
-    for o in &orient {
+    for (o, top) in orient.iter().zip(&tops) {
         if at_target {
             loop_back(o, &mut best);
         }
         corners(o, &mut best);
         let caps = caps(o);
-        crossing(o, &mut best);
+        crossing(o, top, &mut best);
         acc0(o, &caps, &mut best);
         acc1(o, &caps, &mut best);
         none(o, &caps, &mut best);

@@ -784,7 +784,15 @@ fn from_guess(
                 (next, rn, x, r)
             };
             let g = |v: f64| residual(v).unwrap_or((f64::NAN, f64::NAN));
-            return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &g));
+            // From the Newton point of the newer iterate (the root of its tangent, mostly
+            // far closer than the chord's), the secant point if it leaves the bracket.
+            let newton = next - rn / sn;
+            let start = if newton > lo && newton < hi {
+                newton
+            } else {
+                lo - flo * (hi - lo) / (fhi - flo)
+            };
+            return accept(crate::roots::monotone_root_from(lo, flo, hi, start, &g));
         }
         if crate::roots::converged(next - x, last, x) {
             return accept(next);
