@@ -267,12 +267,15 @@ fn samples<const N: usize>(traj: &Trajectory<N>, k: usize) -> Samples {
     s
 }
 
-/// Fastest of `reps` full calculations, in nanoseconds.
+/// Fastest of `reps` full calculations, in nanoseconds: `Otg::calculate_into`, into a
+/// trajectory kept across the repetitions (as Ruckig's `calculate` fills the trajectory it
+/// is given).
 fn time_calculation<const N: usize>(otg: &Otg<N>, inp: &Input<N>, reps: u32) -> u64 {
     let mut best = u128::MAX;
+    let mut traj = Trajectory::idle();
     for _ in 0..reps {
         let start = Instant::now();
-        let r = black_box(otg).calculate(black_box(inp));
+        let r = black_box(otg).calculate_into(black_box(inp), black_box(&mut traj));
         let ns = start.elapsed().as_nanos();
         black_box(r).ok();
         best = best.min(ns);

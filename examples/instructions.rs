@@ -21,30 +21,46 @@ use otg::{Input, Otg, Trajectory};
 
 /// The measured work: one calculation, no cache.
 #[inline(never)]
-fn measured_calculation<const N: usize>(otg: &Otg<N>, input: &Input<N>) -> Option<Trajectory<N>> {
-    otg.calculate(input).ok()
+fn measured_calculation<const N: usize>(
+    otg: &Otg<N>,
+    input: &Input<N>,
+    traj: &mut Trajectory<N>,
+) -> bool {
+    otg.calculate_into(input, traj).is_ok()
 }
 
 fn run<const N: usize>(index: usize, all: bool) {
     let set = inputs::inputs::<N>(index + 1);
     let otg = Otg::<N>::new(0.001);
+    let mut traj = Trajectory::idle();
     if all {
         // Every input up to `index`: the profile of the whole set.
         let ok = set
             .iter()
-            .filter(|i| black_box(measured_calculation(black_box(&otg), black_box(i))).is_some())
+            .filter(|i| {
+                black_box(measured_calculation(
+                    black_box(&otg),
+                    black_box(i),
+                    black_box(&mut traj),
+                ))
+            })
             .count();
         println!("dofs {N}: {ok} of {} inputs solved", set.len());
         return;
     }
     let input = set[index];
-    let traj = black_box(measured_calculation(black_box(&otg), black_box(&input)));
+    let ok = black_box(measured_calculation(
+        black_box(&otg),
+        black_box(&input),
+        black_box(&mut traj),
+    ));
     println!(
         "dofs {N} input {index}: {}",
-        traj.map_or("error".to_string(), |t| format!(
-            "duration {} s",
-            t.duration()
-        ))
+        if ok {
+            format!("duration {} s", traj.duration())
+        } else {
+            "error".to_string()
+        }
     );
 }
 

@@ -26,7 +26,7 @@ use std::hint::black_box;
 use std::io::Write;
 use std::time::Instant;
 
-use otg::{Input, Otg, Status};
+use otg::{Input, Otg, Status, Trajectory};
 
 /// Control cycle [s].
 const CYCLE: f64 = 0.001;
@@ -40,9 +40,10 @@ use inputs::inputs;
 fn time_one<const N: usize>(otg: &Otg<N>, input: &Input<N>, reps: u32) -> (u64, bool) {
     let mut best = u128::MAX;
     let mut ok = true;
+    let mut traj = Trajectory::idle();
     for _ in 0..reps {
         let start = Instant::now();
-        let r = black_box(otg).calculate(black_box(input));
+        let r = black_box(otg).calculate_into(black_box(input), black_box(&mut traj));
         best = best.min(start.elapsed().as_nanos());
         ok = black_box(r).is_ok();
     }

@@ -67,7 +67,33 @@ impl<const N: usize> Otg<N> {
     /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
     /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
     pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
-        sync::calculate(input, self.cycle_time)
+        let mut traj = Trajectory::idle();
+        self.calculate_into(input, &mut traj)?;
+        Ok(traj)
+    }
+
+    /// [`Otg::calculate`] into storage the caller owns: no trajectory (some 600 bytes per
+    /// DOF) is returned by value and copied, so a firmware that keeps its own trajectory
+    /// (or a benchmark that times the calculation alone) calls this.
+    ///
+    /// # Errors
+    /// As [`Otg::calculate`]. A rejected input leaves `out` unchanged; after a solver
+    /// failure ([`Error::NoProfile`]) its contents are unspecified (partly written).
+    ///
+    /// ```
+    /// use otg::{Input, Otg, Trajectory};
+    ///
+    /// let otg = Otg::<1>::new(0.001);
+    /// let mut input = Input::<1>::new([1.0], [2.0], [10.0]);
+    /// input.target_position = [1.0];
+    /// let mut traj = Trajectory::idle();
+    /// otg.calculate_into(&input, &mut traj)?;
+    /// assert_eq!(traj.duration(), otg.calculate(&input)?.duration());
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    pub fn calculate_into(&self, input: &Input<N>, out: &mut Trajectory<N>) -> Result<(), Error> {
+        let checked = sync::check(input)?;
+        sync::solve(input, &checked, self.cycle_time, out)
     }
 
     /// Advances one control cycle: returns the state `cycle_time` after the input's current

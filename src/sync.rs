@@ -259,17 +259,6 @@ pub(crate) fn check<const N: usize>(input: &Input<N>) -> Result<Checked<N>, Erro
     Ok(c)
 }
 
-/// Validates the input and calculates the trajectory of all DOFs.
-pub(crate) fn calculate<const N: usize>(
-    input: &Input<N>,
-    cycle_time: f64,
-) -> Result<Trajectory<N>, Error> {
-    let checked = check(input)?;
-    let mut traj = Trajectory::idle();
-    solve(input, &checked, cycle_time, &mut traj)?;
-    Ok(traj)
-}
-
 /// Calculates the trajectory of the validated input `c` (of `input`) into `traj`, in place
 /// (a trajectory is some 600 bytes per DOF). On an error `traj` is unspecified.
 pub(crate) fn solve<const N: usize>(

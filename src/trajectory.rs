@@ -25,9 +25,17 @@ pub struct Trajectory<const N: usize> {
     pub(crate) phase_synchronized: bool,
 }
 
+impl<const N: usize> Default for Trajectory<N> {
+    fn default() -> Self {
+        Self::idle()
+    }
+}
+
 impl<const N: usize> Trajectory<N> {
-    /// Every DOF idle at the origin (the storage a calculation fills in place).
-    pub(crate) const fn idle() -> Self {
+    /// Every DOF idle at the origin, for zero time: the storage that
+    /// [`Otg::calculate_into`](crate::Otg::calculate_into) fills in place.
+    #[must_use]
+    pub const fn idle() -> Self {
         Self {
             profiles: [Profile::idle(0.0, 0.0, 0.0); N],
             duration: 0.0,

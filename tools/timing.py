@@ -5,8 +5,9 @@ The inputs are the fixed seeded set of ``examples/worst_case.rs`` (1, 3, 6 and 7
 inside and beyond the limits), written by its ``--dump``. In one run this script
 
 1. times every input with ours: the CLI (``examples/cli.rs --timing R``), whose
-   ``calc_ns`` is the fastest of R full calculations (``Otg::calculate``, no cache) inside
-   the process;
+   ``calc_ns`` is the fastest of R full calculations (``Otg::calculate_into``, no cache,
+   into a trajectory the CLI keeps, as Ruckig fills the one it is given) inside the
+   process;
 2. times every input with Ruckig 0.19.4 from PyPI: ``OutputParameter.calculation_duration``
    of the first ``update`` of a fresh ``Ruckig(N, 0.001)``, measured inside its C++ code,
    fastest of R;
