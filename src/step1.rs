@@ -198,25 +198,30 @@ struct Best<'a> {
 /// for the same profile found twice with durations apart by more than rounding.
 pub(crate) const MAX_EXTREMALS: usize = 8;
 
-/// The valid profiles step 1 found for one DOF, by increasing duration, one per distinct
-/// duration: the ends of the intervals of feasible durations. Each is kept as its
-/// orientation and normalized segment durations (64 bytes, not a 600-byte profile), from
-/// which [`Extremals::profile`] builds it again exactly.
-#[derive(Clone, Copy, Debug)]
+/// The valid profiles step 1 found for one DOF, one per distinct duration: the ends of the
+/// intervals of feasible durations. Each is kept as its orientation and normalized segment
+/// durations (64 bytes, not a 600-byte profile), from which [`Extremals::profile`] builds
+/// it again exactly. The shapes stay where they were found (storage that is never
+/// initialized or moved as a whole: a plan of every DOF holds one); the durations are
+/// kept sorted, with the index of each one's shape.
+#[derive(Clone, Debug)]
 pub(crate) struct Extremals {
-    /// (duration, orientation, normalized segments), by increasing duration.
-    list: [(f64, bool, [f64; 7]); MAX_EXTREMALS],
-    len: usize,
-    /// The durations alone, in the same order.
+    /// (orientation, normalized segments), in the order found.
+    shapes: heapless::Vec<(bool, [f64; 7]), MAX_EXTREMALS>,
+    /// The durations, increasing (the first `len`).
     durations: [f64; MAX_EXTREMALS],
+    /// For each duration, the index of its shape in `shapes`.
+    order: [u8; MAX_EXTREMALS],
+    len: usize,
 }
 
 impl Extremals {
     pub(crate) const fn new() -> Self {
         Self {
-            list: [(0.0, true, [0.0; 7]); MAX_EXTREMALS],
-            len: 0,
+            shapes: heapless::Vec::new(),
             durations: [0.0; MAX_EXTREMALS],
+            order: [0; MAX_EXTREMALS],
+            len: 0,
         }
     }
 
@@ -239,20 +244,36 @@ impl Extremals {
             .iter()
             .position(|&d| d > t)
             .unwrap_or(self.len);
-        // Past the end when full and longest: dropped. (An empty tail would make
-        // `rotate_right` panic.)
-        let Some(tail) = self.list.get_mut(at..).filter(|tail| !tail.is_empty()) else {
+        // The shape's slot: a new one, or (when full) that of the longest, which falls
+        // off; when full and longest itself, it is dropped.
+        let slot = if self.shapes.push((up, shape)).is_ok() {
+            self.shapes.len() - 1
+        } else if at < self.len {
+            let last = self.order.get(self.len - 1).map_or(0, |&k| usize::from(k));
+            if let Some(s) = self.shapes.get_mut(last) {
+                *s = (up, shape);
+            }
+            self.len -= 1;
+            last
+        } else {
             return;
         };
-        // Shift the longer ones up by one (the last falls off when full).
-        tail.rotate_right(1);
-        if let Some(slot) = tail.first_mut() {
-            *slot = (t, up, shape);
+        // Shift the longer durations up by one.
+        let end = (self.len + 1).min(MAX_EXTREMALS);
+        // (Never empty, at ≤ len < end; the filter spares `rotate_right` its panic path.)
+        if let (Some(d), Some(o)) = (
+            self.durations.get_mut(at..end).filter(|d| !d.is_empty()),
+            self.order.get_mut(at..end).filter(|o| !o.is_empty()),
+        ) {
+            d.rotate_right(1);
+            o.rotate_right(1);
+            if let (Some(d0), Some(o0)) = (d.first_mut(), o.first_mut()) {
+                *d0 = t;
+                // At most MAX_EXTREMALS (8) shapes: the index fits.
+                *o0 = u8::try_from(slot).unwrap_or(u8::MAX);
+            }
         }
-        self.len = (self.len + 1).min(MAX_EXTREMALS);
-        for (d, e) in self.durations.iter_mut().zip(self.list.iter()) {
-            *d = e.0;
-        }
+        self.len = end;
     }
 
     /// Writes to `out` the extremal profile of problem `pr` (the one these were found for)
@@ -266,7 +287,11 @@ impl Extremals {
         else {
             return false;
         };
-        let Some(&(_, up, t)) = self.list.get(k) else {
+        let Some(&(up, t)) = self
+            .order
+            .get(k)
+            .and_then(|&i| self.shapes.get(usize::from(i)))
+        else {
             return false;
         };
         *out = if d > 0.0 {

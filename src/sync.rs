@@ -280,7 +280,7 @@ pub(crate) fn solve<const N: usize>(
             *prof = Profile::idle(p, v, a);
         }
     }
-    let mut plans: [Option<Plan>; N] = [const { None }; N];
+    let mut plans: [Option<Plan>; N] = core::array::from_fn(|_| None);
     let mut lower = c.min_duration;
     let mut limiting = None;
     traj.min_durations = [0.0; N];
