@@ -81,7 +81,9 @@ pub(crate) fn midpoint(lo: f64, hi: f64) -> f64 {
 /// The root of a polynomial that is monotone on `[lo, hi]` with `f(lo)` and `f(hi)` of
 /// opposite signs ([`monotone_root`] on its value and derivative).
 fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, f_lo: f64, f_hi: f64) -> f64 {
-    monotone_root(lo, f_lo, hi, f_hi, &|x| eval_with_derivative(c, n, x))
+    monotone_root(lo, f_lo, hi, f_hi, tolerance::FINAL_NEWTON_STEP, &|x| {
+        eval_with_derivative(c, n, x)
+    })
 }
 
 /// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`: every
@@ -234,40 +236,46 @@ fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
 }
 
 /// Whether a Newton `step` from `x`, after a Newton step of length `before` (0 if the
-/// last step was none), ends the iteration: it is below
-/// [`tolerance::FINAL_NEWTON_STEP`] of the iterate and under a thousandth of the step
+/// last step was none), ends the iteration: it is below `within` of the iterate
+/// ([`tolerance::FINAL_NEWTON_STEP`] where the root sets a duration,
+/// [`tolerance::FIXED_NEWTON_STEP`] in step 2) and under a thousandth of the step
 /// before (quadratic convergence shows as the square; a crawl along a square-root corner,
 /// where the slope grows without bound and the steps shrink slowly, does not qualify).
-pub(crate) fn converged(step: f64, before: f64, x: f64) -> bool {
-    abs(step) <= tolerance::FINAL_NEWTON_STEP * abs(x) && abs(step) <= 1e-3 * before
+pub(crate) fn converged(within: f64, step: f64, before: f64, x: f64) -> bool {
+    abs(step) <= within * abs(x) && abs(step) <= 1e-3 * before
 }
 
 /// The root of a function `f` (value and slope) that is monotone on `[lo, hi]` with `f_lo`
 /// and `f_hi` of opposite signs. Newton steps are taken while they stay in the bracket and
 /// at least halve the step before (a root of high multiplicity, or a start far away, makes
 /// Newton crawl; a slope that is not finite gives no step); otherwise the bracket is
-/// bisected; at most [`MAX_ITERATIONS`] steps. A NaN value (outside the function's domain)
+/// bisected; at most [`MAX_ITERATIONS`] steps; a step below `within` of the iterate ends
+/// the search (see [`converged`]). A NaN value (outside the function's domain)
 /// ends the search. Returns the iterate with the smallest |f| seen.
 pub(crate) fn monotone_root(
     lo: f64,
     f_lo: f64,
     hi: f64,
     f_hi: f64,
+    within: f64,
     f: &impl Fn(f64) -> (f64, f64),
 ) -> f64 {
     // Start at the secant point of the bracket (the root of the chord), not the midpoint:
     // on a monotone piece it is the better first guess.
     let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
-    monotone_root_from(lo, f_lo, hi, secant, f)
+    monotone_root_from(lo, f_lo, hi, secant, within, f)
 }
 
 /// [`monotone_root`] from the first guess `start` (the midpoint if it is not strictly
-/// inside the bracket; the value at `hi` is not needed, only the sign of `f_lo`).
+/// inside the bracket; the value at `hi` is not needed, only the sign of `f_lo`), with the
+/// relative last step `within` (see [`converged`]) in place of
+/// [`tolerance::FINAL_NEWTON_STEP`].
 pub(crate) fn monotone_root_from(
     mut lo: f64,
     f_lo: f64,
     mut hi: f64,
     start: f64,
+    within: f64,
     f: &impl Fn(f64) -> (f64, f64),
 ) -> f64 {
     let rising = f_lo < 0.0;
@@ -309,7 +317,7 @@ pub(crate) fn monotone_root_from(
         // corner where a steep slope makes every step look small), leaves an error of the
         // order of its square, below rounding; it is taken without evaluating the
         // function once more to see it vanish.
-        if converged(newton - x, last_newton, x) && newton > lo && newton < hi {
+        if converged(within, newton - x, last_newton, x) && newton > lo && newton < hi {
             return newton;
         }
         // Ends included: Newton may land exactly on a root that an earlier iterate bounded.

@@ -915,7 +915,14 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             } else {
                 p.vp - p.r * (x - p.vp) / (s.r - p.r)
             };
-            let root = roots::monotone_root_from(p.vp, p.r, x, start, &residual);
+            let root = roots::monotone_root_from(
+                p.vp,
+                p.r,
+                x,
+                start,
+                tolerance::FINAL_NEWTON_STEP,
+                &residual,
+            );
             let _ = best.offer_checked(o, through_peak(o, root).0, false);
         }
         prev = Some(s);

@@ -612,7 +612,14 @@ fn bracket(
     // (Outside the family's domain the residual is NaN, which ends the search.)
     if newton {
         let f = |x: f64| sloped(x).unwrap_or((f64::NAN, f64::NAN));
-        return accept(crate::roots::monotone_root(lo, flo, hi, fhi, &f));
+        return accept(crate::roots::monotone_root(
+            lo,
+            flo,
+            hi,
+            fhi,
+            tolerance::FIXED_NEWTON_STEP,
+            &f,
+        ));
     }
     illinois(lo, flo, hi, fhi, &|x| sloped(x).map(|(r, _)| r), accept)
 }
@@ -792,9 +799,16 @@ fn from_guess(
             } else {
                 lo - flo * (hi - lo) / (fhi - flo)
             };
-            return accept(crate::roots::monotone_root_from(lo, flo, hi, start, &g));
+            return accept(crate::roots::monotone_root_from(
+                lo,
+                flo,
+                hi,
+                start,
+                tolerance::FIXED_NEWTON_STEP,
+                &g,
+            ));
         }
-        if crate::roots::converged(next - x, last, x) {
+        if crate::roots::converged(tolerance::FIXED_NEWTON_STEP, next - x, last, x) {
             return accept(next);
         }
         last = abs(next - x);

@@ -165,3 +165,11 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// moves with its velocity at the crossing) well within the 1e-9 at which durations are
 /// compared with Ruckig's (1e-7 saved another 1 % of the instructions and would not).
 pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
+
+/// [`FINAL_NEWTON_STEP`] for step 2's Newton solves of the cruise family (`step2`): there
+/// the duration is given, so the root's error moves only the end position, which the end
+/// check of the built profile then measures (one that misses is not taken, and the scans
+/// go on). On a smooth piece the error after such a step is of the order of its square,
+/// 1e-12 of the iterate, within the 1e-9 end tolerance. Measured on 500 6-DOF inputs: one
+/// residual evaluation fewer in most solves, 1.5 % fewer instructions.
+pub(crate) const FIXED_NEWTON_STEP: f64 = 1e-6;
