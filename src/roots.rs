@@ -210,25 +210,22 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
 /// spares them the critical points.
 fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
     let (m, w) = (0.5 * (lo + hi), 0.5 * (hi - lo));
-    // Taylor shift by repeated synthetic division (Horner): q = c(x + m).
-    let mut q = *c;
-    for k in 0..n {
-        let mut j = n;
-        while j > k {
-            let add = q.get(j).copied().unwrap_or(0.0) * m;
-            if let Some(x) = q.get_mut(j - 1) {
-                *x += add;
-            }
-            j -= 1;
-        }
-    }
-    let q0 = abs(q.first().copied().unwrap_or(0.0));
-    let mut bound = 0.0;
-    let mut wk = 1.0;
-    for k in 1..=n {
-        wk *= w;
-        bound += abs(q.get(k).copied().unwrap_or(0.0)) * wk;
-    }
+    // Taylor shift by repeated synthetic division (Horner): q = c(x + m), written out for
+    // degree four (the coefficients above the degree are zero, and stay so).
+    let [mut q0, mut q1, mut q2, mut q3, q4] = *c;
+    q3 += q4 * m;
+    q2 += q3 * m;
+    q1 += q2 * m;
+    q0 += q1 * m;
+    q3 += q4 * m;
+    q2 += q3 * m;
+    q1 += q2 * m;
+    q3 += q4 * m;
+    q2 += q3 * m;
+    q3 += q4 * m;
+    let _ = n;
+    let q0 = abs(q0);
+    let bound = (((abs(q4) * w + abs(q3)) * w + abs(q2)) * w + abs(q1)) * w;
     // The magnitude of the terms grows with |x|: its largest value on the interval bounds
     // the double-root threshold anywhere in it.
     let (_, magnitude) = eval(c, n, abs(lo).max(abs(hi)));

@@ -557,8 +557,16 @@ fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
 /// displacement, the positions, and the duration T times twice the largest velocity, plus
 /// T² times the largest acceleration, plus T³: each segment's terms), and over what its
 /// snapping of a hold onto its level can move the position (the acceleration slack times
-/// T²). It never rejects a candidate [`plausible`] would pass.
+/// T²). It never rejects a candidate that [`plausible`] would pass (nor one with a segment
+/// that `Best::offer` would keep).
 fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
+    // A segment clearly negative: `Best::offer` rejects it as well.
+    let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
+    if t.iter()
+        .any(|&ti| !(ti >= -tolerance::NEGATIVE_DURATION * scale))
+    {
+        return false;
+    }
     let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
     let (mut w, mut aa, mut total) = (abs(v), abs(a), 0.0);
     for (&ti, &j) in t.iter().zip(PATTERN.iter()) {
