@@ -567,14 +567,38 @@ fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
     {
         return false;
     }
+    let (miss, scale) = end_miss(o, t, true);
+    miss <= 2.0 * PLAUSIBLE * scale
+}
+
+/// Whether the root pair of a quartic family with normalized durations `t` is worth the
+/// polish: no segment clearly negative, a duration that may still win, and an end near
+/// the target position. The polish moves the pair by at most [`POLISH_REACH`] of the
+/// duration, and a true root misses the target only by its conditioning; a spurious one
+/// (the other sign of a squared variable, which the eliminated polynomial cannot tell
+/// apart) misses it by far.
+fn worth_polishing(o: &Oriented, t: &[f64; 7], best: &Best<'_>) -> bool {
+    let duration = t.iter().map(|x| abs(*x)).sum::<f64>();
+    if t.iter().any(|&ti| ti < -POLISH_REACH * duration) || !best.may_win(duration) {
+        return false;
+    }
+    let (miss, scale) = end_miss(o, t, false);
+    miss <= POLISH_REACH * scale
+}
+
+/// How far the normalized candidate `t` ends from the target position, and the scale of
+/// [`may_reach`] to measure it against. Its segments of negative duration are integrated
+/// as they are (the algebra of a family holds for them too) unless `clamp`, where they
+/// count as zero (as `Best::offer` clamps them).
+fn end_miss(o: &Oriented, t: &[f64; 7], clamp: bool) -> (f64, f64) {
     let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
     let (mut w, mut aa, mut total) = (abs(v), abs(a), 0.0);
     for (&ti, &j) in t.iter().zip(PATTERN.iter()) {
-        if ti > 0.0 {
+        if ti > 0.0 || (!clamp && ti < 0.0) {
             (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
             w = w.max(abs(v));
             aa = aa.max(abs(a));
-            total += ti;
+            total += abs(ti);
         }
     }
     let (vr, ar) = (
@@ -582,7 +606,7 @@ fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
         (o.amax - o.amin).max(abs(o.a0)),
     );
     let scale = abs(o.d) + o.p_abs + total * (2.0 * w + total * (aa + total));
-    abs(p - o.d) <= 2.0 * PLAUSIBLE * (scale + vr + ar * total * total)
+    (abs(p - o.d), scale + vr + ar * total * total)
 }
 
 /// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
@@ -640,9 +664,9 @@ impl Affine {
 pub(crate) const POLISH_ITERATIONS: usize = 6;
 
 /// How far (relative to the candidate's total duration) the polish can move a segment
-/// duration of a `none` root pair: the pair comes from the quartic root, accurate to far
-/// better than this except at a tangency, where both signs of the trough meet (and both
-/// stay in).
+/// duration of a root pair of the quartic families (`acc0`, `acc1`, `none`): the pair
+/// comes from the quartic root, accurate to far better than this except at a tangency,
+/// where (in `none`) both signs of the trough meet, and both stay in.
 const POLISH_REACH: f64 = 1e-3;
 
 /// Step halvings tried per polish iteration before giving up (a step of 1/16 that still
@@ -987,7 +1011,7 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     ];
     for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
-        if !best.may_win(fam.at(h1, a2).iter().sum()) {
+        if !worth_polishing(o, &fam.at(h1, a2), best) {
             continue;
         }
         let (x, y) = polish(o, &fam, h1, a2);
@@ -1041,7 +1065,7 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     ];
     for a1 in roots_in(c, lo, hi) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
-        if !best.may_win(fam.at(a1, h2).iter().sum()) {
+        if !worth_polishing(o, &fam.at(a1, h2), best) {
             continue;
         }
         let (x, y) = polish(o, &fam, a1, h2);
@@ -1144,14 +1168,14 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
             // the root, far less than POLISH_REACH of the profile); so does a peak or a
             // trough clearly beyond the acceleration limits (this family holds neither),
             // and a pair that clearly crosses zero between them is `crossing`'s.
+            // (Both signs of the trough meet the velocity equation, which holds a2²; only
+            // the true one the displacement.)
             let t = fam.at(a1, a2);
-            let scale = t.iter().map(|x| abs(*x)).sum::<f64>();
-            let reach = POLISH_REACH * scale;
-            if t.iter().any(|&ti| ti < -reach)
-                || a1 > o.amax + reach
+            let reach = POLISH_REACH * t.iter().map(|x| abs(*x)).sum::<f64>();
+            if a1 > o.amax + reach
                 || a2 < o.amin - reach
                 || (a1 > reach && a2 < -reach)
-                || !best.may_win(scale)
+                || !worth_polishing(o, &t, best)
             {
                 continue;
             }
