@@ -1326,20 +1326,25 @@ impl Minimum {
 /// The time-optimal profile of one DOF whose state is inside the limits; `None` if no
 /// candidate passed the checks (a numerical failure).
 #[must_use]
-pub(crate) fn min_time(pr: &DofProblem) -> Option<Minimum> {
-    solve(pr, true, None)
+pub(crate) fn min_time(pr: &DofProblem, units: &Units) -> Option<Minimum> {
+    solve(pr, units, true, None)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
-pub(crate) fn min_time_all(pr: &DofProblem, all: &mut Extremals) -> Option<Minimum> {
-    solve(pr, false, Some(all))
+pub(crate) fn min_time_all(pr: &DofProblem, units: &Units, all: &mut Extremals) -> Option<Minimum> {
+    solve(pr, units, false, Some(all))
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
 /// search (the tests compare both).
-fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Option<Minimum> {
+fn solve(
+    pr: &DofProblem,
+    units: &Units,
+    decide: bool,
+    mut all: Option<&mut Extremals>,
+) -> Option<Minimum> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
     let at_target = pr.p0 == pr.pf && pr.v0 == pr.vf && pr.a0 == pr.af;
@@ -1353,7 +1358,7 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
             Some(a) => a.insert(0.0, true, [0.0; 7]),
         }
     }
-    let units = pr.units();
+    let units = *units;
     let mut best = Best {
         problem: pr,
         units,
@@ -1383,11 +1388,14 @@ fn solve(pr: &DofProblem, decide: bool, mut all: Option<&mut Extremals>) -> Opti
             loop_back(o, &mut best);
         }
         corners(o, &mut best);
-        let caps = caps(o);
         crossing(o, top, &mut best);
-        acc0(o, &caps, &mut best);
-        acc1(o, &caps, &mut best);
-        none(o, &caps, &mut best);
+        // The profiles without a crossing exist only from a0 < 0 or towards af > 0.
+        if o.a0 < 0.0 || o.af > 0.0 {
+            let caps = caps(o);
+            acc0(o, &caps, &mut best);
+            acc1(o, &caps, &mut best);
+            none(o, &caps, &mut best);
+        }
     }
     if at_target {
         return Some(Minimum::IDLE);
@@ -1451,7 +1459,7 @@ mod tests {
             if !crate::validate::state_inside(&pr) || bf.abs() > vmax {
                 continue;
             }
-            let Some(m) = min_time(&pr) else {
+            let Some(m) = min_time(&pr, &pr.units()) else {
                 panic!("no profile for {pr:?}");
             };
             if !(m.duration() > 0.0) {
@@ -1524,7 +1532,10 @@ mod tests {
             if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
                 continue;
             }
-            let (Some(fast), Some(full)) = (solve(&pr, true, None), solve(&pr, false, None)) else {
+            let u = pr.units();
+            let (Some(fast), Some(full)) =
+                (solve(&pr, &u, true, None), solve(&pr, &u, false, None))
+            else {
                 panic!("no profile for {pr:?}");
             };
             let kind = |m: &Minimum| kind_of(m.up, &m.t);

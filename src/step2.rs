@@ -853,11 +853,16 @@ const MAX_POINTS: usize = 64;
 /// exactly `duration` \[s\]; `false` if neither family finds one (`out` is then
 /// unspecified).
 #[must_use]
-pub(crate) fn fixed_duration(pr: &DofProblem, duration: f64, out: &mut Profile) -> bool {
+pub(crate) fn fixed_duration(
+    pr: &DofProblem,
+    units: &Units,
+    duration: f64,
+    out: &mut Profile,
+) -> bool {
     if !(duration > 0.0) {
         return false;
     }
-    let u = pr.units();
+    let u = *units;
     // Builds the candidate in `out` and checks it.
     let mut build = |f: &Frame, shape: Option<Shape>| -> bool {
         let Some(sh) = shape else {

@@ -24,7 +24,7 @@ use crate::error::Error;
 use crate::input::{DurationDiscretization, Input, Synchronization};
 use crate::math::abs;
 use crate::profile::Profile;
-use crate::step1::{self, DofProblem, Extremals, Minimum};
+use crate::step1::{self, DofProblem, Extremals, Minimum, Units};
 use crate::step2;
 use crate::tolerance;
 use crate::trajectory::Trajectory;
@@ -35,6 +35,8 @@ use crate::validate;
 struct Plan {
     problem: DofProblem,
     inner: DofProblem,
+    /// The normalization of `inner` (`DofProblem::units`), for step 1 and step 2.
+    units: Units,
     brake: Option<Brake>,
     t_brake: f64,
     /// Step 1's minimum from the state after the brake, as a shape (built only where a
@@ -74,6 +76,7 @@ impl Plan {
         let plan = slot.insert(Self {
             problem: *pr,
             inner,
+            units: inner.units(),
             brake,
             t_brake,
             min: Minimum::IDLE,
@@ -87,9 +90,9 @@ impl Plan {
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
         let min = if all && moving_target {
-            step1::min_time_all(&plan.inner, &mut plan.extremals)
+            step1::min_time_all(&plan.inner, &plan.units, &mut plan.extremals)
         } else {
-            step1::min_time(&plan.inner)
+            step1::min_time(&plan.inner, &plan.units)
         };
         let Some(min) = min else {
             return false;
@@ -148,7 +151,7 @@ impl Plan {
             return Ok(());
         }
         if after_brake(pr, brake, out, |m| {
-            step2::fixed_duration(&self.inner, t - self.t_brake, m)
+            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, m)
         }) {
             return Ok(());
         }
