@@ -35,7 +35,11 @@
 //! roots in the (narrow) interval the variable must lie in are the candidates. Each
 //! candidate is integrated in real units, exactly as its profile would be built, and kept
 //! if it ends on the target and stays inside the limits (`profile::check_segments`, which
-//! stores no profile); the shortest one wins, and is returned as its shape ([`Minimum`]),
+//! stores no profile). The candidates that meet all of it by construction (the plateau
+//! with a cruise of at least zero, a converged crossing root: `Trust::Exact`) skip that
+//! integration in a calculation (`Best::defer`): their profile is checked where it is
+//! built, and should that check fail, the calculation runs again with every candidate
+//! checked (`sync::solve`). The shortest one wins, and is returned as its shape ([`Minimum`]),
 //! built only where it is wanted (a synchronized DOF mostly takes a step-2 profile).
 //!
 //! # Selection
@@ -168,6 +172,8 @@ struct Candidate {
     up: bool,
     t: [f64; 7],
     duration: f64,
+    /// Whether it was checked in real units (see `Best::defer`).
+    checked: bool,
 }
 
 /// Keeps the shortest valid candidate, in two tiers: candidates that end on the target to
@@ -178,7 +184,8 @@ struct Candidate {
 /// true optimum.
 ///
 /// Candidates are checked in real units by the integration and the check of a built
-/// profile, without storing one (`profile::check_segments`); only the winner is built.
+/// profile, without storing one (`profile::check_segments`), unless deferred (`defer`);
+/// only the winner is built.
 struct Best<'a> {
     problem: &'a DofProblem,
     units: Units,
@@ -191,6 +198,13 @@ struct Best<'a> {
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
     all: Option<&'a mut Extremals>,
+    /// Whether the candidates that are valid by construction (the plateau and the
+    /// crossing profiles: inside the limits, on the target velocity and acceleration, and
+    /// on the displacement to rounding) skip the check in real units. Their profile is
+    /// checked where it is built ([`Minimum::profile`], [`Extremals::profile`]), and a
+    /// caller whose built profile fails that check solves again with every candidate
+    /// checked.
+    defer: bool,
 }
 
 /// Most distinct extremal durations kept per DOF. The families give at most five distinct
@@ -299,6 +313,14 @@ impl Extremals {
         } else {
             Profile::idle(pr.pf, pr.vf, pr.af)
         };
+        // (Its check may have been deferred: see `Best::defer`.)
+        if d > 0.0
+            && !out
+                .end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
+                .is_some_and(|e| e <= 1.0)
+        {
+            return false;
+        }
         out.snap_end(pr.pf, pr.vf, pr.af);
         true
     }
@@ -417,10 +439,21 @@ impl Best<'_> {
         chosen
             .or(self.rescue.as_ref().map(|(_, c)| c))
             .map(|c| Minimum {
-                duration: c.duration,
+                // A deferred candidate's duration, exactly as its build will have it.
+                duration: if c.checked {
+                    c.duration
+                } else {
+                    let pr = self.problem;
+                    crate::profile::duration_of(
+                        pr.a0,
+                        &segments(pr, &self.units, c.up, &c.t),
+                        &pr.bounds,
+                    )
+                },
                 up: c.up,
                 t: c.t,
                 ts: self.units.t,
+                checked: c.checked,
             })
     }
 }
@@ -430,14 +463,13 @@ impl Best<'_> {
     /// keeps it if valid and shorter than the best so far; `true` if it is the new exact
     /// best.
     fn offer(&mut self, o: &Oriented, t: [f64; 7]) -> bool {
-        self.offer_checked(o, t, true)
+        self.offer_checked(o, t, Trust::Nothing)
     }
 
-    /// [`Best::offer`], with the normalized pre-check only where `precheck` (a candidate
-    /// of [`crossing`] stays inside the limits and meets the target velocity and
-    /// acceleration by construction, so the check would only cost time).
-    fn offer_checked(&mut self, o: &Oriented, mut t: [f64; 7], precheck: bool) -> bool {
+    /// [`Best::offer`], trusting what `trust` says the candidate meets by construction.
+    fn offer_checked(&mut self, o: &Oriented, mut t: [f64; 7], trust: Trust) -> bool {
         let up = o.up;
+        let mut clamped = false;
         // Negative durations: a segment of exact length zero comes out a little negative by
         // rounding (relative to the whole profile: a cruise of a 1e11-unit motion is the
         // difference of 1e11-sized terms), and from a state within rounding of a limit the
@@ -449,6 +481,7 @@ impl Best<'_> {
             if !(*ti >= -tolerance::NEGATIVE_DURATION * scale) {
                 return false; // negative or NaN
             }
+            clamped |= *ti < 0.0;
             *ti = ti.max(0.0);
         }
         let pr = self.problem;
@@ -467,10 +500,19 @@ impl Best<'_> {
         // A cheap look in normalized units first: most candidates that fail, fail grossly
         // (a root outside its family's realm overshoots a limit, or misses the target by
         // far), and are rejected before the exact check.
-        if precheck && !plausible(o, &t) {
+        if trust == Trust::Nothing && !plausible(o, &t) {
             return false;
         }
-        let Some((err, duration)) = check(pr, &self.units, up, &t) else {
+        // On the target by construction, and not changed by the clamping: its check is
+        // deferred (see `Best::defer`); its duration here is the sum of its segments in
+        // seconds (the build's snapping of ramps onto plateaus may move it by rounding;
+        // the winner's is made exact, see `Best::winner`).
+        let deferred = self.defer && trust == Trust::Exact && !clamped;
+        let Some((err, duration)) = (if deferred {
+            Some((0.0, t.iter().fold(0.0, |sum, &ti| sum + ti * ts)))
+        } else {
+            check(pr, &self.units, up, &t)
+        }) else {
             return false;
         };
         // A profile of zero duration would have to start and end on the same state; only
@@ -479,7 +521,12 @@ impl Best<'_> {
         if !(duration > 0.0) {
             return false;
         }
-        let cand = Candidate { up, t, duration };
+        let cand = Candidate {
+            up,
+            t,
+            duration,
+            checked: !deferred,
+        };
         let shorter = |b: &Option<Candidate>| b.as_ref().is_none_or(|b| duration < b.duration);
         if err <= 1.0
             && let Some(all) = self.all.as_deref_mut()
@@ -502,6 +549,21 @@ impl Best<'_> {
         }
         false
     }
+}
+
+/// What a candidate meets by construction, so that [`Best::offer_checked`] need not check
+/// it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Trust {
+    /// Nothing: the normalized pre-check ([`plausible`]) first, then the check in real
+    /// units.
+    Nothing,
+    /// The limits and the target velocity and acceleration (a [`crossing`] profile): the
+    /// check in real units only.
+    Valid,
+    /// All of that and the target position to rounding (the plateau, a converged
+    /// [`crossing`] root): its check may be deferred to its build (`Best::defer`).
+    Exact,
 }
 
 /// Slack of the normalized pre-check of a candidate ([`plausible`]), relative to the scale
@@ -911,11 +973,9 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     // The scale of the displacement's rounding: its terms (velocities over the duration),
     // and the magnitude of the positions it is the difference of (a state at rest a
     // rounding error off its target needs a profile whose travel is below an ulp of them).
-    let tangent = |s: &Sample| {
-        abs(s.r)
-            <= PLAUSIBLE
-                * (abs(o.d) + o.p_abs + (abs(v0) + abs(s.vp) + abs(vf)) * s.t.iter().sum::<f64>())
-    };
+    let scale =
+        |s: &Sample| abs(o.d) + o.p_abs + (abs(v0) + abs(s.vp) + abs(vf)) * s.t.iter().sum::<f64>();
+    let tangent = |s: &Sample| abs(s.r) <= PLAUSIBLE * scale(s);
     if lo >= 0.0 && top.r < 0.0 && !tangent(top) {
         return;
     }
@@ -955,7 +1015,14 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
                 tolerance::FINAL_NEWTON_STEP,
                 &residual,
             );
-            let _ = best.offer_checked(o, through_peak(o, root).0, false);
+            // Exact where the displacement is met to well within the end tolerance.
+            let s = sample(o, root);
+            let trust = if abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
+                Trust::Exact
+            } else {
+                Trust::Valid
+            };
+            let _ = best.offer_checked(o, s.t, trust);
         }
         prev = Some(s);
     }
@@ -1295,6 +1362,8 @@ pub(crate) struct Minimum {
     t: [f64; 7],
     /// The time unit of the normalization \[s\].
     ts: f64,
+    /// Whether the candidate was checked in real units (else its build is checked).
+    checked: bool,
 }
 
 impl Minimum {
@@ -1304,6 +1373,7 @@ impl Minimum {
         up: true,
         t: [0.0; 7],
         ts: 0.0,
+        checked: true,
     };
 
     /// Duration \[s\].
@@ -1312,29 +1382,44 @@ impl Minimum {
     }
 
     /// Writes the profile to `out`, for problem `pr` (the one it was found for), ending
-    /// exactly on the target.
-    pub(crate) fn profile(&self, pr: &DofProblem, out: &mut Profile) {
+    /// exactly on the target; `false` if it was not checked before and its build fails the
+    /// check (`out` is then unspecified: solve again with every candidate checked).
+    #[must_use]
+    pub(crate) fn profile(&self, pr: &DofProblem, out: &mut Profile) -> bool {
         if self.duration > 0.0 {
             build_into(out, pr, self.ts, self.up, &self.t);
+            if !self.checked
+                && !out
+                    .end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
+                    .is_some_and(|e| e <= 1.0)
+            {
+                return false;
+            }
         } else {
             *out = Profile::idle(pr.pf, pr.vf, pr.af);
         }
         out.snap_end(pr.pf, pr.vf, pr.af);
+        true
     }
 }
 
 /// The time-optimal profile of one DOF whose state is inside the limits; `None` if no
 /// candidate passed the checks (a numerical failure).
 #[must_use]
-pub(crate) fn min_time(pr: &DofProblem, units: &Units) -> Option<Minimum> {
-    solve(pr, units, true, None)
+pub(crate) fn min_time(pr: &DofProblem, units: &Units, verify: bool) -> Option<Minimum> {
+    solve(pr, units, true, None, !verify)
 }
 
 /// The time-optimal profile, and in `all` every extremal profile (all families solved):
 /// what time synchronization needs to know the durations a DOF cannot take.
 #[must_use]
-pub(crate) fn min_time_all(pr: &DofProblem, units: &Units, all: &mut Extremals) -> Option<Minimum> {
-    solve(pr, units, false, Some(all))
+pub(crate) fn min_time_all(
+    pr: &DofProblem,
+    units: &Units,
+    all: &mut Extremals,
+    verify: bool,
+) -> Option<Minimum> {
+    solve(pr, units, false, Some(all), !verify)
 }
 
 /// The solver; without `decide`, every family runs even where a decision would end the
@@ -1344,6 +1429,7 @@ fn solve(
     units: &Units,
     decide: bool,
     mut all: Option<&mut Extremals>,
+    defer: bool,
 ) -> Option<Minimum> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
@@ -1366,6 +1452,7 @@ fn solve(
         loose: None,
         rescue: None,
         all,
+        defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
@@ -1378,7 +1465,15 @@ fn solve(
         *top = sample(o, o.vmax);
         // (No normalized pre-check: the plateau meets the limits and the end velocity and
         // acceleration by construction, and its cruise time is the displacement's.)
-        let exact = best.offer_checked(o, plateau(top), false);
+        // (Exact where its cruise time comes out at least zero: the displacement is then
+        // met by construction.)
+        let t = plateau(top);
+        let trust = if t[3] >= 0.0 {
+            Trust::Exact
+        } else {
+            Trust::Valid
+        };
+        let exact = best.offer_checked(o, t, trust);
         if decide && exact && plateau_decides(o) {
             return best.winner();
         }
@@ -1425,7 +1520,8 @@ mod tests {
 
     /// The minimum's profile, built from its shape, is the candidate that was checked: the
     /// same duration bit for bit, and an end within the tolerances (random in-limit
-    /// problems of Types III to V).
+    /// problems of Types III to V). With the checks deferred (`Best::defer`), the same
+    /// shape and duration, and a build that passes the check.
     #[test]
     fn minimum_profile_is_the_checked_candidate() {
         let mut rng = Rng(0x0dd_ba11_cafe_f00d);
@@ -1459,19 +1555,29 @@ mod tests {
             if !crate::validate::state_inside(&pr) || bf.abs() > vmax {
                 continue;
             }
-            let Some(m) = min_time(&pr, &pr.units()) else {
+            let u = pr.units();
+            let Some(m) = min_time(&pr, &u, true) else {
                 panic!("no profile for {pr:?}");
             };
             if !(m.duration() > 0.0) {
                 continue;
             }
-            let prof = build(&pr, &pr.units(), m.up, &m.t);
+            let prof = build(&pr, &u, m.up, &m.t);
             assert_eq!(prof.duration().to_bits(), m.duration().to_bits(), "{pr:?}");
             let err = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds);
             assert!(
                 err.is_some_and(|e| e <= tolerance::LAST_RESORT),
                 "{pr:?}: end error {err:?}"
             );
+            // With the checks of the candidates valid by construction deferred: the same
+            // profile and duration, bit for bit, which passes the check when built.
+            let Some(d) = min_time(&pr, &u, false) else {
+                panic!("no deferred profile for {pr:?}");
+            };
+            assert_eq!((d.up, d.t), (m.up, m.t), "{pr:?}");
+            assert_eq!(d.duration().to_bits(), m.duration().to_bits(), "{pr:?}");
+            let mut out = Profile::idle(0.0, 0.0, 0.0);
+            assert!(d.profile(&pr, &mut out), "{pr:?}: the deferred check fails");
             built += 1;
         }
         assert!(built > 2000, "only {built} problems built");
@@ -1533,9 +1639,10 @@ mod tests {
                 continue;
             }
             let u = pr.units();
-            let (Some(fast), Some(full)) =
-                (solve(&pr, &u, true, None), solve(&pr, &u, false, None))
-            else {
+            let (Some(fast), Some(full)) = (
+                solve(&pr, &u, true, None, false),
+                solve(&pr, &u, false, None, false),
+            ) else {
                 panic!("no profile for {pr:?}");
             };
             let kind = |m: &Minimum| kind_of(m.up, &m.t);

@@ -49,8 +49,10 @@ struct Plan {
 }
 
 impl Plan {
-    /// Plans DOF problem `pr` into `slot`; `false` if step 1 finds no profile.
-    fn fill(slot: &mut Option<Self>, pr: &DofProblem, all: bool) -> bool {
+    /// Plans DOF problem `pr` into `slot`; `false` if step 1 finds no profile. Without
+    /// `verify`, step 1 defers the check of the candidates that are valid by construction
+    /// to their build (`step1::min_time`).
+    fn fill(slot: &mut Option<Self>, pr: &DofProblem, all: bool, verify: bool) -> bool {
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -90,9 +92,9 @@ impl Plan {
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
         let min = if all && moving_target {
-            step1::min_time_all(&plan.inner, &plan.units, &mut plan.extremals)
+            step1::min_time_all(&plan.inner, &plan.units, &mut plan.extremals, verify)
         } else {
-            step1::min_time(&plan.inner, &plan.units)
+            step1::min_time(&plan.inner, &plan.units, verify)
         };
         let Some(min) = min else {
             return false;
@@ -102,12 +104,13 @@ impl Plan {
         true
     }
 
-    /// Writes the minimum profile (the brake, if any, then step 1's) to `out`.
-    fn min_profile(&self, out: &mut Profile) {
-        let _ = after_brake(&self.problem, self.brake.as_ref(), out, |m| {
-            self.min.profile(&self.inner, m);
-            true
-        });
+    /// Writes the minimum profile (the brake, if any, then step 1's) to `out`; `false` if
+    /// its deferred check fails (see `step1::Minimum::profile`).
+    #[must_use]
+    fn min_profile(&self, out: &mut Profile) -> bool {
+        after_brake(&self.problem, self.brake.as_ref(), out, |m| {
+            self.min.profile(&self.inner, m)
+        })
     }
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
@@ -129,10 +132,9 @@ impl Plan {
 
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
     /// intervals) to `out`.
-    fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Error> {
+    fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
         if self.resting || same(t, self.t_min) {
-            self.min_profile(out);
-            return Ok(());
+            return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
         let extremal = |out: &mut Profile, d: f64| {
@@ -160,8 +162,7 @@ impl Plan {
         // [`tolerance::NEAR_DURATION`] of `t`.
         let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
         if near(self.t_min) {
-            self.min_profile(out);
-            return Ok(());
+            return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
         if let Some(&d) = self
             .extremals
@@ -178,11 +179,13 @@ impl Plan {
         let at_rest = pr.vf == 0.0 && pr.af == 0.0;
         let d = self.t_min;
         if at_rest && d <= t && t - d <= tolerance::REST_PAD * t {
-            self.min_profile(out);
+            if !self.min_profile(out) {
+                return Err(Fail::Unverified);
+            }
             out.append_rest(t - d);
             return Ok(());
         }
-        Err(Error::NoProfile { dof })
+        Err(Fail::Error(Error::NoProfile { dof }))
     }
 }
 
@@ -270,6 +273,37 @@ pub(crate) fn solve<const N: usize>(
     cycle_time: f64,
     traj: &mut Trajectory<N>,
 ) -> Result<(), Error> {
+    // Step 1 defers the check of the candidates valid by construction to the profiles
+    // that are built; should one of those fail it, the whole calculation runs again with
+    // every candidate checked (seen in no test: it guards rounding in extreme cases).
+    // (Any failure is retried so: a deferred candidate that would fail its check can also
+    // have misled the synchronization into a duration no DOF reaches.)
+    match solve_with(input, c, cycle_time, traj, false) {
+        Ok(()) => Ok(()),
+        Err(_) => match solve_with(input, c, cycle_time, traj, true) {
+            Ok(()) => Ok(()),
+            Err(Fail::Error(e)) => Err(e),
+            Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
+        },
+    }
+}
+
+/// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
+/// failed (then every candidate is checked, see [`solve`]).
+#[derive(Clone, Copy, Debug)]
+enum Fail {
+    Error(Error),
+    Unverified,
+}
+
+/// [`solve`], with every candidate of step 1 checked where `verify`.
+fn solve_with<const N: usize>(
+    input: &Input<N>,
+    c: &Checked<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+    verify: bool,
+) -> Result<(), Fail> {
     let sync = input.synchronization;
     let discrete = input.duration_discretization == DurationDiscretization::Discrete;
     // The extremal profiles matter only where a DOF may have to take a duration other than
@@ -294,8 +328,8 @@ pub(crate) fn solve<const N: usize>(
         .enumerate()
     {
         let Some(pr) = pr else { continue };
-        if !Plan::fill(slot, pr, all) {
-            return Err(Error::NoProfile { dof: i });
+        if !Plan::fill(slot, pr, all, verify) {
+            return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
         *t_min = slot.as_ref().map_or(0.0, |p| p.t_min);
         if *t_min > lower {
@@ -309,7 +343,9 @@ pub(crate) fn solve<const N: usize>(
     if sync == Synchronization::None {
         for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
-                plan.min_profile(prof);
+                if !plan.min_profile(prof) {
+                    return Err(Fail::Unverified);
+                }
                 traj.duration = traj.duration.max(prof.duration());
             }
         }
@@ -414,12 +450,11 @@ fn phase<const N: usize>(
     let lead_ref = lead_vec.get(kmax).copied().unwrap_or(0.0);
     if !(abs(lead_ref) > 0.0) {
         // The slowest DOF does not move at all, so none does: trivially on the line.
-        for (prof, plan) in out.iter_mut().zip(plans.iter()) {
-            if let Some(plan) = plan {
-                plan.min_profile(prof);
-            }
-        }
-        return true;
+        // (A failed deferred check leaves it to the per-DOF profiles, which report it.)
+        return out
+            .iter_mut()
+            .zip(plans.iter())
+            .all(|(prof, plan)| plan.as_ref().is_none_or(|plan| plan.min_profile(prof)));
     }
     for (prof, plan) in out.iter_mut().zip(plans.iter()) {
         let Some(plan) = plan else {
@@ -448,7 +483,9 @@ fn phase<const N: usize>(
         }
         if plan.resting {
             // λ = 0: it stays where it is, as its own (idle) profile.
-            plan.min_profile(prof);
+            if !plan.min_profile(prof) {
+                return false;
+            }
             continue;
         }
         *prof = Profile::from_segments(

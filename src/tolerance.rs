@@ -173,3 +173,11 @@ pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
 /// 1e-12 of the iterate, within the 1e-9 end tolerance. Measured on 500 6-DOF inputs: one
 /// residual evaluation fewer in most solves, 1.5 % fewer instructions.
 pub(crate) const FIXED_NEWTON_STEP: f64 = 1e-6;
+
+/// A crossing root's displacement residual (normalized, relative to the displacement's
+/// scale) up to which its profile counts as on the target by construction, and its check
+/// in real units is deferred to its build (`step1::Best::defer`): a thousandth of
+/// [`END_POSITION`], so that the check of the build passes unless rounding in real units
+/// adds far more, which that check then reports (and the calculation is redone with every
+/// candidate checked). A converged Newton root lies at rounding level, 1e-16.
+pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
