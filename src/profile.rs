@@ -308,8 +308,33 @@ impl Walk {
     /// The next segment, of duration `t` and jerk `j`, from the state reached; the state
     /// advances to its end.
     #[inline(always)]
-    fn step(&mut self, t: f64, j: f64, next_is_plateau: bool, bounds: &Bounds) -> Segment {
-        let (t, a) = snapped(self.a, self.a_terms, t, j, next_is_plateau, bounds);
+    fn step(&mut self, mut t: f64, j: f64, next_is_plateau: bool, bounds: &Bounds) -> Segment {
+        let mut a = self.a;
+        if j != 0.0 && next_is_plateau {
+            // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
+            // when it ends within rounding of it: its duration is adjusted, so the
+            // motion stays continuous and the plateau exact.
+            let a_end = a + j * t;
+            let snap =
+                tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
+            for level in [0.0, bounds.amax, bounds.amin] {
+                if crate::math::abs(a_end - level) <= snap {
+                    let t_level = (level - a) / j;
+                    if t_level >= 0.0 {
+                        t = t_level;
+                    }
+                }
+            }
+        }
+        if j == 0.0 {
+            // What rounding leaves after the adjusted ramp (an ulp of its terms).
+            let snap = tolerance::SNAP_ACCELERATION * self.a_terms;
+            for level in [0.0, bounds.amax, bounds.amin] {
+                if crate::math::abs(a - level) <= snap {
+                    a = level;
+                }
+            }
+        }
         self.a_terms = crate::math::abs(a) + crate::math::abs(j * t);
         let seg = Segment {
             duration: t,
@@ -322,62 +347,6 @@ impl Walk {
         self.total += t;
         seg
     }
-}
-
-/// The duration of segment (`t`, `j`) and the acceleration it starts from, as the walk
-/// of a profile snaps them (see [`Profile::from_segments`]): from acceleration `a`, reached
-/// with rounding of the order of `a_terms`.
-#[inline(always)]
-fn snapped(
-    mut a: f64,
-    a_terms: f64,
-    mut t: f64,
-    j: f64,
-    next_is_plateau: bool,
-    bounds: &Bounds,
-) -> (f64, f64) {
-    if j != 0.0 && next_is_plateau {
-        // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
-        // when it ends within rounding of it: its duration is adjusted, so the
-        // motion stays continuous and the plateau exact.
-        let a_end = a + j * t;
-        let snap = tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
-        for level in [0.0, bounds.amax, bounds.amin] {
-            if crate::math::abs(a_end - level) <= snap {
-                let t_level = (level - a) / j;
-                if t_level >= 0.0 {
-                    t = t_level;
-                }
-            }
-        }
-    }
-    if j == 0.0 {
-        // What rounding leaves after the adjusted ramp (an ulp of its terms).
-        let snap = tolerance::SNAP_ACCELERATION * a_terms;
-        for level in [0.0, bounds.amax, bounds.amin] {
-            if crate::math::abs(a - level) <= snap {
-                a = level;
-            }
-        }
-    }
-    (t, a)
-}
-
-/// The duration of the profile [`Profile::from_segments`] would build from acceleration
-/// `a` through `segments` (its snapping of ramps onto plateaus included), bit for bit,
-/// without integrating positions and velocities: the snapping depends on the accelerations
-/// alone.
-pub(crate) fn duration_of(a: f64, segments: &[(f64, f64); 7], bounds: &Bounds) -> f64 {
-    let (mut a, mut a_terms, mut total) = (a, crate::math::abs(a), 0.0);
-    for (k, &(t, j)) in segments.iter().enumerate() {
-        let next_is_plateau = segments.get(k + 1).is_some_and(|&(_, jn)| jn == 0.0);
-        let (t, a_start) = snapped(a, a_terms, t, j, next_is_plateau, bounds);
-        a_terms = crate::math::abs(a_start) + crate::math::abs(j * t);
-        // (As `integrate` advances it.)
-        a = a_start + t * j;
-        total += t;
-    }
-    total
 }
 
 /// The end-state check of a profile, segment by segment (see [`Profile::end_error`]).

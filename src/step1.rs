@@ -439,17 +439,7 @@ impl Best<'_> {
         chosen
             .or(self.rescue.as_ref().map(|(_, c)| c))
             .map(|c| Minimum {
-                // A deferred candidate's duration, exactly as its build will have it.
-                duration: if c.checked {
-                    c.duration
-                } else {
-                    let pr = self.problem;
-                    crate::profile::duration_of(
-                        pr.a0,
-                        &segments(pr, &self.units, c.up, &c.t),
-                        &pr.bounds,
-                    )
-                },
+                duration: c.duration,
                 up: c.up,
                 t: c.t,
                 ts: self.units.t,
@@ -504,9 +494,8 @@ impl Best<'_> {
             return false;
         }
         // On the target by construction, and not changed by the clamping: its check is
-        // deferred (see `Best::defer`); its duration here is the sum of its segments in
-        // seconds (the build's snapping of ramps onto plateaus may move it by rounding;
-        // the winner's is made exact, see `Best::winner`).
+        // deferred (see `Best::defer`); its duration is the sum of its segments in seconds
+        // (the build's snapping of ramps onto plateaus may move it by rounding).
         let deferred = self.defer && trust == Trust::Exact && !clamped;
         let Some((err, duration)) = (if deferred {
             Some((0.0, t.iter().fold(0.0, |sum, &ti| sum + ti * ts)))
@@ -1355,7 +1344,8 @@ fn loop_back(o: &Oriented, best: &mut Best<'_>) {
 /// instead).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Minimum {
-    /// Duration \[s\], that of the profile [`Minimum::profile`] builds, bit for bit.
+    /// Duration \[s\], that of the profile [`Minimum::profile`] builds: bit for bit where
+    /// `checked`, else to rounding (the sum of its segments).
     duration: f64,
     up: bool,
     /// Normalized segment durations; all zero for the empty profile at the target.
@@ -1521,7 +1511,7 @@ mod tests {
     /// The minimum's profile, built from its shape, is the candidate that was checked: the
     /// same duration bit for bit, and an end within the tolerances (random in-limit
     /// problems of Types III to V). With the checks deferred (`Best::defer`), the same
-    /// shape and duration, and a build that passes the check.
+    /// shape, its duration within rounding, and a build that passes the check.
     #[test]
     fn minimum_profile_is_the_checked_candidate() {
         let mut rng = Rng(0x0dd_ba11_cafe_f00d);
@@ -1570,12 +1560,17 @@ mod tests {
                 "{pr:?}: end error {err:?}"
             );
             // With the checks of the candidates valid by construction deferred: the same
-            // profile and duration, bit for bit, which passes the check when built.
+            // profile, its duration to rounding, which passes the check when built.
             let Some(d) = min_time(&pr, &u, false) else {
                 panic!("no deferred profile for {pr:?}");
             };
             assert_eq!((d.up, d.t), (m.up, m.t), "{pr:?}");
-            assert_eq!(d.duration().to_bits(), m.duration().to_bits(), "{pr:?}");
+            assert!(
+                (d.duration() - m.duration()).abs() <= 4.0 * f64::EPSILON * m.duration(),
+                "{pr:?}: {} against {}",
+                d.duration(),
+                m.duration()
+            );
             let mut out = Profile::idle(0.0, 0.0, 0.0);
             assert!(d.profile(&pr, &mut out), "{pr:?}: the deferred check fails");
             built += 1;

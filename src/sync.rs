@@ -382,6 +382,23 @@ fn solve_with<const N: usize>(
         }
     }
     traj.limiting_dof = limiting;
+    // The limiting DOF at its own minimum takes its minimum profile, built first: the
+    // synchronization time is then its duration bit for bit (a minimum whose check was
+    // deferred carries the sum of its segments, which the build's snapping of ramps onto
+    // plateaus may move by rounding). Not in whole cycles, which set the time themselves.
+    let mut built = None;
+    if let Some(k) = limiting
+        && !discrete
+        && let (Some(Some(plan)), Some(prof)) = (plans.get(k), traj.profiles.get_mut(k))
+        && !plan.resting
+        && same(t, plan.t_min)
+    {
+        if !plan.min_profile(prof) {
+            return Err(Fail::Unverified);
+        }
+        t = prof.duration();
+        built = Some(k);
+    }
     // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
     // minimum duration or the cycle rounding set the time) the slowest.
     let slowest = plans
@@ -407,7 +424,9 @@ fn solve_with<const N: usize>(
         traj.phase_synchronized = true;
     } else {
         for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
-            if let Some(plan) = plan {
+            if let Some(plan) = plan
+                && built != Some(i)
+            {
                 plan.profile_of(t, i, prof)?;
             }
         }
