@@ -525,3 +525,53 @@ fn phase<const N: usize>(
     }
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The calculation with the checks of step 1 deferred (as `solve` runs it) and with
+    /// every candidate checked give the same trajectory: the same synchronization time
+    /// and, per DOF, the same duration within rounding and the same profile family (random
+    /// 3-DOF inputs, inside and beyond the limits, targets of Types III to V).
+    #[test]
+    fn deferred_checks_change_nothing() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut compared = 0;
+        for _ in 0..3000 {
+            let mut sym = |scale: f64| (2.0 * next() - 1.0) * scale;
+            let mut input = Input::<3>::new([1.0, 2.0, 0.5], [1.0, 3.0, 2.0], [2.0, 10.0, 5.0]);
+            for i in 0..3 {
+                let (v, a) = (input.max_velocity[i], input.max_acceleration[i]);
+                input.current_position[i] = sym(3.0);
+                input.current_velocity[i] = sym(1.3 * v);
+                input.current_acceleration[i] = sym(1.3 * a);
+                input.target_position[i] = sym(3.0);
+                input.target_velocity[i] = sym(0.5 * v);
+                input.target_acceleration[i] = sym(0.3 * a);
+            }
+            let Ok(c) = check(&input) else { continue };
+            let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
+            let (Ok(()), Ok(())) = (
+                solve_with(&input, &c, 0.001, &mut fast, false),
+                solve_with(&input, &c, 0.001, &mut full, true),
+            ) else {
+                panic!("one of the passes failed for {input:?}");
+            };
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+            assert!(close(fast.duration, full.duration), "{input:?}");
+            for (p, q) in fast.profiles.iter().zip(full.profiles.iter()) {
+                assert!(close(p.duration(), q.duration()), "{input:?}");
+                assert_eq!(p.kind(), q.kind(), "{input:?}");
+            }
+            compared += 1;
+        }
+        assert!(compared > 2000, "only {compared} valid inputs");
+    }
+}
