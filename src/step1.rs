@@ -292,7 +292,8 @@ impl Extremals {
 
     /// Writes to `out` the extremal profile of problem `pr` (the one these were found for)
     /// whose duration is `d` (one of [`Extremals::durations`]), ending exactly on the
-    /// target; `false` if none has that duration.
+    /// target; `false` if none has that duration, or if its build fails the check (which
+    /// may have been deferred, see `Best::defer`; `out` is then unspecified).
     pub(crate) fn profile(&self, pr: &DofProblem, d: f64, out: &mut Profile) -> bool {
         let Some(k) = self
             .durations()
@@ -547,8 +548,8 @@ enum Trust {
     /// Nothing: the normalized pre-check ([`plausible`]) first, then the check in real
     /// units.
     Nothing,
-    /// The limits and the target velocity and acceleration (a [`crossing`] profile): the
-    /// check in real units only.
+    /// The limits and the target velocity and acceleration (a [`crossing`] profile, or the
+    /// plateau's): the check in real units only.
     Valid,
     /// All of that and the target position to rounding (the plateau, a converged
     /// [`crossing`] root): its check may be deferred to its build (`Best::defer`).
