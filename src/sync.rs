@@ -283,6 +283,7 @@ pub(crate) fn solve<const N: usize>(
         Err(_) => match solve_with(input, c, cycle_time, traj, true) {
             Ok(()) => Ok(()),
             Err(Fail::Error(e)) => Err(e),
+            // (Not reached: with every candidate checked, no minimum is left to verify.)
             Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
         },
     }
