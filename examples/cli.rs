@@ -35,7 +35,8 @@
 //!
 //! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`.
 //! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
-//! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory.
+//! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory;
+//! `min_durations` from [`otg::Otg::min_durations`] (every DOF's).
 //! `--sample K` adds K+1 samples of [`otg::Trajectory::at_time`] evenly spaced from 0 to the
 //! duration (`position[i][k]` is DOF `i` at `t[k]`; the jerk is that of the segment starting
 //! at `t[k]`). `--timing R` adds `calc_ns`, the fastest of R full calculations
@@ -298,7 +299,7 @@ fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
         },
         duration: traj.duration(),
         dof_durations: traj.profiles().iter().map(|p| p.duration()).collect(),
-        min_durations: traj.min_durations().to_vec(),
+        min_durations: otg.min_durations(&inp).map_err(|e| e.to_string())?.to_vec(),
         limiting_dof: traj.limiting_dof(),
         phase_synchronized: traj.phase_synchronized(),
         profiles: traj

@@ -96,6 +96,30 @@ impl<const N: usize> Otg<N> {
         sync::solve(input, &checked, self.cycle_time, out)
     }
 
+    /// Each enabled DOF's own minimum duration \[s\] from `input`'s current state to its
+    /// target, unsynchronized (0 for a disabled DOF): what a trajectory reports only for
+    /// the DOFs its calculation needed ([`Trajectory::min_durations`]). It costs a
+    /// calculation of every DOF alone.
+    ///
+    /// # Errors
+    /// As [`Otg::calculate`].
+    ///
+    /// ```
+    /// use otg::{Input, Otg};
+    ///
+    /// let otg = Otg::<2>::new(0.001);
+    /// let mut input = Input::<2>::new([1.0, 1.0], [2.0, 2.0], [10.0, 10.0]);
+    /// input.target_position = [1.0, 0.1];
+    /// let t = otg.min_durations(&input)?;
+    /// assert!(t[1] < t[0]);
+    /// assert_eq!(otg.calculate(&input)?.duration(), t[0]);
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    pub fn min_durations(&self, input: &Input<N>) -> Result<[f64; N], Error> {
+        let checked = sync::check(input)?;
+        sync::min_durations(&checked)
+    }
+
     /// Advances one control cycle: returns the state `cycle_time` after the input's current
     /// state on the time-optimal trajectory to the target.
     ///

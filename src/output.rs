@@ -34,8 +34,9 @@ pub struct Output<const N: usize> {
     pub time: f64,
     /// The DOF that set the synchronization time (see [`crate::Trajectory::limiting_dof`]).
     pub limiting_dof: Option<usize>,
-    /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF).
-    pub min_durations: [f64; N],
+    /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF), where the calculation
+    /// computed it (see [`crate::Trajectory::min_durations`]).
+    pub min_durations: [Option<f64>; N],
     /// Whether the motion is phase-synchronized (see
     /// [`crate::Trajectory::phase_synchronized`]).
     pub phase_synchronized: bool,

@@ -20,15 +20,19 @@ pub enum Loop {
     Step2Edge,
     /// Passes moving the synchronization time past inoperative intervals (`sync.rs`).
     SyncPasses,
+    /// Rounds of synchronization, each of which solves one more DOF or ends (`sync.rs`;
+    /// the bound is per DOF, for N + 1 rounds at most).
+    SyncRounds,
 }
 
 /// All loops, in the order of [`Loop`].
-pub const LOOPS: [Loop; 5] = [
+pub const LOOPS: [Loop; 6] = [
     Loop::RootRefine,
     Loop::Polish,
     Loop::Step2Root,
     Loop::Step2Edge,
     Loop::SyncPasses,
+    Loop::SyncRounds,
 ];
 
 impl Loop {
@@ -41,6 +45,7 @@ impl Loop {
             Loop::Step2Root => crate::step2::ROOT_BISECTIONS,
             Loop::Step2Edge => crate::step2::EDGE_BISECTIONS,
             Loop::SyncPasses => crate::step1::MAX_EXTREMALS,
+            Loop::SyncRounds => 2,
         }
     }
 
@@ -51,19 +56,20 @@ impl Loop {
             Loop::Step2Root => 2,
             Loop::Step2Edge => 3,
             Loop::SyncPasses => 4,
+            Loop::SyncRounds => 5,
         }
     }
 }
 
 #[cfg(feature = "stats")]
-static MAX: [core::sync::atomic::AtomicUsize; 5] =
-    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+static MAX: [core::sync::atomic::AtomicUsize; 6] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 6];
 #[cfg(feature = "stats")]
-static TOTAL: [core::sync::atomic::AtomicUsize; 5] =
-    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+static TOTAL: [core::sync::atomic::AtomicUsize; 6] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 6];
 #[cfg(feature = "stats")]
-static RUNS: [core::sync::atomic::AtomicUsize; 5] =
-    [const { core::sync::atomic::AtomicUsize::new(0) }; 5];
+static RUNS: [core::sync::atomic::AtomicUsize; 6] =
+    [const { core::sync::atomic::AtomicUsize::new(0) }; 6];
 
 /// The iterations of `l` summed over all its runs, and the number of runs, since the last
 /// [`reset`] (their ratio is the mean; always (0, 0) without the `stats` feature).
@@ -71,7 +77,7 @@ static RUNS: [core::sync::atomic::AtomicUsize; 5] =
 pub fn total(l: Loop) -> (usize, usize) {
     #[cfg(feature = "stats")]
     {
-        let load = |a: &[core::sync::atomic::AtomicUsize; 5]| {
+        let load = |a: &[core::sync::atomic::AtomicUsize; 6]| {
             a.get(l.index())
                 .map_or(0, |m| m.load(core::sync::atomic::Ordering::Relaxed))
         };

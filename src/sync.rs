@@ -46,13 +46,18 @@ struct Plan {
     extremals: Extremals,
     /// At rest on a target at rest: stays idle for any duration.
     resting: bool,
+    /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
+    /// are unset, and the DOF can take a duration only by step 2.
+    solved: bool,
+    /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
+    /// them (`step1::estimate`, after the brake); infinite where there is none.
+    estimate: f64,
 }
 
 impl Plan {
-    /// Plans DOF problem `pr` into `slot`; `false` if step 1 finds no profile. Without
-    /// `verify`, step 1 defers the check of the candidates that are valid by construction
-    /// to their build (`step1::min_time`).
-    fn fill(slot: &mut Option<Self>, pr: &DofProblem, all: bool, verify: bool) -> bool {
+    /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
+    /// normalization; step 1 is left to [`Plan::solve`].
+    fn prepare<'s>(slot: &'s mut Option<Self>, pr: &DofProblem) -> &'s mut Self {
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -75,7 +80,7 @@ impl Plan {
             && pr.a0 == 0.0
             && pr.vf == 0.0
             && pr.af == 0.0;
-        let plan = slot.insert(Self {
+        slot.insert(Self {
             problem: *pr,
             inner,
             units: inner.units(),
@@ -85,22 +90,33 @@ impl Plan {
             t_min: 0.0,
             extremals: Extremals::new(),
             resting,
-        });
+            solved: false,
+            estimate: f64::INFINITY,
+        })
+    }
+
+    /// Runs step 1: the minimum, and with `all` the extremal profiles; `false` if step 1
+    /// finds no profile. Without `verify`, step 1 defers the check of the candidates that
+    /// are valid by construction to their build (`step1::min_time`).
+    #[inline(never)]
+    fn solve(&mut self, all: bool, verify: bool) -> bool {
         // A target at rest has no inoperative interval (the DOF can always come to rest on
         // it later: every duration from the minimum on is feasible), so its minimum alone
         // matters and the decisions of step 1 may end the search early.
+        let pr = &self.problem;
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
         let min = if all && moving_target {
-            step1::min_time_all(&plan.inner, &plan.units, &mut plan.extremals, verify)
+            step1::min_time_all(&self.inner, &self.units, &mut self.extremals, verify)
         } else {
-            step1::min_time(&plan.inner, &plan.units, verify)
+            step1::min_time(&self.inner, &self.units, verify)
         };
         let Some(min) = min else {
             return false;
         };
-        plan.min = min;
-        plan.t_min = plan.t_brake + min.duration();
+        self.min = min;
+        self.t_min = self.t_brake + min.duration();
+        self.solved = true;
         true
     }
 
@@ -114,6 +130,7 @@ impl Plan {
     }
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
+    #[inline(never)]
     fn blocked_until(&self, t: f64) -> Option<f64> {
         let ext = self.extremals.durations();
         let mut k = ext.len();
@@ -128,6 +145,15 @@ impl Plan {
             k -= 2;
         }
         None
+    }
+
+    /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
+    /// if step 2 finds none.
+    #[inline(never)]
+    fn fixed(&self, t: f64, out: &mut Profile) -> bool {
+        after_brake(&self.problem, self.brake.as_ref(), out, |m| {
+            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, m)
+        })
     }
 
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
@@ -152,9 +178,7 @@ impl Plan {
         {
             return Ok(());
         }
-        if after_brake(pr, brake, out, |m| {
-            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, m)
-        }) {
+        if self.fixed(t, out) {
             return Ok(());
         }
         // Just above an extremal duration the step-2 equation has a near-double root that
@@ -289,6 +313,23 @@ pub(crate) fn solve<const N: usize>(
     }
 }
 
+/// Each enabled DOF's own minimum duration for the validated input `c` (0 for a disabled
+/// DOF).
+pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], Error> {
+    let mut out = [0.0; N];
+    for (i, (t, pr)) in out.iter_mut().zip(&c.problems).enumerate() {
+        let mut slot = None;
+        if let Some(pr) = pr {
+            let plan = Plan::prepare(&mut slot, pr);
+            if !plan.solve(false, true) {
+                return Err(Error::NoProfile { dof: i });
+            }
+            *t = plan.t_min;
+        }
+    }
+    Ok(out)
+}
+
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
 /// failed (then every candidate is checked, see [`solve`]).
 #[derive(Clone, Copy, Debug)]
@@ -298,6 +339,16 @@ enum Fail {
 }
 
 /// [`solve`], with every candidate of step 1 checked where `verify`.
+///
+/// Without `verify`, step 1 runs first only for the DOFs that may set the synchronization
+/// time: those whose estimated minimum (`step1::estimate`) comes within
+/// [`tolerance::ESTIMATE_MARGIN`] of the largest estimate, and those without one. The
+/// others are only given a profile of the synchronization time those DOFs set, by step 2.
+/// That time is then optimal: it is one DOF's minimum (or the minimum duration, or the
+/// end of an inoperative interval), below which no common duration exists, and every DOF
+/// reaches it. Where step 2 finds no profile for such a DOF (its minimum is longer, or the
+/// time lies in one of its inoperative intervals), step 1 solves it too and the
+/// synchronization starts over, at most once per DOF.
 fn solve_with<const N: usize>(
     input: &Input<N>,
     c: &Checked<N>,
@@ -312,36 +363,110 @@ fn solve_with<const N: usize>(
     let n_enabled = c.problems.iter().filter(|p| p.is_some()).count();
     let all = sync != Synchronization::None
         && (n_enabled > 1 || input.minimum_duration.is_some() || discrete);
-    let problems = &c.problems;
-    for ((prof, pr), &(p, v, a)) in traj.profiles.iter_mut().zip(problems).zip(&c.held) {
+    for ((prof, pr), &(p, v, a)) in traj.profiles.iter_mut().zip(&c.problems).zip(&c.held) {
         if pr.is_none() {
             *prof = Profile::idle(p, v, a);
         }
     }
     let mut plans: [Option<Plan>; N] = core::array::from_fn(|_| None);
-    let mut lower = c.min_duration;
-    let mut limiting = None;
-    traj.min_durations = [0.0; N];
-    for (i, ((slot, pr), t_min)) in plans
-        .iter_mut()
-        .zip(problems.iter())
-        .zip(traj.min_durations.iter_mut())
-        .enumerate()
-    {
-        let Some(pr) = pr else { continue };
-        if !Plan::fill(slot, pr, all, verify) {
+    for (slot, pr) in plans.iter_mut().zip(&c.problems) {
+        if let Some(pr) = pr {
+            Plan::prepare(slot, pr);
+        }
+    }
+    // The DOFs step 1 solves first: with several DOFs to synchronize, those that may set
+    // the time (a resting DOF costs nothing); else all.
+    let mut cut = f64::NEG_INFINITY;
+    if all && n_enabled > 1 && !verify {
+        for plan in plans.iter_mut().flatten() {
+            if let Some(e) = step1::estimate(&plan.inner, &plan.units) {
+                plan.estimate = plan.t_brake + e;
+                cut = cut.max((1.0 - tolerance::ESTIMATE_MARGIN) * plan.estimate);
+            }
+        }
+    }
+    for (i, plan) in plans.iter_mut().enumerate() {
+        if let Some(plan) = plan
+            && (plan.resting || !(plan.estimate < cut))
+            && !plan.solve(all, verify)
+        {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
-        *t_min = slot.as_ref().map_or(0.0, |p| p.t_min);
-        if *t_min > lower {
-            lower = *t_min;
-            limiting = Some(i);
+    }
+    // Each round either ends or solves at least one more DOF.
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncRounds);
+    for _ in 0..=N {
+        tally.tick();
+        let next = synchronize(input, c, cycle_time, traj, &plans)?;
+        let mut solve = |i: usize| match plans.get_mut(i) {
+            Some(Some(plan)) if !plan.solved => {
+                if plan.solve(all, verify) {
+                    Ok(())
+                } else {
+                    Err(Fail::Error(Error::NoProfile { dof: i }))
+                }
+            }
+            _ => Ok(()),
+        };
+        match next {
+            Round::Done => return Ok(()),
+            Round::Solve(i) => solve(i)?,
+            Round::SolveAll => (0..N).try_for_each(&mut solve)?,
+        }
+    }
+    // (Not reached: once every DOF is solved, a round ends.)
+    Err(Fail::Error(Error::NoProfile { dof: 0 }))
+}
+
+/// What a round of [`synchronize`] leaves to do.
+#[derive(Clone, Copy, Debug)]
+enum Round {
+    /// The trajectory is complete.
+    Done,
+    /// Step 2 found no profile of the synchronization time for this unsolved DOF: solve
+    /// it, and synchronize again.
+    Solve(usize),
+    /// The lead of a phase-synchronized motion is the slowest DOF, which only every DOF's
+    /// minimum tells: solve them all.
+    SolveAll,
+}
+
+/// One round of synchronization over the DOFs that step 1 has solved (see
+/// [`solve_with`]): the synchronization time they set, and every DOF's profile of it,
+/// into `traj`.
+#[inline(never)]
+fn synchronize<const N: usize>(
+    input: &Input<N>,
+    c: &Checked<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+    plans: &[Option<Plan>; N],
+) -> Result<Round, Fail> {
+    let sync = input.synchronization;
+    let discrete = input.duration_discretization == DurationDiscretization::Discrete;
+    let mut lower = c.min_duration;
+    let mut limiting = None;
+    let mut unsolved = false;
+    for (i, (plan, t_min)) in plans.iter().zip(traj.min_durations.iter_mut()).enumerate() {
+        *t_min = match plan {
+            None => Some(0.0),
+            Some(p) if p.solved => Some(p.t_min),
+            Some(_) => None,
+        };
+        match plan {
+            Some(p) if p.solved && p.t_min > lower => {
+                lower = p.t_min;
+                limiting = Some(i);
+            }
+            Some(p) if !p.solved => unsolved = true,
+            _ => {}
         }
     }
     traj.duration = 0.0;
     traj.limiting_dof = limiting;
     traj.phase_synchronized = false;
     if sync == Synchronization::None {
+        // (Every DOF is solved: none is left to step 2 without synchronization.)
         for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
             if let Some(plan) = plan {
                 if !plan.min_profile(prof) {
@@ -350,7 +475,7 @@ fn solve_with<const N: usize>(
                 traj.duration = traj.duration.max(prof.duration());
             }
         }
-        return Ok(());
+        return Ok(Round::Done);
     }
     // The synchronization time: up from the largest minimum past every inoperative
     // interval (each pass moves past at least one interval, of at most MAX_EXTREMALS / 2
@@ -383,6 +508,11 @@ fn solve_with<const N: usize>(
         }
     }
     traj.limiting_dof = limiting;
+    // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
+    // minimum duration or the cycle rounding set the time) the slowest.
+    if sync == Synchronization::Phase && limiting.is_none() && unsolved {
+        return Ok(Round::SolveAll);
+    }
     // The limiting DOF at its own minimum takes its minimum profile, built first: the
     // synchronization time is then its duration bit for bit (a minimum whose check was
     // deferred carries the sum of its segments, which the build's snapping of ramps onto
@@ -400,32 +530,52 @@ fn solve_with<const N: usize>(
         t = prof.duration();
         built = Some(k);
     }
-    // The leading DOF of a phase-synchronized motion: the limiting one, or (where the
-    // minimum duration or the cycle rounding set the time) the slowest.
-    let slowest = plans
-        .iter()
-        .zip(traj.min_durations.iter())
-        .enumerate()
-        .filter(|(_, (plan, _))| plan.is_some())
-        .fold(
-            None,
-            |best: Option<(usize, f64)>, (i, (_, &ti))| match best {
+    let slowest = || {
+        traj.min_durations
+            .iter()
+            .zip(plans.iter())
+            .enumerate()
+            .filter_map(|(i, (t, plan))| plan.as_ref().and(t.map(|t| (i, t))))
+            .fold(None, |best: Option<(usize, f64)>, (i, ti)| match best {
                 Some((_, tb)) if tb >= ti => best,
                 _ => Some((i, ti)),
-            },
-        )
-        .map(|(i, _)| i);
+            })
+            .map(|(i, _)| i)
+    };
     let mut lead_profile = Profile::idle(0.0, 0.0, 0.0);
     if sync == Synchronization::Phase
-        && let Some(k) = limiting.or(slowest)
+        && let Some(k) = limiting.or_else(slowest)
         && let Some(lead) = plans.get(k).and_then(Option::as_ref)
         && lead.profile_of(t, k, &mut lead_profile).is_ok()
-        && phase(&plans, &mut traj.profiles, &lead_profile, lead)
+        && phase(plans, &mut traj.profiles, &lead_profile, lead)
     {
         traj.phase_synchronized = true;
     } else {
+        // The unsolved DOFs first (a failure leaves the rest of the round undone), and
+        // first of them the one estimated slowest, the likeliest to fail.
+        let first = plans
+            .iter()
+            .enumerate()
+            .filter_map(|(i, plan)| plan.as_ref().filter(|p| !p.solved).map(|p| (i, p.estimate)))
+            .fold(None, |best: Option<(usize, f64)>, (i, e)| match best {
+                Some((_, eb)) if eb >= e => best,
+                _ => Some((i, e)),
+            })
+            .map(|(i, _)| i);
+        let unsolved = first
+            .into_iter()
+            .chain((0..N).filter(|&i| Some(i) != first));
+        for i in unsolved {
+            if let (Some(Some(plan)), Some(prof)) = (plans.get(i), traj.profiles.get_mut(i))
+                && !plan.solved
+                && !plan.fixed(t, prof)
+            {
+                return Ok(Round::Solve(i));
+            }
+        }
         for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
             if let Some(plan) = plan
+                && plan.solved
                 && built != Some(i)
             {
                 plan.profile_of(t, i, prof)?;
@@ -446,13 +596,14 @@ fn solve_with<const N: usize>(
             prof.end_at(traj.duration);
         }
     }
-    Ok(())
+    Ok(Round::Done)
 }
 
 /// Writes the phase-synchronized profiles to `out` (every enabled DOF's as the leading
 /// profile scaled) and returns `true` if the boundary states are collinear and every
 /// scaled copy respects its DOF's limits; on `false` the enabled DOFs' entries of `out`
 /// are unspecified.
+#[inline(never)]
 fn phase<const N: usize>(
     plans: &[Option<Plan>; N],
     out: &mut [Profile; N],

@@ -181,3 +181,12 @@ pub(crate) const FIXED_NEWTON_STEP: f64 = 1e-6;
 /// adds far more, which that check then reports (and the calculation is redone with every
 /// candidate checked). A converged Newton root lies at rounding level, 1e-16.
 pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
+
+/// The share of the largest estimated minimum duration within which a DOF's estimate
+/// makes synchronization solve it with step 1 before any step 2 (`sync::solve_with`): 2 %.
+/// On the 10,000 6-DOF inputs of the worst-case set, the estimates with a margin of zero
+/// missed the DOF that sets the time on 60 inputs, 57 with 2 %, 53 with 30 %: the misses
+/// are where another family than the estimate's is the minimum, which no margin of a few
+/// per cent catches; 2 % also covers the estimate's error where it has stopped early
+/// ([`ESTIMATE_STEP`]), for 0.02 more DOFs solved per input.
+pub(crate) const ESTIMATE_MARGIN: f64 = 0.02;

@@ -20,7 +20,7 @@ pub struct State<const N: usize> {
 pub struct Trajectory<const N: usize> {
     pub(crate) profiles: [Profile; N],
     pub(crate) duration: f64,
-    pub(crate) min_durations: [f64; N],
+    pub(crate) min_durations: [Option<f64>; N],
     pub(crate) limiting_dof: Option<usize>,
     pub(crate) phase_synchronized: bool,
 }
@@ -39,7 +39,7 @@ impl<const N: usize> Trajectory<N> {
         Self {
             profiles: [Profile::idle(0.0, 0.0, 0.0); N],
             duration: 0.0,
-            min_durations: [0.0; N],
+            min_durations: [None; N],
             limiting_dof: None,
             phase_synchronized: false,
         }
@@ -52,9 +52,13 @@ impl<const N: usize> Trajectory<N> {
     }
 
     /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF): what it would take
-    /// unsynchronized.
+    /// unsynchronized, where the calculation computed it. That is every DOF without
+    /// synchronization, and the DOFs that may set the synchronization time; a DOF that
+    /// synchronization could show to reach the time without its own minimum (it found the
+    /// DOF a profile of that duration, so the minimum is at most the duration) has `None`.
+    /// [`Otg::min_durations`](crate::Otg::min_durations) computes them all.
     #[must_use]
-    pub fn min_durations(&self) -> &[f64; N] {
+    pub fn min_durations(&self) -> &[Option<f64>; N] {
         &self.min_durations
     }
 

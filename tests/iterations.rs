@@ -46,8 +46,8 @@ fn iterations_stay_under_their_bounds() {
         let _ = otg7.calculate(&c.input);
     }
     for l in LOOPS {
-        // The synchronization passes are bounded per DOF.
-        let bound = if l == Loop::SyncPasses {
+        // The synchronization passes and rounds are bounded per DOF.
+        let bound = if matches!(l, Loop::SyncPasses | Loop::SyncRounds) {
             7 * l.bound()
         } else {
             l.bound()

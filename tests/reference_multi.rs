@@ -30,7 +30,7 @@ fn check<const N: usize>(file: &str) {
         let t = traj.duration();
         for i in 0..N {
             let d = traj.dof_duration(i).unwrap_or(f64::NAN);
-            let resting = d == 0.0 && traj.min_durations()[i] == 0.0;
+            let resting = d == 0.0 && traj.min_durations()[i] == Some(0.0);
             if !resting && (d - t).abs() > 1e-9 * t {
                 failures.push(format!(
                     "case {} ({}): dof {i} ends at {d}, not {t}",

@@ -236,7 +236,7 @@ mod synchronization {
         let t = traj.duration();
         for i in 0..N {
             let d = traj.dof_duration(i).unwrap();
-            let resting = d == 0.0 && traj.min_durations()[i] == 0.0;
+            let resting = d == 0.0 && traj.min_durations()[i] == Some(0.0);
             assert!(resting || (d - t).abs() <= 1e-9 * t, "dof {i}: {d} vs {t}");
         }
         traj

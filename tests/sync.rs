@@ -72,14 +72,26 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
     common::check_trajectory(input, &traj)
         .map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
     let t = traj.duration();
-    let lower = traj
-        .min_durations()
+    // Every DOF's own minimum, including those the calculation did not need (it reports
+    // only those it computed, and those agree).
+    let own = Otg::<N>::new(0.001)
+        .min_durations(input)
+        .map_err(|e| TestCaseError::fail(format!("min_durations: {e} for {input:?}")))?;
+    for (i, (&m, &reported)) in own.iter().zip(traj.min_durations()).enumerate() {
+        if let Some(r) = reported {
+            prop_assert!(
+                (r - m).abs() <= 1e-12 * m,
+                "dof {i}: reported minimum {r}, alone {m}, for {input:?}"
+            );
+        }
+    }
+    let lower = own
         .iter()
         .copied()
         .fold(input.minimum_duration.unwrap_or(0.0), f64::max);
     prop_assert!(
         t >= lower * (1.0 - 1e-12),
-        "duration {t} below the lower bound {lower}"
+        "duration {t} below the lower bound {lower} for {input:?}"
     );
     for i in 0..N {
         let d = traj.dof_duration(i).unwrap_or(f64::NAN);
@@ -87,7 +99,7 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
             prop_assert!(d == 0.0, "disabled dof {i} has a profile of {d} s");
             continue;
         }
-        let at_rest = d == 0.0 && traj.min_durations()[i] == 0.0;
+        let at_rest = d == 0.0 && traj.min_durations()[i] == Some(0.0);
         prop_assert!(
             at_rest || (d - t).abs() <= 1e-9 * t,
             "dof {i} ends at {d}, not at the synchronization time {t}, for {input:?}"
@@ -95,7 +107,10 @@ fn synchronized<const N: usize>(input: &Input<N>) -> Result<Trajectory<N>, TestC
     }
     if let Some(k) = traj.limiting_dof() {
         let tk = traj.min_durations()[k];
-        prop_assert!(tk <= t * (1.0 + 1e-12), "limiting dof {k}: {tk} > {t}");
+        prop_assert!(
+            tk.is_some_and(|tk| tk <= t * (1.0 + 1e-12)),
+            "limiting dof {k}: {tk:?} against {t}"
+        );
     }
     Ok(traj)
 }
@@ -220,7 +235,7 @@ proptest! {
         let s = traj.profiles()[off].at_time(t);
         prop_assert!((s.position - (p + v * t + 0.5 * a * t * t)).abs() <= 1e-12 * (1.0 + p.abs() + v.abs() + a.abs()));
         prop_assert!(s.acceleration == a && s.jerk == 0.0);
-        prop_assert!(traj.min_durations()[off] == 0.0 && traj.limiting_dof() != Some(off));
+        prop_assert!(traj.min_durations()[off] == Some(0.0) && traj.limiting_dof() != Some(off));
     }
 
     /// Whole cycles: the synchronization time is a multiple of the cycle, every DOF ends
@@ -233,7 +248,8 @@ proptest! {
         common::check_trajectory(&input, &traj).map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
         let n = traj.duration() / cycle;
         prop_assert!((n - n.round()).abs() <= 1e-9 * n.max(1.0), "{} s is {n} cycles", traj.duration());
-        let cont = traj.min_durations().iter().copied().fold(0.0, f64::max);
+        let own = Otg::<3>::new(cycle).min_durations(&input).map_err(|e| TestCaseError::fail(format!("{e} for {input:?}")))?;
+        let cont = own.iter().copied().fold(0.0, f64::max);
         prop_assert!(traj.duration() >= cont * (1.0 - 1e-12));
     }
 }
