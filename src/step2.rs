@@ -851,12 +851,16 @@ const MAX_POINTS: usize = 64;
 
 /// Writes to `out` a profile of DOF problem `pr` (its state inside the limits) that lasts
 /// exactly `duration` \[s\]; `false` if neither family finds one (`out` is then
-/// unspecified).
+/// unspecified). With `quick`, only the first stages run: the cruise family from the
+/// guess and from its ends and turning velocities. They find almost every profile of a
+/// duration well above the minimum, and cost little where there is none; the later
+/// stages (the dip family, the dense samples) are for a duration known to be feasible.
 #[must_use]
 pub(crate) fn fixed_duration(
     pr: &DofProblem,
     units: &Units,
     duration: f64,
+    quick: bool,
     out: &mut Profile,
 ) -> bool {
     if !(duration > 0.0) {
@@ -953,6 +957,9 @@ pub(crate) fn fixed_duration(
         build(&f, cruise(&f, vc))
     }) {
         return true;
+    }
+    if quick {
+        return false;
     }
     // The dip family's ends and corners (cheap, and where its roots mostly lie) before the
     // cruise family's dense samples: where neither the guess nor the ends bracket a cruise

@@ -148,11 +148,12 @@ impl Plan {
     }
 
     /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
-    /// if step 2 finds none.
+    /// if step 2 finds none. With `quick`, only step 2's cheap first stages run
+    /// (`step2::fixed_duration`).
     #[inline(never)]
-    fn fixed(&self, t: f64, out: &mut Profile) -> bool {
+    fn fixed(&self, t: f64, quick: bool, out: &mut Profile) -> bool {
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
-            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, m)
+            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, quick, m)
         })
     }
 
@@ -178,7 +179,7 @@ impl Plan {
         {
             return Ok(());
         }
-        if self.fixed(t, out) {
+        if self.fixed(t, false, out) {
             return Ok(());
         }
         // Just above an extremal duration the step-2 equation has a near-double root that
@@ -375,43 +376,66 @@ fn solve_with<const N: usize>(
         }
     }
     // The DOFs step 1 solves first: with several DOFs to synchronize, those that may set
-    // the time (a resting DOF costs nothing); else all.
-    let mut cut = f64::NEG_INFINITY;
-    if all && n_enabled > 1 && !verify {
+    // the time. From the largest estimate down, until every DOF left is estimated below
+    // the largest minimum so far by more than the margin (an estimate far above its DOF's
+    // minimum so hands over to the next); else all (a resting DOF costs nothing).
+    let speculate = all && n_enabled > 1 && !verify;
+    if speculate {
         for plan in plans.iter_mut().flatten() {
             if let Some(e) = step1::estimate(&plan.inner, &plan.units) {
                 plan.estimate = plan.t_brake + e;
-                cut = cut.max((1.0 - tolerance::ESTIMATE_MARGIN) * plan.estimate);
             }
         }
     }
+    let mut longest = c.min_duration;
+    for _ in 0..N {
+        let next = plans
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.as_ref().filter(|p| !p.solved).map(|p| (i, p)))
+            .fold(None, |best: Option<(usize, &Plan)>, (i, p)| match best {
+                Some((_, b)) if b.estimate >= p.estimate => best,
+                _ => Some((i, p)),
+            })
+            .map(|(i, _)| i);
+        let Some(i) = next else { break };
+        let Some(Some(plan)) = plans.get_mut(i) else {
+            break;
+        };
+        if speculate && plan.estimate < (1.0 - tolerance::ESTIMATE_MARGIN) * longest {
+            break;
+        }
+        if !plan.solve(all, verify) {
+            return Err(Fail::Error(Error::NoProfile { dof: i }));
+        }
+        longest = longest.max(plan.t_min);
+    }
     for (i, plan) in plans.iter_mut().enumerate() {
         if let Some(plan) = plan
-            && (plan.resting || !(plan.estimate < cut))
+            && plan.resting
+            && !plan.solved
             && !plan.solve(all, verify)
         {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
     }
-    // Each round either ends or solves at least one more DOF.
+    // Each round either ends or has solved at least one more DOF.
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncRounds);
     for _ in 0..=N {
         tally.tick();
-        let next = synchronize(input, c, cycle_time, traj, &plans)?;
-        let mut solve = |i: usize| match plans.get_mut(i) {
-            Some(Some(plan)) if !plan.solved => {
-                if plan.solve(all, verify) {
-                    Ok(())
-                } else {
-                    Err(Fail::Error(Error::NoProfile { dof: i }))
+        match synchronize(input, c, cycle_time, traj, &mut plans, all, verify)? {
+            Round::Done => return Ok(()),
+            Round::Again => {}
+            Round::SolveAll => {
+                for (i, plan) in plans.iter_mut().enumerate() {
+                    if let Some(plan) = plan
+                        && !plan.solved
+                        && !plan.solve(all, verify)
+                    {
+                        return Err(Fail::Error(Error::NoProfile { dof: i }));
+                    }
                 }
             }
-            _ => Ok(()),
-        };
-        match next {
-            Round::Done => return Ok(()),
-            Round::Solve(i) => solve(i)?,
-            Round::SolveAll => (0..N).try_for_each(&mut solve)?,
         }
     }
     // (Not reached: once every DOF is solved, a round ends.)
@@ -423,9 +447,9 @@ fn solve_with<const N: usize>(
 enum Round {
     /// The trajectory is complete.
     Done,
-    /// Step 2 found no profile of the synchronization time for this unsolved DOF: solve
-    /// it, and synchronize again.
-    Solve(usize),
+    /// A DOF that step 2 found no profile for was solved, and moves the synchronization
+    /// time: synchronize again.
+    Again,
     /// The lead of a phase-synchronized motion is the slowest DOF, which only every DOF's
     /// minimum tells: solve them all.
     SolveAll,
@@ -433,14 +457,18 @@ enum Round {
 
 /// One round of synchronization over the DOFs that step 1 has solved (see
 /// [`solve_with`]): the synchronization time they set, and every DOF's profile of it,
-/// into `traj`.
+/// into `traj`. An unsolved DOF gets step 2's quick profile of it; where that finds none,
+/// step 1 solves the DOF (with `all`, `verify`), which either gets its profile as a solved
+/// one or moves the time.
 #[inline(never)]
 fn synchronize<const N: usize>(
     input: &Input<N>,
     c: &Checked<N>,
     cycle_time: f64,
     traj: &mut Trajectory<N>,
-    plans: &[Option<Plan>; N],
+    plans: &mut [Option<Plan>; N],
+    all: bool,
+    verify: bool,
 ) -> Result<Round, Fail> {
     let sync = input.synchronization;
     let discrete = input.duration_discretization == DurationDiscretization::Discrete;
@@ -551,26 +579,21 @@ fn synchronize<const N: usize>(
     {
         traj.phase_synchronized = true;
     } else {
-        // The unsolved DOFs first (a failure leaves the rest of the round undone), and
-        // first of them the one estimated slowest, the likeliest to fail.
-        let first = plans
-            .iter()
-            .enumerate()
-            .filter_map(|(i, plan)| plan.as_ref().filter(|p| !p.solved).map(|p| (i, p.estimate)))
-            .fold(None, |best: Option<(usize, f64)>, (i, e)| match best {
-                Some((_, eb)) if eb >= e => best,
-                _ => Some((i, e)),
-            })
-            .map(|(i, _)| i);
-        let unsolved = first
-            .into_iter()
-            .chain((0..N).filter(|&i| Some(i) != first));
-        for i in unsolved {
-            if let (Some(Some(plan)), Some(prof)) = (plans.get(i), traj.profiles.get_mut(i))
+        // The unsolved DOFs first: one that moves the time leaves the rest of the round
+        // undone. (Step 2's quick stages find almost every profile; where they find none,
+        // the time may lie in an inoperative interval of the DOF or below its minimum, and
+        // only step 1 tells.)
+        for (i, (plan, prof)) in plans.iter_mut().zip(traj.profiles.iter_mut()).enumerate() {
+            if let Some(plan) = plan
                 && !plan.solved
-                && !plan.fixed(t, prof)
+                && !plan.fixed(t, true, prof)
             {
-                return Ok(Round::Solve(i));
+                if !plan.solve(all, verify) {
+                    return Err(Fail::Error(Error::NoProfile { dof: i }));
+                }
+                if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
+                    return Ok(Round::Again);
+                }
             }
         }
         for (i, (prof, plan)) in traj.profiles.iter_mut().zip(plans.iter()).enumerate() {
