@@ -477,12 +477,15 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
 }
 
 /// Finds a root of `residual` on the sorted sample points `xs` for which `accept` (the
-/// full check of the profile) holds; see the module documentation.
+/// full check of the profile) holds; see the module documentation. Between a realizable
+/// and an unrealizable sample at most `gap` apart the domain's edge is not searched: the
+/// realizable one stands for it (see `dips`).
 fn scan(
     xs: &[f64],
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
     margin: &impl Fn(f64) -> (f64, f64),
     increasing: bool,
+    gap: f64,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     let residual = &|x: f64| sloped(x).map(|(r, _)| r);
@@ -505,6 +508,7 @@ fn scan(
                 // A residual that grows over the domain has no root beyond its edge from
                 // a sample already above zero (or before it from one below): the edge
                 // search is spared.
+                (Some(_), None) | (None, Some(_)) if x - xp <= gap => false,
                 (Some(a), None) if !(increasing && a > 0.0) => {
                     let (xe, fe) = edge(xp, x, residual, margin);
                     bracket(xp, a, xe, fe, sloped, increasing, accept) || (xe > xp && accept(xe))
@@ -544,11 +548,17 @@ fn edge(
     let (mut g, mut b) = (good, bad);
     let mut fg = residual(good).unwrap_or(0.0);
     let (mg, sg) = margin(good);
-    let (mb, _) = margin(bad);
-    let sloped = mg >= 0.0 && mb < 0.0 && sg.is_finite();
+    let (mb, sb) = margin(bad);
+    let sloped = mg >= 0.0 && mb < 0.0;
     // The Newton step from the last point evaluated (on either side), and the length of
-    // the step before.
-    let (mut x, mut newton) = (g, if sloped { g - mg / sg } else { f64::NAN });
+    // the step before. The first from an end whose slope is finite (at a turning velocity
+    // a vanishing ramp makes it infinite), else a bisection first.
+    let first = if sg.is_finite() {
+        g - mg / sg
+    } else {
+        b - mb / sb
+    };
+    let (mut x, mut newton) = (g, if sloped { first } else { f64::NAN });
     let mut last_step = f64::INFINITY;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Edge);
     for _ in 0..EDGE_BISECTIONS {
@@ -575,9 +585,9 @@ fn edge(
             Some(fm) => {
                 g = m;
                 fg = fm;
-                // On the edge to rounding: Newton would not move (the bad end of the
-                // bracket may still lie far off; it need not come closer).
-                if abs(newton - m) <= 4.0 * f64::EPSILON * abs(m) {
+                // On the edge: Newton would move by no more than rounding (the bad end of
+                // the bracket may still lie far off; it need not come closer).
+                if abs(newton - m) <= tolerance::EDGE_STEP * abs(m) {
                     break;
                 }
             }
@@ -952,8 +962,15 @@ pub(crate) fn fixed_duration(
     }
     let few = few.get_mut(..breaks.min(4)).unwrap_or(&mut []);
     sort(few);
-    let margin = |vc: f64| cruise_margin(&f, vc);
-    if scan(few, &residual, &margin, true, &mut |vc| {
+    // The cruise time less a few ulps of the duration: its root, where the edge search
+    // aims, lies just inside the family's domain, so that Newton's iterates end on it from
+    // either side.
+    let aim = tolerance::EDGE_AIM * f.t;
+    let margin = |vc: f64| {
+        let (m, slope) = cruise_margin(&f, vc);
+        (m - aim, slope)
+    };
+    if scan(few, &residual, &margin, true, 0.0, &mut |vc| {
         build(&f, cruise(&f, vc))
     }) {
         return true;
@@ -981,7 +998,7 @@ pub(crate) fn fixed_duration(
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
-    if scan(pts, &residual, &margin, true, &mut |vc| {
+    if scan(pts, &residual, &margin, true, 0.0, &mut |vc| {
         build(&f, cruise(&f, vc))
     }) {
         return true;
@@ -1038,11 +1055,17 @@ fn dips(
             let residual =
                 |x: f64| dip(&f, variant, x).map(|sh| (sh.travel(f.v0, f.a0) - f.d, f64::NAN));
             let no_margin = |_: f64| (f64::NAN, f64::NAN);
+            // The domain's edges are corners (`dip_corners` has every bound of every
+            // segment and level), each a sample with its nudged neighbours, so the last
+            // realizable sample before an unrealizable one is the edge, to within the
+            // nudge: a search beyond it would only chase the slack that `dip` allows past
+            // a corner (whose clamped profiles come out short and fail the check).
             if scan(
                 xs.get(..n).unwrap_or(&[]),
                 &residual,
                 &no_margin,
                 false,
+                f64::INFINITY,
                 &mut |x| build(&f, dip(&f, variant, x)),
             ) {
                 return true;

@@ -190,3 +190,20 @@ pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
 /// per cent catches; 2 % also covers the estimate's error where it has stopped early
 /// ([`ESTIMATE_STEP`]), for 0.02 more DOFs solved per input.
 pub(crate) const ESTIMATE_MARGIN: f64 = 0.02;
+
+/// How far inside the cruise family's domain (a cruise time of at least zero) step 2's
+/// edge search aims, relative to the duration: eight ulps. Aiming at the edge itself, the
+/// Newton iterates may approach it from outside and never yield a realizable point
+/// (`step2::edge`); eight ulps of the duration is a cruise the end check cannot tell from
+/// none.
+pub(crate) const EDGE_AIM: f64 = 8.0 * f64::EPSILON;
+
+/// The relative Newton step at a realizable point at which step 2's edge search takes it
+/// for the edge of the cruise family's domain (`step2::edge`): 1e-12. The cruise time's
+/// rounding is a few ulps of the duration, which moves the Newton point by more than a
+/// few ulps of the velocity where the slope is small, so that a threshold at rounding
+/// level never fired there and the search bisected on for 30 more steps. Newton converges
+/// quadratically here, so the point is then within far less than the step of the edge;
+/// and a root that close to the edge is a profile whose cruise lasts next to nothing, in
+/// reach of the end check from the edge itself.
+pub(crate) const EDGE_STEP: f64 = 1e-12;
