@@ -651,6 +651,11 @@ fn illinois(
     let mut fhi = fhi;
     let mut side = 0_i8;
     let mut width = abs(hi - lo);
+    // A residual this small is mostly the root to rounding (the residual of a linear
+    // equation, as the held variant's is, comes out so at the first interpolation, after
+    // which the far end of the bracket would only be bisected down to it). It is offered
+    // once; should its profile miss the target, the search goes on.
+    let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).max(abs(fhi));
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
     for k in 0..ROOT_BISECTIONS {
         tally.tick();
@@ -674,6 +679,12 @@ fn illinois(
         };
         if fm == 0.0 {
             return accept(m);
+        }
+        if abs(fm) <= zero {
+            if accept(m) {
+                return true;
+            }
+            zero = -1.0;
         }
         if (fm < 0.0) == (flo < 0.0) {
             lo = m;

@@ -207,3 +207,13 @@ pub(crate) const EDGE_AIM: f64 = 8.0 * f64::EPSILON;
 /// and a root that close to the edge is a profile whose cruise lasts next to nothing, in
 /// reach of the end check from the edge itself.
 pub(crate) const EDGE_STEP: f64 = 1e-12;
+
+/// The residual, relative to the larger of its values at a bracket's ends, at which step
+/// 2's Illinois search of the dip family takes a point for the root (`step2::illinois`):
+/// 1e-12, a thousandth of [`END_POSITION`] (the residual is a displacement, and its
+/// values at the bracket's ends are at most of the order of the motion's). On a linear
+/// residual (the variant with both peaks held) the first interpolation lands there; before,
+/// the search went on bisecting the far end of the bracket for up to 50 steps. The point
+/// is offered to the end check once: where the ends' residuals are far larger than the
+/// motion and its profile misses the target, the search goes on to the bracket's end.
+pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
