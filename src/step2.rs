@@ -867,21 +867,32 @@ fn cruise_guess(f: &Frame, plain: f64) -> f64 {
     }
 }
 
+/// Which stages of [`fixed_duration`] run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Stages {
+    /// The first stages: the cruise family from the guess and from its ends and turning
+    /// velocities. They find almost every profile of a duration well above the minimum,
+    /// and cost little where there is none.
+    Quick,
+    /// The stages after those (the dip family, the dense samples), for a duration known
+    /// to be feasible where the quick ones found nothing.
+    Rest,
+    /// All of them.
+    All,
+}
+
 /// Most sample points of a scan.
 const MAX_POINTS: usize = 64;
 
 /// Writes to `out` a profile of DOF problem `pr` (its state inside the limits) that lasts
 /// exactly `duration` \[s\]; `false` if neither family finds one (`out` is then
-/// unspecified). With `quick`, only the first stages run: the cruise family from the
-/// guess and from its ends and turning velocities. They find almost every profile of a
-/// duration well above the minimum, and cost little where there is none; the later
-/// stages (the dip family, the dense samples) are for a duration known to be feasible.
+/// unspecified). `stages` picks the stages that run (see [`Stages`]).
 #[must_use]
 pub(crate) fn fixed_duration(
     pr: &DofProblem,
     units: &Units,
     duration: f64,
-    quick: bool,
+    stages: Stages,
     out: &mut Profile,
 ) -> bool {
     if !(duration > 0.0) {
@@ -927,7 +938,8 @@ pub(crate) fn fixed_duration(
     // Cruise family, in the given orientation (its ramps turn either way by themselves).
     let f = Frame::new(pr, &u, true, duration);
     let residual = |vc: f64| cruise_residual(&f, vc);
-    if from_guess(&f, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
+    let first = stages != Stages::Rest;
+    if first && from_guess(&f, &residual, &mut |vc| build(&f, cruise(&f, vc))) {
         return true;
     }
     let mut xs = [0.0; MAX_POINTS];
@@ -981,12 +993,14 @@ pub(crate) fn fixed_duration(
         let (m, slope) = cruise_margin(&f, vc);
         (m - aim, slope)
     };
-    if scan(few, &residual, &margin, true, 0.0, &mut |vc| {
-        build(&f, cruise(&f, vc))
-    }) {
+    if first
+        && scan(few, &residual, &margin, true, 0.0, &mut |vc| {
+            build(&f, cruise(&f, vc))
+        })
+    {
         return true;
     }
-    if quick {
+    if stages == Stages::Quick {
         return false;
     }
     // The dip family's ends and corners (cheap, and where its roots mostly lie) before the

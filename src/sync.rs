@@ -25,7 +25,7 @@ use crate::input::{DurationDiscretization, Input, Synchronization};
 use crate::math::abs;
 use crate::profile::Profile;
 use crate::step1::{self, DofProblem, Extremals, Minimum, Units};
-use crate::step2;
+use crate::step2::{self, Stages};
 use crate::tolerance;
 use crate::trajectory::Trajectory;
 use crate::validate;
@@ -52,6 +52,9 @@ struct Plan {
     /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
     /// them (`step1::estimate`, after the brake); infinite where there is none.
     estimate: f64,
+    /// The duration at which step 2's quick stages found no profile (NaN before), so that
+    /// the profile of that duration runs only the rest.
+    quick_missed: f64,
 }
 
 impl Plan {
@@ -92,6 +95,7 @@ impl Plan {
             resting,
             solved: false,
             estimate: f64::INFINITY,
+            quick_missed: f64::NAN,
         })
     }
 
@@ -148,12 +152,11 @@ impl Plan {
     }
 
     /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
-    /// if step 2 finds none. With `quick`, only step 2's cheap first stages run
-    /// (`step2::fixed_duration`).
+    /// if step 2 finds none. `stages` picks step 2's stages (`step2::fixed_duration`).
     #[inline(never)]
-    fn fixed(&self, t: f64, quick: bool, out: &mut Profile) -> bool {
+    fn fixed(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
-            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, quick, m)
+            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, stages, m)
         })
     }
 
@@ -179,7 +182,14 @@ impl Plan {
         {
             return Ok(());
         }
-        if self.fixed(t, false, out) {
+        // (Where the quick stages found nothing at this very duration, the rest.)
+        #[allow(clippy::float_cmp)] // exact: the duration the quick stages were given
+        let stages = if self.quick_missed == t {
+            Stages::Rest
+        } else {
+            Stages::All
+        };
+        if self.fixed(t, stages, out) {
             return Ok(());
         }
         // Just above an extremal duration the step-2 equation has a near-double root that
@@ -586,8 +596,9 @@ fn synchronize<const N: usize>(
         for (i, (plan, prof)) in plans.iter_mut().zip(traj.profiles.iter_mut()).enumerate() {
             if let Some(plan) = plan
                 && !plan.solved
-                && !plan.fixed(t, true, prof)
+                && !plan.fixed(t, Stages::Quick, prof)
             {
+                plan.quick_missed = t;
                 if !plan.solve(all, verify) {
                     return Err(Fail::Error(Error::NoProfile { dof: i }));
                 }
