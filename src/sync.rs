@@ -593,17 +593,20 @@ fn synchronize<const N: usize>(
         // undone. (Step 2's quick stages find almost every profile; where they find none,
         // the time may lie in an inoperative interval of the DOF or below its minimum, and
         // only step 1 tells.)
-        for (i, (plan, prof)) in plans.iter_mut().zip(traj.profiles.iter_mut()).enumerate() {
-            if let Some(plan) = plan
-                && !plan.solved
-                && !plan.fixed(t, Stages::Quick, prof)
-            {
-                plan.quick_missed = t;
-                if !plan.solve(all, verify) {
-                    return Err(Fail::Error(Error::NoProfile { dof: i }));
-                }
-                if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
-                    return Ok(Round::Again);
+        for moving in [true, false] {
+            for (i, (plan, prof)) in plans.iter_mut().zip(traj.profiles.iter_mut()).enumerate() {
+                if let Some(plan) = plan
+                    && !plan.solved
+                    && (plan.problem.vf != 0.0 || plan.problem.af != 0.0) == moving
+                    && !plan.fixed(t, Stages::Quick, prof)
+                {
+                    plan.quick_missed = t;
+                    if !plan.solve(all, verify) {
+                        return Err(Fail::Error(Error::NoProfile { dof: i }));
+                    }
+                    if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
+                        return Ok(Round::Again);
+                    }
                 }
             }
         }
