@@ -13,6 +13,23 @@
 //! DOF a profile of exactly that duration; a DOF whose own extremal profile has that
 //! duration keeps it.
 //!
+//! # Which DOFs step 1 solves
+//! Only those that may set the time. A duration that is one DOF's minimum (or the minimum
+//! duration, or the end of an inoperative interval) and that every DOF reaches is the
+//! synchronization time: none shorter is common to all, since it is at least that DOF's
+//! minimum, and none shorter than it lies past every minimum and interval. So step 1
+//! solves the DOFs from the largest estimated minimum down (`step1::estimate`: the plateau
+//! or crossing profile, four samples), until every DOF left is estimated below the longest
+//! minimum so far by more than `tolerance::ESTIMATE_MARGIN`. The others get step 2's
+//! profile of the time those set, from step 2's quick stages (`step2::Stages::Quick`; the
+//! DOFs with a moving target first, as only they have inoperative intervals). Where those
+//! find none, step 1 solves the DOF: if its minimum or an inoperative interval moves the
+//! time, the round starts over (at most once per DOF); else it takes its profile as a
+//! solved DOF does (from step 2's remaining stages). On the 10,000 6-DOF inputs of the
+//! worst-case set, 1.1 DOFs per input are solved and 0.5 % of the inputs take a second
+//! round. Every DOF's own minimum is then known only where it was solved
+//! (`Trajectory::min_durations`; `Otg::min_durations` computes them all).
+//!
 //! # Phase synchronization
 //! When the displacement, current velocity and acceleration, and target velocity and
 //! acceleration of every enabled DOF are the limiting DOF's scaled by one factor λᵢ per
@@ -719,10 +736,11 @@ fn phase<const N: usize>(
 mod tests {
     use super::*;
 
-    /// The calculation with the checks of step 1 deferred (as `solve` runs it) and with
-    /// every candidate checked give the same trajectory: the same synchronization time
-    /// and, per DOF, the same duration within rounding and the same profile family (random
-    /// 3-DOF inputs, inside and beyond the limits, targets of Types III to V).
+    /// The calculation as `solve` runs it first (step 1's checks deferred, and only the
+    /// DOFs that may set the time solved) and with every candidate checked and every DOF
+    /// solved give the same trajectory: the same synchronization time and, per DOF, the
+    /// same duration within rounding and the same profile family (random 3-DOF inputs,
+    /// inside and beyond the limits, targets of Types III to V).
     #[test]
     fn deferred_checks_change_nothing() {
         let mut state = 0x2545_f491_4f6c_dd1d_u64;
