@@ -597,12 +597,13 @@ fn synchronize<const N: usize>(
             })
             .map(|(i, _)| i)
     };
-    let mut lead_profile = Profile::idle(0.0, 0.0, 0.0);
-    if sync == Synchronization::Phase
-        && let Some(k) = limiting.or_else(slowest)
-        && let Some(lead) = plans.get(k).and_then(Option::as_ref)
-        && lead.profile_of(t, k, &mut lead_profile).is_ok()
-        && phase(plans, &mut traj.profiles, &lead_profile, lead)
+    let lead = if sync == Synchronization::Phase {
+        limiting.or_else(slowest)
+    } else {
+        None
+    };
+    if let Some(k) = lead
+        && phase_led_by(plans, &mut traj.profiles, t, k)
     {
         traj.phase_synchronized = true;
     } else {
@@ -651,6 +652,21 @@ fn synchronize<const N: usize>(
         }
     }
     Ok(Round::Done)
+}
+
+/// [`phase`], led by DOF `k`'s profile of duration `t`: `false` also where it has none.
+#[inline(never)]
+fn phase_led_by<const N: usize>(
+    plans: &[Option<Plan>; N],
+    out: &mut [Profile; N],
+    t: f64,
+    k: usize,
+) -> bool {
+    let mut lead_profile = Profile::idle(0.0, 0.0, 0.0);
+    plans.get(k).and_then(Option::as_ref).is_some_and(|lead| {
+        lead.profile_of(t, k, &mut lead_profile).is_ok()
+            && phase(plans, out, &lead_profile, lead)
+    })
 }
 
 /// Writes the phase-synchronized profiles to `out` (every enabled DOF's as the leading
