@@ -1333,6 +1333,21 @@ fn corners(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
+/// The coast: where the state moves at the target's velocity with the target's
+/// acceleration zero, and the target lies ahead, holding that velocity until it is reached
+/// (no jerk at all). It is the limit of the crossing family as its peak velocity falls to
+/// the state's, where that family's ramps shrink below rounding: a state a few ulps of
+/// position behind its moving target would otherwise be given a loop of seconds instead
+/// of a coast of picoseconds. Mostly far slower than a profile that speeds up, against
+/// which it competes as any candidate.
+fn coast(o: &Oriented, best: &mut Best<'_>) {
+    #[allow(clippy::float_cmp)] // exact: only the very velocity of the target coasts onto it
+    let on_course = o.a0 == 0.0 && o.af == 0.0 && o.v0 == o.vf && o.v0 > 0.0;
+    if on_course && o.d > 0.0 {
+        let _ = best.offer(o, [0.0, 0.0, 0.0, o.d / o.v0, 0.0, 0.0, 0.0]);
+    }
+}
+
 /// The shortest loop that leaves a state lying exactly on a moving target and returns to
 /// it (asked for by synchronization: a later arrival). There the resultant of `none`
 /// vanishes identically (displacement 0, equal velocities and accelerations), so it is
@@ -1479,6 +1494,7 @@ fn solve(
         if at_target {
             loop_back(o, &mut best);
         }
+        coast(o, &mut best);
         corners(o, &mut best);
         crossing(o, top, &mut best);
         // The profiles without a crossing exist only from a0 < 0 or towards af > 0.

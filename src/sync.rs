@@ -664,8 +664,7 @@ fn phase_led_by<const N: usize>(
 ) -> bool {
     let mut lead_profile = Profile::idle(0.0, 0.0, 0.0);
     plans.get(k).and_then(Option::as_ref).is_some_and(|lead| {
-        lead.profile_of(t, k, &mut lead_profile).is_ok()
-            && phase(plans, out, &lead_profile, lead)
+        lead.profile_of(t, k, &mut lead_profile).is_ok() && phase(plans, out, &lead_profile, lead)
     })
 }
 

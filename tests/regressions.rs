@@ -187,6 +187,32 @@ fn replanning_at_the_last_segment_of_a_moving_target() {
     );
 }
 
+/// A state moving at its target's velocity, with no acceleration, a few ulps of position
+/// behind the target (found by the synchronization campaign, where it was one DOF of a
+/// phase-synchronized motion): coasting reaches it in 1e-12 s, as Ruckig 0.19.4 finds.
+/// Step 1 had only the crossing family's limit for it, whose ramps shrink below rounding
+/// there, and returned a 3.1 s loop; a second DOF that coasts at its velocity limit (the
+/// plateau family) had long been right. Synchronized, the two had taken 6 s.
+#[test]
+fn coast_onto_a_moving_target_a_few_ulps_ahead() {
+    let mut input = Input::<2>::new([0.1; 2], [0.1; 2], [0.1; 2]);
+    input.current_velocity = [0.030239341794984505, -0.1];
+    input.target_velocity = input.current_velocity;
+    input.target_position = [3.02393417949845e-14, -1e-13];
+    let otg = Otg::<2>::new(0.001);
+    let own = otg.min_durations(&input).unwrap();
+    for t in own {
+        assert!((t - 1e-12).abs() <= 1e-9 * 1e-12, "own minimum {t}");
+    }
+    let traj = otg.calculate(&input).unwrap();
+    common::check_trajectory(&input, &traj).unwrap();
+    assert!(
+        (traj.duration() - 1e-12).abs() <= 1e-9 * 1e-12,
+        "{}",
+        traj.duration()
+    );
+}
+
 /// The four-DOF case of the issue (Ruckig 0.19.4 fails it), as the input it came in
 /// (time-synchronized, the default): three DOFs already at rest on their targets, which
 /// stay there, the fourth moving 719 with limits six orders of magnitude apart from the
