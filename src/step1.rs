@@ -1518,11 +1518,12 @@ fn solve(
 /// [lo, V] (D(lo) ≤ d): the plateau profile where D(V) ≤ d, else the crossing profile one
 /// Newton step from the root of a quadratic that has D's value and slope at V and its
 /// value at lo (D is convex for vp ≥ 0, so the quadratic is close; the lower end has no
-/// finite slope where a ramp vanishes there). It is no bound: the true minimum may be
+/// finite slope where a ramp vanishes there), unless that step would be below
+/// [`tolerance::ESTIMATE_STEP`]. It is no bound: the true minimum may be
 /// another family's, or the other orientation's, shorter or longer; where the estimate
 /// misranks DOFs, synchronization finds out and solves more of them. On the 10,000
-/// 6-DOF inputs of the worst-case set the estimate is within 0.6 % of the minimum for
-/// 98 % of the DOFs.
+/// 6-DOF inputs of the worst-case set (with the Newton step always taken) the estimate
+/// lies between 1.5 % below and 0.6 % above the minimum for 98 % of the DOFs.
 #[inline(never)]
 pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
     for up in [true, false] {
@@ -1546,7 +1547,11 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
         let disc = (top.slope * top.slope - 4.0 * c * top.r).max(0.0);
         let y = (2.0 * top.r / (top.slope + sqrt_pos(disc))).min(w);
         let s = sample(&o, v - y);
-        let vp = (s.vp - s.r / s.slope).clamp(lo, v);
+        let step = s.r / s.slope;
+        if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
+            return Some(s.t.iter().sum::<f64>() * units.t);
+        }
+        let vp = (s.vp - step).clamp(lo, v);
         return Some(sample(&o, vp).t.iter().sum::<f64>() * units.t);
     }
     None

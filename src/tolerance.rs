@@ -182,6 +182,13 @@ pub(crate) const FIXED_NEWTON_STEP: f64 = 1e-6;
 /// candidate checked). A converged Newton root lies at rounding level, 1e-16.
 pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
 
+/// The relative Newton step of the crossing velocity below which `step1::estimate` keeps
+/// the quadratic fit's root as it is: a thousandth, far below [`ESTIMATE_MARGIN`] (an
+/// estimate only ranks the DOFs). On the worst-case sets it changed the number of inputs
+/// that needed a second round by none (53, 51 and 46 of 10,000 at 3, 6 and 7 DOFs) and
+/// spared 0.9 % of the 6-DOF instructions.
+pub(crate) const ESTIMATE_STEP: f64 = 1e-3;
+
 /// The share of the largest estimated minimum duration within which a DOF's estimate
 /// makes synchronization solve it with step 1 before any step 2 (`sync::solve_with`): 2 %.
 /// On the 10,000 6-DOF inputs of the worst-case set, the estimates with a margin of zero
