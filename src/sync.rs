@@ -60,7 +60,9 @@ struct Plan {
     /// DOF takes it), and the duration of brake and minimum together.
     min: Minimum,
     t_min: f64,
-    extremals: Extremals,
+    /// Step 1's extremal profiles, for a DOF solved with them (`None` before: an empty
+    /// list is 600 bytes to write).
+    extremals: Option<Extremals>,
     /// At rest on a target at rest: stays idle for any duration.
     resting: bool,
     /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
@@ -108,12 +110,18 @@ impl Plan {
             t_brake,
             min: Minimum::IDLE,
             t_min: 0.0,
-            extremals: Extremals::new(),
+            extremals: None,
             resting,
             solved: false,
             estimate: f64::INFINITY,
             quick_missed: f64::NAN,
         })
+    }
+
+    /// The durations of step 1's extremal profiles, increasing (none before it ran, or
+    /// without them).
+    fn extremal_durations(&self) -> &[f64] {
+        self.extremals.as_ref().map_or(&[], Extremals::durations)
     }
 
     /// Runs step 1: the minimum, and with `all` the extremal profiles; `false` if step 1
@@ -128,7 +136,8 @@ impl Plan {
         #[allow(clippy::float_cmp)] // exact zero: a target at rest
         let moving_target = pr.vf != 0.0 || pr.af != 0.0;
         let min = if all && moving_target {
-            step1::min_time_all(&self.inner, &self.units, &mut self.extremals, verify)
+            let extremals = self.extremals.insert(Extremals::new());
+            step1::min_time_all(&self.inner, &self.units, extremals, verify)
         } else {
             step1::min_time(&self.inner, &self.units, verify)
         };
@@ -153,7 +162,7 @@ impl Plan {
     /// The end of the inoperative interval that holds duration `t`, if one does.
     #[inline(never)]
     fn blocked_until(&self, t: f64) -> Option<f64> {
-        let ext = self.extremals.durations();
+        let ext = self.extremal_durations();
         let mut k = ext.len();
         while k >= 2 {
             let (Some(&l), Some(&r)) = (ext.get(k - 2), ext.get(k - 1)) else {
@@ -186,13 +195,14 @@ impl Plan {
         let (pr, brake) = (&self.problem, self.brake.as_ref());
         let extremal = |out: &mut Profile, d: f64| {
             after_brake(pr, brake, out, |m| {
-                self.extremals.profile(&self.inner, d, m)
+                self.extremals
+                    .as_ref()
+                    .is_some_and(|e| e.profile(&self.inner, d, m))
             })
         };
         // The end of an inoperative interval: that extremal profile.
         if let Some(&d) = self
-            .extremals
-            .durations()
+            .extremal_durations()
             .iter()
             .find(|&&d| same(t, self.t_brake + d))
             && extremal(out, d)
@@ -217,8 +227,7 @@ impl Plan {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
         if let Some(&d) = self
-            .extremals
-            .durations()
+            .extremal_durations()
             .iter()
             .find(|&&d| near(self.t_brake + d))
             && extremal(out, d)
