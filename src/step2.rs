@@ -810,6 +810,11 @@ fn from_guess(
         if !(next != x) {
             return false;
         }
+        // Converged: the root lies within about the square of this step of `next`, which
+        // the build's check measures (no residual is evaluated there).
+        if crate::roots::converged(tolerance::FIXED_NEWTON_STEP, next - x, last, x) {
+            return accept(next);
+        }
         let Some((rn, sn)) = residual(next) else {
             return false;
         };
@@ -839,9 +844,6 @@ fn from_guess(
                 tolerance::FIXED_NEWTON_STEP,
                 &g,
             ));
-        }
-        if crate::roots::converged(tolerance::FIXED_NEWTON_STEP, next - x, last, x) {
-            return accept(next);
         }
         last = abs(next - x);
         (x, r, slope) = (next, rn, sn);
