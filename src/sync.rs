@@ -805,4 +805,100 @@ mod tests {
         }
         assert!(compared > 2000, "only {compared} valid inputs");
     }
+
+    /// Solving only the DOFs that may set the time (and deferring step 1's checks) gives
+    /// the trajectory that solving every DOF (with every check) gives, in every mode: time
+    /// or phase synchronization, whole cycles, a minimum duration, a disabled DOF, a DOF at
+    /// rest on its target (random 4-DOF inputs, limits over two decades, inside and beyond
+    /// them, targets of Types III to V).
+    #[test]
+    fn speculation_changes_nothing_in_any_mode() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut compared = 0;
+        for _ in 0..2000 {
+            let mut u = [0.0; 40];
+            for x in &mut u {
+                *x = next();
+            }
+            let sym = |x: f64, scale: f64| (2.0 * x - 1.0) * scale;
+            let decades = |x: f64| libm::pow(10.0, 2.0 * x - 1.0);
+            let mut input = Input::<4>::new([1.0; 4], [1.0; 4], [1.0; 4]);
+            for i in 0..4 {
+                let k = 8 * i;
+                let (v, a, j) = (decades(u[k]), decades(u[k + 1]), decades(u[k + 2]));
+                input.max_velocity[i] = v;
+                input.max_acceleration[i] = a;
+                input.max_jerk[i] = 10.0 * j;
+                input.current_position[i] = sym(u[k + 3], 3.0);
+                input.current_velocity[i] = sym(u[k + 4], 1.3 * v);
+                input.current_acceleration[i] = sym(u[k + 5], 1.3 * a);
+                input.target_position[i] = sym(u[k + 6], 3.0);
+                // Types III, IV and V.
+                match (u[k + 7] * 3.0) as u32 {
+                    0 => {}
+                    1 => input.target_velocity[i] = sym(u[k + 7], 0.5 * v),
+                    _ => {
+                        input.target_velocity[i] = sym(u[k + 7], 0.5 * v);
+                        input.target_acceleration[i] = sym(u[k + 6], 0.3 * a);
+                    }
+                }
+            }
+            let mode = u[32];
+            if mode < 0.2 {
+                input.synchronization = Synchronization::Phase;
+            }
+            if u[33] < 0.2 {
+                input.duration_discretization = DurationDiscretization::Discrete;
+            }
+            if u[34] < 0.2 {
+                input.minimum_duration = Some(10.0 * u[35]);
+            }
+            if u[36] < 0.15 {
+                input.enabled[(u[37] * 4.0) as usize % 4] = false;
+            }
+            if u[38] < 0.15 {
+                let i = (u[39] * 4.0) as usize % 4;
+                input.current_position[i] = input.target_position[i];
+                input.current_velocity[i] = 0.0;
+                input.current_acceleration[i] = 0.0;
+                input.target_velocity[i] = 0.0;
+                input.target_acceleration[i] = 0.0;
+            }
+            let Ok(c) = check(&input) else { continue };
+            let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
+            let (Ok(()), Ok(())) = (
+                solve_with(&input, &c, 0.001, &mut fast, false),
+                solve_with(&input, &c, 0.001, &mut full, true),
+            ) else {
+                panic!("one of the passes failed for {input:?}");
+            };
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+            assert!(
+                close(fast.duration, full.duration),
+                "{} vs {} for {input:?}",
+                fast.duration,
+                full.duration
+            );
+            assert_eq!(
+                fast.phase_synchronized, full.phase_synchronized,
+                "{input:?}"
+            );
+            for (p, q) in fast.profiles.iter().zip(full.profiles.iter()) {
+                assert!(close(p.duration(), q.duration()), "{input:?}");
+            }
+            for (m, n) in fast.min_durations.iter().zip(full.min_durations.iter()) {
+                if let (Some(m), Some(n)) = (m, n) {
+                    assert!((m - n).abs() <= 1e-9 * m.max(*n), "{input:?}");
+                }
+            }
+            compared += 1;
+        }
+        assert!(compared > 1500, "only {compared} valid inputs");
+    }
 }
