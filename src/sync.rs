@@ -14,17 +14,18 @@
 //! duration keeps it.
 //!
 //! # Which DOFs step 1 solves
-//! Only those that may set the time. A duration that is one DOF's minimum (or the minimum
-//! duration, or the end of an inoperative interval) and that every DOF reaches is the
-//! synchronization time: none shorter is common to all, since it is at least that DOF's
-//! minimum, and none shorter than it lies past every minimum and interval. So step 1
-//! solves the DOFs from the largest estimated minimum down (`step1::estimate`: the plateau
-//! or crossing profile, four samples), until every DOF left is estimated below the longest
-//! minimum so far by more than `tolerance::ESTIMATE_MARGIN`. The others get step 2's
-//! profile of the time those set, from step 2's quick stages (`step2::Stages::Quick`; the
-//! DOFs with a moving target first, as only they have inoperative intervals). Where those
-//! find none, step 1 solves the DOF: if its minimum or an inoperative interval moves the
-//! time, the round starts over (at most once per DOF); else it takes its profile as a
+//! Only those that may set the time. The time found from some of the DOFs alone (the
+//! largest of their minima and `minimum_duration`, rounded to whole cycles if asked, moved
+//! past their inoperative intervals) is at most the true one: every shorter duration lies
+//! below one of those minima, inside one of those intervals or between whole cycles. So
+//! where every other DOF reaches it, it is the synchronization time. Step 1 solves the
+//! DOFs from the largest estimated minimum down (`step1::estimate`: the plateau or
+//! crossing profile, two to four samples), until every DOF left is estimated below the
+//! longest minimum so far by more than `tolerance::ESTIMATE_MARGIN`. The others get step
+//! 2's profile of the time those set, from step 2's quick stages (`step2::Stages::Quick`;
+//! the DOFs with a moving target first, as only they have inoperative intervals). Where
+//! those find none, step 1 solves the DOF: if its minimum or an inoperative interval moves
+//! the time, the round starts over (at most once per DOF); else it takes its profile as a
 //! solved DOF does (from step 2's remaining stages). On the 10,000 6-DOF inputs of the
 //! worst-case set, 1.1 DOFs per input are solved and 0.5 % of the inputs take a second
 //! round. Every DOF's own minimum is then known only where it was solved
