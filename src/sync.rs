@@ -761,6 +761,31 @@ fn phase<const N: usize>(
 mod tests {
     use super::*;
 
+    /// A xorshift generator of uniform numbers in [0, 1), from `seed`.
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// `input` calculated both ways: as `solve` runs it first (`verify` off) and with every
+    /// candidate checked and every DOF solved; `None` for an invalid input.
+    fn both_passes<const N: usize>(input: &Input<N>) -> Option<(Trajectory<N>, Trajectory<N>)> {
+        let c = check(input).ok()?;
+        let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
+        let (Ok(()), Ok(())) = (
+            solve_with(input, &c, 0.001, &mut fast, false),
+            solve_with(input, &c, 0.001, &mut full, true),
+        ) else {
+            panic!("one of the passes failed for {input:?}");
+        };
+        Some((fast, full))
+    }
+
     /// The calculation as `solve` runs it first (step 1's checks deferred, and only the
     /// DOFs that may set the time solved) and with every candidate checked and every DOF
     /// solved give the same trajectory: the same synchronization time and, per DOF, the
@@ -768,13 +793,7 @@ mod tests {
     /// inside and beyond the limits, targets of Types III to V).
     #[test]
     fn deferred_checks_change_nothing() {
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(0x2545_f491_4f6c_dd1d);
         let mut compared = 0;
         for _ in 0..3000 {
             let mut sym = |scale: f64| (2.0 * next() - 1.0) * scale;
@@ -788,13 +807,8 @@ mod tests {
                 input.target_velocity[i] = sym(0.5 * v);
                 input.target_acceleration[i] = sym(0.3 * a);
             }
-            let Ok(c) = check(&input) else { continue };
-            let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
-            let (Ok(()), Ok(())) = (
-                solve_with(&input, &c, 0.001, &mut fast, false),
-                solve_with(&input, &c, 0.001, &mut full, true),
-            ) else {
-                panic!("one of the passes failed for {input:?}");
+            let Some((fast, full)) = both_passes(&input) else {
+                continue;
             };
             let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
             assert!(close(fast.duration, full.duration), "{input:?}");
@@ -814,13 +828,7 @@ mod tests {
     /// them, targets of Types III to V).
     #[test]
     fn speculation_changes_nothing_in_any_mode() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15);
         let mut compared = 0;
         for _ in 0..2000 {
             let mut u = [0.0; 40];
@@ -871,13 +879,8 @@ mod tests {
                 input.target_velocity[i] = 0.0;
                 input.target_acceleration[i] = 0.0;
             }
-            let Ok(c) = check(&input) else { continue };
-            let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
-            let (Ok(()), Ok(())) = (
-                solve_with(&input, &c, 0.001, &mut fast, false),
-                solve_with(&input, &c, 0.001, &mut full, true),
-            ) else {
-                panic!("one of the passes failed for {input:?}");
+            let Some((fast, full)) = both_passes(&input) else {
+                continue;
             };
             let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
             assert!(
