@@ -379,14 +379,14 @@ enum Fail {
 /// [`solve`], with every candidate of step 1 checked where `verify`.
 ///
 /// Without `verify`, step 1 runs first only for the DOFs that may set the synchronization
-/// time: those whose estimated minimum (`step1::estimate`) comes within
-/// [`tolerance::ESTIMATE_MARGIN`] of the largest estimate, and those without one. The
-/// others are only given a profile of the synchronization time those DOFs set, by step 2.
-/// That time is then optimal: it is one DOF's minimum (or the minimum duration, or the
-/// end of an inoperative interval), below which no common duration exists, and every DOF
-/// reaches it. Where step 2 finds no profile for such a DOF (its minimum is longer, or the
-/// time lies in one of its inoperative intervals), step 1 solves it too and the
-/// synchronization starts over, at most once per DOF.
+/// time: from the largest estimated minimum (`step1::estimate`) down, until every DOF left
+/// is estimated below the longest minimum so far by more than
+/// [`tolerance::ESTIMATE_MARGIN`] (a DOF without an estimate counts as the largest). The
+/// others are only given a profile of the synchronization time those DOFs set, by step 2;
+/// that time is then the one solving every DOF gives (see the module documentation).
+/// Where step 2 finds no profile for such a DOF, step 1 solves it too, and where its
+/// minimum or an inoperative interval moves the time, synchronization starts over, at most
+/// once per DOF.
 fn solve_with<const N: usize>(
     input: &Input<N>,
     c: &Checked<N>,
@@ -447,15 +447,7 @@ fn solve_with<const N: usize>(
         }
         longest = longest.max(plan.t_min);
     }
-    for (i, plan) in plans.iter_mut().enumerate() {
-        if let Some(plan) = plan
-            && plan.resting
-            && !plan.solved
-            && !plan.solve(all, verify)
-        {
-            return Err(Fail::Error(Error::NoProfile { dof: i }));
-        }
-    }
+    solve_remaining(&mut plans, all, verify, |p| p.resting)?;
     // Each round either ends or has solved at least one more DOF.
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncRounds);
     for _ in 0..=N {
@@ -463,20 +455,30 @@ fn solve_with<const N: usize>(
         match synchronize(input, c, cycle_time, traj, &mut plans, all, verify)? {
             Round::Done => return Ok(()),
             Round::Again => {}
-            Round::SolveAll => {
-                for (i, plan) in plans.iter_mut().enumerate() {
-                    if let Some(plan) = plan
-                        && !plan.solved
-                        && !plan.solve(all, verify)
-                    {
-                        return Err(Fail::Error(Error::NoProfile { dof: i }));
-                    }
-                }
-            }
+            Round::SolveAll => solve_remaining(&mut plans, all, verify, |_| true)?,
         }
     }
     // (Not reached: once every DOF is solved, a round ends.)
     Err(Fail::Error(Error::NoProfile { dof: 0 }))
+}
+
+/// Runs step 1 ([`Plan::solve`]) on every plan not solved yet that `pick` selects.
+fn solve_remaining<const N: usize>(
+    plans: &mut [Option<Plan>; N],
+    all: bool,
+    verify: bool,
+    pick: impl Fn(&Plan) -> bool,
+) -> Result<(), Fail> {
+    for (i, plan) in plans.iter_mut().enumerate() {
+        if let Some(plan) = plan
+            && !plan.solved
+            && pick(plan)
+            && !plan.solve(all, verify)
+        {
+            return Err(Fail::Error(Error::NoProfile { dof: i }));
+        }
+    }
+    Ok(())
 }
 
 /// What a round of [`synchronize`] leaves to do.
