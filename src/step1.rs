@@ -348,14 +348,11 @@ fn build(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Profile {
 /// [`build`] into `out`, with `ts` the time unit.
 fn build_into(out: &mut Profile, pr: &DofProblem, ts: f64, up: bool, t: &[f64; 7]) {
     let j = if up { pr.jmax } else { -pr.jmax };
-    out.set_segments(
-        pr.p0,
-        pr.v0,
-        pr.a0,
-        t.iter().zip(PATTERN).map(|(&ti, pj)| (ti * ts, pj * j)),
-        kind_of(up, t),
-        &pr.bounds,
-    );
+    let mut segs = [(0.0, 0.0); 7];
+    for ((s, &ti), pj) in segs.iter_mut().zip(t).zip(PATTERN) {
+        *s = (ti * ts, pj * j);
+    }
+    out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind_of(up, t), &pr.bounds);
 }
 
 /// The end error and the duration of the profile [`build`] would build, without building

@@ -914,16 +914,11 @@ pub(crate) fn fixed_duration(
             sh.t[3] > 0.0,
             sh.t[5] > 0.0,
         );
-        out.set_segments(
-            pr.p0,
-            pr.v0,
-            pr.a0,
-            sh.t.iter()
-                .zip(sh.j.iter())
-                .map(|(&t, &j)| (t * u.t, j * sgn * pr.jmax)),
-            kind,
-            &pr.bounds,
-        );
+        let mut segs = [(0.0, 0.0); 7];
+        for (s, (&t, &j)) in segs.iter_mut().zip(sh.t.iter().zip(sh.j.iter())) {
+            *s = (t * u.t, j * sgn * pr.jmax);
+        }
+        out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind, &pr.bounds);
         // Clamped segments (a slightly negative one set to zero) shorten the profile.
         if !(abs(out.duration() - duration) <= tolerance::SAME_DURATION * duration) {
             return false;
