@@ -244,8 +244,8 @@ pub(crate) fn converged(within: f64, step: f64, before: f64, x: f64) -> bool {
 
 /// The root of a function `f` (value and slope) that is monotone on `[lo, hi]` with `f_lo`
 /// and `f_hi` of opposite signs. Newton steps are taken while they stay in the bracket and
-/// at least halve the step before (a root of high multiplicity, or a start far away, makes
-/// Newton crawl; a slope that is not finite gives no step); otherwise the bracket is
+/// are at most half the step before the last (a root of high multiplicity, or a start far
+/// away, makes Newton crawl; a slope that is not finite gives no step); otherwise the bracket is
 /// bisected; at most [`MAX_ITERATIONS`] steps; a step below `within` of the iterate ends
 /// the search (see [`converged`]). A NaN value (outside the function's domain)
 /// ends the search. Returns the iterate with the smallest |f| seen.
@@ -282,7 +282,14 @@ pub(crate) fn monotone_root_from(
         midpoint(lo, hi)
     };
     let mut best = (f64::INFINITY, x);
+    // The last step and the one before it: a Newton step is taken only if it is at most
+    // half the step before the last (as in Press et al.'s `rtsafe`). Against the last step
+    // alone, a root at a bracket's end would be approached by bisection only: after one
+    // bisection, every Newton step (the distance to that end) is twice the bisection's.
     let mut last_step = hi - lo;
+    let mut step_before = hi - lo;
+    // Whether a step overshooting an end was taken onto it.
+    let mut landed = false;
     // The last Newton step taken (0 before the first): the evidence of convergence.
     let mut last_newton = 0.0;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::RootRefine);
@@ -306,7 +313,8 @@ pub(crate) fn monotone_root_from(
         let newton = x - fx / dfx;
         // Converged: the step is within rounding of the iterate (further steps would only
         // oscillate by an ulp, and the safeguard would turn them into bisections).
-        if abs(newton - x) <= 2.0 * f64::EPSILON * abs(x) {
+        let rounding = tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * (abs(x) + abs(newton - x));
+        if abs(newton - x) <= rounding {
             break;
         }
         // Converging: a step this small, inside the bracket, after one that was far longer
@@ -317,11 +325,25 @@ pub(crate) fn monotone_root_from(
         if converged(within, newton - x, last_newton, x) && newton > lo && newton < hi {
             return newton;
         }
-        // Ends included: Newton may land exactly on a root that an earlier iterate bounded.
-        let next = if newton >= lo && newton <= hi && 2.0 * abs(newton - x) <= last_step {
-            newton
+        // Ends included: Newton may land exactly on a root that an earlier iterate bounded;
+        // one that overshoots an end by rounding lands on the end (see
+        // `tolerance::NEWTON_ROUNDING_ULPS`).
+        let next = if newton >= lo && newton <= hi {
+            if 2.0 * abs(newton - x) <= step_before {
+                newton
+            } else {
+                midpoint(lo, hi)
+            }
         } else {
-            midpoint(lo, hi)
+            // (Once: from an end within rounding of the root, a residual at the level of
+            // its rounding can send the next step over the other end, and so on.)
+            let end = if newton > hi { hi } else { lo };
+            if !landed && abs(newton - end) <= rounding {
+                landed = true;
+                end
+            } else {
+                midpoint(lo, hi)
+            }
         };
         #[allow(clippy::float_cmp)] // exact: a fixed point of the iteration
         if next == x || !(hi > lo) {
@@ -331,6 +353,7 @@ pub(crate) fn monotone_root_from(
         {
             last_newton = if next == newton { abs(next - x) } else { 0.0 };
         }
+        step_before = last_step;
         last_step = abs(next - x);
         x = next;
     }

@@ -166,6 +166,19 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// compared with Ruckig's (1e-7 saved another 1 % of the instructions and would not).
 pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
 
+/// The rounding of a Newton step of the bracketed root search
+/// (`roots::monotone_root_from`), in ulps of the iterate and the step: a step this small
+/// ends the search (near the root the residual sits at its own rounding, where the steps
+/// no longer shrink: 2 ulps let one search bisect 20 times away from a root it held to 4
+/// ulps), and a step that lands beyond an end of the bracket by at most this much lands
+/// on that end, once (the root lies at the end and rounding carried the step over;
+/// rejected, such a step became a bisection, after which every Newton step overshot
+/// again: seen crawling 50 bisections along a linear residual, a 7-DOF input of the
+/// worst-case set). A step that overshoots by more is a real miss, and is bisected (a
+/// thousandth of the step, tried first, took one onto a corner of infinite slope that was
+/// no root). 8 ulps are 2e-15 of the iterate, far below any tolerance on a root.
+pub(crate) const NEWTON_ROUNDING_ULPS: f64 = 8.0;
+
 /// [`FINAL_NEWTON_STEP`] for step 2's Newton solves of the cruise family (`step2`): there
 /// the duration is given, so the root's error moves only the end position, which the end
 /// check of the built profile then measures (one that misses is not taken, and the scans
