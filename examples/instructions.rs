@@ -8,7 +8,9 @@
 //! ```
 //!
 //! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7);
-//! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set). Built
+//! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set), and
+//! with `--indices K1,K2,…` in place of `--index`, the listed ones (a profile of a chosen
+//! set, such as the slowest that `worst_case --top` names). Built
 //! with `--features stats`, it also prints the mean and largest iteration counts of the
 //! solver's bounded loops.
 
@@ -29,10 +31,27 @@ fn measured_calculation<const N: usize>(
     otg.calculate_into(input, traj).is_ok()
 }
 
-fn run<const N: usize>(index: usize, all: bool) {
-    let set = inputs::inputs::<N>(index + 1);
+fn run<const N: usize>(index: usize, all: bool, list: &[usize]) {
+    let last = list.iter().copied().max().unwrap_or(index);
+    let set = inputs::inputs::<N>(last + 1);
     let otg = Otg::<N>::new(0.001);
     let mut traj = Trajectory::idle();
+    if !list.is_empty() {
+        // The listed inputs only (the profile of a chosen set, e.g. the slowest).
+        let ok = list
+            .iter()
+            .filter_map(|&k| set.get(k))
+            .filter(|i| {
+                black_box(measured_calculation(
+                    black_box(&otg),
+                    black_box(i),
+                    black_box(&mut traj),
+                ))
+            })
+            .count();
+        println!("dofs {N}: {ok} of {} listed inputs solved", list.len());
+        return;
+    }
     if all {
         // Every input up to `index`: the profile of the whole set.
         let ok = set
@@ -66,10 +85,23 @@ fn run<const N: usize>(index: usize, all: bool) {
 
 fn main() {
     let (mut dofs, mut index, mut all) = (1, 0, false);
+    let mut list = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         if a == "--all" {
             all = true;
+            continue;
+        }
+        if a == "--indices" {
+            let v = args.next().unwrap_or_default();
+            list = v
+                .split(',')
+                .map(|k| {
+                    k.trim()
+                        .parse()
+                        .expect("--indices: numbers, comma-separated")
+                })
+                .collect();
             continue;
         }
         let v: usize = args
@@ -79,14 +111,14 @@ fn main() {
         match a.as_str() {
             "--dofs" => dofs = v,
             "--index" => index = v,
-            _ => panic!("unknown argument {a:?} (--dofs N --index K)"),
+            _ => panic!("unknown argument {a:?} (--dofs N --index K [--all] | --indices K1,K2,…)"),
         }
     }
     match dofs {
-        1 => run::<1>(index, all),
-        3 => run::<3>(index, all),
-        6 => run::<6>(index, all),
-        7 => run::<7>(index, all),
+        1 => run::<1>(index, all, &list),
+        3 => run::<3>(index, all, &list),
+        6 => run::<6>(index, all, &list),
+        7 => run::<7>(index, all, &list),
         _ => panic!("--dofs must be 1, 3, 6 or 7"),
     }
     // With `--features stats`: the mean and largest iteration counts of the bounded loops.
