@@ -1509,20 +1509,25 @@ fn solve(
 }
 
 /// A cheap estimate of the minimum duration \[s\] of problem `pr` (normalized by
-/// `units`), or `None` where neither orientation has a plateau or crossing profile, for
+/// `units`), or `None` where neither orientation has a crossing range, for
 /// synchronization to rank the DOFs by (`sync`) before it solves any. It takes the first
 /// orientation whose crossing equation D(vp) = d ([`crossing`]) has its root in the range
 /// [lo, V] (D(lo) ≤ d): the plateau profile where D(V) ≤ d, else the crossing profile one
 /// Newton step from the root of a quadratic that has D's value and slope at V and its
 /// value at lo (D is convex for vp ≥ 0, so the quadratic is close; the lower end has no
 /// finite slope where a ramp vanishes there), unless that step would be below
-/// [`tolerance::ESTIMATE_STEP`]. It is no bound: the true minimum may be
+/// [`tolerance::ESTIMATE_STEP`]. Where no orientation has the root in range (D(lo) > d in
+/// each), the longest of the profiles at vp = lo, scaled by
+/// [`tolerance::ESTIMATE_WITHOUT_ROOT`]. It is no bound: the true minimum may be
 /// another family's, or the other orientation's, shorter or longer; where the estimate
 /// misranks DOFs, synchronization finds out and solves more of them. On the 10,000
 /// 6-DOF inputs of the worst-case set (with the Newton step always taken) the estimate
 /// lies between 1.5 % below and 0.6 % above the minimum for 98 % of the DOFs.
 #[inline(never)]
 pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
+    // The longest of the crossing profiles at the lower ends of their ranges, in the
+    // orientations whose root lies below the range (see below).
+    let mut longest_bottom = None;
     for up in [true, false] {
         let o = pr.oriented(units, up);
         let (v, lo) = (o.vmax, crossing_low(&o));
@@ -1531,6 +1536,8 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
         }
         let bottom = sample(&o, lo);
         if bottom.r > 0.0 {
+            let t = bottom.t.iter().sum::<f64>() * units.t;
+            longest_bottom = Some(longest_bottom.map_or(t, |l: f64| l.max(t)));
             continue;
         }
         let top = sample(&o, v);
@@ -1551,7 +1558,10 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
         let vp = (s.vp - step).clamp(lo, v);
         return Some(sample(&o, vp).t.iter().sum::<f64>() * units.t);
     }
-    None
+    // No root in range: the minimum is a profile without a crossing (from a0 < 0 or
+    // towards af > 0), and the lowest crossing profiles, which travel too far, set the
+    // scale.
+    longest_bottom.map(|t| t * tolerance::ESTIMATE_WITHOUT_ROOT)
 }
 
 #[cfg(test)]
