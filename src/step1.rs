@@ -1516,7 +1516,10 @@ fn solve(
 /// Newton step from the root of a quadratic that has D's value and slope at V and its
 /// value at lo (D is convex for vp ≥ 0, so the quadratic is close; the lower end has no
 /// finite slope where a ramp vanishes there), unless that step would be below
-/// [`tolerance::ESTIMATE_STEP`]. Where no orientation has the root in range (D(lo) > d in
+/// [`tolerance::ESTIMATE_STEP`]. That crossing profile is left to [`refine`], which
+/// synchronization calls only for a DOF that may set the time: until then the estimate is
+/// the duration of the crossing profile at vp = V, which bounds it (the durations grow
+/// with vp). Where no orientation has the root in range (D(lo) > d in
 /// each), the longest of the profiles at vp = lo, scaled by
 /// [`tolerance::ESTIMATE_WITHOUT_ROOT`]. It is no bound: the true minimum may be
 /// another family's, or the other orientation's, shorter or longer; where the estimate
@@ -1524,7 +1527,7 @@ fn solve(
 /// 6-DOF inputs of the worst-case set (with the Newton step always taken) the estimate
 /// lies between 1.5 % below and 0.6 % above the minimum for 98 % of the DOFs.
 #[inline(never)]
-pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
+pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<Estimate> {
     // The longest of the crossing profiles at the lower ends of their ranges, in the
     // orientations whose root lies below the range (see below).
     let mut longest_bottom = None;
@@ -1542,26 +1545,74 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<f64> {
         }
         let top = sample(&o, v);
         if top.r <= 0.0 {
-            return Some(plateau(&top).iter().sum::<f64>() * units.t);
+            return Some(Estimate {
+                value: plateau(&top).iter().sum::<f64>() * units.t,
+                refine: None,
+            });
         }
-        // The quadratic r + s·(x − V) + c·(x − V)² through (lo, D(lo) − d); its root
-        // V − y in [lo, V] (the stable form, no division by c).
-        let w = v - lo;
-        let c = ((bottom.r - top.r + top.slope * w) / (w * w)).max(0.0);
-        let disc = (top.slope * top.slope - 4.0 * c * top.r).max(0.0);
-        let y = (2.0 * top.r / (top.slope + sqrt_pos(disc))).min(w);
-        let s = sample(&o, v - y);
-        let step = s.r / s.slope;
-        if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
-            return Some(s.t.iter().sum::<f64>() * units.t);
-        }
-        let vp = (s.vp - step).clamp(lo, v);
-        return Some(sample(&o, vp).t.iter().sum::<f64>() * units.t);
+        // The crossing profile: at most the top sample's duration (the durations grow
+        // with vp), until refined.
+        return Some(Estimate {
+            value: top.t.iter().sum::<f64>() * units.t,
+            refine: Some(Bracket {
+                up,
+                lo,
+                bottom_r: bottom.r,
+                top_r: top.r,
+                top_slope: top.slope,
+            }),
+        });
     }
     // No root in range: the minimum is a profile without a crossing (from a0 < 0 or
     // towards af > 0), and the lowest crossing profiles, which travel too far, set the
     // scale.
-    longest_bottom.map(|t| t * tolerance::ESTIMATE_WITHOUT_ROOT)
+    longest_bottom.map(|t| Estimate {
+        value: t * tolerance::ESTIMATE_WITHOUT_ROOT,
+        refine: None,
+    })
+}
+
+/// An estimate of a minimum duration ([`estimate`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Estimate {
+    /// The estimate \[s\]; where `refine` is given, an upper bound on the refined one.
+    pub(crate) value: f64,
+    /// The crossing root's bracket, where the estimate is a crossing profile still to be
+    /// located ([`refine`]).
+    pub(crate) refine: Option<Bracket>,
+}
+
+/// The bracket [lo, V] of a crossing root in one orientation, with the residuals of its
+/// ends and the slope at V, for [`refine`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bracket {
+    up: bool,
+    lo: f64,
+    bottom_r: f64,
+    top_r: f64,
+    top_slope: f64,
+}
+
+/// The crossing estimate \[s\] of problem `pr` (normalized by `units`) from its bracket
+/// `b` ([`estimate`]): the crossing profile one Newton step from the root of the quadratic
+/// that has D's value and slope at V and its value at lo, unless that step would be below
+/// [`tolerance::ESTIMATE_STEP`].
+pub(crate) fn refine(pr: &DofProblem, units: &Units, b: &Bracket) -> f64 {
+    let o = pr.oriented(units, b.up);
+    let (v, lo) = (o.vmax, b.lo);
+    // The quadratic r + s·(x − V) + c·(x − V)² through (lo, D(lo) − d); its root
+    // V − y in [lo, V] (the stable form, no division by c).
+    let w = v - lo;
+    let c = ((b.bottom_r - b.top_r + b.top_slope * w) / (w * w)).max(0.0);
+    let disc = (b.top_slope * b.top_slope - 4.0 * c * b.top_r).max(0.0);
+    let y = (2.0 * b.top_r / (b.top_slope + sqrt_pos(disc))).min(w);
+    let s = sample(&o, v - y);
+    let step = s.r / s.slope;
+    if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
+        return s.t.iter().sum::<f64>() * units.t;
+    }
+    let vp = (s.vp - step).clamp(lo, v);
+    sample(&o, vp).t.iter().sum::<f64>() * units.t
 }
 
 #[cfg(test)]

@@ -20,7 +20,9 @@
 //! below one of those minima, inside one of those intervals or between whole cycles. So
 //! where every other DOF reaches it, it is the synchronization time. Step 1 solves the
 //! DOFs from the largest estimated minimum down (`step1::estimate`: the plateau or
-//! crossing profile, two to four samples), until every DOF left is estimated below the
+//! crossing profile, two to four samples; a crossing profile is first bounded by the one
+//! at the top of its range, two samples, and located, `step1::refine`, only where that
+//! bound reaches the top of the ranking), until every DOF left is estimated below the
 //! longest minimum so far by more than `tolerance::ESTIMATE_MARGIN`. The others get step
 //! 2's profile of the time those set, from step 2's quick stages (`step2::Stages::Quick`;
 //! the DOFs with a moving target first, as only they have inoperative intervals). Where
@@ -72,6 +74,9 @@ struct Plan {
     /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
     /// them (`step1::estimate`, after the brake); infinite where there is none.
     estimate: f64,
+    /// Where `estimate` is an upper bound still to be refined, what refines it
+    /// (`step1::refine`).
+    refine: Option<step1::Bracket>,
     /// The duration at which step 2's quick stages found no profile (NaN before), so that
     /// the profile of that duration runs only the rest.
     quick_missed: f64,
@@ -115,6 +120,7 @@ impl Plan {
             resting,
             solved: false,
             estimate: f64::INFINITY,
+            refine: None,
             quick_missed: f64::NAN,
         })
     }
@@ -379,8 +385,9 @@ enum Fail {
 /// [`solve`], with every candidate of step 1 checked where `verify`.
 ///
 /// Without `verify`, step 1 runs first only for the DOFs that may set the synchronization
-/// time: from the largest estimated minimum (`step1::estimate`) down, until every DOF left
-/// is estimated below the longest minimum so far by more than
+/// time: from the largest estimated minimum (`step1::estimate`; an upper bound at the top
+/// of the ranking is refined, `step1::refine`, and ranked again) down, until every DOF
+/// left is estimated below the longest minimum so far by more than
 /// [`tolerance::ESTIMATE_MARGIN`] (a DOF without an estimate counts as the largest). The
 /// others are only given a profile of the synchronization time those DOFs set, by step 2;
 /// that time is then the one solving every DOF gives (see the module documentation).
@@ -420,12 +427,14 @@ fn solve_with<const N: usize>(
     if speculate {
         for plan in plans.iter_mut().flatten() {
             if let Some(e) = step1::estimate(&plan.inner, &plan.units) {
-                plan.estimate = plan.t_brake + e;
+                plan.estimate = plan.t_brake + e.value;
+                plan.refine = e.refine;
             }
         }
     }
     let mut longest = c.min_duration;
-    for _ in 0..N {
+    // (Each pass refines an estimate or solves a DOF, each at most once per DOF.)
+    for _ in 0..2 * N {
         let next = plans
             .iter()
             .enumerate()
@@ -441,6 +450,11 @@ fn solve_with<const N: usize>(
         };
         if speculate && plan.estimate < (1.0 - tolerance::ESTIMATE_MARGIN) * longest {
             break;
+        }
+        // An upper bound at the top is refined first (and ranked again).
+        if let Some(b) = plan.refine.take() {
+            plan.estimate = plan.t_brake + step1::refine(&plan.inner, &plan.units, &b);
+            continue;
         }
         if !plan.solve(all, verify) {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
