@@ -1611,7 +1611,8 @@ pub(crate) fn refine(pr: &DofProblem, units: &Units, b: &Bracket) -> f64 {
     if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
         return s.t.iter().sum::<f64>() * units.t;
     }
-    let vp = (s.vp - step).clamp(lo, v);
+    // (Not `clamp`: its assertion that lo ≤ v would be a panic path.)
+    let vp = (s.vp - step).max(lo).min(v);
     sample(&o, vp).t.iter().sum::<f64>() * units.t
 }
 
