@@ -1,8 +1,9 @@
 //! Real roots of polynomials of degree at most four, restricted to an interval.
 //!
 //! The method is exact in structure and bounded in cost: the critical points of the
-//! polynomial (the roots of its derivative, found the same way one degree lower) split the
-//! interval into pieces on which the polynomial is monotone; each piece holds at most one
+//! polynomial (the roots of its derivative: of a quartic's cubic in closed form, each taken
+//! one Newton step further, and of a cubic's quadratic likewise) split the interval into
+//! pieces on which the polynomial is monotone; each piece holds at most one
 //! root, which a safeguarded Newton iteration (bisection whenever Newton leaves the
 //! bracket) finds in at most [`MAX_ITERATIONS`] steps. A critical point at which the
 //! polynomial is zero up to rounding is a double root and is reported as such. No root in
@@ -112,7 +113,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         quadratic_in(&d, lo, hi, &mut crit);
     } else if n >= 4 {
         let d = derivative(c, n);
-        roots_rec(&d, n - 1, lo, hi, &mut crit);
+        cubic_in(&d, lo, hi, &mut crit);
     }
     let mut x0 = lo;
     let (mut f0, m0) = eval(c, n, x0);
@@ -135,6 +136,82 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         x0 = x1;
         f0 = f1;
     }
+}
+
+/// The real roots in `[lo, hi]` of the cubic `c[0] + c[1] x + c[2] x² + c[3] x³`
+/// (`c[3] != 0`), in increasing order, in closed form (Cardano's formula for one real root,
+/// the trigonometric one for three), each taken one Newton step further: the critical
+/// points of a quartic ([`roots_rec`]), which split it into monotone pieces. Their
+/// accuracy matters little there: an error δ of a critical point moves the quartic's
+/// value at it by the order of δ² (its slope vanishes there), far below the double-root
+/// threshold, so no sign change is lost (a root that the error moves to the far side of
+/// the point lies within that threshold of it, and the point is reported as a double
+/// root); after the Newton step the error is of the order of the formula's squared.
+fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
+    let [c0, c1, c2, c3, _] = *c;
+    // x³ + a x² + b x + e; with x = t − a/3: t³ + p t + q.
+    let (a, b, e) = (c2 / c3, c1 / c3, c0 / c3);
+    let shift = a * (1.0 / 3.0);
+    let p = b - a * shift;
+    let q = (2.0 / 27.0) * a * a * a - b * shift + e;
+    let h = 0.25 * q * q + (1.0 / 27.0) * p * p * p;
+    let mut ts = [f64::NAN; 3];
+    if h > 0.0 {
+        // One real root: t = u − p/(3u), u³ = −q/2 − sign(q)·√h (no cancellation).
+        let r = crate::math::sqrt_pos(h);
+        let u = libm::cbrt(-0.5 * q - if q < 0.0 { -r } else { r });
+        if let Some(t) = ts.first_mut() {
+            *t = if u == 0.0 { 0.0 } else { u - p / (3.0 * u) };
+        }
+    } else {
+        // Three real roots (p ≤ 0): the largest t1 = 2√(−p/3)·cos(φ/3), cos φ =
+        // (−q/2)/√(−p/3)³, φ ∈ [0, π]; the others from t³ + p t + q = (t − t1)(t² + t1 t +
+        // t1² + p).
+        let m = crate::math::sqrt_pos(-p * (1.0 / 3.0));
+        let cos_phi = if m > 0.0 {
+            (-0.5 * q / (m * m * m)).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let t1 = 2.0 * m * cos_small(libm::acos(cos_phi) * (1.0 / 3.0));
+        let r = crate::math::sqrt_pos(-3.0 * t1 * t1 - 4.0 * p);
+        ts = [t1, -0.5 * (t1 + r), -0.5 * (t1 - r)];
+    }
+    // Polished, inside [lo, hi] (NaN is not), sorted.
+    let mut xs = [0.0; 3];
+    let mut n = 0;
+    for &t in &ts {
+        let x0 = t - shift;
+        let (f, df) = eval_with_derivative(c, 3, x0);
+        let step = f / df;
+        let x = if step.is_finite() { x0 - step } else { x0 };
+        if x >= lo
+            && x <= hi
+            && let Some(slot) = xs.get_mut(n)
+        {
+            *slot = x;
+            n += 1;
+        }
+    }
+    let xs = xs.get_mut(..n).unwrap_or(&mut []);
+    crate::math::sort(xs);
+    for &x in xs.iter() {
+        let _ = out.push(x);
+    }
+}
+
+/// cos x for 0 ≤ x ≤ π/3, by its Taylor series to x¹⁶ (the next term is below 2e-15 there;
+/// `libm::cos` reduces any argument, through tables whose indexing the optimizer cannot
+/// prove in bounds: a panic path).
+fn cos_small(x: f64) -> f64 {
+    let y = x * x;
+    // 1 − y/2! + y²/4! − … + y⁸/16!, by Horner: c ← 1 − y/((2k)(2k − 1))·c.
+    let mut c = 1.0;
+    for k in (1..=8u32).rev() {
+        let n = f64::from(2 * k);
+        c = 1.0 - y / (n * (n - 1.0)) * c;
+    }
+    c
 }
 
 /// The roots in `[lo, hi]` of the quadratic `c[0] + c[1] x + c[2] x²` (`c[2] != 0`), in
@@ -420,6 +497,73 @@ mod tests {
         let r = roots_in(c, 0.0, 2.0);
         assert!(r.iter().any(|x| (x - 1.0).abs() < 1e-9), "{r:?}"); // conditioning of a close pair: 1e-16 · |f| / |f'| ≈ 2e-10
         assert!(r.iter().any(|x| (x - 1.0 - 1e-6).abs() < 1e-9), "{r:?}");
+    }
+
+    #[test]
+    fn quartic_roots_from_closed_form_critical_points() {
+        // Quartics from known roots (a pair 1e-3 apart or closer, a double root: a
+        // tangency; or a complex pair), on intervals that cut some of them: every real
+        // root inside is found, and every point reported is a root or a near-double one.
+        let mut state = 0x5eed_cafe_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut compared = 0;
+        for k in 0..50_000 {
+            let mut r = [next(), next(), next(), next()];
+            let pair = k % 4 < 2;
+            match k % 4 {
+                0 => r[1] = r[0] + 1e-3 * next(),
+                1 => r[1] = r[0],
+                _ => {}
+            }
+            let scale = 0.1 + next().abs() * 10.0;
+            let [a, b, d, e] = r;
+            // (No other cluster: three roots within a hundredth are beyond any tolerance.)
+            let apart = |x: f64, y: f64| (x - y).abs() > 1e-2;
+            let others = [(a, d), (a, e), (b, d), (b, e), (d, e)];
+            if !others.iter().all(|&(x, y)| apart(x, y)) || (!pair && !apart(a, b)) {
+                continue;
+            }
+            // scale·Π(x − ri), or with a complex pair in place of r2 and r3.
+            let complex = k % 3 == 0;
+            let c = if complex {
+                let (m, w) = (d, 0.05 + next().abs());
+                let (q1, q0) = (-2.0 * m, m * m + w * w);
+                let (p1, p0) = (-(a + b), a * b);
+                [p0 * q0, p1 * q0 + p0 * q1, q0 + p1 * q1 + p0, q1 + p1, 1.0].map(|x| scale * x)
+            } else {
+                let s1 = a + b + d + e;
+                let s2 = a * b + a * d + a * e + b * d + b * e + d * e;
+                let s3 = a * b * d + a * b * e + a * d * e + b * d * e;
+                [a * b * d * e, -s3, s2, -s1, 1.0].map(|x| scale * x)
+            };
+            let (lo, hi) = (-0.9 + 0.2 * next(), 0.9 + 0.2 * next());
+            let found = roots_in(c, lo, hi);
+            for &x in &found {
+                let (f, m) = eval(&c, 4, x);
+                assert!(
+                    f.abs() <= tolerance::DOUBLE_ROOT * m
+                        || r.iter().any(|&y| (x - y).abs() <= 1e-6),
+                    "case {k}: {x} is no root ({f:e}) of {c:?}"
+                );
+            }
+            let real = if complex { &r[..2] } else { &r[..] };
+            for (i, &x) in real.iter().enumerate() {
+                if x > lo + 1e-3 && x < hi - 1e-3 {
+                    let tol = if pair && i < 2 { 1e-3 } else { 1e-6 };
+                    assert!(
+                        found.iter().any(|&y| (x - y).abs() <= tol),
+                        "case {k}: root {x} not among {found:?} (roots {r:?}, {lo}..{hi})"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 40_000, "only {compared} roots compared");
     }
 
     #[test]
