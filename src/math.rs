@@ -8,6 +8,29 @@ pub(crate) fn sqrt_pos(x: f64) -> f64 {
     if x > 0.0 { libm::sqrt(x) } else { 0.0 }
 }
 
+/// The real cube root of `x`: a first guess from the bits (the exponent divided by three),
+/// then four Newton steps y ← (2y + x/y²)/3, from a guess within a few per cent to a
+/// relative error of about 1e-20 in exact arithmetic, so to rounding. (Not `libm::cbrt`:
+/// it brings `fma` along, 3.4 KB of flash on a target without one.)
+pub(crate) fn cbrt(x: f64) -> f64 {
+    let a = abs(x);
+    if !(a > 0.0) || a == f64::INFINITY {
+        return x;
+    }
+    // Subnormal: scale by 2^54 first (its cube root, 2^18, after).
+    let (a, scale) = if a < f64::MIN_POSITIVE {
+        (a * 18_014_398_509_481_984.0, 1.0 / 262_144.0)
+    } else {
+        (a, 1.0)
+    };
+    let mut y = f64::from_bits(a.to_bits() / 3 + 0x2a9f_7893_0000_0000);
+    for _ in 0..4 {
+        y = (2.0 * y + a / (y * y)) * (1.0 / 3.0);
+    }
+    let y = y * scale;
+    if x < 0.0 { -y } else { y }
+}
+
 /// |x| (core's, one instruction; exact, so identical everywhere).
 #[inline]
 pub(crate) fn abs(x: f64) -> f64 {
@@ -29,5 +52,47 @@ pub(crate) fn sort(xs: &mut [f64]) {
             xs.swap(k - 1, k);
             k -= 1;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `cbrt` agrees with libm's to a few ulps over thirty decades either side of one,
+    /// subnormals, both signs, and the exact cases.
+    #[test]
+    fn cube_root_matches_libm() {
+        let mut state = 0x0bad_5eed_u64;
+        for k in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let x = libm::pow(10.0, 60.0 * u - 30.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
+            let (ours, theirs) = (cbrt(x), libm::cbrt(x));
+            assert!(
+                (ours - theirs).abs() <= 4.0 * f64::EPSILON * theirs.abs(),
+                "{x}: {ours} vs {theirs}"
+            );
+        }
+        for x in [
+            0.0,
+            -0.0,
+            8.0,
+            -27.0,
+            1e-310,
+            -5e-320,
+            f64::MAX,
+            f64::INFINITY,
+        ] {
+            let (ours, theirs) = (cbrt(x), libm::cbrt(x));
+            assert!(
+                ours.to_bits() == theirs.to_bits()
+                    || (ours - theirs).abs() <= 4.0 * f64::EPSILON * theirs.abs(),
+                "{x}: {ours} vs {theirs}"
+            );
+        }
+        assert!(cbrt(f64::NAN).is_nan());
     }
 }

@@ -159,7 +159,7 @@ fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
     if h > 0.0 {
         // One real root: t = u − p/(3u), u³ = −q/2 − sign(q)·√h (no cancellation).
         let r = crate::math::sqrt_pos(h);
-        let u = libm::cbrt(-0.5 * q - if q < 0.0 { -r } else { r });
+        let u = crate::math::cbrt(-0.5 * q - if q < 0.0 { -r } else { r });
         if let Some(t) = ts.first_mut() {
             *t = if u == 0.0 { 0.0 } else { u - p / (3.0 * u) };
         }
