@@ -10,7 +10,8 @@
 //! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7);
 //! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set), and
 //! with `--indices K1,K2,…` in place of `--index`, the listed ones (a profile of a chosen
-//! set, such as the slowest that `worst_case --top` names). Built
+//! set, such as the slowest that `worst_case --top` names); `--seed S` takes the set of
+//! `worst_case --seed S`. Built
 //! with `--features stats`, it also prints the mean and largest iteration counts of the
 //! solver's bounded loops.
 
@@ -31,9 +32,9 @@ fn measured_calculation<const N: usize>(
     otg.calculate_into(input, traj).is_ok()
 }
 
-fn run<const N: usize>(index: usize, all: bool, list: &[usize]) {
+fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
     let last = list.iter().copied().max().unwrap_or(index);
-    let set = inputs::inputs::<N>(last + 1);
+    let set = inputs::inputs_seeded::<N>(last + 1, seed);
     let otg = Otg::<N>::new(0.001);
     let mut traj = Trajectory::idle();
     if !list.is_empty() {
@@ -86,6 +87,7 @@ fn run<const N: usize>(index: usize, all: bool, list: &[usize]) {
 fn main() {
     let (mut dofs, mut index, mut all) = (1, 0, false);
     let mut list = Vec::new();
+    let mut seed = inputs::SEED;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         if a == "--all" {
@@ -109,16 +111,19 @@ fn main() {
             .and_then(|v| v.parse().ok())
             .unwrap_or_else(|| panic!("{a} needs a number"));
         match a.as_str() {
+            "--seed" => seed = v as u64,
             "--dofs" => dofs = v,
             "--index" => index = v,
-            _ => panic!("unknown argument {a:?} (--dofs N --index K [--all] | --indices K1,K2,…)"),
+            _ => panic!(
+                "unknown argument {a:?} (--dofs N --index K [--all] | --indices K1,K2,… [--seed S])"
+            ),
         }
     }
     match dofs {
-        1 => run::<1>(index, all, &list),
-        3 => run::<3>(index, all, &list),
-        6 => run::<6>(index, all, &list),
-        7 => run::<7>(index, all, &list),
+        1 => run::<1>(index, all, &list, seed),
+        3 => run::<3>(index, all, &list, seed),
+        6 => run::<6>(index, all, &list, seed),
+        7 => run::<7>(index, all, &list, seed),
         _ => panic!("--dofs must be 1, 3, 6 or 7"),
     }
     // With `--features stats`: the mean and largest iteration counts of the bounded loops.

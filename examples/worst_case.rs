@@ -3,6 +3,7 @@
 //!
 //! ```text
 //! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE] [--top K]
+//!     [--seed S]
 //! ```
 //!
 //! Per DOF count, `N` inputs (default 10,000; 200 in a debug build, which only shows that
@@ -14,6 +15,9 @@
 //! fastest of `R` calculations (default 5), so that machine noise does not pose as a worst
 //! case; the table gives mean, median, p99, p99.9 and maximum over the inputs, in
 //! nanoseconds, and the input with the maximum.
+//!
+//! `--seed S` draws the set from another seed: inputs of the same kinds that no tuning of the
+//! solver has seen (the fixed set is the one its thresholds were measured on).
 //!
 //! `--top K` lists the K slowest inputs per DOF count on standard error
 //! (`slowest <dofs> <index> <ns>`), for `tools/instructions.sh`.
@@ -34,7 +38,7 @@ const CYCLE: f64 = 0.001;
 #[path = "common/inputs.rs"]
 mod inputs;
 
-use inputs::inputs;
+use inputs::inputs_seeded;
 
 /// Fastest of `reps` full calculations of `input`, in nanoseconds, and whether it succeeded.
 fn time_one<const N: usize>(otg: &Otg<N>, input: &Input<N>, reps: u32) -> (u64, bool) {
@@ -93,11 +97,12 @@ fn cached_step<const N: usize>(set: &[Input<N>]) -> Option<f64> {
 /// Times the set for `N` DOFs and prints one table row; dumps the inputs if asked.
 fn run<const N: usize>(
     count: usize,
+    seed: u64,
     reps: u32,
     dump: &mut Option<std::fs::File>,
     top: Option<usize>,
 ) {
-    let set = inputs::<N>(count);
+    let set = inputs_seeded::<N>(count, seed);
     if let Some(f) = dump.as_mut() {
         for input in &set {
             let _ = writeln!(f, "{}", json(input));
@@ -166,6 +171,7 @@ fn main() {
     let mut reps = 5;
     let mut dump = None;
     let mut top = None;
+    let mut seed = inputs::SEED;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
@@ -174,7 +180,10 @@ fn main() {
             "--reps" => reps = value().parse().expect("--reps: a number"),
             "--dump" => dump = Some(std::fs::File::create(value()).expect("--dump: a file")),
             "--top" => top = Some(value().parse().expect("--top: a number")),
-            _ => panic!("unknown argument {a:?} (--count N, --reps R, --dump FILE, --top K)"),
+            "--seed" => seed = value().parse().expect("--seed: a number"),
+            _ => panic!(
+                "unknown argument {a:?} (--count N, --reps R, --dump FILE, --top K, --seed S)"
+            ),
         }
     }
     if cfg!(debug_assertions) {
@@ -194,8 +203,8 @@ fn main() {
         "worst input",
         "cached"
     );
-    run::<1>(count, reps, &mut dump, top);
-    run::<3>(count, reps, &mut dump, top);
-    run::<6>(count, reps, &mut dump, top);
-    run::<7>(count, reps, &mut dump, top);
+    run::<1>(count, seed, reps, &mut dump, top);
+    run::<3>(count, seed, reps, &mut dump, top);
+    run::<6>(count, seed, reps, &mut dump, top);
+    run::<7>(count, seed, reps, &mut dump, top);
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Time the same inputs with `otg` and with Ruckig, side by side in one run.
 
-The inputs are the fixed seeded set of ``examples/worst_case.rs`` (1, 3, 6 and 7 DOFs,
+The inputs are the seeded set of ``examples/worst_case.rs`` (1, 3, 6 and 7 DOFs,
 inside and beyond the limits), written by its ``--dump``. In one run this script
 
 1. times every input with ours: the CLI (``examples/cli.rs --timing R``), whose
@@ -19,7 +19,13 @@ both solve, with the ratio ours/Ruckig of each statistic. Inputs Ruckig rejects 
 The two are timed in alternation, chunk by chunk (ours on a chunk of inputs, then Ruckig
 on the same chunk), and the whole alternation is repeated ``--passes`` times, each input
 keeping its fastest time of all passes: a burst of load on this shared machine then hits
-both sides alike instead of one of them.
+both sides alike instead of one of them. The tail (``--tail``, the slowest 2 % of the
+inputs of each DOF count by either side's time) then takes ``--tail-passes`` (10) more
+such passes, so that the p99.9 and the maximum, which one input sets, are each input's
+fastest of 65 calculations rather than of 15 (both sides alike).
+
+``--seed S`` times the set ``worst_case --seed S`` draws instead of the fixed one: inputs
+of the same kinds that no tuning of the solver has seen.
 
 Run through ``tools/timing.sh`` (builds the examples, ensures the venv).
 """
@@ -74,37 +80,63 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--passes", type=int, default=3, help="alternating passes (fastest)")
     ap.add_argument("--chunk", type=int, default=500, help="inputs per alternation")
     ap.add_argument("--bin", default=os.path.join(ROOT, "target", "release", "examples"))
+    ap.add_argument("--tail", type=float, default=0.02,
+                    help="share of the slowest inputs (either side) timed again")
+    ap.add_argument("--tail-passes", type=int, default=10,
+                    help="alternating passes over that tail")
+    ap.add_argument("--seed", type=int, default=None,
+                    help="draw the inputs from this seed (worst_case --seed): an unseen set")
     args = ap.parse_args(argv)
 
     dump = os.path.join(ROOT, "target", "worst_case_inputs.jsonl")
+    seed = [] if args.seed is None else ["--seed", str(args.seed)]
     subprocess.run([os.path.join(args.bin, "worst_case"), "--count", str(args.count),
-                    "--reps", "1", "--dump", dump], check=True, stdout=subprocess.DEVNULL)
+                    "--reps", "1", "--dump", dump, *seed], check=True, stdout=subprocess.DEVNULL)
     with open(dump) as f:
         inputs = [json.loads(line) for line in f if line.strip()]
     outs: list[dict] = [{} for _ in inputs]
     rk: list[float | None] = [math.inf for _ in inputs]
-    for _ in range(args.passes):
-        for start in range(0, len(inputs), args.chunk):
-            chunk = inputs[start:start + args.chunk]
-            payload = "".join(json.dumps(x) + "\n" for x in chunk)
+
+    def timing_pass(which: list[int]) -> None:
+        """Times the inputs `which` once on each side, chunk by chunk in alternation,
+        keeping each input's fastest time."""
+        for start in range(0, len(which), args.chunk):
+            ks = which[start:start + args.chunk]
+            payload = "".join(json.dumps(inputs[k]) + "\n" for k in ks)
             proc = subprocess.run([os.path.join(args.bin, "cli"), "--timing", str(args.reps)],
                                   input=payload, capture_output=True, text=True, check=True)
             got = [json.loads(line) for line in proc.stdout.splitlines()]
-            assert len(got) == len(chunk)
-            for k, out in enumerate(got, start):
+            assert len(got) == len(ks)
+            for k, out in zip(ks, got):
                 best = outs[k].get("calc_ns")
                 if not outs[k] or ("calc_ns" in out and best is not None
                                    and out["calc_ns"] < best):
                     outs[k] = out
-            for k, inp in enumerate(chunk, start):
+            for k in ks:
                 r = rk[k]
                 if r is None:
                     continue
-                t = ruckig_ns(inp, args.reps)
+                t = ruckig_ns(inputs[k], args.reps)
                 rk[k] = None if t is None else min(r, t)
 
-    print(f"timing: {args.count} inputs per DOF count (examples/worst_case.rs), fastest of "
-          f"{args.reps} per input in each of {args.passes} alternating passes, "
+    for _ in range(args.passes):
+        timing_pass(list(range(len(inputs))))
+    # The tail again: the slowest share of the inputs on either side, per DOF count, in
+    # more passes, so that a burst of load on one pass does not set the p99.9 or the
+    # maximum (of either side: both are retimed alike).
+    tail: set[int] = set()
+    for n in (1, 3, 6, 7):
+        ks = [k for k, inp in enumerate(inputs) if inp["dofs"] == n]
+        m = max(1, int(len(ks) * args.tail))
+        tail |= set(sorted(ks, key=lambda k: -outs[k].get("calc_ns", 0.0))[:m])
+        tail |= set(sorted((k for k in ks if rk[k] is not None), key=lambda k: -rk[k])[:m])
+    for _ in range(args.tail_passes):
+        timing_pass(sorted(tail))
+
+    which = "the fixed set" if args.seed is None else f"seed {args.seed}"
+    print(f"timing: {args.count} inputs per DOF count (examples/worst_case.rs, {which}), fastest of "
+          f"{args.reps} per input in each of {args.passes} alternating passes (the slowest "
+          f"{100 * args.tail:g} % on either side in {args.tail_passes} more), "
           f"ours = CLI calc_ns, Ruckig = calculation_duration [ns]")
     head = (f"{'dofs':>4} {'both':>6} {'rk.fail':>7} {'ours.err':>8} | {'':6} {'mean':>8} "
             f"{'median':>8} {'p99':>8} {'p99.9':>8} {'max':>8}")

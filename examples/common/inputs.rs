@@ -106,8 +106,15 @@ pub fn set_dof<const N: usize>(input: &mut Input<N>, i: usize, s: [f64; 6], l: [
 }
 
 /// The seeded set of `count` inputs of `N` DOFs (time synchronization, the default).
+#[allow(dead_code)] // (not every example that includes this file uses both)
 pub fn inputs<const N: usize>(count: usize) -> Vec<Input<N>> {
-    let mut rng = Rng(SEED ^ (N as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    inputs_seeded::<N>(count, SEED)
+}
+
+/// [`inputs`] from another seed: a set of the same kinds that no tuning has seen.
+#[allow(dead_code)] // (not every example that includes this file uses both)
+pub fn inputs_seeded<const N: usize>(count: usize, seed: u64) -> Vec<Input<N>> {
+    let mut rng = Rng(seed ^ (N as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     (0..count)
         .map(|k| {
             let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
