@@ -1520,8 +1520,7 @@ fn solve(
 /// synchronization calls only for a DOF that may set the time: until then the estimate is
 /// the duration of the crossing profile at vp = V, which bounds it (the durations grow
 /// with vp). Where no orientation has the root in range (D(lo) > d in
-/// each), the longest of the profiles at vp = lo, scaled by
-/// [`tolerance::ESTIMATE_WITHOUT_ROOT`]. It is no bound: the true minimum may be
+/// each), the longest of the profiles at vp = lo. It is no bound: the true minimum may be
 /// another family's, or the other orientation's, shorter or longer; where the estimate
 /// misranks DOFs, synchronization finds out and solves more of them. On the 10,000
 /// 6-DOF inputs of the worst-case set (with the Newton step always taken) the estimate
@@ -1564,10 +1563,13 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<Estimate> {
         });
     }
     // No root in range: the minimum is a profile without a crossing (from a0 < 0 or
-    // towards af > 0), and the lowest crossing profiles, which travel too far, set the
-    // scale.
+    // towards af > 0), and the lowest crossing profiles, which travel too far, bound it
+    // (seen, not proven: on the 3- and 7-DOF worst-case sets, 1,332 such DOFs had minima
+    // between 0.44 and 1.00 of that bound, median 0.88). Where it bounds, it ranks the DOF
+    // as slow as it is at most, and cannot hide the DOF that sets the time. (The factor
+    // 1.15 it had came from minima that included their brakes, which the bound does not.)
     longest_bottom.map(|t| Estimate {
-        value: t * tolerance::ESTIMATE_WITHOUT_ROOT,
+        value: t,
         refine: None,
     })
 }

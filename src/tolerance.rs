@@ -202,16 +202,6 @@ pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
 /// spared 0.9 % of the 6-DOF instructions.
 pub(crate) const ESTIMATE_STEP: f64 = 1e-3;
 
-/// The factor on the longest crossing profile at the lower end of its range that
-/// `step1::estimate` takes for a DOF whose crossing equation has no root in range (a
-/// minimum without a crossing). On the 10,000 6-DOF inputs of the worst-case set, 777
-/// solved DOFs had no estimate before; the ratio of their minimum to that profile's
-/// duration has median 0.88 and lies below 1.13 for 99 % of them (largest 2.84), so 1.15
-/// ranks them as slow as they mostly are at most: a DOF estimated below its true minimum
-/// is found out by step 2 and costs a second round, one estimated above it a step 1 that
-/// synchronization did not need.
-pub(crate) const ESTIMATE_WITHOUT_ROOT: f64 = 1.15;
-
 /// The share of the largest estimated minimum duration within which a DOF's estimate
 /// makes synchronization solve it with step 1 before any step 2 (`sync::solve_with`): 2 %.
 /// On the 10,000 6-DOF inputs of the worst-case set, the estimates with a margin of zero
