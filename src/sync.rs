@@ -29,7 +29,7 @@
 //! those find none, step 1 solves the DOF: if its minimum or an inoperative interval moves
 //! the time, the round starts over (at most once per DOF); else it takes its profile as a
 //! solved DOF does (from step 2's remaining stages). On the 10,000 6-DOF inputs of the
-//! worst-case set, 1.1 DOFs per input are solved and 0.5 % of the inputs take a second
+//! worst-case set, 1.03 DOFs per input are solved and 0.5 % of the inputs take a second
 //! round. Every DOF's own minimum is then known only where it was solved
 //! (`Trajectory::min_durations`; `Otg::min_durations` computes them all).
 //!
