@@ -37,11 +37,9 @@ fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
     let set = inputs::inputs_seeded::<N>(last + 1, seed);
     let otg = Otg::<N>::new(0.001);
     let mut traj = Trajectory::idle();
-    if !list.is_empty() {
-        // The listed inputs only (the profile of a chosen set, e.g. the slowest).
-        let ok = list
-            .iter()
-            .filter_map(|&k| set.get(k))
+    // How many of `inputs` solve.
+    let mut solved = |inputs: &mut dyn Iterator<Item = &Input<N>>| {
+        inputs
             .filter(|i| {
                 black_box(measured_calculation(
                     black_box(&otg),
@@ -49,22 +47,17 @@ fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
                     black_box(&mut traj),
                 ))
             })
-            .count();
+            .count()
+    };
+    if !list.is_empty() {
+        // The listed inputs only (the profile of a chosen set, e.g. the slowest).
+        let ok = solved(&mut list.iter().filter_map(|&k| set.get(k)));
         println!("dofs {N}: {ok} of {} listed inputs solved", list.len());
         return;
     }
     if all {
         // Every input up to `index`: the profile of the whole set.
-        let ok = set
-            .iter()
-            .filter(|i| {
-                black_box(measured_calculation(
-                    black_box(&otg),
-                    black_box(i),
-                    black_box(&mut traj),
-                ))
-            })
-            .count();
+        let ok = solved(&mut set.iter());
         println!("dofs {N}: {ok} of {} inputs solved", set.len());
         return;
     }

@@ -535,6 +535,12 @@ impl Profile {
             *slot = walk.step(t, j, next_is_plateau, bounds);
         }
         self.len = segments.len();
+        self.end_walk(&walk);
+    }
+
+    /// Takes the end state and the duration from the finished `walk`.
+    #[inline(always)]
+    fn end_walk(&mut self, walk: &Walk) {
         self.end = DofState {
             position: walk.p,
             velocity: walk.v,
@@ -566,13 +572,7 @@ impl Profile {
             *slot = walk.step(t, j, next_is_plateau, bounds);
             self.len += 1;
         }
-        self.end = DofState {
-            position: walk.p,
-            velocity: walk.v,
-            acceleration: walk.a,
-            jerk: 0.0,
-        };
-        self.duration = walk.total;
+        self.end_walk(&walk);
     }
 
     /// The profile that runs `brake` (intermediate segments of the X.001–X.009 tree, from
