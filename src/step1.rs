@@ -988,8 +988,16 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             // From Newton's first step off the upper end (on 500 6-DOF inputs 6 % fewer
             // evaluations than from the chord's root), the chord's root where that step
             // leaves the bracket.
+            // The root of the quadratic with the upper end's value and slope and the lower
+            // end's value (D is convex where vp ≥ 0), else Newton's first step, else the chord's.
+            let w = x - p.vp;
+            let c = ((p.r - s.r + s.slope * w) / (w * w)).max(0.0);
+            let disc = (s.slope * s.slope - 4.0 * c * s.r).max(0.0);
+            let fit = x - 2.0 * s.r / (s.slope + sqrt_pos(disc));
             let newton = x - s.r / s.slope;
-            let start = if newton > p.vp && newton < x {
+            let start = if fit > p.vp && fit < x {
+                fit
+            } else if newton > p.vp && newton < x {
                 newton
             } else {
                 p.vp - p.r * (x - p.vp) / (s.r - p.r)
