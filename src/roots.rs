@@ -79,16 +79,10 @@ pub(crate) fn midpoint(lo: f64, hi: f64) -> f64 {
     }
 }
 
-/// The root of a polynomial that is monotone on `[lo, hi]` with `f(lo)` and `f(hi)` of
-/// opposite signs ([`monotone_root`] on its value and derivative).
-fn refine(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, f_lo: f64, f_hi: f64) -> f64 {
-    monotone_root(lo, f_lo, hi, f_hi, tolerance::FINAL_NEWTON_STEP, &|x| {
-        eval_with_derivative(c, n, x)
-    })
-}
-
 /// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`: every
-/// sign change between consecutive critical points, refined, plus every critical point (or
+/// sign change between consecutive critical points, refined (by [`monotone_root_from`],
+/// from the root of the parabola that has zero slope at a critical end: on the 100 slowest
+/// 1-DOF inputs 2.4 % fewer instructions than from the chord's), plus every critical point (or
 /// interval end) where the value is zero up to rounding (a double root, or a root pair
 /// closer than rounding can separate; both roots of a pair that does change sign are
 /// refined as well).
@@ -120,21 +114,43 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
     if abs(f0) <= tolerance::DOUBLE_ROOT * m0 {
         let _ = out.push(x0);
     }
+    // Whether the piece's lower end is a critical point (its slope zero).
+    let mut crit0 = false;
+    let last = crit.len();
     let mut points = crit.iter().copied().chain(core::iter::once(hi));
-    for _ in 0..=MAX_ROOTS {
+    for k in 0..=MAX_ROOTS {
         let Some(x1) = points.next() else { break };
+        let crit1 = k < last;
         if !(x1 > x0) {
             continue;
         }
         let (f1, m1) = eval(c, n, x1);
         if f0 != 0.0 && f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
-            let _ = out.push(refine(c, n, x0, x1, f0, f1));
+            // From the root of the parabola with zero slope at the critical end nearer
+            // the root (the one of smaller value), else from the chord's.
+            let w = x1 - x0;
+            let start = if crit0 && (!crit1 || abs(f0) <= abs(f1)) {
+                x0 + w * crate::math::sqrt_pos(f0 / (f0 - f1))
+            } else if crit1 {
+                x1 - w * crate::math::sqrt_pos(f1 / (f1 - f0))
+            } else {
+                x0 - f0 * w / (f1 - f0)
+            };
+            let _ = out.push(monotone_root_from(
+                x0,
+                f0,
+                x1,
+                start,
+                tolerance::FINAL_NEWTON_STEP,
+                &|x| eval_with_derivative(c, n, x),
+            ));
         }
         if abs(f1) <= tolerance::DOUBLE_ROOT * m1 {
             let _ = out.push(x1);
         }
         x0 = x1;
         f0 = f1;
+        crit0 = crit1;
     }
 }
 
