@@ -216,9 +216,8 @@ fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
     }
 }
 
-/// cos x for 0 ≤ x ≤ π/3, by its Taylor series to x¹⁶ (the next term is below 2e-15 there;
-/// `libm::cos` reduces any argument, through tables whose indexing the optimizer cannot
-/// prove in bounds: a panic path).
+/// cos x for 0 ≤ x ≤ π/3, by its Taylor series to x¹⁶ (the next term is below 2e-15 there).
+/// (`libm::cos` reduces any argument, with tables: 8.2 KB more flash in the firmware image.)
 fn cos_small(x: f64) -> f64 {
     let y = x * x;
     // 1 − y/2! + y²/4! − … + y⁸/16!, by Horner: c ← 1 − y/((2k)(2k − 1))·c.
