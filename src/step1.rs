@@ -990,10 +990,7 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             // leaves the bracket.
             // The root of the quadratic with the upper end's value and slope and the lower
             // end's value (D is convex where vp ≥ 0), else Newton's first step, else the chord's.
-            let w = x - p.vp;
-            let c = ((p.r - s.r + s.slope * w) / (w * w)).max(0.0);
-            let disc = (s.slope * s.slope - 4.0 * c * s.r).max(0.0);
-            let fit = x - 2.0 * s.r / (s.slope + sqrt_pos(disc));
+            let fit = x - fit_below(s.r, s.slope, p.r, x - p.vp);
             let newton = x - s.r / s.slope;
             let start = if fit > p.vp && fit < x {
                 fit
@@ -1021,6 +1018,16 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
         }
         prev = Some(s);
     }
+}
+
+/// How far below the upper end of a bracket of width `w` the root lies of the quadratic
+/// that has the residual `r` and slope `slope` at that end and the residual `r_lo` at the
+/// lower one (convex: its curvature is clamped at zero), in the stable form (no division
+/// by the curvature): the first guess of a crossing root ([`crossing`], [`refine`]).
+fn fit_below(r: f64, slope: f64, r_lo: f64, w: f64) -> f64 {
+    let c = ((r_lo - r + slope * w) / (w * w)).max(0.0);
+    let disc = (slope * slope - 4.0 * c * r).max(0.0);
+    2.0 * r / (slope + sqrt_pos(disc))
 }
 
 /// The lower end of [`crossing`]'s range: the larger of the velocities at which the rise
@@ -1613,9 +1620,7 @@ pub(crate) fn refine(pr: &DofProblem, units: &Units, b: &Bracket) -> f64 {
     // The quadratic r + s·(x − V) + c·(x − V)² through (lo, D(lo) − d); its root
     // V − y in [lo, V] (the stable form, no division by c).
     let w = v - lo;
-    let c = ((b.bottom_r - b.top_r + b.top_slope * w) / (w * w)).max(0.0);
-    let disc = (b.top_slope * b.top_slope - 4.0 * c * b.top_r).max(0.0);
-    let y = (2.0 * b.top_r / (b.top_slope + sqrt_pos(disc))).min(w);
+    let y = fit_below(b.top_r, b.top_slope, b.bottom_r, w).min(w);
     let s = sample(&o, v - y);
     let step = s.r / s.slope;
     if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
