@@ -31,29 +31,34 @@ pub(crate) const MAX_ROOTS: usize = 2 * MAX_DEGREE + 1;
 /// The roots found, in no particular order; a near-double root may appear more than once.
 pub(crate) type Roots = heapless::Vec<f64, MAX_ROOTS>;
 
-/// Horner evaluation of `c[0] + c[1] x + … + c[n] x^n` and of the sum of the magnitudes of
-/// its terms (the scale against which a value counts as zero).
+/// Horner evaluation of `c[0] + c[1] x + … + c[4] x^4` and of the sum of the magnitudes of
+/// its terms (the scale against which a value counts as zero). Written out for degree four
+/// whatever the degree: the coefficients above it are zero, and a zero leading term
+/// leaves every value bit for bit the same (0·x + c = c for finite x), without a loop or
+/// an index check per term.
 #[inline]
-fn eval(c: &[f64; MAX_DEGREE + 1], n: usize, x: f64) -> (f64, f64) {
-    let mut v = 0.0;
-    let mut m = 0.0;
+fn eval(c: &[f64; MAX_DEGREE + 1], x: f64) -> (f64, f64) {
+    let [c0, c1, c2, c3, c4] = *c;
     let ax = abs(x);
-    for k in (0..=n).rev() {
-        let ck = c.get(k).copied().unwrap_or(0.0);
-        v = v * x + ck;
-        m = m * ax + abs(ck);
-    }
+    let v = (((c4 * x + c3) * x + c2) * x + c1) * x + c0;
+    let m = (((abs(c4) * ax + abs(c3)) * ax + abs(c2)) * ax + abs(c1)) * ax + abs(c0);
     (v, m)
 }
 
+/// The value and slope of the polynomial `c` at `x` (by Horner, written out for degree
+/// four as in [`eval`]).
 #[inline]
-fn eval_with_derivative(c: &[f64; MAX_DEGREE + 1], n: usize, x: f64) -> (f64, f64) {
-    let mut v = 0.0;
-    let mut d = 0.0;
-    for k in (0..=n).rev() {
-        d = d * x + v;
-        v = v * x + c.get(k).copied().unwrap_or(0.0);
-    }
+fn eval_with_derivative(c: &[f64; MAX_DEGREE + 1], x: f64) -> (f64, f64) {
+    let [c0, c1, c2, c3, c4] = *c;
+    let v = c4;
+    let d = v;
+    let v = v * x + c3;
+    let d = d * x + v;
+    let v = v * x + c2;
+    let d = d * x + v;
+    let v = v * x + c1;
+    let d = d * x + v;
+    let v = v * x + c0;
     (v, d)
 }
 
@@ -110,7 +115,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         cubic_in(&d, lo, hi, &mut crit);
     }
     let mut x0 = lo;
-    let (mut f0, m0) = eval(c, n, x0);
+    let (mut f0, m0) = eval(c, x0);
     if abs(f0) <= tolerance::DOUBLE_ROOT * m0 {
         let _ = out.push(x0);
     }
@@ -124,7 +129,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         if !(x1 > x0) {
             continue;
         }
-        let (f1, m1) = eval(c, n, x1);
+        let (f1, m1) = eval(c, x1);
         if f0 != 0.0 && f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
             // From the root of the parabola with zero slope at the critical end nearer
             // the root (the one of smaller value), else from the chord's.
@@ -142,7 +147,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
                 x1,
                 start,
                 tolerance::FINAL_NEWTON_STEP,
-                &|x| eval_with_derivative(c, n, x),
+                &|x| eval_with_derivative(c, x),
             ));
         }
         if abs(f1) <= tolerance::DOUBLE_ROOT * m1 {
@@ -198,7 +203,7 @@ fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
     let mut n = 0;
     for &t in &ts {
         let x0 = t - shift;
-        let (f, df) = eval_with_derivative(c, 3, x0);
+        let (f, df) = eval_with_derivative(c, x0);
         let step = f / df;
         let x = if step.is_finite() { x0 - step } else { x0 };
         if x >= lo
@@ -283,7 +288,7 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
         // In closed form, plus an end within rounding of a root (a root a hair outside).
         quadratic_in(&c, lo, hi, &mut out);
         for x in [lo, hi] {
-            let (f, m) = eval(&c, n, x);
+            let (f, m) = eval(&c, x);
             // (Not twice: a root found exactly on the end.)
             if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.contains(&x) {
                 let _ = out.push(x);
@@ -320,7 +325,7 @@ fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -> bool {
     let bound = (((abs(q4) * w + abs(q3)) * w + abs(q2)) * w + abs(q1)) * w;
     // The magnitude of the terms grows with |x|: its largest value on the interval bounds
     // the double-root threshold anywhere in it.
-    let (_, magnitude) = eval(c, n, abs(lo).max(abs(hi)));
+    let (_, magnitude) = eval(c, abs(lo).max(abs(hi)));
     q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * f64::EPSILON * (q0 + bound)
 }
 
@@ -559,7 +564,7 @@ mod tests {
             let (lo, hi) = (-0.9 + 0.2 * next(), 0.9 + 0.2 * next());
             let found = roots_in(c, lo, hi);
             for &x in &found {
-                let (f, m) = eval(&c, 4, x);
+                let (f, m) = eval(&c, x);
                 assert!(
                     f.abs() <= tolerance::DOUBLE_ROOT * m
                         || r.iter().any(|&y| (x - y).abs() <= 1e-6),
