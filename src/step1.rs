@@ -620,19 +620,84 @@ fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
     miss <= 2.0 * PLAUSIBLE * scale
 }
 
-/// Whether the root pair of a quartic family with normalized durations `t` is worth the
-/// polish: no segment clearly negative, a duration that may still win, and an end near
-/// the target position. The polish moves the pair by at most [`POLISH_REACH`] of the
-/// duration, and a true root misses the target only by its conditioning; a spurious one
-/// (the other sign of a squared variable, which the eliminated polynomial cannot tell
-/// apart) misses it by far.
-fn worth_polishing(o: &Oriented, t: &[f64; 7], best: &Best<'_>) -> bool {
+/// The normalized duration of the root pair of a quartic family with normalized
+/// durations `t`, and its end miss relative to its scale ([`end_miss`]), if it is worth
+/// the polish: no segment clearly negative, a duration that may still win
+/// ([`Best::may_win`], asked again before the polish: [`Pairs::polish_shortest_first`]),
+/// and an end near the target position. The polish moves the pair by at most
+/// [`POLISH_REACH`] of the duration, and a true root misses the target only by its
+/// conditioning; a spurious one (the other sign of a squared variable, which the
+/// eliminated polynomial cannot tell apart) misses it by far.
+fn worth_polishing(o: &Oriented, t: &[f64; 7], best: &Best<'_>) -> Option<(f64, f64)> {
     let duration = t.iter().map(|x| abs(*x)).sum::<f64>();
     if t.iter().any(|&ti| ti < -POLISH_REACH * duration) || !best.may_win(duration) {
-        return false;
+        return None;
     }
+    let miss = relative_miss(o, t);
+    (miss <= POLISH_REACH).then_some((duration, miss))
+}
+
+/// The end miss of `t` relative to its scale ([`end_miss`], negative segments as they
+/// are).
+fn relative_miss(o: &Oriented, t: &[f64; 7]) -> f64 {
     let (miss, scale) = end_miss(o, t, false);
-    miss <= POLISH_REACH * scale
+    miss / scale
+}
+
+/// The root pairs of one quartic family that are worth the polish ([`worth_polishing`]),
+/// with their normalized durations: at most two per root (the two signs of `none`'s
+/// trough).
+struct Pairs {
+    kept: heapless::Vec<(f64, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
+}
+
+impl Pairs {
+    fn new() -> Self {
+        Self {
+            kept: heapless::Vec::new(),
+        }
+    }
+
+    /// Keeps the pair (x, y) of normalized duration `duration`.
+    fn keep(&mut self, duration: f64, x: f64, y: f64) {
+        let _ = self.kept.push((duration, x, y));
+    }
+
+    /// Keeps the pair (x, y) of family `fam` if it is worth the polish.
+    fn keep_worth(&mut self, o: &Oriented, fam: &Affine, x: f64, y: f64, best: &Best<'_>) {
+        if let Some((duration, _)) = worth_polishing(o, &fam.at(x, y), best) {
+            self.keep(duration, x, y);
+        }
+    }
+
+    /// Polishes and offers the pairs kept, shortest first, each only while its duration
+    /// may still beat the best so far ([`Best::may_win`]): a short valid candidate spares
+    /// the polish and the check of every longer one. (A quartic's roots come in the order
+    /// of its variable, not of the duration; a root pair near a tangency can also be
+    /// polished onto the pair of its neighbour, which then is not done twice.)
+    fn polish_shortest_first(mut self, o: &Oriented, fam: &Affine, best: &mut Best<'_>) {
+        let kept = &mut self.kept[..];
+        // Insertion sort by duration (at most 2 · MAX_ROOTS entries).
+        for i in 1..kept.len() {
+            let mut k = i;
+            while k > 0 {
+                let (Some(a), Some(b)) = (kept.get(k - 1), kept.get(k)) else {
+                    break;
+                };
+                if !(b.0 < a.0) {
+                    break;
+                }
+                kept.swap(k - 1, k);
+                k -= 1;
+            }
+        }
+        for &(duration, x, y) in kept.iter() {
+            if best.may_win(duration) {
+                let (x, y) = polish(o, fam, x, y);
+                let _ = best.offer(o, fam.at(x, y));
+            }
+        }
+    }
 }
 
 /// How far the normalized candidate `t` ends from the target position, and the scale of
@@ -1084,14 +1149,12 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         -2.0 * a,
         1.0,
     ];
+    let mut pairs = Pairs::new();
     for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
-        if !worth_polishing(o, &fam.at(h1, a2), best) {
-            continue;
-        }
-        let (x, y) = polish(o, &fam, h1, a2);
-        let _ = best.offer(o, fam.at(x, y));
+        pairs.keep_worth(o, &fam, h1, a2, best);
     }
+    pairs.polish_shortest_first(o, &fam, best);
 }
 
 /// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
@@ -1138,14 +1201,12 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         -2.0 * am,
         1.0,
     ];
+    let mut pairs = Pairs::new();
     for a1 in roots_in(c, lo, hi) {
         let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
-        if !worth_polishing(o, &fam.at(a1, h2), best) {
-            continue;
-        }
-        let (x, y) = polish(o, &fam, a1, h2);
-        let _ = best.offer(o, fam.at(x, y));
+        pairs.keep_worth(o, &fam, a1, h2, best);
     }
+    pairs.polish_shortest_first(o, &fam, best);
 }
 
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
@@ -1232,6 +1293,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
     };
+    let mut pairs = Pairs::new();
     for a1 in roots_in(c, lo, hi) {
         let m = sqrt_pos(a1 * a1 + k);
         // Both signs: the root a1 carries the quartic's conditioning, which the square root
@@ -1247,17 +1309,27 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
             // the true one the displacement.)
             let t = fam.at(a1, a2);
             let reach = POLISH_REACH * t.iter().map(|x| abs(*x)).sum::<f64>();
-            if a1 > o.amax + reach
-                || a2 < o.amin - reach
-                || (a1 > reach && a2 < -reach)
-                || !worth_polishing(o, &t, best)
+            if a1 > o.amax + reach || a2 < o.amin - reach || (a1 > reach && a2 < -reach) {
+                continue;
+            }
+            let Some((duration, miss)) = worth_polishing(o, &t, best) else {
+                continue;
+            };
+            // A root of the resultant is a root of one sign of the trough; the other sign
+            // meets the velocity equation only. Where this sign misses the target by far
+            // more than rounding and the other sign lands on it, the root is the other
+            // sign's (mostly a crossing profile, `crossing`'s), and a polish from here
+            // would walk up to a tenth of the variable to some other root (a neighbour's, or
+            // a crossing profile).
+            if miss > tolerance::SIGN_DOUBT
+                && miss > tolerance::SIGN_SEPARATION * relative_miss(o, &fam.at(a1, -a2))
             {
                 continue;
             }
-            let (x, y) = polish(o, &fam, a1, a2);
-            let _ = best.offer(o, fam.at(x, y));
+            pairs.keep(duration, a1, a2);
         }
     }
+    pairs.polish_shortest_first(o, &fam, best);
 }
 
 /// Whether no profile of normalized duration at most `t` can cover the displacement of

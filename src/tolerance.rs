@@ -237,3 +237,18 @@ pub(crate) const EDGE_STEP: f64 = 1e-12;
 /// is offered to the end check once: where the ends' residuals are far larger than the
 /// motion and its profile misses the target, the search goes on to the bracket's end.
 pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
+
+/// End miss of a root pair of the `none` family (relative to its scale, see
+/// `step1::end_miss`) up to which the pair is polished whatever the other sign of its
+/// trough gives: a true root misses only by its conditioning. Over the 80,000 inputs of
+/// the worst-case sets (fixed and `--seed 20261214`, 1/3/6/7 DOFs) the pairs that
+/// polished onto themselves missed by at most 2.9e-15, the spurious ones (the other
+/// sign's root) by at least 3.9e-7.
+pub(crate) const SIGN_DOUBT: f64 = 1e-10;
+
+/// Factor by which a root pair of the `none` family must miss the target worse than the
+/// pair of the other sign of its trough (same peak) to count as that sign's root and not
+/// be polished (above [`SIGN_DOUBT`] only). Over the same 80,000 inputs, pairs with both
+/// signs near the root (a trough near zero, a tangency) missed within a factor 5 of each
+/// other, the spurious ones by more than 9e7 times their other sign.
+pub(crate) const SIGN_SEPARATION: f64 = 1e3;
