@@ -99,7 +99,7 @@ pub(crate) struct Oriented {
     pub amax: f64,
     pub amin: f64,
     /// The larger |position| of start and target.
-    p_abs: f64,
+    pub p_abs: f64,
 }
 
 /// Jerk pattern of the seven segments, in units of the oriented jerk.
