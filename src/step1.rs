@@ -969,8 +969,8 @@ fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
 /// a hold linearly), so D′(vp) = vp·(1/p1 + 1/p2) + (p1 + p2)/2 (p1, p2 the peak and
 /// trough magnitudes). D grows wherever vp ≥ 0; for vp < 0 it turns where
 /// vp = −p1·p2/2, which on each piece (each ramp a triangle or held) is a quadratic
-/// equation in vp (the candidates of a piece that lie outside it are harmless extra
-/// samples). D′ is continuous across the kinks where a ramp reaches its limit, so between
+/// equation in vp (its roots that lie off the piece are no turning points, and are not
+/// sampled). D′ is continuous across the kinks where a ramp reaches its limit, so between
 /// the ends and those turning points D is monotone: each sign change of D − d holds one
 /// root, found by a safeguarded Newton iteration; a sample within rounding of d (a
 /// tangency) is offered as it is. The candidates meet the target velocity and acceleration by construction.
@@ -1004,23 +1004,38 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     // (D is continuously differentiable across the kinks where a ramp reaches its limit,
     // so only the turning points split it into monotone pieces; there are none where
     // every vp of the range is at least zero.)
+    // Each candidate is a turning point only on its own piece (the rise held where
+    // vp − c1 ≥ A², the fall where vp − c2 ≥ Am²); one off its piece is no turning point
+    // and is not sampled. (Membership with slack: on a kink, where two pieces' candidates
+    // meet, rounding may put both a hair outside.)
     if lo < 0.0 {
-        for (q2, q1, q0) in [
-            (3.0, c1 + c2, -c1 * c2),
-            (4.0, -a * a, a * a * c2),
-            (4.0, -am * am, am * am * c1),
+        let slack = PLAUSIBLE * (abs(c1) + abs(c2) + a * a + am * am);
+        let on = |x: f64, c: f64, lim: f64, held: bool| {
+            if held {
+                x - c >= lim * lim - slack
+            } else {
+                x - c <= lim * lim + slack
+            }
+        };
+        for (q2, q1, q0, held1, held2) in [
+            (3.0, c1 + c2, -c1 * c2, false, false),
+            (4.0, -a * a, a * a * c2, true, false),
+            (4.0, -am * am, am * am * c1, false, true),
         ] {
             let disc = q1 * q1 - 4.0 * q2 * q0;
             if disc >= 0.0 {
                 let r = sqrt_pos(disc);
                 for x in [(-q1 - r) / (2.0 * q2), (-q1 + r) / (2.0 * q2)] {
-                    if x < 0.0 {
+                    if x < 0.0 && on(x, c1, a, held1) && on(x, c2, am, held2) {
                         push(x);
                     }
                 }
             }
         }
-        push(0.5 * a * am);
+        let x = 0.5 * a * am;
+        if on(x, c1, a, true) && on(x, c2, am, true) {
+            push(x);
+        }
     }
     // The scale of the displacement's rounding: its terms (velocities over the duration),
     // and the magnitude of the positions it is the difference of (a state at rest a
