@@ -247,6 +247,17 @@ pub struct Segment {
     pub acceleration: f64,
 }
 
+impl Segment {
+    /// An unused slot.
+    const ZERO: Self = Self {
+        duration: 0.0,
+        jerk: 0.0,
+        position: 0.0,
+        velocity: 0.0,
+        acceleration: 0.0,
+    };
+}
+
 /// Advances the state (p, v, a) by `t` under constant jerk `j`.
 #[inline]
 #[must_use]
@@ -474,13 +485,7 @@ impl Profile {
     pub(crate) const fn idle(p: f64, v: f64, a: f64) -> Self {
         Self {
             len: 0,
-            segments: [Segment {
-                duration: 0.0,
-                jerk: 0.0,
-                position: 0.0,
-                velocity: 0.0,
-                acceleration: 0.0,
-            }; MAX_SEGMENTS],
+            segments: [Segment::ZERO; MAX_SEGMENTS],
             end: DofState {
                 position: p,
                 velocity: v,
@@ -527,7 +532,18 @@ impl Profile {
         kind: ProfileKind,
         bounds: &Bounds,
     ) {
-        *self = Self::idle(p, v, a);
+        // The slots past the length read as in an idle profile (equality and serde see
+        // them), and every profile keeps them so (only `idle` shortens one): of those only
+        // the ones this profile used need clearing, not the whole 0.6 KB.
+        if self.len > 7 {
+            for slot in self.segments.iter_mut().take(self.len).skip(7) {
+                *slot = Segment::ZERO;
+            }
+        }
+        for slot in self.intermediate.iter_mut().take(self.n_intermediate) {
+            *slot = Intermediate::NegLin;
+        }
+        self.n_intermediate = 0;
         self.kind = kind;
         let mut walk = Walk::new(p, v, a);
         for (k, (slot, &(t, j))) in self.segments.iter_mut().zip(segments).enumerate() {
