@@ -111,8 +111,12 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
         let d = derivative(c, n);
         quadratic_in(&d, lo, hi, &mut crit);
     } else if n >= 4 {
+        // (Not where the cubic provably keeps one sign on the interval: the quartic is
+        // monotone there.)
         let d = derivative(c, n);
-        cubic_in(&d, lo, hi, &mut crit);
+        if !root_free(&d, 3, lo, hi) {
+            cubic_in(&d, lo, hi, &mut crit);
+        }
     }
     let mut x0 = lo;
     let (mut f0, m0) = eval(c, x0);
