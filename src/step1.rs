@@ -545,6 +545,10 @@ enum Trust {
     /// Nothing: the normalized pre-check ([`plausible`]) first, then the check in real
     /// units.
     Nothing,
+    /// Nothing, but the candidate mostly passes: the check in real units only (a polished
+    /// root pair of a quartic family that may still win, outside synchronization: each of
+    /// the 145 such pairs of the 10,000 1-DOF worst-case inputs passed the pre-check).
+    Likely,
     /// The limits and the target velocity and acceleration (a [`crossing`] profile, or the
     /// plateau's): the check in real units only.
     Valid,
@@ -694,7 +698,13 @@ impl Pairs {
         for &(duration, x, y) in kept.iter() {
             if best.may_win(duration) {
                 let (x, y) = polish(o, fam, x, y);
-                let _ = best.offer(o, fam.at(x, y));
+                // (Collecting every extremal profile, most pairs fail: the pre-check first.)
+                let trust = if best.all.is_some() {
+                    Trust::Nothing
+                } else {
+                    Trust::Likely
+                };
+                let _ = best.offer_checked(o, fam.at(x, y), trust);
             }
         }
     }
