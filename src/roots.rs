@@ -1,6 +1,11 @@
 //! Real roots of polynomials of degree at most four, restricted to an interval.
 //!
-//! The method is exact in structure and bounded in cost: the critical points of the
+//! A quartic is solved first by Ferrari's closed form ([`quartic_in`]): its resolvent
+//! cubic's largest root splits it into two quadratics, whose real roots, each taken to
+//! rounding by Newton's method on the quartic itself, are the candidates. It is trusted only
+//! where its roots are well apart and no point between them comes near zero; otherwise
+//! (3 % of the quartics with a root that the worst-case sets solve) the general method
+//! runs. That method is exact in structure and bounded in cost: the critical points of the
 //! polynomial (the roots of its derivative: of a quartic's cubic in closed form, each taken
 //! one Newton step further, and of a cubic's quadratic likewise) split the interval into
 //! pieces on which the polynomial is monotone; each piece holds at most one
@@ -300,8 +305,185 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
         }
         return out;
     }
+    if n == 4 && quartic_in(&c, lo, hi, &mut out) {
+        return out;
+    }
+    out.clear();
     roots_rec(&c, n, lo, hi, &mut out);
     out
+}
+
+/// Relative size below which a discriminant, a resolvent root or a leading term counts as
+/// degenerate in [`quartic_in`], which then leaves the quartic to [`roots_rec`]: its
+/// closed form separates roots only where they are well apart (a pair of roots δ apart has
+/// a discriminant of δ², so 1e-5 means roots closer than about 3e-3 of the scale, well
+/// beyond the near-double roots that [`tolerance::DOUBLE_ROOT`] reports).
+const QUARTIC_DEGENERATE: f64 = 1e-5;
+
+/// Margin of [`quartic_in`] on the near-double test of [`roots_rec`] (applied there at a
+/// critical point, here at the midpoint of two roots or at a complex pair's real part,
+/// where the value is of the same order).
+const QUARTIC_NEAR: f64 = 100.0;
+
+/// Newton steps on each root of [`quartic_in`]'s closed form: from its error (a few ulps
+/// of the coefficients' magnitude, amplified by the conditioning of a simple, separated
+/// root) two steps reach rounding; one more proves it.
+const QUARTIC_POLISH: usize = 3;
+
+/// The real roots in `[lo, hi]` of the quartic `c` (`c[4] != 0`) by Ferrari's closed form,
+/// each polished by Newton's method on `c`, plus an end within rounding of a root (as
+/// [`roots_in`] reports them); `false` (`out` then unspecified) where the closed form cannot
+/// be trusted to separate the roots: a leading term small against the others on the
+/// interval (the degree nearly drops), roots near one another or a complex pair near the
+/// real axis (a near-double root, or a point between two roots where the quartic comes
+/// near zero), a polish that does not converge. Those are left to [`roots_rec`], which
+/// misses no root whatever the conditioning. Over the 80,000 inputs of the worst-case sets
+/// (fixed and `--seed 20261214`, 1/3/6/7 DOFs) it took 11,185 of the 11,492 quartics it
+/// was given and found the same roots as [`roots_rec`] to 1e-9 in each; the 100 slowest
+/// 1-DOF inputs take 4.5 % fewer instructions.
+fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> bool {
+    let [c0, c1, c2, c3, c4] = *c;
+    let x_max = abs(lo).max(abs(hi));
+    let (_, magnitude) = eval(c, x_max);
+    let lead = abs(c4) * (x_max * x_max) * (x_max * x_max);
+    if !(lead > QUARTIC_DEGENERATE * magnitude) {
+        return false;
+    }
+    // x⁴ + a x³ + b x² + e x + f; with x = y − a/4: y⁴ + p y² + q y + r.
+    let inv = 1.0 / c4;
+    let (a, b, e, f) = (c3 * inv, c2 * inv, c1 * inv, c0 * inv);
+    let shift = 0.25 * a;
+    let a2 = a * a;
+    let p = b - 0.375 * a2;
+    let q = e - 0.5 * a * b + 0.125 * a2 * a;
+    let r = f - 0.25 * a * e + 0.0625 * a2 * b - (3.0 / 256.0) * a2 * a2;
+    // Ferrari: y⁴ + p y² + q y + r = (y² + p/2 + m)² − (s·y − q/(2s))², s = √(2m), where m
+    // is a root of the resolvent m³ + p m² + (p²/4 − r) m − q²/8 (the largest, positive
+    // where q ≠ 0).
+    let m = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q);
+    let scale = abs(p) + crate::math::sqrt_pos(abs(r)) + crate::math::sqrt_pos(abs(q));
+    if !(m > QUARTIC_DEGENERATE * scale) {
+        return false;
+    }
+    let sq = crate::math::sqrt_pos(2.0 * m);
+    let half_q = 0.5 * q / sq;
+    // y² − s·y + (p/2 + m + q/(2s)) and y² + s·y + (p/2 + m − q/(2s)); the real parts of
+    // their complex pairs.
+    let mut ys = [f64::NAN; 4];
+    let mut centres = [f64::NAN; 2];
+    for (k, (bq, tq)) in [(-sq, 0.5 * p + m + half_q), (sq, 0.5 * p + m - half_q)]
+        .into_iter()
+        .enumerate()
+    {
+        let disc = bq * bq - 4.0 * tq;
+        if !(abs(disc) > QUARTIC_DEGENERATE * (bq * bq + 4.0 * abs(tq))) {
+            return false;
+        }
+        if disc > 0.0 {
+            let root = crate::math::sqrt_pos(disc);
+            let big = -0.5 * (bq + if bq < 0.0 { -root } else { root });
+            if let Some(y) = ys.get_mut(2 * k) {
+                *y = big;
+            }
+            if let Some(y) = ys.get_mut(2 * k + 1) {
+                *y = tq / big;
+            }
+        } else if let Some(centre) = centres.get_mut(k) {
+            *centre = -0.5 * bq - shift;
+        }
+    }
+    // Polished on `c` itself.
+    let mut real = [0.0; 4];
+    let mut n = 0;
+    for &y in &ys {
+        if !y.is_finite() {
+            continue;
+        }
+        let mut x = y - shift;
+        let mut settled = false;
+        for _ in 0..QUARTIC_POLISH {
+            let (fx, dfx) = eval_with_derivative(c, x);
+            let step = fx / dfx;
+            if !step.is_finite() {
+                return false;
+            }
+            x -= step;
+            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * (abs(x) + x_max) {
+                settled = true;
+                break;
+            }
+        }
+        if !settled {
+            return false;
+        }
+        if let Some(slot) = real.get_mut(n) {
+            *slot = x;
+            n += 1;
+        }
+    }
+    // Two real roots close together (one from each factor: a pair in one factor has a
+    // small discriminant): a near-double root, left to `roots_rec`. So is any point
+    // between two real roots, or at a complex pair's real part, where the quartic comes
+    // within [`QUARTIC_NEAR`] of what `roots_rec` reports as a near-double root at a
+    // critical point (which lies near there).
+    let real = real.get_mut(..n).unwrap_or(&mut []);
+    crate::math::sort(real);
+    let apart = crate::math::sqrt_pos(QUARTIC_DEGENERATE);
+    let near_double = |x: f64| {
+        let (fx, mx) = eval(c, x);
+        x >= lo && x <= hi && abs(fx) <= QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
+    };
+    for pair in real.windows(2) {
+        if let [x, y] = *pair
+            && (!(y - x > apart * (abs(x).max(abs(y)).max(x_max))) || near_double(0.5 * (x + y)))
+        {
+            return false;
+        }
+    }
+    if centres.iter().any(|&x| near_double(x)) {
+        return false;
+    }
+    for &x in real.iter() {
+        if x >= lo && x <= hi {
+            let _ = out.push(x);
+        }
+    }
+    // An end within rounding of a root (a root a hair outside), once.
+    for x in [lo, hi] {
+        let (fx, mx) = eval(c, x);
+        if abs(fx) <= tolerance::DOUBLE_ROOT * mx && !out.contains(&x) {
+            let _ = out.push(x);
+        }
+    }
+    true
+}
+
+/// The largest real root of the monic cubic x³ + a x² + b x + e: Cardano's formula where it
+/// has one real root, the trigonometric one where three (as in [`cubic_in`]), taken one
+/// Newton step further.
+fn largest_cubic_root(a: f64, b: f64, e: f64) -> f64 {
+    let shift = a * (1.0 / 3.0);
+    let p = b - a * shift;
+    let q = (2.0 / 27.0) * a * a * a - b * shift + e;
+    let h = 0.25 * q * q + (1.0 / 27.0) * p * p * p;
+    let t = if h > 0.0 {
+        let root = crate::math::sqrt_pos(h);
+        let u = crate::math::cbrt(-0.5 * q - if q < 0.0 { -root } else { root });
+        if u == 0.0 { 0.0 } else { u - p / (3.0 * u) }
+    } else {
+        let m = crate::math::sqrt_pos(-p * (1.0 / 3.0));
+        let cos_phi = if m > 0.0 {
+            (-0.5 * q / (m * m * m)).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        2.0 * m * cos_small(libm::acos(cos_phi) * (1.0 / 3.0))
+    };
+    let x = t - shift;
+    let f = ((x + a) * x + b) * x + e;
+    let df = (3.0 * x + 2.0 * a) * x + b;
+    let step = f / df;
+    if step.is_finite() { x - step } else { x }
 }
 
 /// A cheap proof that `[lo, hi]` holds no root (nor a near-double root): with the
@@ -588,6 +770,63 @@ mod tests {
             }
         }
         assert!(compared > 40_000, "only {compared} roots compared");
+    }
+
+    #[test]
+    fn quartic_closed_form_agrees_with_the_monotone_pieces() {
+        // Random quartics (four real roots, or two and a complex pair, some pairs close,
+        // some double): where the closed form takes the quartic, it reports the roots the
+        // search over monotone pieces finds, to 1e-9, and no other; it leaves close pairs
+        // and double roots to that search.
+        let mut state = 0x0dd_ba11_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut taken, mut left) = (0, 0);
+        for k in 0..50_000 {
+            let r = [next(), next(), next(), next()];
+            let near = match k % 5 {
+                0 => 1e-4,
+                1 => 0.0,
+                _ => 1.0,
+            };
+            let b = r[0] + near * (r[1] - r[0]);
+            let (a, d, e) = (r[0], r[2], r[3]);
+            let scale = 0.1 + next().abs() * 10.0;
+            let c = if k % 3 == 0 {
+                let (m, w) = (d, 0.05 + next().abs());
+                let (q1, q0) = (-2.0 * m, m * m + w * w);
+                let (p1, p0) = (-(a + b), a * b);
+                [p0 * q0, p1 * q0 + p0 * q1, q0 + p1 * q1 + p0, q1 + p1, 1.0].map(|x| scale * x)
+            } else {
+                let s1 = a + b + d + e;
+                let s2 = a * b + a * d + a * e + b * d + b * e + d * e;
+                let s3 = a * b * d + a * b * e + a * d * e + b * d * e;
+                [a * b * d * e, -s3, s2, -s1, 1.0].map(|x| scale * x)
+            };
+            let (lo, hi) = (-0.9 + 0.2 * next(), 0.9 + 0.2 * next());
+            let mut closed = Roots::new();
+            if !quartic_in(&c, lo, hi, &mut closed) {
+                left += 1;
+                continue;
+            }
+            taken += 1;
+            let mut rec = Roots::new();
+            roots_rec(&c, 4, lo, hi, &mut rec);
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * (1.0 + x.abs());
+            for (these, those) in [(&closed, &rec), (&rec, &closed)] {
+                for &x in these.iter() {
+                    assert!(
+                        those.iter().any(|&y| close(x, y)),
+                        "case {k}: {x} only in {these:?}, not {those:?} ({c:?} on {lo}..{hi})"
+                    );
+                }
+            }
+        }
+        assert!(taken > 25_000 && left > 5_000, "taken {taken}, left {left}");
     }
 
     #[test]
