@@ -909,7 +909,7 @@ fn sample(o: &Oriented, vp: f64) -> Sample {
         vp,
         t,
         r: peak_travel(o, vp, &t, p1, p2) - o.d,
-        slope: vp * (1.0 / p1 + 1.0 / p2) + 0.5 * (p1 + p2),
+        slope: (p1 + p2) * (vp / (p1 * p2) + 0.5),
     }
 }
 
