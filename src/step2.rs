@@ -685,6 +685,8 @@ fn illinois(
     // which the far end of the bracket would only be bisected down to it). It is offered
     // once; should its profile miss the target, the search goes on.
     let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).max(abs(fhi));
+    // The point offered for that residual, if its profile missed.
+    let mut missed = f64::NAN;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
     for k in 0..ROOT_BISECTIONS {
         tally.tick();
@@ -714,6 +716,7 @@ fn illinois(
                 return true;
             }
             zero = -1.0;
+            missed = m;
         }
         if (fm < 0.0) == (flo < 0.0) {
             lo = m;
@@ -732,7 +735,8 @@ fn illinois(
         }
     }
     let x = if abs(flo) <= abs(fhi) { lo } else { hi };
-    accept(x)
+    // (Not the point that missed again, to rounding: the same profile.)
+    !(abs(x - missed) <= 4.0 * f64::EPSILON * abs(x)) && accept(x)
 }
 
 /// Sample points of a dip scan: uniform, geometric toward the lower end, and the corners.
