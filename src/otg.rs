@@ -7,12 +7,15 @@ use crate::output::{Output, Status};
 use crate::sync;
 use crate::trajectory::Trajectory;
 
-/// The cached trajectory and what it was calculated for.
+/// The cached trajectory and what it was calculated for. The trajectory's storage is kept
+/// whether or not it holds a calculation, so that a new one is calculated into it in place
+/// (a fresh `Trajectory` built for it was a 2.2 KB temporary in the frame of `step`).
 #[derive(Clone, Copy, Debug)]
 struct Cache<const N: usize> {
     /// The input of the calculation, with `current_*` replaced each cycle by the state the
-    /// generator last returned: the input a caller in closed loop sends next.
-    expected: Input<N>,
+    /// generator last returned: the input a caller in closed loop sends next; `None` while
+    /// the trajectory holds no calculation.
+    expected: Option<Input<N>>,
     trajectory: Trajectory<N>,
     /// Time along the trajectory of the last returned state \[s\].
     time: f64,
@@ -27,7 +30,7 @@ struct Cache<const N: usize> {
 #[derive(Clone, Copy, Debug)]
 pub struct Otg<const N: usize> {
     cycle_time: f64,
-    cache: Option<Cache<N>>,
+    cache: Cache<N>,
 }
 
 impl<const N: usize> Otg<N> {
@@ -38,7 +41,11 @@ impl<const N: usize> Otg<N> {
     pub const fn new(cycle_time: f64) -> Self {
         Self {
             cycle_time,
-            cache: None,
+            cache: Cache {
+                expected: None,
+                trajectory: Trajectory::idle(),
+                time: 0.0,
+            },
         }
     }
 
@@ -50,13 +57,13 @@ impl<const N: usize> Otg<N> {
 
     /// Forgets the cached trajectory: the next [`Otg::step`] calculates anew.
     pub fn reset(&mut self) {
-        self.cache = None;
+        self.cache.expected = None;
     }
 
     /// The cached trajectory, if any.
     #[must_use]
     pub fn trajectory(&self) -> Option<&Trajectory<N>> {
-        self.cache.as_ref().map(|c| &c.trajectory)
+        self.cache.expected.as_ref().map(|_| &self.cache.trajectory)
     }
 
     /// Calculates the trajectory from `input`'s current state to its target (offline use;
@@ -137,32 +144,23 @@ impl<const N: usize> Otg<N> {
         // is some 600 bytes per DOF; neither a cycle on the cache nor a new calculation
         // copies it). An invalid input is rejected before anything is written, so the
         // cache survives it; a solver failure after validation leaves no cache.
-        let new_calculation = !matches!(&self.cache, Some(c) if c.expected == *input);
+        let cache = &mut self.cache;
+        let new_calculation = !matches!(&cache.expected, Some(e) if e == input);
         if new_calculation {
             let checked = sync::check(input)?;
-            let cache = self.cache.get_or_insert_with(|| Cache {
-                expected: *input,
-                trajectory: Trajectory::idle(),
-                time: 0.0,
-            });
-            if let Err(e) = sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory) {
-                self.cache = None;
-                return Err(e);
-            }
-            cache.expected = *input;
+            cache.expected = None;
+            sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory)?;
             cache.time = 0.0;
         }
-        let Some(cache) = self.cache.as_mut() else {
-            return Err(Error::NoProfile { dof: 0 });
-        };
         cache.time += self.cycle_time;
         let time = cache.time;
         let trajectory = &cache.trajectory;
         let s = trajectory.at_time(time);
-        cache.expected = *input;
-        cache.expected.current_position = s.position;
-        cache.expected.current_velocity = s.velocity;
-        cache.expected.current_acceleration = s.acceleration;
+        let mut expected = *input;
+        expected.current_position = s.position;
+        expected.current_velocity = s.velocity;
+        expected.current_acceleration = s.acceleration;
+        cache.expected = Some(expected);
         let duration = trajectory.duration();
         Ok(Output {
             new_position: s.position,

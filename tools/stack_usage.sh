@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Stack used by Otg::<6>::step (a full calculation per call) on x86-64, release build,
 # measured by valgrind's massif (--stacks=yes): the peak stack of examples/stack_usage over
-# 2000 inputs of the worst-case set minus that of the same program with none. Fails above
-# the budget: measured 10,248 bytes (2026-12-13, rustc 1.95, once step 1 kept its
-# candidates and its minimum as shapes; 15,232 with profiles written in place, 34,056
-# before), budget that plus 20 % headroom. (The Cortex-M build differs in detail: 32-bit
-# pointers, soft calls for f64.)
+# 2000 inputs of the worst-case set minus that of the same program with none. With
+# --peak-inaccuracy=0.0 massif records every new peak of the stack; without it (until
+# 2026-12-14) it recorded the stack only at its snapshots, tens of thousands of
+# instructions apart, and read 10.5 to 13.9 KB for the same code depending on the count of
+# inputs: the figures and the budget set on them were too low. Measured so, the code of
+# 2026-12-13's end used 13,808 bytes, over the budget of 12,298 set on the sampled 10,248.
+# Fails above the budget, re-picked on 2026-12-14 on the exact measurement: 13,896 bytes,
+# plus 20 % headroom. (The Cortex-M build differs in detail: 32-bit pointers, soft calls
+# for f64.)
 set -euo pipefail
-STACK_BUDGET=12298
+STACK_BUDGET=16675
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -16,7 +20,7 @@ bin=target/release/examples/stack_usage
 peak() {
     local out
     out="$(mktemp)"
-    valgrind --tool=massif --stacks=yes --depth=1 --massif-out-file="$out" "$bin" --count "$1" >/dev/null 2>&1
+    valgrind --tool=massif --stacks=yes --depth=1 --peak-inaccuracy=0.0 --massif-out-file="$out" "$bin" --count "$1" >/dev/null 2>&1
     grep '^mem_stacks_B=' "$out" | sed 's/mem_stacks_B=//' | sort -n | tail -1
     rm -f "$out"
 }
