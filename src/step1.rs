@@ -58,10 +58,13 @@
 //! (`Best::shorter_where`); the quartic families are not solved where their profiles are
 //! too short to cover the displacement (`out_of_reach`: the velocity drifts by at most
 //! A·T from either end); `roots.rs` proves most intervals root-free by a Taylor bound
-//! before finding critical points. The crossing equation is sampled only at its ends and
-//! turning points (it is continuously differentiable across the kinks where a ramp
-//! reaches its limit). For synchronization (`min_time_all`) nothing is
-//! pruned: every valid candidate's duration is wanted. If no candidate meets the end
+//! before solving the quartic. The root pairs of a quartic family are polished and
+//! checked shortest first, each only while it may still win (`Pairs`); a pair of `none`
+//! whose trough's other sign is the one that lands on the target is that sign's root and
+//! is not polished (`tolerance::SIGN_DOUBT`, `tolerance::SIGN_SEPARATION`). The crossing
+//! equation is sampled only at its ends and turning points (it is continuously
+//! differentiable across the kinks where a ramp reaches its limit). For synchronization
+//! (`min_time_all`) nothing is pruned: every valid candidate's duration is wanted. If no candidate meets the end
 //! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
 //! decision that was tried (a valid plateau profile excludes the plateau-free families of
 //! its orientation) is false where the acceleration of the faster profile never changes

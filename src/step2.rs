@@ -112,8 +112,16 @@ impl Frame {
     /// DRIFT_ULPS of the drift).
     fn tolerable(&self) -> f64 {
         let t = self.t;
-        let v = self.vmax.max(-self.vmin).max(abs(self.v0)).max(abs(self.vf));
-        let a = self.amax.max(-self.amin).max(abs(self.a0)).max(abs(self.af));
+        let v = self
+            .vmax
+            .max(-self.vmin)
+            .max(abs(self.v0))
+            .max(abs(self.vf));
+        let a = self
+            .amax
+            .max(-self.amin)
+            .max(abs(self.a0))
+            .max(abs(self.af));
         let travel = t * (v + t * (0.5 * a + t * (1.0 / 6.0)));
         let floor = tolerance::FLOOR_SHARE * travel
             + tolerance::POSITION_ULPS * f64::EPSILON * (self.p_abs + travel)
