@@ -1066,17 +1066,21 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
         (s.r, s.slope)
     };
     let mut prev: Option<Sample> = None;
+    let mut prev_duration = 0.0;
     for &x in pts.iter() {
         #[allow(clippy::float_cmp)] // exact: the top sample is this one, already computed
         let s = if x == top.vp { *top } else { sample(o, x) };
         if tangent(&s) {
             let _ = best.offer(o, s.t);
         }
+        // (The durations grow with vp, both ramps lengthening: a bracket whose lower end
+        // is already too long to beat the best so far holds no root that could.)
         if let Some(p) = prev
             && p.vp < x
             && p.r != 0.0
             && s.r != 0.0
             && (p.r < 0.0) != (s.r < 0.0)
+            && best.may_win(prev_duration)
         {
             // From Newton's first step off the upper end (on 500 6-DOF inputs 6 % fewer
             // evaluations than from the chord's root), the chord's root where that step
@@ -1109,6 +1113,7 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             };
             let _ = best.offer_checked(o, s.t, trust);
         }
+        prev_duration = s.t.iter().sum::<f64>();
         prev = Some(s);
     }
 }
