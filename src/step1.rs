@@ -46,10 +46,11 @@
 //! One decision is proven and taken first: where the motion runs forward at both ends of
 //! an orientation (its fastest rise never runs backward, and it arrives forward, slowing
 //! down) and the plateau profile fits, it is the optimum (`plateau_decides`), and
-//! nothing else is solved. Otherwise every family is solved in both orientations, the
-//! closed-form ones first (the plateau, and the corners of the plateau-free families: a
-//! first or last ramp of zero length), so that their durations are an early bound that
-//! spares the work on longer candidates; every valid candidate competes. Work is skipped
+//! nothing else is solved. Otherwise every family is solved in both orientations (the
+//! one towards the target first), the closed-form ones first (the plateau, and the
+//! corners of the plateau-free families: a first or last ramp of zero length), so that
+//! their durations are an early bound that spares the work on longer candidates; every
+//! valid candidate competes. Work is skipped
 //! where it provably cannot win: the velocity limit caps the peak and the trough (`Caps`),
 //! which excludes the held lobes where they cannot fit and narrows the root intervals;
 //! a candidate that fails a cheap normalized check (`plausible`) is not integrated in real
@@ -63,7 +64,9 @@
 //! whose trough's other sign is the one that lands on the target is that sign's root and
 //! is not polished (`tolerance::SIGN_DOUBT`, `tolerance::SIGN_SEPARATION`). The crossing
 //! equation is sampled only at its ends and turning points (it is continuously
-//! differentiable across the kinks where a ramp reaches its limit). For synchronization
+//! differentiable across the kinks where a ramp reaches its limit), and a sign change is
+//! refined only where the profile at its lower end may still win (the durations grow with
+//! vp). For synchronization
 //! (`min_time_all`) nothing is pruned: every valid candidate's duration is wanted. If no candidate meets the end
 //! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
 //! decision that was tried (a valid plateau profile excludes the plateau-free families of
@@ -1607,7 +1610,15 @@ fn solve(
             return best.winner();
         }
     }
-    for (o, top) in orient.iter().zip(&tops) {
+    // The orientation towards the target first: its candidates are mostly the shorter,
+    // and bound the other's (on the 100 slowest 1-DOF inputs 5 % fewer instructions).
+    let ([o_up, o_down], [top_up, top_down]) = (&orient, &tops);
+    let (first, second) = if pr.pf >= pr.p0 {
+        ((o_up, top_up), (o_down, top_down))
+    } else {
+        ((o_down, top_down), (o_up, top_up))
+    };
+    for (o, top) in [first, second] {
         if at_target {
             loop_back(o, &mut best);
         }
