@@ -313,18 +313,6 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
     out
 }
 
-/// Relative size below which a discriminant, a resolvent root or a leading term counts as
-/// degenerate in [`quartic_in`], which then leaves the quartic to [`roots_rec`]: its
-/// closed form separates roots only where they are well apart (a pair of roots δ apart has
-/// a discriminant of δ², so 1e-5 means roots closer than about 3e-3 of the scale, well
-/// beyond the near-double roots that [`tolerance::DOUBLE_ROOT`] reports).
-const QUARTIC_DEGENERATE: f64 = 1e-5;
-
-/// Margin of [`quartic_in`] on the near-double test of [`roots_rec`] (applied there at a
-/// critical point, here at the midpoint of two roots or at a complex pair's real part,
-/// where the value is of the same order).
-const QUARTIC_NEAR: f64 = 100.0;
-
 /// Newton steps on each root of [`quartic_in`]'s closed form: from its error (a few ulps
 /// of the coefficients' magnitude, amplified by the conditioning of a simple, separated
 /// root) two steps reach rounding and one more proves it; a fourth spares a root that
@@ -348,7 +336,7 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     let x_max = abs(lo).max(abs(hi));
     let (_, magnitude) = eval(c, x_max);
     let lead = abs(c4) * (x_max * x_max) * (x_max * x_max);
-    if !(lead > QUARTIC_DEGENERATE * magnitude) {
+    if !(lead > tolerance::QUARTIC_DEGENERATE * magnitude) {
         return false;
     }
     // x⁴ + a x³ + b x² + e x + f; with x = y − a/4: y⁴ + p y² + q y + r.
@@ -364,7 +352,7 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     // where q ≠ 0).
     let m = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q);
     let scale = abs(p) + crate::math::sqrt_pos(abs(r)) + crate::math::sqrt_pos(abs(q));
-    if !(m > QUARTIC_DEGENERATE * scale) {
+    if !(m > tolerance::QUARTIC_DEGENERATE * scale) {
         return false;
     }
     let sq = crate::math::sqrt_pos(2.0 * m);
@@ -378,7 +366,7 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
         .enumerate()
     {
         let disc = bq * bq - 4.0 * tq;
-        if !(abs(disc) > QUARTIC_DEGENERATE * (bq * bq + 4.0 * abs(tq))) {
+        if !(abs(disc) > tolerance::QUARTIC_DEGENERATE * (bq * bq + 4.0 * abs(tq))) {
             return false;
         }
         if disc > 0.0 {
@@ -426,14 +414,14 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     // Two real roots close together (one from each factor: a pair in one factor has a
     // small discriminant): a near-double root, left to `roots_rec`. So is any point
     // between two real roots, or at a complex pair's real part, where the quartic comes
-    // within [`QUARTIC_NEAR`] of what `roots_rec` reports as a near-double root at a
+    // within [`tolerance::QUARTIC_NEAR`] of what `roots_rec` reports as a near-double root at a
     // critical point (which lies near there).
     let real = real.get_mut(..n).unwrap_or(&mut []);
     crate::math::sort(real);
-    let apart = crate::math::sqrt_pos(QUARTIC_DEGENERATE);
+    let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
     let near_double = |x: f64| {
         let (fx, mx) = eval(c, x);
-        x >= lo && x <= hi && abs(fx) <= QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
+        x >= lo && x <= hi && abs(fx) <= tolerance::QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
     };
     for pair in real.windows(2) {
         if let [x, y] = *pair

@@ -252,3 +252,19 @@ pub(crate) const SIGN_DOUBT: f64 = 1e-10;
 /// signs near the root (a trough near zero, a tangency) missed within a factor 5 of each
 /// other, the spurious ones by more than 9e7 times their other sign.
 pub(crate) const SIGN_SEPARATION: f64 = 1e3;
+
+/// Relative size below which a discriminant, a resolvent root or a leading term counts as
+/// degenerate in `roots::quartic_in` (Ferrari's closed form), which then leaves the quartic
+/// to the search over monotone pieces: the closed form separates roots only where they are
+/// well apart (a pair of roots δ apart has a discriminant of δ², so 1e-5 means roots
+/// closer than about 3e-3 of the scale); rounding in the closed form is far below it.
+pub(crate) const QUARTIC_DEGENERATE: f64 = 1e-5;
+
+/// Margin of `roots::quartic_in` on the near-double test of the search over monotone
+/// pieces ([`DOUBLE_ROOT`] of the terms' magnitude, applied there at a critical point, here
+/// at the midpoint of two roots or at a complex pair's real part, near the critical point
+/// but not on it, so the value there may exceed the critical one by a small factor): where
+/// the quartic comes within 100 times that threshold, the search runs, and reports what it
+/// would. Without this test, the unit test of 50,000 random quartics found such a point
+/// (between two roots 3e-3 apart) that the search reports and the closed form did not.
+pub(crate) const QUARTIC_NEAR: f64 = 100.0;
