@@ -4,7 +4,7 @@
 //! cubic's largest root splits it into two quadratics, whose real roots, each taken to
 //! rounding by Newton's method on the quartic itself, are the candidates. It is trusted only
 //! where its roots are well apart and no point between them comes near zero; otherwise
-//! (3 % of the quartics with a root that the worst-case sets solve) the general method
+//! (2 % of the quartics with a root that the worst-case sets solve) the general method
 //! runs. That method is exact in structure and bounded in cost: the critical points of the
 //! polynomial (the roots of its derivative: of a quartic's cubic in closed form, each taken
 //! one Newton step further, and of a cubic's quadratic likewise) split the interval into
@@ -317,7 +317,7 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
 /// of the coefficients' magnitude, amplified by the conditioning of a simple, separated
 /// root) two steps reach rounding and one more proves it; a fourth spares a root that
 /// starts further off the fallback (over the 40,000 inputs of the fixed worst-case sets,
-/// 150 of 5,820 quartics fall back, one more with three steps).
+/// 138 of 5,815 quartics fall back, one more with three steps).
 const QUARTIC_POLISH: usize = 4;
 
 /// The real roots in `[lo, hi]` of the quartic `c` (`c[4] != 0`) by Ferrari's closed form,
@@ -327,10 +327,11 @@ const QUARTIC_POLISH: usize = 4;
 /// interval (the degree nearly drops), roots near one another or a complex pair near the
 /// real axis (a near-double root, or a point between two roots where the quartic comes
 /// near zero), a polish that does not converge. Those are left to [`roots_rec`], which
-/// misses no root whatever the conditioning. Over the 80,000 inputs of the worst-case sets
-/// (fixed and `--seed 20261214`, 1/3/6/7 DOFs) it took 11,185 of the 11,492 quartics it
-/// was given and found the same roots as [`roots_rec`] to 1e-9 in each; the 100 slowest
-/// 1-DOF inputs take 4.5 % fewer instructions.
+/// misses no root whatever the conditioning. Only the roots that may lie in the interval
+/// are polished. Over the 80,000 inputs of the worst-case sets (fixed and `--seed
+/// 20261214`, 1/3/6/7 DOFs) it took 11,208 of the 11,480 quartics it was given and found
+/// the same roots as [`roots_rec`] to 1e-9 in each; the 100 slowest 1-DOF inputs take 5 %
+/// fewer instructions.
 fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> bool {
     let [c0, c1, c2, c3, c4] = *c;
     let x_max = abs(lo).max(abs(hi));
@@ -382,30 +383,39 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
             *centre = -0.5 * bq - shift;
         }
     }
-    // Polished on `c` itself.
+    // Polished on `c` itself where they may lie in the interval (the others only enter the
+    // tests below, against a separation far above the closed form's error).
+    let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
+    let reach = apart * x_max;
+    let settle = |mut x: f64| {
+        for _ in 0..QUARTIC_POLISH {
+            let (fx, dfx) = eval_with_derivative(c, x);
+            let step = fx / dfx;
+            if !step.is_finite() {
+                return None;
+            }
+            x -= step;
+            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * (abs(x) + x_max) {
+                return Some(x);
+            }
+        }
+        None
+    };
     let mut real = [0.0; 4];
     let mut n = 0;
     for &y in &ys {
         if !y.is_finite() {
             continue;
         }
-        let mut x = y - shift;
-        let mut settled = false;
-        for _ in 0..QUARTIC_POLISH {
-            let (fx, dfx) = eval_with_derivative(c, x);
-            let step = fx / dfx;
-            if !step.is_finite() {
+        let x = y - shift;
+        let x = if x >= lo - reach && x <= hi + reach {
+            let Some(x) = settle(x) else {
                 return false;
-            }
-            x -= step;
-            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * (abs(x) + x_max) {
-                settled = true;
-                break;
-            }
-        }
-        if !settled {
-            return false;
-        }
+            };
+            x
+        } else {
+            x
+        };
         if let Some(slot) = real.get_mut(n) {
             *slot = x;
             n += 1;
@@ -418,10 +428,11 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     // critical point (which lies near there).
     let real = real.get_mut(..n).unwrap_or(&mut []);
     crate::math::sort(real);
-    let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
     let near_double = |x: f64| {
-        let (fx, mx) = eval(c, x);
-        x >= lo && x <= hi && abs(fx) <= tolerance::QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
+        x >= lo && x <= hi && {
+            let (fx, mx) = eval(c, x);
+            abs(fx) <= tolerance::QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
+        }
     };
     for pair in real.windows(2) {
         if let [x, y] = *pair
