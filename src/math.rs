@@ -40,18 +40,36 @@ pub(crate) fn abs(x: f64) -> f64 {
 /// Sorts a few points in place (insertion sort: at most a few dozen points; a NaN stops
 /// where it stands).
 pub(crate) fn sort(xs: &mut [f64]) {
+    sort_by_key(xs, |&x| x);
+}
+
+/// [`sort`] of a few items by a key of each (a NaN key stops where it stands).
+pub(crate) fn sort_by_key<T: Copy>(xs: &mut [T], key: impl Fn(&T) -> f64) {
     for i in 1..xs.len() {
         let mut k = i;
         while k > 0 {
-            let (Some(&a), Some(&b)) = (xs.get(k - 1), xs.get(k)) else {
+            let (Some(a), Some(b)) = (xs.get(k - 1), xs.get(k)) else {
                 break;
             };
-            if !(b < a) {
+            if !(key(b) < key(a)) {
                 break;
             }
             xs.swap(k - 1, k);
             k -= 1;
         }
+    }
+}
+
+/// A seeded xorshift generator of uniform numbers in [0, 1), for the unit tests' random
+/// cases.
+#[cfg(test)]
+pub(crate) fn xorshift(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

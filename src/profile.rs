@@ -754,13 +754,7 @@ mod tests {
     /// jerk patterns, including ramps that end within rounding of a plateau's level.
     #[test]
     fn check_segments_is_the_built_profile() {
-        let mut state = 0x1234_5678_9abc_def0_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::math::xorshift(0x1234_5678_9abc_def0);
         let bounds = Bounds {
             vmax: 2.0,
             vmin: -1.5,

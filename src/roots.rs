@@ -179,34 +179,7 @@ fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Ro
 /// root); after the Newton step the error is of the order of the formula's squared.
 fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
     let [c0, c1, c2, c3, _] = *c;
-    // x³ + a x² + b x + e; with x = t − a/3: t³ + p t + q.
-    let (a, b, e) = (c2 / c3, c1 / c3, c0 / c3);
-    let shift = a * (1.0 / 3.0);
-    let p = b - a * shift;
-    let q = (2.0 / 27.0) * a * a * a - b * shift + e;
-    let h = 0.25 * q * q + (1.0 / 27.0) * p * p * p;
-    let mut ts = [f64::NAN; 3];
-    if h > 0.0 {
-        // One real root: t = u − p/(3u), u³ = −q/2 − sign(q)·√h (no cancellation).
-        let r = crate::math::sqrt_pos(h);
-        let u = crate::math::cbrt(-0.5 * q - if q < 0.0 { -r } else { r });
-        if let Some(t) = ts.first_mut() {
-            *t = if u == 0.0 { 0.0 } else { u - p / (3.0 * u) };
-        }
-    } else {
-        // Three real roots (p ≤ 0): the largest t1 = 2√(−p/3)·cos(φ/3), cos φ =
-        // (−q/2)/√(−p/3)³, φ ∈ [0, π]; the others from t³ + p t + q = (t − t1)(t² + t1 t +
-        // t1² + p).
-        let m = crate::math::sqrt_pos(-p * (1.0 / 3.0));
-        let cos_phi = if m > 0.0 {
-            (-0.5 * q / (m * m * m)).clamp(-1.0, 1.0)
-        } else {
-            0.0
-        };
-        let t1 = 2.0 * m * cos_small(libm::acos(cos_phi) * (1.0 / 3.0));
-        let r = crate::math::sqrt_pos(-3.0 * t1 * t1 - 4.0 * p);
-        ts = [t1, -0.5 * (t1 + r), -0.5 * (t1 - r)];
-    }
+    let (shift, ts) = monic_cubic_roots(c2 / c3, c1 / c3, c0 / c3);
     // Polished, inside [lo, hi] (NaN is not), sorted.
     let mut xs = [0.0; 3];
     let mut n = 0;
@@ -459,27 +432,46 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     true
 }
 
-/// The largest real root of the monic cubic x³ + a x² + b x + e: Cardano's formula where it
-/// has one real root, the trigonometric one where three (as in [`cubic_in`]), taken one
-/// Newton step further.
-fn largest_cubic_root(a: f64, b: f64, e: f64) -> f64 {
+/// The real roots of the monic cubic x³ + a x² + b x + e in closed form, as t − shift for
+/// each t returned (NaN where there is none), the largest first: Cardano's formula where
+/// it has one real root, the trigonometric one where three (shared by [`cubic_in`] and
+/// [`largest_cubic_root`]).
+#[inline]
+fn monic_cubic_roots(a: f64, b: f64, e: f64) -> (f64, [f64; 3]) {
+    // With x = t − a/3: t³ + p t + q.
     let shift = a * (1.0 / 3.0);
     let p = b - a * shift;
     let q = (2.0 / 27.0) * a * a * a - b * shift + e;
     let h = 0.25 * q * q + (1.0 / 27.0) * p * p * p;
-    let t = if h > 0.0 {
-        let root = crate::math::sqrt_pos(h);
-        let u = crate::math::cbrt(-0.5 * q - if q < 0.0 { -root } else { root });
-        if u == 0.0 { 0.0 } else { u - p / (3.0 * u) }
+    let mut ts = [f64::NAN; 3];
+    if h > 0.0 {
+        // One real root: t = u − p/(3u), u³ = −q/2 − sign(q)·√h (no cancellation).
+        let r = crate::math::sqrt_pos(h);
+        let u = crate::math::cbrt(-0.5 * q - if q < 0.0 { -r } else { r });
+        if let Some(t) = ts.first_mut() {
+            *t = if u == 0.0 { 0.0 } else { u - p / (3.0 * u) };
+        }
     } else {
+        // Three real roots (p ≤ 0): the largest t1 = 2√(−p/3)·cos(φ/3), cos φ =
+        // (−q/2)/√(−p/3)³, φ ∈ [0, π]; the others from t³ + p t + q = (t − t1)(t² + t1 t +
+        // t1² + p).
         let m = crate::math::sqrt_pos(-p * (1.0 / 3.0));
         let cos_phi = if m > 0.0 {
             (-0.5 * q / (m * m * m)).clamp(-1.0, 1.0)
         } else {
             0.0
         };
-        2.0 * m * cos_small(libm::acos(cos_phi) * (1.0 / 3.0))
-    };
+        let t1 = 2.0 * m * cos_small(libm::acos(cos_phi) * (1.0 / 3.0));
+        let r = crate::math::sqrt_pos(-3.0 * t1 * t1 - 4.0 * p);
+        ts = [t1, -0.5 * (t1 + r), -0.5 * (t1 - r)];
+    }
+    (shift, ts)
+}
+
+/// The largest real root of the monic cubic x³ + a x² + b x + e ([`monic_cubic_roots`]),
+/// taken one Newton step further.
+fn largest_cubic_root(a: f64, b: f64, e: f64) -> f64 {
+    let (shift, [t, _, _]) = monic_cubic_roots(a, b, e);
     let x = t - shift;
     let f = ((x + a) * x + b) * x + e;
     let df = (3.0 * x + 2.0 * a) * x + b;
@@ -706,18 +698,29 @@ mod tests {
         assert!(r.iter().any(|x| (x - 1.0 - 1e-6).abs() < 1e-9), "{r:?}");
     }
 
+    /// scale·Π(x − ri) for the roots `r`, or, with `width`, with the complex pair
+    /// r2 ± i·width in place of r2 and r3 (ascending coefficients).
+    fn quartic(r: [f64; 4], width: Option<f64>, scale: f64) -> [f64; 5] {
+        let [a, b, d, e] = r;
+        if let Some(w) = width {
+            let (q1, q0) = (-2.0 * d, d * d + w * w);
+            let (p1, p0) = (-(a + b), a * b);
+            [p0 * q0, p1 * q0 + p0 * q1, q0 + p1 * q1 + p0, q1 + p1, 1.0].map(|x| scale * x)
+        } else {
+            let s1 = a + b + d + e;
+            let s2 = a * b + a * d + a * e + b * d + b * e + d * e;
+            let s3 = a * b * d + a * b * e + a * d * e + b * d * e;
+            [a * b * d * e, -s3, s2, -s1, 1.0].map(|x| scale * x)
+        }
+    }
+
     #[test]
     fn quartic_roots_from_closed_form_critical_points() {
         // Quartics from known roots (a pair 1e-3 apart or closer, a double root: a
         // tangency; or a complex pair), on intervals that cut some of them: every real
         // root inside is found, and every point reported is a root or a near-double one.
-        let mut state = 0x5eed_cafe_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut uniform = crate::math::xorshift(0x5eed_cafe);
+        let mut next = move || uniform() * 2.0 - 1.0;
         let mut compared = 0;
         for k in 0..50_000 {
             let mut r = [next(), next(), next(), next()];
@@ -735,19 +738,8 @@ mod tests {
             if !others.iter().all(|&(x, y)| apart(x, y)) || (!pair && !apart(a, b)) {
                 continue;
             }
-            // scale·Π(x − ri), or with a complex pair in place of r2 and r3.
             let complex = k % 3 == 0;
-            let c = if complex {
-                let (m, w) = (d, 0.05 + next().abs());
-                let (q1, q0) = (-2.0 * m, m * m + w * w);
-                let (p1, p0) = (-(a + b), a * b);
-                [p0 * q0, p1 * q0 + p0 * q1, q0 + p1 * q1 + p0, q1 + p1, 1.0].map(|x| scale * x)
-            } else {
-                let s1 = a + b + d + e;
-                let s2 = a * b + a * d + a * e + b * d + b * e + d * e;
-                let s3 = a * b * d + a * b * e + a * d * e + b * d * e;
-                [a * b * d * e, -s3, s2, -s1, 1.0].map(|x| scale * x)
-            };
+            let c = quartic([a, b, d, e], complex.then(|| 0.05 + next().abs()), scale);
             let (lo, hi) = (-0.9 + 0.2 * next(), 0.9 + 0.2 * next());
             let found = roots_in(c, lo, hi);
             for &x in &found {
@@ -779,13 +771,8 @@ mod tests {
         // some double): where the closed form takes the quartic, it reports the roots the
         // search over monotone pieces finds, to 1e-9, and no other; it leaves close pairs
         // and double roots to that search.
-        let mut state = 0x0dd_ba11_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut uniform = crate::math::xorshift(0x0dd_ba11);
+        let mut next = move || uniform() * 2.0 - 1.0;
         let (mut taken, mut left) = (0, 0);
         for k in 0..50_000 {
             let r = [next(), next(), next(), next()];
@@ -797,17 +784,11 @@ mod tests {
             let b = r[0] + near * (r[1] - r[0]);
             let (a, d, e) = (r[0], r[2], r[3]);
             let scale = 0.1 + next().abs() * 10.0;
-            let c = if k % 3 == 0 {
-                let (m, w) = (d, 0.05 + next().abs());
-                let (q1, q0) = (-2.0 * m, m * m + w * w);
-                let (p1, p0) = (-(a + b), a * b);
-                [p0 * q0, p1 * q0 + p0 * q1, q0 + p1 * q1 + p0, q1 + p1, 1.0].map(|x| scale * x)
-            } else {
-                let s1 = a + b + d + e;
-                let s2 = a * b + a * d + a * e + b * d + b * e + d * e;
-                let s3 = a * b * d + a * b * e + a * d * e + b * d * e;
-                [a * b * d * e, -s3, s2, -s1, 1.0].map(|x| scale * x)
-            };
+            let c = quartic(
+                [a, b, d, e],
+                (k % 3 == 0).then(|| 0.05 + next().abs()),
+                scale,
+            );
             let (lo, hi) = (-0.9 + 0.2 * next(), 0.9 + 0.2 * next());
             let mut closed = Roots::new();
             if !quartic_in(&c, lo, hi, &mut closed) {

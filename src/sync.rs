@@ -782,16 +782,7 @@ fn phase<const N: usize>(
 mod tests {
     use super::*;
 
-    /// A xorshift generator of uniform numbers in [0, 1), from `seed`.
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::math::xorshift as uniform;
 
     /// `input` calculated both ways: as `solve` runs it first (`verify` off) and with every
     /// candidate checked and every DOF solved; `None` for an invalid input.
