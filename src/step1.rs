@@ -683,25 +683,10 @@ impl Pairs {
     /// Polishes and offers the pairs kept, shortest first, each only while its duration
     /// may still beat the best so far ([`Best::may_win`]): a short valid candidate spares
     /// the polish and the check of every longer one. (A quartic's roots come in the order
-    /// of its variable, not of the duration; a root pair near a tangency can also be
-    /// polished onto the pair of its neighbour, which then is not done twice.)
+    /// of its variable, not of the duration.)
     fn polish_shortest_first(mut self, o: &Oriented, fam: &Affine, best: &mut Best<'_>) {
-        let kept = &mut self.kept[..];
-        // Insertion sort by duration (at most 2 · MAX_ROOTS entries).
-        for i in 1..kept.len() {
-            let mut k = i;
-            while k > 0 {
-                let (Some(a), Some(b)) = (kept.get(k - 1), kept.get(k)) else {
-                    break;
-                };
-                if !(b.0 < a.0) {
-                    break;
-                }
-                kept.swap(k - 1, k);
-                k -= 1;
-            }
-        }
-        for &(duration, x, y) in kept.iter() {
+        crate::math::sort_by_key(&mut self.kept, |p| p.0);
+        for &(duration, x, y) in self.kept.iter() {
             if best.may_win(duration) {
                 let (x, y) = polish(o, fam, x, y);
                 // (Collecting every extremal profile, most pairs fail: the pre-check first.)
