@@ -43,11 +43,16 @@
 //! built only where it is wanted (a synchronized DOF mostly takes a step-2 profile).
 //!
 //! # Selection
-//! One decision is proven and taken first: where the motion runs forward at both ends of
-//! an orientation (its fastest rise never runs backward, and it arrives forward, slowing
-//! down) and the plateau profile fits, it is the optimum (`plateau_decides`), and
-//! nothing else is solved. Otherwise every family is solved in both orientations (the
-//! one towards the target first), the closed-form ones first (the plateau, and the
+//! Two decisions are taken first. Where the motion runs forward at both ends of an
+//! orientation (its fastest rise never runs backward, and it arrives forward, slowing
+//! down) and the plateau profile fits, it is the optimum (`plateau_decides`, proven), and
+//! nothing else is solved. Otherwise the displacement of the fastest motion to the target
+//! velocity and acceleration (two ramps, no regard to position) decides the orientation
+//! where the durations from that motion's on have no gap (`orientation_decides`: a
+//! larger displacement is up, a smaller one down; argued by continuity and Pontryagin's
+//! principle, and compared with the exhaustive search on two million random problems).
+//! Every family is then solved in the orientation decided, or in both where none is
+//! (the one towards the target first), the closed-form ones first (the plateau, and the
 //! corners of the plateau-free families: a first or last ramp of zero length), so that
 //! their durations are an early bound that spares the work on longer candidates; every
 //! valid candidate competes. Work is skipped
@@ -1395,6 +1400,86 @@ fn plateau_decides(o: &Oriented) -> bool {
     rise_forward && o.vf >= 0.0 && o.af <= 0.0
 }
 
+/// The orientation of the optimum, where it is decided: `Some(true)` for up, `Some(false)`
+/// for down, from the problem `o` in the up orientation.
+///
+/// Let P* be the fastest motion from (v0, a0) to (vf, af) with no regard to position
+/// (two ramps, held at an acceleration limit where the peak or trough would pass it), T*
+/// its duration and d* its displacement. At each duration T the displacements that
+/// end on (vf, af) inside the limits form an interval [dmin(T), dmax(T)] (the motion is
+/// linear in the jerk and the limits are convex), which at T* is the single point d*.
+/// Where every duration from T* on is feasible for the velocity and the acceleration, the
+/// interval moves continuously with T, so a displacement d > d* is first reached at its
+/// upper end: the optimum maximizes the displacement for its duration. By Pontryagin's
+/// principle its jerk then follows the sign of the acceleration's adjoint, a convex
+/// quadratic in time on the unconstrained arcs: +, −, + with the holds between, the up
+/// orientation. Likewise d < d* decides down.
+///
+/// The durations from T* on have a gap where the least velocity gain a motion of duration
+/// T can have (its acceleration at least the V of full jerk down from a0 and up to af,
+/// trough (a0 + af − T)/2) exceeds vf − v0 at its largest, (a0² + af²)/2 where the trough
+/// touches zero, after T*: a0 + af > T* and vf − v0 < (a0² + af²)/2. The motions past
+/// the gap take the acceleration below zero, and their displacements may lie anywhere
+/// (seen: the optimum up where d < d*, 12 of the 10,000 1-DOF worst-case inputs). Mirrored:
+/// T* < −(a0 + af) and vf − v0 > −(a0² + af²)/2. There, and where d lies within
+/// [`tolerance::ORIENTATION_BAND`] of d*, nothing is decided. The continuity under the
+/// velocity limit is not proven here; the test `orientation_decision_is_exact` compares
+/// the decision with the exhaustive search on random problems, directional limits among
+/// them.
+fn orientation_decides(o: &Oriented) -> Option<bool> {
+    let (v0, a0, vf, af) = (o.v0, o.a0, o.vf, o.af);
+    let dv = vf - v0;
+    let spread = 0.5 * (a0 * a0 + af * af);
+    // The velocity gain of the single ramp from a0 to af; above it the fastest motion
+    // rises first, below it falls first.
+    let ramp = 0.5 * abs(af - a0) * (a0 + af);
+    let (j, t) = if dv >= ramp {
+        let peak_sq = dv + spread;
+        let peak = sqrt_pos(peak_sq);
+        if peak <= o.amax {
+            (1.0, [peak - a0, 0.0, peak - af])
+        } else {
+            (
+                1.0,
+                [
+                    o.amax - a0,
+                    (peak_sq - o.amax * o.amax) / o.amax,
+                    o.amax - af,
+                ],
+            )
+        }
+    } else {
+        let trough_sq = spread - dv;
+        let trough = -sqrt_pos(trough_sq);
+        if trough >= o.amin {
+            (-1.0, [a0 - trough, 0.0, af - trough])
+        } else {
+            (
+                -1.0,
+                [
+                    a0 - o.amin,
+                    (o.amin * o.amin - trough_sq) / o.amin,
+                    af - o.amin,
+                ],
+            )
+        }
+    };
+    let (mut p, mut v, mut a) = (0.0, v0, a0);
+    let (mut total, mut travel) = (0.0, 0.0);
+    for (&ti, jerk) in t.iter().zip([j, 0.0, -j]) {
+        let ti = ti.max(0.0);
+        travel += ti * (abs(v) + ti * (0.5 * abs(a) + ti * (1.0 / 6.0)));
+        (p, v, a) = crate::profile::integrate(p, v, a, jerk, ti);
+        total += ti;
+    }
+    let gap = (a0 + af > total && dv < spread) || (-(a0 + af) > total && dv > -spread);
+    let band = tolerance::ORIENTATION_BAND * (abs(o.d) + abs(p) + o.p_abs + travel);
+    if gap || !(abs(o.d - p) > band) {
+        return None;
+    }
+    Some(o.d > p)
+}
+
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
 /// last ramp has zero length, so that the acceleration reaches the target acceleration
 /// with the last ramp exactly. They are roots on an interval end of the families above;
@@ -1603,7 +1688,16 @@ fn solve(
     } else {
         ((o_down, top_down), (o_up, top_up))
     };
+    // Decision: the orientation (`orientation_decides`); the other one is not solved.
+    let only = if decide {
+        orientation_decides(o_up)
+    } else {
+        None
+    };
     for (o, top) in [first, second] {
+        if only.is_some_and(|up| up != o.up) {
+            continue;
+        }
         if at_target {
             loop_back(o, &mut best);
         }
@@ -1820,6 +1914,92 @@ mod tests {
             built += 1;
         }
         assert!(built > 2000, "only {built} problems built");
+    }
+
+    /// Where the orientation is decided (`orientation_decides`), the exhaustive search finds
+    /// nothing shorter in the other one: random in-limit problems over the whole state
+    /// space (targets at rest and moving, accelerations at zero, on a limit or anywhere),
+    /// symmetric and directional limits. `OTG_DECISION_CASES` sets the count (default
+    /// 20,000).
+    #[test]
+    fn orientation_decision_is_exact() {
+        let cases = std::env::var("OTG_DECISION_CASES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(20_000);
+        let mut rng = Rng(0x0de0_c1de_5eed_0001);
+        let (mut decided, mut away, mut tried) = (0, 0, 0);
+        while tried < cases {
+            let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
+            let directional = rng.next() < 0.33;
+            let vmin = -vmax * if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            let amin = -amax * if directional { rng.log(0.1, 10.0) } else { 1.0 };
+            // An acceleration anywhere in its range, at zero or on a limit.
+            let acc = |rng: &mut Rng| match rng.next() {
+                x if x < 0.15 => 0.0,
+                x if x < 0.2 => amax,
+                x if x < 0.25 => amin,
+                _ => amin + (amax - amin) * rng.next(),
+            };
+            let (a0, af) = (acc(&mut rng), acc(&mut rng));
+            let v0 = vmin + (vmax - vmin) * rng.next();
+            let vf = if rng.next() < 0.2 {
+                0.0
+            } else {
+                vmin + (vmax - vmin) * rng.next()
+            };
+            let pr = DofProblem {
+                p0: rng.sym() * 10.0,
+                v0,
+                a0,
+                pf: rng.sym() * 10.0 * rng.log(1e-3, 10.0),
+                vf,
+                af,
+                bounds: Bounds {
+                    vmax,
+                    vmin,
+                    amax,
+                    amin,
+                },
+                jmax,
+            };
+            let b = &pr.bounds;
+            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
+            if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
+                continue;
+            }
+            tried += 1;
+            let u = pr.units();
+            let o = pr.oriented(&u, true);
+            let Some(up) = orientation_decides(&o) else {
+                continue;
+            };
+            let (Some(fast), Some(full)) = (
+                solve(&pr, &u, true, None, false),
+                solve(&pr, &u, false, None, false),
+            ) else {
+                panic!("no profile for {pr:?}");
+            };
+            decided += 1;
+            if up != (pr.pf >= pr.p0) {
+                away += 1;
+            }
+            let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
+            assert!(
+                rel <= 1e-12,
+                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
+                fast.duration(),
+                kind_of(fast.up, &fast.t),
+                full.duration(),
+                kind_of(full.up, &full.t)
+            );
+        }
+        // Decided often, and often away from the target's side (solved first otherwise).
+        assert!(
+            decided > cases / 2 && away > cases / 20,
+            "the decision was exercised only {decided} times ({away} away from the target)"
+        );
+        println!("{decided} of {cases} decided, {away} away from the target");
     }
 
     /// Where the plateau decision ends the search, the exhaustive search finds nothing

@@ -100,6 +100,14 @@ pub(crate) const SNAP_ACCELERATION: f64 = 1e-12;
 /// that no longer meets the target.
 pub(crate) const NEGATIVE_DURATION: f64 = 1e-6;
 
+/// Relative distance (to the displacements and the travel of the fastest motion to the
+/// target velocity and acceleration) within which the displacement counts as that
+/// motion's, and the orientation is not decided (`step1::orientation_decides`): there
+/// the optimum is that motion's corner, which both orientations hold, and the end
+/// tolerances ([`END_POSITION`], with [`LAST_RESORT`]) accept candidates of either; 1e-6
+/// lies a hundred times above them.
+pub(crate) const ORIENTATION_BAND: f64 = 1e-6;
+
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
 /// are common (a segment of zero length) and must not be lost to rounding.
