@@ -293,18 +293,24 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
 /// 138 of 5,815 quartics fall back, one more with three steps).
 const QUARTIC_POLISH: usize = 4;
 
+/// Newton steps on the slope of [`quartic_in`]'s quartic, from the midpoint of two roots
+/// or a complex pair's real part to the critical point near it: the midpoint of a close
+/// pair lies within a few percent of the pair's width from it, and three steps reach it
+/// to far below that width (the value there moves by the square of the error).
+const QUARTIC_CRITICAL: usize = 3;
+
 /// The real roots in `[lo, hi]` of the quartic `c` (`c[4] != 0`) by Ferrari's closed form,
 /// each polished by Newton's method on `c`, plus an end within rounding of a root (as
 /// [`roots_in`] reports them); `false` (`out` then unspecified) where the closed form cannot
 /// be trusted to separate the roots: a leading term small against the others on the
 /// interval (the degree nearly drops), roots near one another or a complex pair near the
-/// real axis (a near-double root, or a point between two roots where the quartic comes
-/// near zero), a polish that does not converge. Those are left to [`roots_rec`], which
-/// misses no root whatever the conditioning. Only the roots that may lie in the interval
-/// are polished. Over the 80,000 inputs of the worst-case sets (fixed and `--seed
-/// 20261214`, 1/3/6/7 DOFs) it took 11,208 of the 11,480 quartics it was given and found
-/// the same roots as [`roots_rec`] to 1e-9 in each; the 100 slowest 1-DOF inputs take 5 %
-/// fewer instructions.
+/// real axis (a near-double root, or a critical point between two roots or near the pair
+/// where the quartic comes within rounding of zero, which the search reports as a root),
+/// a polish that does not settle. Those are left to [`roots_rec`], which misses no root
+/// whatever the conditioning. Only the roots that may lie in the interval are polished.
+/// Over the 80,000 inputs of the worst-case sets (fixed and `--seed 20261214`, 1/3/6/7
+/// DOFs) it took 9,761 of the 9,914 quartics it was given and found the same roots as
+/// [`roots_rec`] to 1e-9 in each.
 fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> bool {
     let [c0, c1, c2, c3, c4] = *c;
     let x_max = abs(lo).max(abs(hi));
@@ -361,16 +367,24 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
     let reach = apart * x_max;
     let settle = |mut x: f64| {
+        let mut last = f64::INFINITY;
         for _ in 0..QUARTIC_POLISH {
             let (fx, dfx) = eval_with_derivative(c, x);
             let step = fx / dfx;
             if !step.is_finite() {
                 return None;
             }
-            x -= step;
-            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * (abs(x) + x_max) {
+            let size = abs(x) + x_max;
+            // Settled: a step within rounding, or one that no longer shrinks where it is
+            // already tiny (the rounding of f, amplified by a small slope).
+            if abs(step) <= tolerance::QUARTIC_SETTLE * size && abs(step) >= 0.5 * last {
                 return Some(x);
             }
+            x -= step;
+            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * size {
+                return Some(x);
+            }
+            last = abs(step);
         }
         None
     };
@@ -401,20 +415,24 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
     // critical point (which lies near there).
     let real = real.get_mut(..n).unwrap_or(&mut []);
     crate::math::sort(real);
-    let near_double = |x: f64| {
+    // Where the value at x comes within [`tolerance::QUARTIC_NEAR`] of the threshold, the
+    // critical point near x decides ([`critical_near_double`]).
+    let near_double = |x: f64, width: f64| {
         x >= lo && x <= hi && {
             let (fx, mx) = eval(c, x);
             abs(fx) <= tolerance::QUARTIC_NEAR * tolerance::DOUBLE_ROOT * mx
+                && critical_near_double(c, x, width, lo, hi)
         }
     };
     for pair in real.windows(2) {
         if let [x, y] = *pair
-            && (!(y - x > apart * (abs(x).max(abs(y)).max(x_max))) || near_double(0.5 * (x + y)))
+            && (!(y - x > apart * (abs(x).max(abs(y)).max(x_max)))
+                || near_double(0.5 * (x + y), 0.5 * (y - x)))
         {
             return false;
         }
     }
-    if centres.iter().any(|&x| near_double(x)) {
+    if centres.iter().any(|&x| near_double(x, reach)) {
         return false;
     }
     for &x in real.iter() {
@@ -430,6 +448,28 @@ fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> b
         }
     }
     true
+}
+
+/// Whether the critical point of the quartic `c` near `x` (Newton's method on the slope,
+/// from `x`; its error moves the quartic's value there only by its square) is one that
+/// [`roots_rec`] reports as a near-double root, within
+/// [`tolerance::QUARTIC_CRITICAL_NEAR`]; also where that point is not found within
+/// `width` of `x` inside [lo, hi] (then the search decides). Rare: out of line.
+#[cold]
+#[inline(never)]
+fn critical_near_double(c: &[f64; MAX_DEGREE + 1], x: f64, width: f64, lo: f64, hi: f64) -> bool {
+    let [_, c1, c2, c3, c4] = *c;
+    let slope = [c1, 2.0 * c2, 3.0 * c3, 4.0 * c4, 0.0];
+    let mut xc = x;
+    for _ in 0..QUARTIC_CRITICAL {
+        let (d1, d2) = eval_with_derivative(&slope, xc);
+        xc -= d1 / d2;
+    }
+    let (fc, mc) = eval(c, xc);
+    // (NaN-safe: a point not found, or a NaN value, counts as near-double.)
+    let found = abs(xc - x) <= width && xc >= lo && xc <= hi;
+    let clear = abs(fc) > tolerance::QUARTIC_CRITICAL_NEAR * tolerance::DOUBLE_ROOT * mc;
+    !(found && clear)
 }
 
 /// The real roots of the monic cubic x³ + a x² + b x + e in closed form, as t − shift for

@@ -276,3 +276,18 @@ pub(crate) const QUARTIC_DEGENERATE: f64 = 1e-5;
 /// would. Without this test, the unit test of 50,000 random quartics found such a point
 /// (between two roots 3e-3 apart) that the search reports and the closed form did not.
 pub(crate) const QUARTIC_NEAR: f64 = 100.0;
+
+/// Margin of the same test at the critical point itself, which `roots::quartic_in` finds
+/// where [`QUARTIC_NEAR`] flags a point (Newton's method on the slope): there the value is
+/// the search's own up to the square of the point's error, and a factor of 2 covers the
+/// rest (rounding, and the one Newton step of the search's critical point).
+pub(crate) const QUARTIC_CRITICAL_NEAR: f64 = 2.0;
+
+/// A Newton step on a root of the closed-form quartic that is below this (relative to the
+/// variable's magnitude) and no shorter than half the step before it is rounding noise:
+/// the root is settled. In a cluster of roots the slope is small, and the rounding of the
+/// quartic's value (an ulp of its terms) moves x by tens of ulps, back and forth (seen:
+/// steps of ±5.7e-15 on x ≈ 0.45 with three roots within 0.09); 1e-12 lies far above that
+/// and far below what the end-state checks can tell (the roots are polished again in the
+/// family's own equations).
+pub(crate) const QUARTIC_SETTLE: f64 = 1e-12;
