@@ -1657,6 +1657,13 @@ fn solve(
         defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
+    // Decision: the orientation (`orientation_decides`); the other one is not solved, not
+    // even its plateau.
+    let only = if decide {
+        orientation_decides(&orient[0])
+    } else {
+        None
+    };
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
@@ -1664,6 +1671,9 @@ fn solve(
     // upper end of `crossing`'s range.
     let mut tops = [Sample::NONE; 2];
     for (o, top) in orient.iter().zip(tops.iter_mut()) {
+        if only.is_some_and(|up| up != o.up) {
+            continue;
+        }
         *top = sample(o, o.vmax);
         // (No normalized pre-check: the plateau meets the limits and the end velocity and
         // acceleration by construction, and its cruise time is the displacement's.)
@@ -1687,12 +1697,6 @@ fn solve(
         ((o_up, top_up), (o_down, top_down))
     } else {
         ((o_down, top_down), (o_up, top_up))
-    };
-    // Decision: the orientation (`orientation_decides`); the other one is not solved.
-    let only = if decide {
-        orientation_decides(o_up)
-    } else {
-        None
     };
     for (o, top) in [first, second] {
         if only.is_some_and(|up| up != o.up) {
