@@ -1277,36 +1277,11 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
-    let (a02, af2) = (a0 * a0, af * af);
-    let (a03, af3) = (a02 * a0, af2 * af);
-    let c0 = 17.0 * a03 * a03 + 9.0 * a02 * a02 * af2
-        - 102.0 * a02 * a02 * v0
-        - 18.0 * a02 * a02 * vf
-        - 16.0 * a03 * af3
-        + 48.0 * a03 * af * vf
-        - 48.0 * a03 * d
-        - 9.0 * a02 * af2 * af2
-        - 36.0 * a02 * af2 * v0
-        + 36.0 * a02 * af2 * vf
-        + 180.0 * a02 * v0 * v0
-        + 72.0 * a02 * v0 * vf
-        - 36.0 * a02 * vf * vf
-        + 48.0 * a0 * af3 * v0
-        - 144.0 * a0 * af * v0 * vf
-        + 144.0 * a0 * d * v0
-        - af3 * af3
-        + 18.0 * af2 * af2 * v0
-        + 6.0 * af2 * af2 * vf
-        + 48.0 * af3 * d
-        + 36.0 * af2 * v0 * v0
-        - 72.0 * af2 * v0 * vf
-        - 36.0 * af2 * vf * vf
-        - 144.0 * af * d * vf
-        + 72.0 * d * d
-        - 72.0 * v0 * v0 * v0
-        - 72.0 * v0 * v0 * vf
-        + 72.0 * v0 * vf * vf
-        + 72.0 * vf * vf * vf;
+    // The resultant's constant term, 8r² − 9q(q + 2a0² − 4v0)² (factored: a tenth of the
+    // operations of its 28 monomials, and fewer roundings).
+    let a02 = a0 * a0;
+    let g = q + 2.0 * a02 - 4.0 * v0;
+    let c0 = 8.0 * r * r - 9.0 * q * g * g;
     let c = [
         c0,
         -48.0 * (2.0 * v0 - a02) * r,
