@@ -48,9 +48,10 @@
 //! down) and the plateau profile fits, it is the optimum (`plateau_decides`, proven), and
 //! nothing else is solved. Otherwise the displacement of the fastest motion to the target
 //! velocity and acceleration (two ramps, no regard to position) decides the orientation
-//! where the durations from that motion's on have no gap (`orientation_decides`: a
-//! larger displacement is up, a smaller one down; argued by continuity and Pontryagin's
-//! principle, and compared with the exhaustive search on two million random problems).
+//! (`orientation_decides`: a larger displacement is up, a smaller one down; where the
+//! durations from that motion's on have a gap, the same against the motions at the gap's
+//! ends, `gap_decides`; argued by continuity and Pontryagin's principle, and compared with
+//! the exhaustive search on two million random problems, 99.9 % of them decided).
 //! Every family is then solved in the orientation decided, or in both where none is
 //! (the one towards the target first), the closed-form ones first (the plateau, and the
 //! corners of the plateau-free families: a first or last ramp of zero length), so that
@@ -1376,7 +1377,7 @@ fn plateau_decides(o: &Oriented) -> bool {
 }
 
 /// The orientation of the optimum, where it is decided: `Some(true)` for up, `Some(false)`
-/// for down, from the problem `o` in the up orientation.
+/// for down, from the problem in the up orientation `up` and its mirror `down`.
 ///
 /// Let P* be the fastest motion from (v0, a0) to (vf, af) with no regard to position
 /// (two ramps, held at an acceleration limit where the peak or trough would pass it), T*
@@ -1393,66 +1394,127 @@ fn plateau_decides(o: &Oriented) -> bool {
 /// The durations from T* on have a gap where the least velocity gain a motion of duration
 /// T can have (its acceleration at least the V of full jerk down from a0 and up to af,
 /// trough (a0 + af − T)/2) exceeds vf − v0 at its largest, (a0² + af²)/2 where the trough
-/// touches zero, after T*: a0 + af > T* and vf − v0 < (a0² + af²)/2. The motions past
-/// the gap take the acceleration below zero, and their displacements may lie anywhere
-/// (seen: the optimum up where d < d*, 12 of the 10,000 1-DOF worst-case inputs). Mirrored:
-/// T* < −(a0 + af) and vf − v0 > −(a0² + af²)/2. There, and where d lies within
-/// [`tolerance::ORIENTATION_BAND`] of d*, nothing is decided. The continuity under the
-/// velocity limit is not proven here; the test `orientation_decision_is_exact` compares
-/// the decision with the exhaustive search on random problems, directional limits among
-/// them.
-fn orientation_decides(o: &Oriented) -> Option<bool> {
-    let (v0, a0, vf, af) = (o.v0, o.a0, o.vf, o.af);
+/// touches zero, after T*: a0 + af > T* and vf − v0 < (a0² + af²)/2 (mirrored:
+/// T* < −(a0 + af) and vf − v0 > −(a0² + af²)/2, decided as that in the mirror,
+/// `gap_decides`). Where d lies within [`tolerance::ORIENTATION_BAND`] of a displacement
+/// the rule compares it with, nothing is decided. The continuity under the velocity limit
+/// is not proven here; the test `orientation_decision_is_exact` compares the decision with
+/// the exhaustive search on random problems, directional limits among them.
+fn orientation_decides(up: &Oriented, down: &Oriented) -> Option<bool> {
+    let (v0, a0, vf, af) = (up.v0, up.a0, up.vf, up.af);
     let dv = vf - v0;
     let spread = 0.5 * (a0 * a0 + af * af);
     // The velocity gain of the single ramp from a0 to af; above it the fastest motion
     // rises first, below it falls first.
     let ramp = 0.5 * abs(af - a0) * (a0 + af);
-    let (j, t) = if dv >= ramp {
-        let peak_sq = dv + spread;
-        let peak = sqrt_pos(peak_sq);
-        if peak <= o.amax {
-            (1.0, [peak - a0, 0.0, peak - af])
-        } else {
-            (
-                1.0,
-                [
-                    o.amax - a0,
-                    (peak_sq - o.amax * o.amax) / o.amax,
-                    o.amax - af,
-                ],
-            )
-        }
+    let fastest = if dv >= ramp {
+        rise_first(up, dv + spread)
     } else {
-        let trough_sq = spread - dv;
-        let trough = -sqrt_pos(trough_sq);
-        if trough >= o.amin {
-            (-1.0, [a0 - trough, 0.0, af - trough])
-        } else {
-            (
-                -1.0,
-                [
-                    a0 - o.amin,
-                    (o.amin * o.amin - trough_sq) / o.amin,
-                    af - o.amin,
-                ],
-            )
-        }
+        fall_first(up, -sqrt_pos(spread - dv))
     };
-    let (mut p, mut v, mut a) = (0.0, v0, a0);
-    let (mut total, mut travel) = (0.0, 0.0);
-    for (&ti, jerk) in t.iter().zip([j, 0.0, -j]) {
-        let ti = ti.max(0.0);
-        travel += ti * (abs(v) + ti * (0.5 * abs(a) + ti * (1.0 / 6.0)));
-        (p, v, a) = crate::profile::integrate(p, v, a, jerk, ti);
-        total += ti;
+    if a0 + af > fastest.duration && dv < spread {
+        return gap_decides(up, &fastest);
     }
-    let gap = (a0 + af > total && dv < spread) || (-(a0 + af) > total && dv > -spread);
-    let band = tolerance::ORIENTATION_BAND * (abs(o.d) + abs(p) + o.p_abs + travel);
-    if gap || !(abs(o.d - p) > band) {
-        return None;
+    if -(a0 + af) > fastest.duration && dv > -spread {
+        // (In the mirror the same gap, below the V of the acceleration.)
+        let mirrored = rise_first(down, -dv + spread);
+        return gap_decides(down, &mirrored).map(|u| !u);
     }
-    Some(o.d > p)
+    fastest.side(up)
+}
+
+/// The orientation of the optimum where the durations of `o` have the gap of
+/// [`orientation_decides`] (a0 + af > T*, vf − v0 < (a0² + af²)/2), `fastest` its P*.
+/// With S = (a0² + af²)/2 − (vf − v0), the durations up to the V of trough +√S (a
+/// motion whose acceleration stays positive, the only one of its duration, displacement
+/// d₁) are feasible, then none until the V of trough −√S (held at Am where it passes it;
+/// again the only one, displacement d₂), then every one. Within each of the two stretches
+/// the interval moves continuously from a single point, so the optimum is up where d lies
+/// above that point and down below it: above or below both d* and d₂ decides either
+/// way; between d* and d₁ the first stretch holds d (its interval passes through every
+/// displacement between them), and d* decides.
+fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
+    let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
+    let root = sqrt_pos(s);
+    let first_end = Fastest::of(o, -1.0, [o.a0 - root, 0.0, o.af - root]);
+    let second = fall_first(o, -root);
+    let (near, far) = (fastest.side(o)?, second.side(o)?);
+    if near == far {
+        return Some(near);
+    }
+    let band = first_end.band(o);
+    let (lo, hi) = if fastest.p <= first_end.p {
+        (fastest.p, first_end.p)
+    } else {
+        (first_end.p, fastest.p)
+    };
+    (o.d > lo + band && o.d < hi - band).then_some(near)
+}
+
+/// A two-ramp motion of [`orientation_decides`]: its displacement, duration and travel
+/// (the scale of its displacement's rounding).
+struct Fastest {
+    p: f64,
+    duration: f64,
+    travel: f64,
+}
+
+impl Fastest {
+    /// The motion of `o` with jerk (j, 0, −j) for the normalized durations `t`.
+    fn of(o: &Oriented, j: f64, t: [f64; 3]) -> Self {
+        let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+        let (mut duration, mut travel) = (0.0, 0.0);
+        for (&ti, jerk) in t.iter().zip([j, 0.0, -j]) {
+            let ti = ti.max(0.0);
+            travel += ti * (abs(v) + ti * (0.5 * abs(a) + ti * (1.0 / 6.0)));
+            (p, v, a) = crate::profile::integrate(p, v, a, jerk, ti);
+            duration += ti;
+        }
+        Self {
+            p,
+            duration,
+            travel,
+        }
+    }
+
+    /// [`tolerance::ORIENTATION_BAND`] of the displacements and travel.
+    fn band(&self, o: &Oriented) -> f64 {
+        tolerance::ORIENTATION_BAND * (abs(o.d) + abs(self.p) + o.p_abs + self.travel)
+    }
+
+    /// Up where the displacement of `o` lies above this motion's, down below; `None`
+    /// within the band.
+    fn side(&self, o: &Oriented) -> Option<bool> {
+        (abs(o.d - self.p) > self.band(o)).then_some(o.d > self.p)
+    }
+}
+
+/// The motion of `o` that rises to a peak of √`peak_sq` (held at the limit where it
+/// passes it) and falls to the target acceleration.
+fn rise_first(o: &Oriented, peak_sq: f64) -> Fastest {
+    let (a0, af, a) = (o.a0, o.af, o.amax);
+    let peak = sqrt_pos(peak_sq);
+    if peak <= a {
+        Fastest::of(o, 1.0, [peak - a0, 0.0, peak - af])
+    } else {
+        Fastest::of(o, 1.0, [a - a0, (peak_sq - a * a) / a, a - af])
+    }
+}
+
+/// The motion of `o` that falls to the trough `trough` ≤ 0 (held at the limit where it
+/// passes it) and rises to the target acceleration; the velocity it gains is the same
+/// either way (the hold makes up the trough's square).
+fn fall_first(o: &Oriented, trough: f64) -> Fastest {
+    let (a0, af, am) = (o.a0, o.af, o.amin);
+    if trough >= am {
+        Fastest::of(o, -1.0, [a0 - trough, 0.0, af - trough])
+    } else {
+        Fastest::of(
+            o,
+            -1.0,
+            [a0 - am, (am * am - trough * trough) / am, af - am],
+        )
+    }
 }
 
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
@@ -1635,7 +1697,7 @@ fn solve(
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
     // even its plateau.
     let only = if decide {
-        orientation_decides(&orient[0])
+        orientation_decides(&orient[0], &orient[1])
     } else {
         None
     };
@@ -1953,8 +2015,8 @@ mod tests {
             }
             tried += 1;
             let u = pr.units();
-            let o = pr.oriented(&u, true);
-            let Some(up) = orientation_decides(&o) else {
+            let (o, m) = (pr.oriented(&u, true), pr.oriented(&u, false));
+            let Some(up) = orientation_decides(&o, &m) else {
                 continue;
             };
             let (Some(fast), Some(full)) = (
