@@ -1400,7 +1400,13 @@ fn plateau_decides(o: &Oriented) -> bool {
 /// the rule compares it with, nothing is decided. The continuity under the velocity limit
 /// is not proven here; the test `orientation_decision_is_exact` compares the decision with
 /// the exhaustive search on random problems, directional limits among them.
-fn orientation_decides(up: &Oriented, down: &Oriented) -> Option<bool> {
+///
+/// The second value says whether the decision was taken without a gap. Then P* is the
+/// only motion of two ramps (held or not) that reaches the target velocity and
+/// acceleration (the other kind needs a trough or peak beyond a0 and af, which the single
+/// ramp's velocity gain rules out), and its displacement lies off the target's by more than
+/// the band: every corner ([`corners`]) misses the target, and none is offered.
+fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
     let (v0, a0, vf, af) = (up.v0, up.a0, up.vf, up.af);
     let dv = vf - v0;
     let spread = 0.5 * (a0 * a0 + af * af);
@@ -1413,14 +1419,14 @@ fn orientation_decides(up: &Oriented, down: &Oriented) -> Option<bool> {
         fall_first(up, -sqrt_pos(spread - dv))
     };
     if a0 + af > fastest.duration && dv < spread {
-        return gap_decides(up, &fastest);
+        return (gap_decides(up, &fastest), false);
     }
     if -(a0 + af) > fastest.duration && dv > -spread {
         // (In the mirror the same gap, below the V of the acceleration.)
         let mirrored = rise_first(down, -dv + spread);
-        return gap_decides(down, &mirrored).map(|u| !u);
+        return (gap_decides(down, &mirrored).map(|u| !u), false);
     }
-    fastest.side(up)
+    (fastest.side(up), true)
 }
 
 /// The orientation of the optimum where the durations of `o` have the gap of
@@ -1696,11 +1702,12 @@ fn solve(
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
     // even its plateau.
-    let only = if decide {
+    let (only, cornerless) = if decide {
         orientation_decides(&orient[0], &orient[1])
     } else {
-        None
+        (None, false)
     };
+    let cornerless = cornerless && only.is_some();
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
@@ -1743,7 +1750,9 @@ fn solve(
             loop_back(o, &mut best);
         }
         coast(o, &mut best);
-        corners(o, &mut best);
+        if !cornerless {
+            corners(o, &mut best);
+        }
         // The profiles without a crossing exist only from a0 < 0 or towards af > 0. They
         // come before the crossing's: where one of them wins, mostly by far (seen: a
         // crossing root 3.4 times longer), its duration spares the refinement of the
@@ -2016,7 +2025,7 @@ mod tests {
             tried += 1;
             let u = pr.units();
             let (o, m) = (pr.oriented(&u, true), pr.oriented(&u, false));
-            let Some(up) = orientation_decides(&o, &m) else {
+            let (Some(up), _) = orientation_decides(&o, &m) else {
                 continue;
             };
             let (Some(fast), Some(full)) = (
