@@ -1156,19 +1156,12 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     if out_of_reach(o, longest(lo).max(longest(hi))) {
         return;
     }
-    let c0 = -0.25 * (a0 * a0 * a0 * a0) + 0.25 * (af * af * af * af) - v0 * v0
-        + vf * vf
-        + (2.0 / 3.0) * a * a0 * a0 * a0
-        - (2.0 / 3.0) * a * af * af * af
-        - 2.0 * a * d
-        - 0.5 * a * a * a0 * a0
-        - 0.5 * a * a * af * af
-        + a * a * v0
-        + a * a * vf
-        + a0 * a0 * v0
-        - af * af * vf
-        - 2.0 * a * a0 * v0
-        + 2.0 * a * af * vf;
+    // With u0 = v0 − a0²/2 and uf = vf − af²/2 (factored with sympy from its 15 monomials):
+    // A²(u0 + uf) + A(af³/3 − a0³/3 + 2(af·uf − a0·u0) − 2d) + (uf − u0)(uf + u0).
+    let (u0, uf) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
+    let c0 = a * a * (u0 + uf)
+        + a * ((af * af * af - a0 * a0 * a0) * (1.0 / 3.0) + 2.0 * (af * uf - a0 * u0) - 2.0 * d)
+        + (uf - u0) * (uf + u0);
     let c = [
         c0,
         2.0 * a * af * af - 4.0 * a * vf,
@@ -1208,19 +1201,12 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     if out_of_reach(o, longest(lo).max(longest(hi))) {
         return;
     }
-    let c0 = 0.25 * (a0 * a0 * a0 * a0) - 0.25 * (af * af * af * af) + v0 * v0
-        - vf * vf
-        - (2.0 / 3.0) * am * a0 * a0 * a0
-        + (2.0 / 3.0) * am * af * af * af
-        + 2.0 * am * d
-        - 0.5 * am * am * a0 * a0
-        - 0.5 * am * am * af * af
-        + am * am * v0
-        + am * am * vf
-        - a0 * a0 * v0
-        + af * af * vf
-        + 2.0 * am * a0 * v0
-        - 2.0 * am * af * vf;
+    // With u0 = v0 − a0²/2 and uf = vf − af²/2, as in `acc0`:
+    // Am²(u0 + uf) + Am(a0³/3 − af³/3 + 2(a0·u0 − af·uf) + 2d) + (u0 − uf)(u0 + uf).
+    let (u0, uf) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
+    let c0 = am * am * (u0 + uf)
+        + am * ((a0 * a0 * a0 - af * af * af) * (1.0 / 3.0) + 2.0 * (a0 * u0 - af * uf) + 2.0 * d)
+        + (u0 - uf) * (u0 + uf);
     let c = [
         c0,
         2.0 * am * a0 * a0 - 4.0 * am * v0,
