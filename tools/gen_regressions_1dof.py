@@ -138,6 +138,15 @@ note('A crossing root beside a square-root corner (trough 1.2e-5 deep, slope 4.7
 note('step that looked final there left the root 1e-7 of the displacement short (NoProfile).')
 sym('found_newton_crawl_sqrt_corner', 0.0, 9.601145042313375, 2.2051561198183243, 0.0, -10.0, -4.914738479291844, 10.0, 9.351480737682957, 6.095841883195021)
 
+note('--- the orientation decision across a gap of the durations (step1::gap_decides) ---------')
+note('Fastest motion to (vf, af) rises first; its durations have a gap (a0 + af > T*). The')
+note('optimum is up although d lies below that motion\'s displacement (worst-case set, 1 DOF).')
+sym('gap_up_below_fastest', 0.0, -0.10655140128933381, 0.6213012497659439, -0.03888704140943675, 0.27938005090967744, 1.0, 0.32435214189934725, 17.31690751954319, 1.0)
+note('The same with the optimum down, d above that displacement.')
+sym('gap_down_above_fastest', 0.0, -0.17887981712845927, 1.0, 0.004339183783417447, 0.12525415421663272, 0.9158599295601494, 0.3395817704923591, 3.4271877916905633, 1.0)
+note('The mirrored gap, where neither end of the gap decides: both orientations are solved.')
+sym('gap_mirrored_undecided', 0.0, 0.3491349832594892, -0.6665319331208596, 0.11141362225445656, -0.18216909601822895, -0.9793909897637322, 0.5, 4.73063975263433, 1.0)
+
 for i, (kind, p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, ref, notes) in enumerate(C):
     lim = Limits(vmax, vmin, amax, amin, jmax, not (vmin == -vmax and amin == -amax))
     code, dur, msg = solve(otg, Case(kind, p0, v0, a0, pf, vf, af, lim))
