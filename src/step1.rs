@@ -54,9 +54,11 @@
 //! the exhaustive search on two million random problems, 99.9 % of them decided).
 //! Every family is then solved in the orientation decided, or in both where none is
 //! (the one towards the target first), the closed-form ones first (the plateau, and the
-//! corners of the plateau-free families: a first or last ramp of zero length), so that
-//! their durations are an early bound that spares the work on longer candidates; every
-//! valid candidate competes. Work is skipped
+//! corners of the plateau-free families: a first or last ramp of zero length, not where
+//! the orientation was decided without a gap, since the fastest motion is then the only
+//! corner and misses), so that their durations are an early bound that spares the work on
+//! longer candidates, then the quartic families, then the crossing; every valid candidate
+//! competes. Work is skipped
 //! where it provably cannot win: the velocity limit caps the peak and the trough (`Caps`),
 //! which excludes the held lobes where they cannot fit and narrows the root intervals;
 //! a candidate that fails a cheap normalized check (`plausible`) is not integrated in real
