@@ -50,8 +50,10 @@
 //! velocity and acceleration (two ramps, no regard to position) decides the orientation
 //! (`orientation_decides`: a larger displacement is up, a smaller one down; where the
 //! durations from that motion's on have a gap, the same against the motions at the gap's
-//! ends, `gap_decides`; argued by continuity and Pontryagin's principle, and compared with
-//! the exhaustive search on two million random problems, 99.9 % of them decided).
+//! ends and bounds on the first stretch's displacements, `gap_decides`; argued by
+//! continuity and Pontryagin's principle, and compared with the exhaustive search on 20
+//! million random problems, 99.98 % of them decided; all 10,000 of the 1-DOF worst-case
+//! set, 9,998 of the unseen one).
 //! Every family is then solved in the orientation decided, or in both where none is
 //! (the one towards the target first), the closed-form ones first (the plateau, and the
 //! corners of the plateau-free families: a first or last ramp of zero length, not where
@@ -1426,7 +1428,8 @@ fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
 /// the interval moves continuously from a single point, so the optimum is up where d lies
 /// above that point and down below it: above or below both d* and d₂ decides either
 /// way; between d* and d₁ the first stretch holds d (its interval passes through every
-/// displacement between them), and d* decides.
+/// displacement between them), and d* decides; beyond the bounds [`lens_low`] puts on the
+/// first stretch's displacements, only the second holds d, and d₂ decides.
 fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
     let root = sqrt_pos(s);
@@ -1442,7 +1445,72 @@ fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     } else {
         (first_end.p, fastest.p)
     };
-    (o.d > lo + band && o.d < hi - band).then_some(near)
+    if o.d > lo + band && o.d < hi - band {
+        return Some(near);
+    }
+    // Outside the first stretch's displacements altogether: the second's decides.
+    let (t_lo, t_hi) = (fastest.duration, first_end.duration);
+    let least = lens_low(o.v0, o.a0, o.vf, o.af, t_lo, t_hi);
+    let most = -lens_low(-o.vf, o.af, -o.v0, o.a0, t_lo, t_hi);
+    (o.d < least - band || o.d > most + band).then_some(far)
+}
+
+/// A lower bound on the displacement of every motion from (v0, a0) to (vf, af) whose
+/// acceleration stays positive, over the durations [lo, hi] (at least |af − a0|; a0, af >
+/// 0): the first stretch of [`gap_decides`]. Such a motion's velocity is at least
+/// g1(t) = v0 + the least gain from a0 (full jerk down, no lower than zero) and at least
+/// g2(T − t) = vf − the most gain into af (full jerk up, read backward): its displacement
+/// is at least L(T) = ∫ max(g1(t), g2(T − t)) dt. The two curves cross once (their
+/// difference falls, since T ≥ a0 − af), at a value c(T) that grows with T, and
+/// L′(T) = c(T): L is convex, least at an end or where c = 0. (The largest displacement is
+/// bounded by the same function of the motion reversed and mirrored.) NaN-safe: a bound
+/// that comes out NaN is −∞.
+fn lens_low(v0: f64, a0: f64, vf: f64, af: f64, lo: f64, hi: f64) -> f64 {
+    let b0 = v0 + 0.5 * a0 * a0;
+    let g1 = |t: f64| {
+        if t <= a0 { v0 + t * (a0 - 0.5 * t) } else { b0 }
+    };
+    // ∫₀ᵗ g1 and ∫₀^τ g2.
+    let int1 = |t: f64| {
+        if t <= a0 {
+            t * (v0 + t * (0.5 * a0 - t * (1.0 / 6.0)))
+        } else {
+            a0 * (v0 + a0 * a0 * (1.0 / 3.0)) + b0 * (t - a0)
+        }
+    };
+    let int2 = |tau: f64| tau * (vf - tau * (0.5 * af + tau * (1.0 / 6.0)));
+    // Where the curves cross for duration T (on g1's ramp the equation is linear in t,
+    // on its plateau quadratic in τ = T − t).
+    let cross = |t_total: f64| {
+        let t = (vf - v0 - af * t_total - 0.5 * t_total * t_total) / (a0 - af - t_total);
+        let t = if t >= 0.0 && t <= a0 {
+            t
+        } else {
+            t_total - (sqrt_pos(af * af + 2.0 * (vf - b0)) - af)
+        };
+        t.max(0.0).min(t_total)
+    };
+    let at = |t_total: f64| {
+        let t = cross(t_total);
+        (int1(t) + int2(t_total - t), g1(t))
+    };
+    let (low_end, low_slope) = at(lo);
+    let (high_end, high_slope) = at(hi);
+    let least = if low_slope >= 0.0 {
+        low_end
+    } else if high_slope <= 0.0 {
+        high_end
+    } else {
+        // Both curves at zero: g1 on its ramp (b0 > 0 > v0), g2 at τ with vf = af·τ + τ²/2.
+        let t0 = a0 - sqrt_pos(a0 * a0 + 2.0 * v0);
+        let tau0 = sqrt_pos(af * af + 2.0 * vf) - af;
+        int1(t0) + int2(tau0)
+    };
+    if least.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        least
+    }
 }
 
 /// A two-ramp motion of [`orientation_decides`]: its displacement, duration and travel
