@@ -144,8 +144,9 @@ note('optimum is up although d lies below that motion\'s displacement (worst-cas
 sym('gap_up_below_fastest', 0.0, -0.10655140128933381, 0.6213012497659439, -0.03888704140943675, 0.27938005090967744, 1.0, 0.32435214189934725, 17.31690751954319, 1.0)
 note('The same with the optimum down, d above that displacement.')
 sym('gap_down_above_fastest', 0.0, -0.17887981712845927, 1.0, 0.004339183783417447, 0.12525415421663272, 0.9158599295601494, 0.3395817704923591, 3.4271877916905633, 1.0)
-note('The mirrored gap, where neither end of the gap decides: both orientations are solved.')
-sym('gap_mirrored_undecided', 0.0, 0.3491349832594892, -0.6665319331208596, 0.11141362225445656, -0.18216909601822895, -0.9793909897637322, 0.5, 4.73063975263433, 1.0)
+note('The mirrored gap, where neither end of the gap decides; d lies beyond the bound on the')
+note('displacements before the gap (step1::lens_low), and the motion after it decides.')
+sym('gap_mirrored_beyond_first_stretch', 0.0, 0.3491349832594892, -0.6665319331208596, 0.11141362225445656, -0.18216909601822895, -0.9793909897637322, 0.5, 4.73063975263433, 1.0)
 
 for i, (kind, p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, ref, notes) in enumerate(C):
     lim = Limits(vmax, vmin, amax, amin, jmax, not (vmin == -vmax and amin == -amax))
