@@ -1234,12 +1234,19 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
     // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
     // below zero (from a0 < 0), or a trough above it (up to af > 0, so that
-    // a1² = a2² − k ≤ af² − k).
+    // a1² = a2² − k ≤ af² − k). The middle ramp falls (a1 ≥ a2): a trough above zero
+    // needs a1 ≥ a2 = √(a1² + k), so k ≤ 0, and a peak below zero needs
+    // a2 = −√(a1² + k) ≤ a1, so k ≥ 0. Where k lies clearly beyond rounding, it leaves one
+    // of the two (on the 1-DOF worst-case set, 909 of the 1,110 root pairs the polish
+    // check turned down were of the other kind, with a negative ramp).
+    let k_slack = PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
+    let peak_below = a0 < 0.0 && k >= -k_slack;
+    let trough_above = af > 0.0 && k <= k_slack;
     let mut top = f64::NEG_INFINITY;
-    if a0 < 0.0 {
+    if peak_below {
         top = 0.0;
     }
-    if af > 0.0 && af * af - k >= 0.0 {
+    if trough_above && af * af - k >= 0.0 {
         top = top.max(sqrt_pos(af * af - k));
     }
     if top == f64::NEG_INFINITY {
@@ -1248,17 +1255,23 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // The trough within the limits (this family holds no acceleration): below zero
     // (from a0 < 0) a2 ≥ amin, so a1² = a2² − k ≤ amin² − k; above zero a2 ≤ af.
     let mut widest_sq = f64::NEG_INFINITY;
-    if a0 < 0.0 {
+    if peak_below {
         widest_sq = o.amin * o.amin - k;
     }
-    if af > 0.0 {
+    if trough_above {
         widest_sq = widest_sq.max(af * af - k);
     }
     if !(widest_sq >= 0.0) {
         return;
     }
     let s = tolerance::ROOT_INTERVAL;
-    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)) - s;
+    // (A trough above zero alone: the peak lies above it, a1 ≥ √(−k).)
+    let floor = if peak_below {
+        f64::NEG_INFINITY
+    } else {
+        sqrt_pos(-k)
+    };
+    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)).max(floor) - s;
     let hi = o.amax.min(caps.peak).min(top) + s;
     // The duration T = 2(a1 − a2) + af − a0, with |a2| = sqrt(a1² + k), is at most:
     let widest = abs(lo).max(abs(hi));
@@ -1288,10 +1301,16 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let mut pairs = Pairs::new();
     for a1 in roots_in(c, lo, hi) {
         let m = sqrt_pos(a1 * a1 + k);
-        // Both signs: the root a1 carries the quartic's conditioning, which the square root
-        // can amplify; the polish restores the pair, and `offer` rejects what then lies
-        // outside the family (a negative duration).
-        for a2 in [-m, m] {
+        // Both signs where both kinds may hold (k within rounding of zero): the root a1
+        // carries the quartic's conditioning, which the square root can amplify; the
+        // polish restores the pair, and `offer` rejects what then lies outside the family
+        // (a negative duration). Otherwise the sign of the kind that may.
+        let signs = match (peak_below, trough_above) {
+            (true, false) => [-m, f64::NAN],
+            (false, true) => [m, f64::NAN],
+            _ => [-m, m],
+        };
+        for a2 in signs.into_iter().filter(|x| !x.is_nan()) {
             // A sign whose segments come out clearly negative before the polish lies
             // outside the family (the polish only moves the pair by the conditioning of
             // the root, far less than POLISH_REACH of the profile); so does a peak or a
