@@ -1152,7 +1152,9 @@ fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
-    let lowest = o.amin.max(caps.trough).max(0.0);
+    // (A hold of at least zero: a2² ≥ A² − a0²/2 + af²/2 + v0 − vf, from h1 below.)
+    let held = a * a - 0.5 * a0 * a0 + 0.5 * af * af + v0 - vf;
+    let lowest = o.amin.max(caps.trough).max(0.0).max(sqrt_pos(held));
     let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
         return;
     };
@@ -1197,7 +1199,9 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     // Only peaks whose profile would beat the best so far: the duration
     // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
     let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    let highest = o.amax.min(caps.peak).min(0.0);
+    // (A hold of at least zero: a1² ≥ Am² + a0²/2 − af²/2 − v0 + vf, from h2 below.)
+    let held = am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf;
+    let highest = o.amax.min(caps.peak).min(0.0).min(-sqrt_pos(held));
     let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
         return;
     };
