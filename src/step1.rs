@@ -1979,6 +1979,36 @@ mod tests {
         }
     }
 
+    /// Whether `pr` is a problem step 1 takes: the state inside the limits, and the target's
+    /// braking velocity within them.
+    fn takes(pr: &DofProblem) -> bool {
+        let b = &pr.bounds;
+        let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * pr.jmax);
+        crate::validate::state_inside(pr) && (b.vmin..=b.vmax).contains(&bf)
+    }
+
+    /// Step 1 with its decisions and exhaustively: (decided, exhaustive), asserted to have
+    /// the same duration to 1e-12.
+    fn decided_and_exhaustive(pr: &DofProblem) -> (Minimum, Minimum) {
+        let u = pr.units();
+        let (Some(fast), Some(full)) = (
+            solve(pr, &u, true, None, false),
+            solve(pr, &u, false, None, false),
+        ) else {
+            panic!("no profile for {pr:?}");
+        };
+        let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
+        assert!(
+            rel <= 1e-12,
+            "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
+            fast.duration(),
+            kind_of(fast.up, &fast.t),
+            full.duration(),
+            kind_of(full.up, &full.t)
+        );
+        (fast, full)
+    }
+
     /// The minimum's profile, built from its shape, is the candidate that was checked: the
     /// same duration bit for bit, and an end within the tolerances (random in-limit
     /// problems of Types III to V). With the checks deferred (`Best::defer`), the same
@@ -2096,9 +2126,7 @@ mod tests {
                 },
                 jmax,
             };
-            let b = &pr.bounds;
-            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
-            if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
+            if !takes(&pr) {
                 continue;
             }
             tried += 1;
@@ -2107,25 +2135,11 @@ mod tests {
             let (Some(up), _) = orientation_decides(&o, &m) else {
                 continue;
             };
-            let (Some(fast), Some(full)) = (
-                solve(&pr, &u, true, None, false),
-                solve(&pr, &u, false, None, false),
-            ) else {
-                panic!("no profile for {pr:?}");
-            };
+            let _ = decided_and_exhaustive(&pr);
             decided += 1;
             if up != (pr.pf >= pr.p0) {
                 away += 1;
             }
-            let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
-            assert!(
-                rel <= 1e-12,
-                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
-                fast.duration(),
-                kind_of(fast.up, &fast.t),
-                full.duration(),
-                kind_of(full.up, &full.t)
-            );
         }
         // Decided often, and often away from the target's side (solved first otherwise).
         assert!(
@@ -2185,31 +2199,13 @@ mod tests {
                 },
                 jmax,
             };
-            let b = &pr.bounds;
-            let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * jmax);
-            if !crate::validate::state_inside(&pr) || !(b.vmin..=b.vmax).contains(&bf) {
+            if !takes(&pr) {
                 continue;
             }
-            let u = pr.units();
-            let (Some(fast), Some(full)) = (
-                solve(&pr, &u, true, None, false),
-                solve(&pr, &u, false, None, false),
-            ) else {
-                panic!("no profile for {pr:?}");
-            };
-            let kind = |m: &Minimum| kind_of(m.up, &m.t);
-            if kind(&fast) == kind(&full) {
+            let (fast, full) = decided_and_exhaustive(&pr);
+            if kind_of(fast.up, &fast.t) == kind_of(full.up, &full.t) {
                 decided += 1;
             }
-            let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
-            assert!(
-                rel <= 1e-12,
-                "{pr:?}: decided {} ({}) vs exhaustive {} ({})",
-                fast.duration(),
-                kind(&fast),
-                full.duration(),
-                kind(&full)
-            );
         }
         assert!(
             decided > 1000,
