@@ -1309,12 +1309,10 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         // carries the quartic's conditioning, which the square root can amplify; the
         // polish restores the pair, and `offer` rejects what then lies outside the family
         // (a negative duration). Otherwise the sign of the kind that may.
-        let signs = match (peak_below, trough_above) {
-            (true, false) => [-m, f64::NAN],
-            (false, true) => [m, f64::NAN],
-            _ => [-m, m],
-        };
-        for a2 in signs.into_iter().filter(|x| !x.is_nan()) {
+        for a2 in [-m, m] {
+            if (a2.is_sign_negative() && !peak_below) || (a2.is_sign_positive() && !trough_above) {
+                continue;
+            }
             // A sign whose segments come out clearly negative before the polish lies
             // outside the family (the polish only moves the pair by the conditioning of
             // the root, far less than POLISH_REACH of the profile); so does a peak or a
@@ -1414,7 +1412,7 @@ fn plateau_decides(o: &Oriented) -> bool {
 /// is not proven here; the test `orientation_decision_is_exact` compares the decision with
 /// the exhaustive search on random problems, directional limits among them.
 ///
-/// The second value says whether the decision was taken without a gap. Then P* is the
+/// The second value says whether it was decided without a gap. Then P* is the
 /// only motion of two ramps (held or not) that reaches the target velocity and
 /// acceleration (the other kind needs a trough or peak beyond a0 and af, which the single
 /// ramp's velocity gain rules out), and its displacement lies off the target's by more than
@@ -1439,7 +1437,8 @@ fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
         let mirrored = rise_first(down, -dv + spread);
         return (gap_decides(down, &mirrored).map(|u| !u), false);
     }
-    (fastest.side(up), true)
+    let side = fastest.side(up);
+    (side, side.is_some())
 }
 
 /// The orientation of the optimum where the durations of `o` have the gap of
@@ -1786,7 +1785,6 @@ fn solve(
     } else {
         (None, false)
     };
-    let cornerless = cornerless && only.is_some();
     // Decision: the closed-form plateau profile, in each orientation. Where it fits and
     // `plateau_decides`, it is optimal and the search ends; otherwise it is one candidate
     // among all, and an early bound on the others.
