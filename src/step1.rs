@@ -1232,7 +1232,7 @@ fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
 
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
-fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
+fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
@@ -1281,6 +1281,17 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     let widest = abs(lo).max(abs(hi));
     let reach = sqrt_pos(widest * widest + k);
     if out_of_reach(o, 2.0 * (hi + reach) + af - a0) {
+        return;
+    }
+    // Decision: with one sign of the trough alone, the one k admits beyond rounding, the
+    // quartic only where the displacement may meet the target on [lo, hi]
+    // ([`none_may_meet`]).
+    let sigma = if peak_below { -1.0 } else { 1.0 };
+    if decide
+        && peak_below != trough_above
+        && sigma * k < -k_slack
+        && !none_may_meet(o, k, sigma, lo, hi)
+    {
         return;
     }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
@@ -1343,6 +1354,70 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
         }
     }
     pairs.polish_shortest_first(o, &fam, best);
+}
+
+/// Whether [`none`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k),
+/// for k of the opposite sign, beyond rounding) may reach the displacement of `o` for some
+/// peak a1 in [lo, hi]; where `false`, its quartic has no root there worth a polish.
+///
+/// With J = 1, from p = 0, the three ramps (a0 to a1, a1 to a2, a2 to af) cover
+/// D = a0³/3 − a0²·af/2 − a0·v0 + af³/6 + af·v0 + a1³ + a1²·af + a1·(2v0 − a0²)
+///     + a2³ − a2²·af + a2·(a0² − 2a1² − 2v0),
+/// and along a2² = a1² + k its slope is dD/da1 = (a1 − a2)·(a1·a2 − 2a2² + af² − 2vf)/a2
+/// (derived with sympy). The first factor vanishes only where k = 0; the second where
+/// a1·a2 = 2a2² + w (w = 2vf − af²), which squared with u = a1² reads
+/// 3u² + (7k + 4w)·u + (2k + w)² = 0: for each of its roots u ≥ 0 with u + k > 0 the one
+/// turning point a1 = σ·(2(u + k) + w)/√(u + k). The slope has one more singularity where
+/// the trough vanishes, a1² = −k. So D is monotone between the interval's ends, the
+/// turning points and those branch points (checked numerically on 10⁵ pieces): where its
+/// residual D − d has one sign at all of them, clearly away from zero, no peak of the
+/// interval meets the target, nor comes near it.
+fn none_may_meet(o: &Oriented, k: f64, sigma: f64, lo: f64, hi: f64) -> bool {
+    let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
+    let a02 = a0 * a0;
+    let lin = 2.0 * v0 - a02;
+    let c = a0 * (a02 * (1.0 / 3.0) - 0.5 * a0 * af - v0) + af * (af * af * (1.0 / 6.0) + v0) - o.d;
+    // The magnitude of D's terms on the interval (a bound), of which a residual within
+    // `NONE_NEAR` counts as near the target: the quartic decides.
+    let m = abs(a0)
+        .max(abs(af))
+        .max(abs(lo))
+        .max(abs(hi))
+        .max(sqrt_pos(abs(k)));
+    let near = tolerance::NONE_NEAR * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
+    let residual = |a1: f64| {
+        let a2 = sigma * sqrt_pos(a1 * a1 + k);
+        c + a1 * (a1 * (a1 + af) + lin) + a2 * (a2 * (a2 - af) - 2.0 * a1 * a1 - lin)
+    };
+    let first = residual(lo);
+    // Another point may meet the target: its residual is near zero (or NaN), or of the
+    // other sign than the first.
+    let meets = |r: f64| !(abs(r) > near) || (r < 0.0) != (first < 0.0);
+    if meets(first) || meets(residual(hi)) {
+        return true;
+    }
+    let inside = |x: f64| x > lo && x < hi;
+    let w = 2.0 * vf - af * af;
+    let (b, c0) = (7.0 * k + 4.0 * w, (2.0 * k + w) * (2.0 * k + w));
+    let disc = b * b - 12.0 * c0;
+    if disc >= 0.0 {
+        let root = sqrt_pos(disc);
+        for u in [(-b - root) * (1.0 / 6.0), (-b + root) * (1.0 / 6.0)] {
+            if u >= 0.0 && u + k > 0.0 {
+                let x = sigma * (2.0 * (u + k) + w) / sqrt_pos(u + k);
+                if inside(x) && meets(residual(x)) {
+                    return true;
+                }
+            }
+        }
+    }
+    if k < 0.0 {
+        let x = sqrt_pos(-k);
+        if (inside(x) && meets(residual(x))) || (inside(-x) && meets(residual(-x))) {
+            return true;
+        }
+    }
+    false
 }
 
 /// Whether no profile of normalized duration at most `t` can cover the displacement of
@@ -1839,7 +1914,7 @@ fn solve(
             let caps = caps(o);
             acc0(o, &caps, &mut best);
             acc1(o, &caps, &mut best);
-            none(o, &caps, &mut best);
+            none(o, &caps, &mut best, decide);
         }
         crossing(o, top, &mut best);
     }
