@@ -1283,15 +1283,17 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     if out_of_reach(o, 2.0 * (hi + reach) + af - a0) {
         return;
     }
+    let fam = Affine {
+        base: [-a0, 0.0, 0.0, 0.0, 0.0, 0.0, af],
+        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+    };
     // Decision: with one sign of the trough alone, the one k admits beyond rounding, the
-    // quartic only where the displacement may meet the target on [lo, hi]
-    // ([`none_may_meet`]).
+    // displacement is solved on its monotone pieces, not through the quartic, whose roots
+    // hold the other sign's too ([`none_monotone`]).
     let sigma = if peak_below { -1.0 } else { 1.0 };
-    if decide
-        && peak_below != trough_above
-        && sigma * k < -k_slack
-        && !none_may_meet(o, k, sigma, lo, hi)
-    {
+    if decide && peak_below != trough_above && sigma * k < -k_slack {
+        none_monotone(o, &fam, k, sigma, (lo, hi), best);
         return;
     }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
@@ -1308,11 +1310,6 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
         -48.0 * r,
         36.0 * q,
     ];
-    let fam = Affine {
-        base: [-a0, 0.0, 0.0, 0.0, 0.0, 0.0, af],
-        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
-    };
     let mut pairs = Pairs::new();
     for a1 in roots_in(c, lo, hi) {
         let m = sqrt_pos(a1 * a1 + k);
@@ -1356,68 +1353,137 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     pairs.polish_shortest_first(o, &fam, best);
 }
 
-/// Whether [`none`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k),
-/// for k of the opposite sign, beyond rounding) may reach the displacement of `o` for some
-/// peak a1 in [lo, hi]; where `false`, its quartic has no root there worth a polish.
+/// [`none`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k), for k of
+/// the opposite sign, beyond rounding) and the peak a1 in `range`, solved on the monotone
+/// pieces of their displacement and offered to `best`.
 ///
 /// With J = 1, from p = 0, the three ramps (a0 to a1, a1 to a2, a2 to af) cover
 /// D = a0³/3 − a0²·af/2 − a0·v0 + af³/6 + af·v0 + a1³ + a1²·af + a1·(2v0 − a0²)
 ///     + a2³ − a2²·af + a2·(a0² − 2a1² − 2v0),
 /// and along a2² = a1² + k its slope is dD/da1 = (a1 − a2)·(a1·a2 − 2a2² + af² − 2vf)/a2
-/// (derived with sympy). The first factor vanishes only where k = 0; the second where
-/// a1·a2 = 2a2² + w (w = 2vf − af²), which squared with u = a1² reads
+/// (derived with sympy), or dD/da2 = (a1 − a2)·(a1·a2 − 2a2² + af² − 2vf)/a1. The
+/// variable is the one the other is a smooth function of: the peak below zero (σ < 0,
+/// k > 0, |a2| ≥ √k), the trough above it (σ > 0, k < 0, a1 ≥ √−k; in a1 the trough
+/// would have a square-root corner where it vanishes, along which Newton's iterates
+/// resolve the position only to 1e-11). The first factor vanishes only where k = 0; the
+/// second where a1·a2 = 2a2² + w (w = 2vf − af²), which squared with u = a1² reads
 /// 3u² + (7k + 4w)·u + (2k + w)² = 0: for each of its roots u ≥ 0 with u + k > 0 the one
-/// turning point a1 = σ·(2(u + k) + w)/√(u + k). The slope has one more singularity where
-/// the trough vanishes, a1² = −k. So D is monotone between the interval's ends, the
-/// turning points and those branch points (checked numerically on 10⁵ pieces): where its
-/// residual D − d has one sign at all of them, clearly away from zero, no peak of the
-/// interval meets the target, nor comes near it.
-fn none_may_meet(o: &Oriented, k: f64, sigma: f64, lo: f64, hi: f64) -> bool {
+/// turning point a2 = σ·√(u + k), a1 = (2a2² + w)/a2 (a1 > 0 where σ > 0). So D is
+/// monotone between the range's ends and the turning points (checked numerically on
+/// 10⁵ pieces): each sign change of D − d between them holds one root, found by a
+/// safeguarded Newton iteration, and none lies elsewhere, except at a sample within
+/// rounding of the target (a tangency), which is offered as it is. The duration
+/// 2(a1 − a2) + af − a0 grows with the variable where σ < 0 and falls where σ > 0
+/// (|a1| < |a2| in the one, a1 > a2 > 0 in the other), so the pieces are taken shortest
+/// first, each only while its shorter end may still win. Each root meets the target
+/// velocity and acceleration by construction, and the position to rounding.
+fn none_monotone(
+    o: &Oriented,
+    fam: &Affine,
+    k: f64,
+    sigma: f64,
+    range: (f64, f64),
+    best: &mut Best<'_>,
+) {
     let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
+    let (lo, hi) = range;
+    let peak_below = sigma < 0.0;
+    // The pair (a1, a2) of the variable x, and the variable's range.
+    let pair = |x: f64| {
+        if peak_below {
+            (x, -sqrt_pos(x * x + k))
+        } else {
+            (sqrt_pos(x * x - k), x)
+        }
+    };
+    let (x_lo, x_hi) = if peak_below {
+        (lo, hi)
+    } else {
+        let s = tolerance::ROOT_INTERVAL;
+        let below = if lo > 0.0 { sqrt_pos(lo * lo + k) } else { 0.0 };
+        (below - s, sqrt_pos(hi * hi + k) + s)
+    };
     let a02 = a0 * a0;
     let lin = 2.0 * v0 - a02;
     let c = a0 * (a02 * (1.0 / 3.0) - 0.5 * a0 * af - v0) + af * (af * af * (1.0 / 6.0) + v0) - o.d;
-    // The magnitude of D's terms on the interval (a bound), of which a residual within
-    // `NONE_NEAR` counts as near the target: the quartic decides.
+    let w = 2.0 * vf - af * af;
+    let value = |(a1, a2): (f64, f64)| {
+        c + a1 * (a1 * (a1 + af) + lin) + a2 * (a2 * (a2 - af) - 2.0 * a1 * a1 - lin)
+    };
+    let residual = |x: f64| {
+        let (a1, a2) = pair(x);
+        let slope = (a1 - a2) * (a1 * a2 - 2.0 * a2 * a2 - w);
+        (value((a1, a2)), slope / if peak_below { a2 } else { a1 })
+    };
+    // The rounding of D − d, over the magnitude of D's terms on the range (a bound).
     let m = abs(a0)
         .max(abs(af))
         .max(abs(lo))
         .max(abs(hi))
         .max(sqrt_pos(abs(k)));
-    let near = tolerance::NONE_NEAR * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
-    let residual = |a1: f64| {
-        let a2 = sigma * sqrt_pos(a1 * a1 + k);
-        c + a1 * (a1 * (a1 + af) + lin) + a2 * (a2 * (a2 - af) - 2.0 * a1 * a1 - lin)
+    let tangent = PLAUSIBLE * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
+    // The samples (variable, residual): the ends and the turning points.
+    let mut pts = [(0.0, 0.0); 4];
+    let mut n = 0;
+    let mut signs = [false; 2];
+    let mut push = |x: f64| {
+        let r = value(pair(x));
+        if let (Some(slot), Some(s)) = (pts.get_mut(n), signs.get_mut(usize::from(r < 0.0))) {
+            *slot = (x, r);
+            *s = true;
+            n += 1;
+        }
     };
-    let first = residual(lo);
-    // Another point may meet the target: its residual is near zero (or NaN), or of the
-    // other sign than the first.
-    let meets = |r: f64| !(abs(r) > near) || (r < 0.0) != (first < 0.0);
-    if meets(first) || meets(residual(hi)) {
-        return true;
-    }
-    let inside = |x: f64| x > lo && x < hi;
-    let w = 2.0 * vf - af * af;
+    push(x_lo);
+    push(x_hi);
     let (b, c0) = (7.0 * k + 4.0 * w, (2.0 * k + w) * (2.0 * k + w));
     let disc = b * b - 12.0 * c0;
     if disc >= 0.0 {
         let root = sqrt_pos(disc);
         for u in [(-b - root) * (1.0 / 6.0), (-b + root) * (1.0 / 6.0)] {
             if u >= 0.0 && u + k > 0.0 {
-                let x = sigma * (2.0 * (u + k) + w) / sqrt_pos(u + k);
-                if inside(x) && meets(residual(x)) {
-                    return true;
+                let a2 = sigma * sqrt_pos(u + k);
+                let a1 = (2.0 * (u + k) + w) / a2;
+                let x = if peak_below { a1 } else { a2 };
+                if x > x_lo && x < x_hi && (peak_below || a1 > 0.0) {
+                    push(x);
                 }
             }
         }
     }
-    if k < 0.0 {
-        let x = sqrt_pos(-k);
-        if (inside(x) && meets(residual(x))) || (inside(-x) && meets(residual(-x))) {
-            return true;
+    let pts = pts.get_mut(..n).unwrap_or(&mut []);
+    for &(x, r) in pts.iter() {
+        if abs(r) <= tangent {
+            let (a1, a2) = pair(x);
+            let _ = best.offer(o, fam.at(a1, a2));
         }
     }
-    false
+    // One sign at every sample (or NaN): no root, the most common case.
+    if signs != [true; 2] {
+        return;
+    }
+    // Shortest first: by the duration, which is monotone in the variable.
+    crate::math::sort_by_key(pts, |&(x, _)| -sigma * x);
+    for piece in pts.windows(2) {
+        let [(x0, r0), (x1, r1)] = *piece else {
+            continue;
+        };
+        if r0 == 0.0 || r1 == 0.0 || (r0 < 0.0) == (r1 < 0.0) {
+            continue;
+        }
+        let (a1, a2) = pair(x0);
+        if !best.may_win(fam.at(a1, a2).iter().sum::<f64>()) {
+            break;
+        }
+        let (l, rl, h, rh) = if x0 < x1 {
+            (x0, r0, x1, r1)
+        } else {
+            (x1, r1, x0, r0)
+        };
+        let x = roots::monotone_root(l, rl, h, rh, tolerance::FINAL_NEWTON_STEP, &residual);
+        let (a1, a2) = pair(x);
+        let _ = best.offer_checked(o, fam.at(a1, a2), Trust::Likely);
+    }
 }
 
 /// Whether no profile of normalized duration at most `t` can cover the displacement of
@@ -2152,11 +2218,13 @@ mod tests {
         assert!(built > 2000, "only {built} problems built");
     }
 
-    /// Where the orientation is decided (`orientation_decides`), the exhaustive search finds
-    /// nothing shorter in the other one: random in-limit problems over the whole state
-    /// space (targets at rest and moving, accelerations at zero, on a limit or anywhere),
-    /// symmetric and directional limits. `OTG_DECISION_CASES` sets the count (default
-    /// 20,000).
+    /// Step 1's decisions lose nothing against the exhaustive search: where the orientation
+    /// is decided (`orientation_decides`), the exhaustive search finds nothing shorter in
+    /// the other one, and where `none` solves one trough sign on its monotone pieces
+    /// (`none_monotone`), it finds what the quartic and its polish find, to 1e-12. Random
+    /// in-limit problems over the whole state space (targets at rest and moving,
+    /// accelerations at zero, on a limit or anywhere), symmetric and directional limits.
+    /// `OTG_DECISION_CASES` sets the count (default 20,000).
     #[test]
     fn orientation_decision_is_exact() {
         let cases = std::env::var("OTG_DECISION_CASES")

@@ -108,13 +108,6 @@ pub(crate) const NEGATIVE_DURATION: f64 = 1e-6;
 /// lies a hundred times above them.
 pub(crate) const ORIENTATION_BAND: f64 = 1e-6;
 
-/// The residual, relative to the magnitude of its terms, within which `step1::none_may_meet`
-/// counts a sample as near the target: far above the rounding of the sample (1e-16 of
-/// that magnitude) and of the interval's slack ([`ROOT_INTERVAL`], over which
-/// the residual moves by less than 1e-5 of it), and far below the misses that the
-/// filter spares a quartic for.
-pub(crate) const NONE_NEAR: f64 = 1e-4;
-
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
 /// are common (a segment of zero length) and must not be lost to rounding.
