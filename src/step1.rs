@@ -665,10 +665,10 @@ fn relative_miss(o: &Oriented, t: &[f64; 7]) -> f64 {
 }
 
 /// The root pairs of one quartic family that are worth the polish ([`worth_polishing`]),
-/// with their normalized durations: at most two per root (the two signs of `none`'s
-/// trough).
+/// with their normalized durations and relative end misses: at most two per root (the
+/// two signs of `none`'s trough).
 struct Pairs {
-    kept: heapless::Vec<(f64, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
+    kept: heapless::Vec<(f64, f64, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
 }
 
 impl Pairs {
@@ -678,27 +678,33 @@ impl Pairs {
         }
     }
 
-    /// Keeps the pair (x, y) of normalized duration `duration`.
-    fn keep(&mut self, duration: f64, x: f64, y: f64) {
-        let _ = self.kept.push((duration, x, y));
+    /// Keeps the pair (x, y) of normalized duration `duration` and relative end miss
+    /// `miss`.
+    fn keep(&mut self, duration: f64, miss: f64, x: f64, y: f64) {
+        let _ = self.kept.push((duration, miss, x, y));
     }
 
     /// Keeps the pair (x, y) of family `fam` if it is worth the polish.
     fn keep_worth(&mut self, o: &Oriented, fam: &Affine, x: f64, y: f64, best: &Best<'_>) {
-        if let Some((duration, _)) = worth_polishing(o, &fam.at(x, y), best) {
-            self.keep(duration, x, y);
+        if let Some((duration, miss)) = worth_polishing(o, &fam.at(x, y), best) {
+            self.keep(duration, miss, x, y);
         }
     }
 
     /// Polishes and offers the pairs kept, shortest first, each only while its duration
     /// may still beat the best so far ([`Best::may_win`]): a short valid candidate spares
     /// the polish and the check of every longer one. (A quartic's roots come in the order
-    /// of its variable, not of the duration.)
+    /// of its variable, not of the duration.) A pair that already ends on the target to
+    /// rounding ([`tolerance::SETTLED_MISS`]) is offered as it is.
     fn polish_shortest_first(mut self, o: &Oriented, fam: &Affine, best: &mut Best<'_>) {
         crate::math::sort_by_key(&mut self.kept, |p| p.0);
-        for &(duration, x, y) in self.kept.iter() {
+        for &(duration, miss, x, y) in self.kept.iter() {
             if best.may_win(duration) {
-                let (x, y) = polish(o, fam, x, y);
+                let (x, y) = if miss <= tolerance::SETTLED_MISS {
+                    (x, y)
+                } else {
+                    polish(o, fam, x, y)
+                };
                 // (Collecting every extremal profile, most pairs fail: the pre-check first.)
                 let trust = if best.all.is_some() {
                     Trust::Nothing
@@ -1347,7 +1353,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
             {
                 continue;
             }
-            pairs.keep(duration, a1, a2);
+            pairs.keep(duration, miss, a1, a2);
         }
     }
     pairs.polish_shortest_first(o, &fam, best);
