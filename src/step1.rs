@@ -1100,14 +1100,18 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             } else {
                 p.vp - p.r * (x - p.vp) / (s.r - p.r)
             };
-            let root = roots::monotone_root_from(
-                p.vp,
-                p.r,
-                x,
-                start,
-                tolerance::FINAL_NEWTON_STEP,
-                &residual,
-            );
+            let root = if p.slope.is_finite() || start - p.vp > CORNER_SHARE * (x - p.vp) {
+                roots::monotone_root_from(
+                    p.vp,
+                    p.r,
+                    x,
+                    start,
+                    tolerance::FINAL_NEWTON_STEP,
+                    &residual,
+                )
+            } else {
+                corner_root(o, p.vp, p.r, &s)
+            };
             // Exact where the displacement is met to well within the end tolerance.
             let s = sample(o, root);
             let trust = if abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
@@ -1120,6 +1124,35 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
         prev_duration = s.t.iter().sum::<f64>();
         prev = Some(s);
     }
+}
+
+/// The root of a [`crossing`] bracket from `lo` (residual `r_lo`) to the sample `top`
+/// where a ramp vanishes at `lo` and the first guess lies near it ([`CORNER_SHARE`]):
+/// there D has a square-root corner (an infinite slope), along which Newton's steps in vp
+/// crawl (seen: 14 evaluations for a root 3e-5 of the
+/// bracket above the corner). In z = √(vp − lo) D is smooth, and the root is solved
+/// there, from the root of the same quadratic fit as in vp. Its steps end where they
+/// move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's velocities (a step δz
+/// moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not of z: the residual is
+/// only as fine as vp, whose rounding, seen from z, lies far above z's own.
+#[cold]
+#[inline(never)]
+fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample) -> f64 {
+    let width = sqrt_pos(top.vp - lo);
+    let in_z = |z: f64| {
+        let s = sample(o, lo + z * z);
+        (s.r, 2.0 * z * s.slope)
+    };
+    let guess = width - fit_below(top.r, 2.0 * width * top.slope, r_lo, width);
+    let z = if guess > 0.0 && guess < width {
+        guess
+    } else {
+        0.5 * width
+    };
+    let scale = abs(lo).max(abs(top.vp));
+    let within = (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(1e-6);
+    let z = roots::monotone_root_from(0.0, r_lo, width, z, within, &in_z);
+    lo + z * z
 }
 
 /// How far below the upper end of a bracket of width `w` the root lies of the quadratic
@@ -1137,6 +1170,11 @@ fn fit_below(r: f64, slope: f64, r_lo: f64, w: f64) -> f64 {
 fn crossing_low(o: &Oriented) -> f64 {
     (o.v0 + 0.5 * o.a0 * abs(o.a0)).max(o.vf - 0.5 * o.af * abs(o.af))
 }
+
+/// The share of a [`crossing`] bracket with a square-root corner at its lower end within
+/// which a first guess of its root sends the search to [`corner_root`] (above it, the
+/// guess from the fit in vp converges faster).
+const CORNER_SHARE: f64 = 1.0 / 16.0;
 
 /// Sample points of [`crossing`]: two ends and seven turning-point candidates (room to
 /// spare).
