@@ -2192,6 +2192,48 @@ mod tests {
         (fast, full)
     }
 
+    /// The polish takes a root pair of a quartic family that misses its target back onto
+    /// it, within its iteration cap: random `PosTrapNegTri` profiles (peak held at A, a
+    /// trough above zero) define their own targets, and their pairs, moved by 1e-6 of
+    /// their size, are polished back to them. (No input of the iteration campaign needs
+    /// the polish: every root pair there ends on its target to rounding already,
+    /// `tolerance::SETTLED_MISS`.)
+    #[test]
+    fn polish_restores_a_perturbed_root() {
+        let mut rng = Rng(0x5eed_0f_b01d);
+        for _ in 0..2000 {
+            let (a0, af) = (rng.next(), 0.1 + 0.9 * rng.next());
+            let (h1, a2) = (2.0 * rng.next(), af * rng.next());
+            let fam = Affine {
+                base: [1.0 - a0, 0.0, 1.0, 0.0, 0.0, 0.0, af],
+                dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+            };
+            let mut o = Oriented {
+                up: true,
+                v0: rng.sym(),
+                a0,
+                d: 0.0,
+                vf: 0.0,
+                af,
+                vmax: 10.0,
+                vmin: -10.0,
+                amax: 1.0,
+                amin: -1.0,
+                p_abs: 0.0,
+            };
+            let (rv, rp, _, _) = residual(&o, &fam.at(h1, a2));
+            (o.vf, o.d) = (rv, rp);
+            let (x, y) = polish(&o, &fam, h1 * (1.0 + 1e-6), a2 - 1e-6 * af);
+            let (rv, rp, _, _) = residual(&o, &fam.at(x, y));
+            let scale = 1.0 + o.d.abs() + o.vf.abs();
+            assert!(
+                rv.abs() + rp.abs() <= 1e-13 * scale,
+                "{o:?} ({h1}, {a2}): polished to ({x}, {y}), residuals {rv:e}, {rp:e}"
+            );
+        }
+    }
+
     /// The minimum's profile, built from its shape, is the candidate that was checked: the
     /// same duration bit for bit, and an end within the tolerances (random in-limit
     /// problems of Types III to V). With the checks deferred (`Best::defer`), the same

@@ -68,8 +68,11 @@ fn iterations_stay_under_their_bounds() {
                 "{l:?} reached its bound of {bound} iterations"
             );
         }
+        // (The polish runs only for a root pair that misses its target by more than
+        // rounding, which no input of the campaign does; the unit test
+        // `polish_restores_a_perturbed_root` runs it.)
         assert!(
-            seen > 0 || l == Loop::SyncPasses,
+            seen > 0 || matches!(l, Loop::SyncPasses | Loop::Polish),
             "{l:?} never ran: the campaign misses it"
         );
     }
