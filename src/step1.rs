@@ -2200,7 +2200,7 @@ mod tests {
     /// `tolerance::SETTLED_MISS`.)
     #[test]
     fn polish_restores_a_perturbed_root() {
-        let mut rng = Rng(0x5eed_0f_b01d);
+        let mut rng = Rng(0x005e_ed0f_b01d);
         for _ in 0..2000 {
             let (a0, af) = (rng.next(), 0.1 + 0.9 * rng.next());
             let (h1, a2) = (2.0 * rng.next(), af * rng.next());
