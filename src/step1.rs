@@ -641,20 +641,23 @@ fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
 }
 
 /// The normalized duration of the root pair of a quartic family with normalized
-/// durations `t`, and its end miss relative to its scale ([`end_miss`]), if it is worth
-/// the polish: no segment clearly negative, a duration that may still win
+/// durations `t`, its end miss relative to its scale ([`end_miss`]), and whether it
+/// already ends on the target position to the polish's rounding floor
+/// ([`polish_floor`]; the velocity equation holds by the family's algebra), if it is
+/// worth the polish: no segment clearly negative, a duration that may still win
 /// ([`Best::may_win`], asked again before the polish: [`Pairs::polish_shortest_first`]),
 /// and an end near the target position. The polish moves the pair by at most
 /// [`POLISH_REACH`] of the duration, and a true root misses the target only by its
 /// conditioning; a spurious one (the other sign of a squared variable, which the
 /// eliminated polynomial cannot tell apart) misses it by far.
-fn worth_polishing(o: &Oriented, t: &[f64; 7], best: &Best<'_>) -> Option<(f64, f64)> {
+fn worth_polishing(o: &Oriented, t: &[f64; 7], best: &Best<'_>) -> Option<(f64, f64, bool)> {
     let duration = t.iter().map(|x| abs(*x)).sum::<f64>();
     if t.iter().any(|&ti| ti < -POLISH_REACH * duration) || !best.may_win(duration) {
         return None;
     }
-    let miss = relative_miss(o, t);
-    (miss <= POLISH_REACH).then_some((duration, miss))
+    let (miss, scale) = end_miss(o, t, false);
+    let relative = miss / scale;
+    (relative <= POLISH_REACH).then_some((duration, relative, miss <= polish_floor(o)))
 }
 
 /// The end miss of `t` relative to its scale ([`end_miss`], negative segments as they
@@ -665,10 +668,10 @@ fn relative_miss(o: &Oriented, t: &[f64; 7]) -> f64 {
 }
 
 /// The root pairs of one quartic family that are worth the polish ([`worth_polishing`]),
-/// with their normalized durations and relative end misses: at most two per root (the
-/// two signs of `none`'s trough).
+/// with their normalized durations and whether they already end on the target: at most
+/// two per root (the two signs of `none`'s trough).
 struct Pairs {
-    kept: heapless::Vec<(f64, f64, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
+    kept: heapless::Vec<(f64, bool, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
 }
 
 impl Pairs {
@@ -678,16 +681,16 @@ impl Pairs {
         }
     }
 
-    /// Keeps the pair (x, y) of normalized duration `duration` and relative end miss
-    /// `miss`.
-    fn keep(&mut self, duration: f64, miss: f64, x: f64, y: f64) {
-        let _ = self.kept.push((duration, miss, x, y));
+    /// Keeps the pair (x, y) of normalized duration `duration`, `settled` if it already
+    /// ends on the target.
+    fn keep(&mut self, duration: f64, settled: bool, x: f64, y: f64) {
+        let _ = self.kept.push((duration, settled, x, y));
     }
 
     /// Keeps the pair (x, y) of family `fam` if it is worth the polish.
     fn keep_worth(&mut self, o: &Oriented, fam: &Affine, x: f64, y: f64, best: &Best<'_>) {
-        if let Some((duration, miss)) = worth_polishing(o, &fam.at(x, y), best) {
-            self.keep(duration, miss, x, y);
+        if let Some((duration, _, settled)) = worth_polishing(o, &fam.at(x, y), best) {
+            self.keep(duration, settled, x, y);
         }
     }
 
@@ -695,12 +698,12 @@ impl Pairs {
     /// may still beat the best so far ([`Best::may_win`]): a short valid candidate spares
     /// the polish and the check of every longer one. (A quartic's roots come in the order
     /// of its variable, not of the duration.) A pair that already ends on the target to
-    /// rounding ([`tolerance::SETTLED_MISS`]) is offered as it is.
+    /// the polish's rounding floor is offered as it is.
     fn polish_shortest_first(mut self, o: &Oriented, fam: &Affine, best: &mut Best<'_>) {
         crate::math::sort_by_key(&mut self.kept, |p| p.0);
-        for &(duration, miss, x, y) in self.kept.iter() {
+        for &(duration, settled, x, y) in self.kept.iter() {
             if best.may_win(duration) {
-                let (x, y) = if miss <= tolerance::SETTLED_MISS {
+                let (x, y) = if settled {
                     (x, y)
                 } else {
                     polish(o, fam, x, y)
@@ -830,6 +833,13 @@ fn residual(o: &Oriented, t: &[f64; 7]) -> (f64, f64, [f64; 7], [f64; 7]) {
     (v - o.vf, p - o.d, dv, dp)
 }
 
+/// The rounding level of [`polish`]'s residuals (the end velocity's and position's, in
+/// normalized units): further steps cannot improve on it (each would try every halving in
+/// vain).
+fn polish_floor(o: &Oriented) -> f64 {
+    4.0 * f64::EPSILON * (1.0 + abs(o.d) + abs(o.v0) + abs(o.vf) + o.vmax)
+}
+
 /// Newton polish of (x, y) on the exact end-state equations: the eliminated polynomial's
 /// root can be off by cancellation in its coefficients (and the second variable, recovered
 /// from the first, more so); two steps on the unreduced system restore full precision.
@@ -838,9 +848,7 @@ fn polish(o: &Oriented, f: &Affine, mut x: f64, mut y: f64) -> (f64, f64) {
     let (rv, rp, dv, dp) = residual(o, &f.at(x, y));
     let mut err = abs(rv) + abs(rp);
     let (mut rv, mut rp, mut dv, mut dp) = (rv, rp, dv, dp);
-    // Rounding level of the residuals: further steps cannot improve on it (each would try
-    // every halving in vain).
-    let floor = 4.0 * f64::EPSILON * (1.0 + abs(o.d) + abs(o.v0) + abs(o.vf) + o.vmax);
+    let floor = polish_floor(o);
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Polish);
     for _ in 0..POLISH_ITERATIONS {
         tally.tick();
@@ -1377,7 +1385,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
             if a1 > o.amax + reach || a2 < o.amin - reach || (a1 > reach && a2 < -reach) {
                 continue;
             }
-            let Some((duration, miss)) = worth_polishing(o, &t, best) else {
+            let Some((duration, miss, settled)) = worth_polishing(o, &t, best) else {
                 continue;
             };
             // A root of the resultant is a root of one sign of the trough; the other sign
@@ -1391,7 +1399,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
             {
                 continue;
             }
-            pairs.keep(duration, miss, a1, a2);
+            pairs.keep(duration, settled, a1, a2);
         }
     }
     pairs.polish_shortest_first(o, &fam, best);
@@ -1657,9 +1665,75 @@ fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     }
     // Outside the first stretch's displacements altogether: the second's decides.
     let (t_lo, t_hi) = (fastest.duration, first_end.duration);
+    // (The jerk's bounds first: the cheaper, and mostly the tighter.)
+    let (least, most) = jerk_bounds(o, t_lo, t_hi);
+    if o.d < least - band || o.d > most + band {
+        return Some(far);
+    }
     let least = lens_low(o.v0, o.a0, o.vf, o.af, t_lo, t_hi);
     let most = -lens_low(-o.vf, o.af, -o.v0, o.a0, t_lo, t_hi);
     (o.d < least - band || o.d > most + band).then_some(far)
+}
+
+/// Bounds on the displacement of every motion of `o` from (v0, a0) to (vf, af) whose
+/// duration T lies in [lo, hi] (at least |af − a0|): [`gap_decides`]'s first stretch,
+/// where they are far tighter than [`lens_low`]'s (seen deciding an input that it left
+/// to the exhaustive search). The jerk limits keep the acceleration at least
+/// L(t) = max(a0 − t, af − (T − t)), whose two ramps meet at tc = (a0 − af + T)/2; with
+/// D = vf·T − ∫ t·a dt = v0·T + ∫ (T − t)·a dt, every such motion covers at most
+/// U(T) = vf·T − ∫ t·L dt and at least B(T) = v0·T + ∫ (T − t)·L dt. With e = a0 − af
+/// (integrated with sympy):
+/// U = (3T³ − 3T²(a0 + 3af) − 3T·e² + 24T·vf − e³)/24,
+/// B = (−3T³ + 3T²(3a0 + af) + 3T·e² + 24T·v0 − e³)/24,
+/// whose slopes are quadratics in T: the extremes over [lo, hi] lie at an end or at one of
+/// their roots. Returns (least, most); NaN-safe (a bound that comes out NaN is none).
+fn jerk_bounds(o: &Oriented, lo: f64, hi: f64) -> (f64, f64) {
+    let (v0, a0, vf, af) = (o.v0, o.a0, o.vf, o.af);
+    let e = a0 - af;
+    let (e2, e3) = (e * e, e * e * e);
+    let most_at = |t: f64| {
+        (t * (t * (3.0 * t - 3.0 * (a0 + 3.0 * af)) - 3.0 * e2 + 24.0 * vf) - e3) * (1.0 / 24.0)
+    };
+    let least_at = |t: f64| {
+        (t * (t * (-3.0 * t + 3.0 * (3.0 * a0 + af)) + 3.0 * e2 + 24.0 * v0) - e3) * (1.0 / 24.0)
+    };
+    // The roots in (lo, hi) of the slope c2·T² + c1·T + c0, and the bound's extreme.
+    let extreme = |c2: f64, c1: f64, c0: f64, at: &dyn Fn(f64) -> f64, most: bool| {
+        let pick = |x: f64, y: f64| if most { x.max(y) } else { x.min(y) };
+        let mut best = pick(at(lo), at(hi));
+        let disc = c1 * c1 - 4.0 * c2 * c0;
+        if disc >= 0.0 {
+            let r = sqrt_pos(disc);
+            for t in [(-c1 - r) / (2.0 * c2), (-c1 + r) / (2.0 * c2)] {
+                if t > lo && t < hi {
+                    best = pick(best, at(t));
+                }
+            }
+        }
+        best
+    };
+    let most = extreme(
+        3.0 / 8.0,
+        -0.25 * (a0 + 3.0 * af),
+        vf - 0.125 * e2,
+        &most_at,
+        true,
+    );
+    let least = extreme(
+        -3.0 / 8.0,
+        0.25 * (3.0 * a0 + af),
+        v0 + 0.125 * e2,
+        &least_at,
+        false,
+    );
+    (
+        if least.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            least
+        },
+        if most.is_nan() { f64::INFINITY } else { most },
+    )
 }
 
 /// A lower bound on the displacement of every motion from (v0, a0) to (vf, af) whose
@@ -2195,9 +2269,8 @@ mod tests {
     /// The polish takes a root pair of a quartic family that misses its target back onto
     /// it, within its iteration cap: random `PosTrapNegTri` profiles (peak held at A, a
     /// trough above zero) define their own targets, and their pairs, moved by 1e-6 of
-    /// their size, are polished back to them. (No input of the iteration campaign needs
-    /// the polish: every root pair there ends on its target to rounding already,
-    /// `tolerance::SETTLED_MISS`.)
+    /// their size, are polished back to them. (Few inputs need the polish: most root
+    /// pairs end on their target to its rounding floor already, `polish_floor`.)
     #[test]
     fn polish_restores_a_perturbed_root() {
         let mut rng = Rng(0x005e_ed0f_b01d);

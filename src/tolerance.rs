@@ -254,14 +254,6 @@ pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
 /// sign's root) by at least 3.9e-7.
 pub(crate) const SIGN_DOUBT: f64 = 1e-10;
 
-/// End miss of a root pair of a quartic family (relative to its scale, see
-/// `step1::end_miss`) up to which it is offered without the polish: a pair that ends on
-/// the target to rounding. The true roots miss by at most 2.9e-15 (see [`SIGN_DOUBT`]),
-/// and the polish would move them only within rounding; the check in real units still
-/// decides. 1e-14 keeps such a pair within [`PRECISE_END`] (1e-12 of the travel) unless
-/// the scale of the miss exceeds the travel a hundredfold.
-pub(crate) const SETTLED_MISS: f64 = 1e-14;
-
 /// Factor by which a root pair of the `none` family must miss the target worse than the
 /// pair of the other sign of its trough (same peak) to count as that sign's root and not
 /// be polished (above [`SIGN_DOUBT`] only). Over the same 80,000 inputs, pairs with both

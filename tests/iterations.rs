@@ -68,11 +68,8 @@ fn iterations_stay_under_their_bounds() {
                 "{l:?} reached its bound of {bound} iterations"
             );
         }
-        // (The polish runs only for a root pair that misses its target by more than
-        // rounding, which no input of the campaign does; the unit test
-        // `polish_restores_a_perturbed_root` runs it.)
         assert!(
-            seen > 0 || matches!(l, Loop::SyncPasses | Loop::Polish),
+            seen > 0 || l == Loop::SyncPasses,
             "{l:?} never ran: the campaign misses it"
         );
     }
