@@ -1643,7 +1643,8 @@ fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
 /// the interval moves continuously from a single point, so the optimum is up where d lies
 /// above that point and down below it: above or below both d* and d₂ decides either
 /// way; between d* and d₁ the first stretch holds d (its interval passes through every
-/// displacement between them), and d* decides; beyond the bounds [`lens_low`] puts on the
+/// displacement between them), and d* decides; beyond the bounds [`jerk_bounds`] (else
+/// [`lens_low`]) puts on the
 /// first stretch's displacements, only the second holds d, and d₂ decides.
 fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
