@@ -1118,7 +1118,7 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
                     &residual,
                 )
             } else {
-                corner_root(o, p.vp, p.r, &s)
+                corner_root(o, p.vp, p.r, &s, start)
             };
             // Exact where the displacement is met to well within the end tolerance.
             let s = sample(o, root);
@@ -1139,24 +1139,21 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
 /// there D has a square-root corner (an infinite slope), along which Newton's steps in vp
 /// crawl (seen: 14 evaluations for a root 3e-5 of the
 /// bracket above the corner). In z = √(vp − lo) D is smooth, and the root is solved
-/// there, from the root of the same quadratic fit as in vp. Its steps end where they
+/// there, from the first `guess` in vp (the fit's in z, with D's curvature in z, lay
+/// three times too far on the slowest inputs). Its steps end where they
 /// move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's velocities (a step δz
 /// moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not of z: the residual is
 /// only as fine as vp, whose rounding, seen from z, lies far above z's own.
 #[cold]
 #[inline(never)]
-fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample) -> f64 {
+fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample, guess: f64) -> f64 {
     let width = sqrt_pos(top.vp - lo);
     let in_z = |z: f64| {
         let s = sample(o, lo + z * z);
         (s.r, 2.0 * z * s.slope)
     };
-    let guess = width - fit_below(top.r, 2.0 * width * top.slope, r_lo, width);
-    let z = if guess > 0.0 && guess < width {
-        guess
-    } else {
-        0.5 * width
-    };
+    let z = sqrt_pos(guess - lo);
+    let z = if z > 0.0 && z < width { z } else { 0.5 * width };
     let scale = abs(lo).max(abs(top.vp));
     let within = (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(1e-6);
     let z = roots::monotone_root_from(0.0, r_lo, width, z, within, &in_z);
