@@ -2,13 +2,19 @@
 # Builds the bare-metal firmware image of firmware/ (thumbv7em-none-eabihf, release, LTO).
 # Its panic handler calls a symbol that is defined nowhere, so the link fails if any panic
 # path is reachable from Otg::step, Otg::calculate or Trajectory::at_time. Then checks the
-# flash size against the budget: re-picked on purpose at 113,272 bytes measured plus 20 %
-# headroom (2026-12-13, sixth session, rustc 1.95), when synchronization stopped solving
-# every DOF with step 1 (which cut the 6-DOF cycle time by a third and added 4.5 KB: the
-# estimates, the rounds, step 2's stages). The first budget was 90,880 bytes plus 20 %
-# (109,056), and the image had grown by 19 % within it.
+# flash size against the budget: re-picked on purpose at 145,128 bytes measured plus 20 %
+# headroom (2026-12-18, tenth session, rustc 1.95), when the work on the 1-DOF tail of
+# the cycle time (the closed-form quartics and their critical points, the orientation
+# decision, the peak-and-trough family on its monotone pieces, the crossing root at a
+# square-root corner) had filled the budget before it: 31.9 KB over three sessions, all
+# of it soft-float f64 on this target, for 1-DOF cycle times down by a third at the
+# tail. Built for size the same image takes 107,540 bytes (opt-level "s") or 89,372
+# ("z"). Earlier budgets: 113,272 bytes plus 20 % (135,926; 2026-12-13, when
+# synchronization stopped solving every DOF with step 1, which cut the 6-DOF cycle time by
+# a third and added 4.5 KB), and first 90,880 bytes plus 20 % (109,056), within which the
+# image had grown by 19 %.
 set -euo pipefail
-FLASH_BUDGET=135926
+FLASH_BUDGET=174154
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"
