@@ -1137,13 +1137,13 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
 /// The root of a [`crossing`] bracket from `lo` (residual `r_lo`) to the sample `top`
 /// where a ramp vanishes at `lo` and the first guess lies near it ([`CORNER_SHARE`]):
 /// there D has a square-root corner (an infinite slope), along which Newton's steps in vp
-/// crawl (seen: 14 evaluations for a root 3e-5 of the
-/// bracket above the corner). In z = √(vp − lo) D is smooth, and the root is solved
-/// there, from the first `guess` in vp (the fit's in z, with D's curvature in z, lay
-/// three times too far on the slowest inputs). Its steps end where they
-/// move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's velocities (a step δz
-/// moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not of z: the residual is
-/// only as fine as vp, whose rounding, seen from z, lies far above z's own.
+/// crawl (seen: 14 evaluations for a root 3e-5 of the bracket above the corner). In
+/// z = √(vp − lo) D is smooth, and the root is solved there, from the first `guess` in vp
+/// (a fit in z, with D's curvature in z, lay three times too far on the slowest inputs).
+/// Its steps end where they move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's
+/// velocities (a step δz moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not
+/// of z: the residual is only as fine as vp, whose rounding, seen from z, lies far above
+/// z's own.
 #[cold]
 #[inline(never)]
 fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample, guess: f64) -> f64 {
@@ -1414,7 +1414,7 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
 /// variable is the one the other is a smooth function of: the peak below zero (σ < 0,
 /// k > 0, |a2| ≥ √k), the trough above it (σ > 0, k < 0, a1 ≥ √−k; in a1 the trough
 /// would have a square-root corner where it vanishes, along which Newton's iterates
-/// resolve the position only to 1e-11). The first factor vanishes only where k = 0; the
+/// resolved the position only to about 3e-11). The first factor vanishes only where k = 0; the
 /// second where a1·a2 = 2a2² + w (w = 2vf − af²), which squared with u = a1² reads
 /// 3u² + (7k + 4w)·u + (2k + w)² = 0: for each of its roots u ≥ 0 with u + k > 0 the one
 /// turning point a2 = σ·√(u + k), a1 = (2a2² + w)/a2 (a1 > 0 where σ > 0). So D is
@@ -1640,9 +1640,9 @@ fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
 /// the interval moves continuously from a single point, so the optimum is up where d lies
 /// above that point and down below it: above or below both d* and d₂ decides either
 /// way; between d* and d₁ the first stretch holds d (its interval passes through every
-/// displacement between them), and d* decides; beyond the bounds [`jerk_bounds`] (else
-/// [`lens_low`]) puts on the
-/// first stretch's displacements, only the second holds d, and d₂ decides.
+/// displacement between them), and d* decides; beyond the bounds that [`jerk_bounds`]
+/// (else [`lens_low`]) puts on the first stretch's displacements, only the second holds
+/// d, and d₂ decides.
 fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
     let root = sqrt_pos(s);
