@@ -1295,9 +1295,15 @@ fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     let k_slack = PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
     let peak_below = a0 < 0.0 && k >= -k_slack;
     let trough_above = af > 0.0 && k <= k_slack;
+    // (A peak below zero towards af < 0 rises to af at the end, from a trough at most af:
+    // a1² + k = a2² ≥ af², so a1 ≤ −√(af² − k). Above it the last ramp is negative.)
     let mut top = f64::NEG_INFINITY;
     if peak_below {
-        top = 0.0;
+        top = if af < 0.0 {
+            -sqrt_pos(af * af - k)
+        } else {
+            0.0
+        };
     }
     if trough_above && af * af - k >= 0.0 {
         top = top.max(sqrt_pos(af * af - k));
