@@ -1108,7 +1108,10 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             } else {
                 p.vp - p.r * (x - p.vp) / (s.r - p.r)
             };
-            let root = if p.slope.is_finite() || start - p.vp > CORNER_SHARE * (x - p.vp) {
+            // (A corner: the slope at the lower end is infinite, or finite only by the
+            // rounding of a ramp that vanishes there.)
+            let corner = !(abs(p.slope) * (x - p.vp) <= CORNER_STEEP * abs(s.r - p.r));
+            let root = if !corner || start - p.vp > CORNER_SHARE * (x - p.vp) {
                 roots::monotone_root_from(
                     p.vp,
                     p.r,
@@ -1180,6 +1183,12 @@ fn crossing_low(o: &Oriented) -> f64 {
 /// which a first guess of its root sends the search to [`corner_root`] (above it, the
 /// guess from the fit in vp converges faster).
 const CORNER_SHARE: f64 = 1.0 / 16.0;
+
+/// How much steeper than the chord a [`crossing`] bracket's lower end must be to count as
+/// a square-root corner (see [`corner_root`]). There D′ grows as 1/√(vp − lo), and where
+/// the ramp vanishes exactly at lo its rounding leaves D′ finite but near 1e8 (a chord ratio
+/// of 1e7); at a smooth end the ratio is of the order of one.
+const CORNER_STEEP: f64 = 1e3;
 
 /// Sample points of [`crossing`]: two ends and seven turning-point candidates (room to
 /// spare).
