@@ -1073,9 +1073,16 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     }
     let pts = xs.get_mut(..n).unwrap_or(&mut []);
     sort(pts);
+    // The residual with the slope whose Newton step is Halley's, f/(f′ − f·f″/(2f′)): with
+    // qk = 1/pk and p′k = qk/2 on a triangle (pk² = vp − ck), 0 on a held ramp,
+    // D″ = q1 + q2 − vp·(p′1·q1² + p′2·q2²) + (p′1 + p′2)/2.
     let residual = |vp: f64| {
         let s = sample(o, vp);
-        (s.r, s.slope)
+        let (q1, q2) = (1.0 / s.t[2], 1.0 / s.t[4]);
+        let d1 = if s.t[1] > 0.0 { 0.0 } else { 0.5 * q1 };
+        let d2 = if s.t[5] > 0.0 { 0.0 } else { 0.5 * q2 };
+        let f2 = q1 + q2 - vp * (d1 * q1 * q1 + d2 * q2 * q2) + 0.5 * (d1 + d2);
+        (s.r, s.slope - s.r * f2 / (2.0 * s.slope))
     };
     let mut prev: Option<Sample> = None;
     let mut prev_duration = 0.0;
@@ -1117,7 +1124,7 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
                     p.r,
                     x,
                     start,
-                    tolerance::FINAL_NEWTON_STEP,
+                    tolerance::FINAL_HALLEY_STEP,
                     &residual,
                 )
             } else {

@@ -174,6 +174,14 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// compared with Ruckig's (1e-7 saved another 1 % of the instructions and would not).
 pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
 
+/// [`FINAL_NEWTON_STEP`] for the crossing equation (`step1::crossing`), whose search takes
+/// Halley's steps: the error after one of relative size δ is of the order of δ³ (times
+/// D″²/D′² and D‴/D′, of the order of the inverse square of the accelerations at the
+/// crossing), so 1e-7 leaves 1e-21 where those are of order one and 1e-11 of the
+/// duration where they are 1e-5 (a ramp a hair above a corner), below the 1e-9 at which
+/// durations are compared with Ruckig's.
+pub(crate) const FINAL_HALLEY_STEP: f64 = 1e-7;
+
 /// The rounding of a Newton step of the bracketed root search
 /// (`roots::monotone_root_from`), in ulps of the iterate and the step: a step this small
 /// ends the search (near the root the residual sits at its own rounding, where the steps
