@@ -997,8 +997,9 @@ fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64) -> f64 {
 /// equation in vp (its roots that lie off the piece are no turning points, and are not
 /// sampled). D′ is continuous across the kinks where a ramp reaches its limit, so between
 /// the ends and those turning points D is monotone: each sign change of D − d holds one
-/// root, found by a safeguarded Newton iteration; a sample within rounding of d (a
-/// tangency) is offered as it is. The candidates meet the target velocity and acceleration by construction.
+/// root, found by a safeguarded iteration of Halley's steps; a sample within rounding of d (a
+/// tangency) is offered as it is. The candidates meet the target velocity and acceleration
+/// by construction.
 ///
 /// `top` is the sample at vp = V, which the plateau profile is built from. Where the whole
 /// range is vp ≥ 0 (D grows) and D(V) falls short of d by more than rounding, there is no
