@@ -1151,9 +1151,8 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
 /// crawl (seen: 14 evaluations for a root 3e-5 of the bracket above the corner). In
 /// z = √(vp − lo) D is smooth, and the root is solved there. It starts from the root of
 /// the quadratic in z with the ends' values and the slope D has at z = 0 where the ramps
-/// that vanish there are triangles (2·lo per such ramp: its peak is p = z, and its term
-/// vp/p of D′ makes 2z·D′ tend to 2·vp): on the 100 slowest unseen 1-DOF inputs 1 % fewer
-/// instructions than from the
+/// that vanish there are triangles (2·lo per ramp: with p² = vp − lo, 2z·D′ tends to
+/// 2·vp/p·z): on the 100 slowest unseen 1-DOF inputs 1 % fewer instructions than from the
 /// first `guess` in vp, which it falls back to (a fit in z with D's curvature from the
 /// samples lay three times too far).
 /// Its steps end where they move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's
