@@ -1149,14 +1149,10 @@ fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
 /// where a ramp vanishes at `lo` and the first guess lies near it ([`CORNER_SHARE`]):
 /// there D has a square-root corner (an infinite slope), along which Newton's steps in vp
 /// crawl (seen: 14 evaluations for a root 3e-5 of the bracket above the corner). In
-/// z = √(vp − lo) D is smooth, and the root is solved there. It starts from the root of
-/// the quadratic in z with the ends' values and the slope D has at z = 0 where the ramps
-/// that vanish there are triangles (2·lo per ramp: with p² = vp − lo, 2z·D′ tends to
-/// 2·vp/p·z): on the 100 slowest unseen 1-DOF inputs 1 % fewer instructions than from the
-/// first `guess` in vp, which it falls back to (a fit in z with D's curvature from the
-/// samples lay three times too far).
+/// z = √(vp − lo) D is smooth, and the root is solved there, from the first `guess` in vp
+/// (a fit in z, with D's curvature in z, lay three times too far on the slowest inputs).
 /// Its steps end where they move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's
-/// velocities (a step δz moves vp by 2z·δz; at the start's z, capped at 1e-6 of z), not
+/// velocities (a step δz moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not
 /// of z: the residual is only as fine as vp, whose rounding, seen from z, lies far above
 /// z's own.
 #[cold]
@@ -1167,20 +1163,7 @@ fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample, guess: f64) -> f6
         let s = sample(o, lo + z * z);
         (s.r, 2.0 * z * s.slope)
     };
-    // The start: where the ramps that vanish at lo are triangles of peak z (p² = vp − lo),
-    // D rises from lo with the slope 2·lo·n in z (n of them); the root of the quadratic with
-    // that slope and the two ends' values, else the first guess.
-    let (b0, bf) = (o.v0 + 0.5 * o.a0 * abs(o.a0), o.vf - 0.5 * o.af * abs(o.af));
-    #[allow(clippy::float_cmp)] // exact: lo is the larger of the two
-    let n = f64::from(u8::from(lo == b0 && o.a0 <= 0.0) + u8::from(lo == bf && o.af >= 0.0));
-    let c = (top.r - r_lo - 2.0 * lo * n * width) / (width * width);
-    let fit = sqrt_pos(((2.0 * lo * n) * (2.0 * lo * n) - 4.0 * c * r_lo).max(0.0));
-    let fit = -2.0 * r_lo / (2.0 * lo * n + fit);
-    let z = if n > 0.0 && fit > 0.0 && fit < width {
-        fit
-    } else {
-        sqrt_pos(guess - lo)
-    };
+    let z = sqrt_pos(guess - lo);
     let z = if z > 0.0 && z < width { z } else { 0.5 * width };
     let scale = abs(lo).max(abs(top.vp));
     let within = (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(1e-6);
