@@ -591,13 +591,16 @@ impl Profile {
         self.end_walk(&walk);
     }
 
-    /// The profile that runs `brake` (intermediate segments of the X.001–X.009 tree, from
-    /// the state (p, v, a)) and then `main` (a basic profile from the state the brake ends
-    /// in, as the tree computed it). `main`'s segments are kept as they are, so the basic
-    /// profile stays exact; the junction carries only the rounding of integrating the brake
-    /// (relative 1e-16 of the largest velocity the brake passes through).
-    #[must_use]
-    pub(crate) fn compose(
+    /// Makes this the profile that runs `brake` (intermediate segments of the X.001–X.009
+    /// tree, from the state (p, v, a)) and then `main` (a basic profile from the state the
+    /// brake ends in, as the tree computed it), in place (no 0.7 KB profile built and
+    /// copied: 0.1 K instructions fewer per braked DOF). `main`'s segments are kept as they
+    /// are, so the basic profile stays exact; the junction carries only the rounding of
+    /// integrating the brake (relative 1e-16 of the largest velocity the brake passes
+    /// through).
+    #[allow(clippy::too_many_arguments)] // the start state and the two parts, as given
+    pub(crate) fn compose_into(
+        &mut self,
         p: f64,
         v: f64,
         a: f64,
@@ -605,20 +608,34 @@ impl Profile {
         pieces: &[Intermediate],
         main: &Profile,
         bounds: &Bounds,
-    ) -> Self {
-        let mut prof = Self::from_segments(p, v, a, brake.iter().copied(), main.kind, bounds);
-        let first = prof.len;
-        for (slot, seg) in prof.segments.iter_mut().skip(first).zip(main.segments()) {
+    ) {
+        let (old_len, old_n) = (self.len, self.n_intermediate);
+        self.len = 0;
+        self.n_intermediate = 0;
+        self.append_segments(p, v, a, brake.iter().copied(), main.kind, bounds);
+        let first = self.len;
+        for (slot, seg) in self.segments.iter_mut().skip(first).zip(main.segments()) {
             *slot = *seg;
-            prof.len += 1;
-            prof.duration += seg.duration;
+            self.len += 1;
+            self.duration += seg.duration;
         }
-        for (slot, &piece) in prof.intermediate.iter_mut().zip(pieces) {
+        for (slot, &piece) in self.intermediate.iter_mut().zip(pieces) {
             *slot = piece;
-            prof.n_intermediate += 1;
+            self.n_intermediate += 1;
         }
-        prof.end = main.end;
-        prof
+        // The slots past the new lengths read as in an idle profile (see `set_seven`).
+        for slot in self.segments.iter_mut().take(old_len).skip(self.len) {
+            *slot = Segment::ZERO;
+        }
+        for slot in self
+            .intermediate
+            .iter_mut()
+            .take(old_n)
+            .skip(self.n_intermediate)
+        {
+            *slot = Intermediate::NegLin;
+        }
+        self.end = main.end;
     }
 
     /// `None` if the profile leaves the bounds anywhere; otherwise its end-state error: the

@@ -275,7 +275,7 @@ fn after_brake(
     if !solve(&mut main) {
         return false;
     }
-    *out = Profile::compose(
+    out.compose_into(
         pr.p0,
         pr.v0,
         pr.a0,
