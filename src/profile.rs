@@ -591,42 +591,58 @@ impl Profile {
         self.end_walk(&walk);
     }
 
-    /// Makes this the profile that runs `brake` (intermediate segments of the X.001–X.009
-    /// tree, from the state (p, v, a)) and then `main` (a basic profile from the state the
-    /// brake ends in, as the tree computed it), in place (no 0.7 KB profile built and
-    /// copied: 0.1 K instructions fewer per braked DOF). `main`'s segments are kept as they
-    /// are, so the basic profile stays exact; the junction carries only the rounding of
-    /// integrating the brake (relative 1e-16 of the largest velocity the brake passes
-    /// through).
-    #[allow(clippy::too_many_arguments)] // the start state and the two parts, as given
-    pub(crate) fn compose_into(
+    /// Makes this profile (`main`, a basic profile from the state the brake ends in, as the
+    /// X.001–X.009 tree computed it) the profile that first runs `brake` (the tree's
+    /// intermediate segments, from the state (p, v, a)) and then `main`, in place: `main`'s
+    /// segments move up behind the brake's (no second 0.7 KB profile to build, fill and
+    /// copy: the 1-DOF mean 0.5 %, the 6-DOF mean 0.9 % fewer instructions). They are kept
+    /// as they are, so
+    /// the basic profile stays exact; the junction carries only the rounding of integrating
+    /// the brake (relative 1e-16 of the largest velocity the brake passes through).
+    /// Segments beyond [`MAX_SEGMENTS`] would be dropped (the brake has at most five, a basic
+    /// profile seven and a rest).
+    pub(crate) fn prepend_brake(
         &mut self,
-        p: f64,
-        v: f64,
-        a: f64,
+        (p, v, a): (f64, f64, f64),
         brake: &[(f64, f64)],
         pieces: &[Intermediate],
-        main: &Profile,
         bounds: &Bounds,
     ) {
-        let (old_len, old_n) = (self.len, self.n_intermediate);
-        self.len = 0;
-        self.n_intermediate = 0;
-        self.append_segments(p, v, a, brake.iter().copied(), main.kind, bounds);
-        let first = self.len;
-        for (slot, seg) in self.segments.iter_mut().skip(first).zip(main.segments()) {
-            *slot = *seg;
-            self.len += 1;
-            self.duration += seg.duration;
+        let k = brake.len();
+        let main_len = self.len;
+        // Main's segments up by k, from the last (the slots they leave are overwritten).
+        for i in (0..main_len).rev() {
+            if let Some(&seg) = self.segments.get(i)
+                && let Some(slot) = self.segments.get_mut(i + k)
+            {
+                *slot = seg;
+            }
         }
+        self.len = (main_len + k).min(MAX_SEGMENTS);
+        // The brake, integrated from (p, v, a) as `from_segments` would (a ramp into a
+        // plateau is snapped onto it only where the next brake segment is one).
+        let mut walk = Walk::new(p, v, a);
+        let mut list = brake.iter().copied().peekable();
+        for slot in self.segments.iter_mut().take(k) {
+            let Some((t, j)) = list.next() else {
+                break;
+            };
+            let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
+            *slot = walk.step(t, j, next_is_plateau, bounds);
+        }
+        // The duration summed segment by segment, the brake's first.
+        let mut duration = walk.total;
+        for seg in self.segments.iter().take(self.len).skip(k) {
+            duration += seg.duration;
+        }
+        self.duration = duration;
+        let old_n = self.n_intermediate;
+        self.n_intermediate = 0;
         for (slot, &piece) in self.intermediate.iter_mut().zip(pieces) {
             *slot = piece;
             self.n_intermediate += 1;
         }
-        // The slots past the new lengths read as in an idle profile (see `set_seven`).
-        for slot in self.segments.iter_mut().take(old_len).skip(self.len) {
-            *slot = Segment::ZERO;
-        }
+        // The pieces past the new count read as in an idle profile (see `set_seven`).
         for slot in self
             .intermediate
             .iter_mut()
@@ -635,7 +651,6 @@ impl Profile {
         {
             *slot = Intermediate::NegLin;
         }
-        self.end = main.end;
     }
 
     /// `None` if the profile leaves the bounds anywhere; otherwise its end-state error: the

@@ -260,8 +260,8 @@ impl Plan {
 }
 
 /// Writes to `out` the profile that `solve` finds from the state after the brake (if
-/// any), preceded by the brake; `false` if `solve` finds none. Without a brake, `solve`
-/// writes to `out` directly.
+/// any), preceded by the brake (`solve` writes to `out`, and the brake goes in front);
+/// `false` if `solve` finds none.
 fn after_brake(
     pr: &DofProblem,
     brake: Option<&Brake>,
@@ -271,19 +271,10 @@ fn after_brake(
     let Some(br) = brake else {
         return solve(out);
     };
-    let mut main = Profile::idle(0.0, 0.0, 0.0);
-    if !solve(&mut main) {
+    if !solve(out) {
         return false;
     }
-    out.compose_into(
-        pr.p0,
-        pr.v0,
-        pr.a0,
-        &br.segments,
-        &br.pieces,
-        &main,
-        &pr.bounds,
-    );
+    out.prepend_brake((pr.p0, pr.v0, pr.a0), &br.segments, &br.pieces, &pr.bounds);
     true
 }
 
