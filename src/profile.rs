@@ -360,6 +360,29 @@ impl Walk {
     }
 }
 
+/// Integrates `segments` (duration, jerk) from the state (p, v, a) into `slots`, as many as
+/// both hold (a ramp into a zero-jerk segment snapped onto its level, see [`Walk::step`]):
+/// the walk at the end, and the count written.
+fn walk_into<'s>(
+    slots: impl Iterator<Item = &'s mut Segment>,
+    (p, v, a): (f64, f64, f64),
+    segments: impl IntoIterator<Item = (f64, f64)>,
+    bounds: &Bounds,
+) -> (Walk, usize) {
+    let mut walk = Walk::new(p, v, a);
+    let mut list = segments.into_iter().peekable();
+    let mut n = 0;
+    for slot in slots {
+        let Some((t, j)) = list.next() else {
+            break;
+        };
+        let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
+        *slot = walk.step(t, j, next_is_plateau, bounds);
+        n += 1;
+    }
+    (walk, n)
+}
+
 /// The end-state check of a profile, segment by segment (see [`Profile::end_error`]).
 struct EndCheck {
     vscale: f64,
@@ -578,16 +601,8 @@ impl Profile {
         bounds: &Bounds,
     ) {
         self.kind = kind;
-        let mut walk = Walk::new(p, v, a);
-        let mut list = segments.into_iter().peekable();
-        for slot in self.segments.iter_mut() {
-            let Some((t, j)) = list.next() else {
-                break;
-            };
-            let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
-            *slot = walk.step(t, j, next_is_plateau, bounds);
-            self.len += 1;
-        }
+        let (walk, n) = walk_into(self.segments.iter_mut(), (p, v, a), segments, bounds);
+        self.len += n;
         self.end_walk(&walk);
     }
 
@@ -596,9 +611,9 @@ impl Profile {
     /// intermediate segments, from the state (p, v, a)) and then `main`, in place: `main`'s
     /// segments move up behind the brake's (no second 0.7 KB profile to build, fill and
     /// copy: the 1-DOF mean 0.5 %, the 6-DOF mean 0.9 % fewer instructions). They are kept
-    /// as they are, so
-    /// the basic profile stays exact; the junction carries only the rounding of integrating
-    /// the brake (relative 1e-16 of the largest velocity the brake passes through).
+    /// as they are, so the basic profile stays exact; the junction carries only the
+    /// rounding of integrating the brake (relative 1e-16 of the largest velocity the brake
+    /// passes through).
     /// Segments beyond [`MAX_SEGMENTS`] would be dropped (the brake has at most five, a basic
     /// profile seven and a rest).
     pub(crate) fn prepend_brake(
@@ -621,15 +636,12 @@ impl Profile {
         self.len = (main_len + k).min(MAX_SEGMENTS);
         // The brake, integrated from (p, v, a) as `from_segments` would (a ramp into a
         // plateau is snapped onto it only where the next brake segment is one).
-        let mut walk = Walk::new(p, v, a);
-        let mut list = brake.iter().copied().peekable();
-        for slot in self.segments.iter_mut().take(k) {
-            let Some((t, j)) = list.next() else {
-                break;
-            };
-            let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
-            *slot = walk.step(t, j, next_is_plateau, bounds);
-        }
+        let (walk, _) = walk_into(
+            self.segments.iter_mut().take(k),
+            (p, v, a),
+            brake.iter().copied(),
+            bounds,
+        );
         // The duration summed segment by segment, the brake's first.
         let mut duration = walk.total;
         for seg in self.segments.iter().take(self.len).skip(k) {
