@@ -12,11 +12,10 @@
 //! acceleration is not negative (X.001 switches the signs, X.009 switches them back); the
 //! directional limits are swapped with the signs, so one piece of code serves both.
 
+use crate::bounds::MAX_BRAKE_SEGMENTS;
 use crate::math::sqrt_pos;
-use crate::profile::{Bounds, Intermediate, MAX_INTERMEDIATE, integrate};
-
-/// Most intermediate segments: NegLin (X.002) + NegLin (X.003) + up to three (X.008).
-pub(crate) const MAX_BRAKE_SEGMENTS: usize = 5;
+use crate::problem::Limits;
+use crate::profile::{Intermediate, MAX_INTERMEDIATE, integrate};
 
 /// The intermediate motion the tree chose: segments (duration, jerk) in real units and the
 /// names of the pieces they form.
@@ -37,7 +36,7 @@ struct Walk {
     p: f64,
     v: f64,
     a: f64,
-    b: Bounds,
+    b: Limits,
     j: f64,
     out: Brake,
 }
@@ -62,7 +61,7 @@ impl Walk {
         self.v = -self.v;
         self.a = -self.a;
         let b = self.b;
-        self.b = Bounds {
+        self.b = Limits {
             vmax: -b.vmin,
             vmin: -b.vmax,
             amax: -b.amin,
@@ -205,7 +204,7 @@ fn x_009(w: &mut Walk) {
 /// Runs the tree from (p, v, a) with limits `b` and jerk limit `j`. The returned state is
 /// inside the limits (eqs. 10 and 11), exactly on a limit where a piece ends on one.
 #[must_use]
-pub(crate) fn plan(p: f64, v: f64, a: f64, b: &Bounds, j: f64) -> Brake {
+pub(crate) fn plan(p: f64, v: f64, a: f64, b: &Limits, j: f64) -> Brake {
     let mut w = Walk {
         sign: 1.0,
         p,

@@ -11,12 +11,14 @@
 // `!(x > y)` is meant: it is true for NaN, which every such test must reject.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod bounds;
 mod brake;
 mod error;
 mod input;
 mod math;
 mod otg;
 mod output;
+mod problem;
 mod profile;
 mod roots;
 pub mod stats;

@@ -1,6 +1,7 @@
 //! The motion of one degree of freedom: a sequence of constant-jerk segments, with the
 //! name of the profile family it belongs to.
 
+use crate::problem::Limits;
 use crate::tolerance;
 
 /// Most segments a profile can hold: the seven of a basic profile, plus room for the
@@ -283,15 +284,6 @@ pub struct Profile {
     n_intermediate: usize,
 }
 
-/// Limits of one DOF in the form the checks use.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Bounds {
-    pub vmax: f64,
-    pub vmin: f64,
-    pub amax: f64,
-    pub amin: f64,
-}
-
 /// The integration of a profile under construction, segment by segment (shared by
 /// [`Profile::from_segments`] and [`check_segments`], so that a candidate checked without
 /// being stored is exactly the profile that would be built).
@@ -319,7 +311,7 @@ impl Walk {
     /// The next segment, of duration `t` and jerk `j`, from the state reached; the state
     /// advances to its end.
     #[inline(always)]
-    fn step(&mut self, mut t: f64, j: f64, next_is_plateau: bool, bounds: &Bounds) -> Segment {
+    fn step(&mut self, mut t: f64, j: f64, next_is_plateau: bool, bounds: &Limits) -> Segment {
         let mut a = self.a;
         if j != 0.0 && next_is_plateau {
             // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
@@ -367,7 +359,7 @@ fn walk_into<'s>(
     slots: impl Iterator<Item = &'s mut Segment>,
     (p, v, a): (f64, f64, f64),
     segments: impl IntoIterator<Item = (f64, f64)>,
-    bounds: &Bounds,
+    bounds: &Limits,
 ) -> (Walk, usize) {
     let mut walk = Walk::new(p, v, a);
     let mut list = segments.into_iter().peekable();
@@ -404,7 +396,7 @@ impl EndCheck {
     /// A check against bounds `b` of a profile towards target velocity `vf`, whose
     /// positions are at least `pabs` in magnitude (their rounding).
     #[inline(always)]
-    fn new(b: &Bounds, vf: f64, pabs: f64) -> Self {
+    fn new(b: &Limits, vf: f64, pabs: f64) -> Self {
         let vscale = (b.vmax - b.vmin).max(crate::math::abs(vf));
         let ascale = b.amax - b.amin;
         Self {
@@ -421,7 +413,7 @@ impl EndCheck {
 
     /// Takes segment `s` into account; `false` if it leaves the bounds `b`.
     #[inline(always)]
-    fn segment(&mut self, b: &Bounds, s: &Segment) -> bool {
+    fn segment(&mut self, b: &Limits, s: &Segment) -> bool {
         let t = s.duration;
         // A segment of zero length ends where it starts (where the next one starts, or at
         // the end state, both checked).
@@ -453,7 +445,7 @@ impl EndCheck {
     /// The end-state error of the end state `end` against `target` (see
     /// [`Profile::end_error`]).
     #[inline(always)]
-    fn finish(&self, b: &Bounds, end: (f64, f64, f64), target: (f64, f64, f64)) -> Option<f64> {
+    fn finish(&self, b: &Limits, end: (f64, f64, f64), target: (f64, f64, f64)) -> Option<f64> {
         let (p, v, a) = end;
         let (pf, vf, af) = target;
         let pabs = self.pabs.max(crate::math::abs(p));
@@ -485,7 +477,7 @@ impl EndCheck {
 pub(crate) fn check_segments(
     start: (f64, f64, f64),
     segments: &[(f64, f64); 7],
-    bounds: &Bounds,
+    bounds: &Limits,
     target: (f64, f64, f64),
 ) -> Option<(f64, f64)> {
     let (p, v, a) = start;
@@ -536,7 +528,7 @@ impl Profile {
         a: f64,
         segments: impl IntoIterator<Item = (f64, f64)>,
         kind: ProfileKind,
-        bounds: &Bounds,
+        bounds: &Limits,
     ) -> Self {
         let mut prof = Self::idle(p, v, a);
         prof.append_segments(p, v, a, segments, kind, bounds);
@@ -553,7 +545,7 @@ impl Profile {
         a: f64,
         segments: &[(f64, f64); 7],
         kind: ProfileKind,
-        bounds: &Bounds,
+        bounds: &Limits,
     ) {
         // The slots past the length read as in an idle profile (equality and serde see
         // them), and every profile keeps them so (only `idle` shortens one): of those only
@@ -598,7 +590,7 @@ impl Profile {
         a: f64,
         segments: impl IntoIterator<Item = (f64, f64)>,
         kind: ProfileKind,
-        bounds: &Bounds,
+        bounds: &Limits,
     ) {
         self.kind = kind;
         let (walk, n) = walk_into(self.segments.iter_mut(), (p, v, a), segments, bounds);
@@ -621,7 +613,7 @@ impl Profile {
         (p, v, a): (f64, f64, f64),
         brake: &[(f64, f64)],
         pieces: &[Intermediate],
-        bounds: &Bounds,
+        bounds: &Limits,
     ) {
         let k = brake.len();
         let main_len = self.len;
@@ -670,7 +662,7 @@ impl Profile {
     /// relative to its scale and divided by its tolerance ([`tolerance::END_POSITION`] …),
     /// so that a value up to 1 is acceptable.
     #[must_use]
-    pub(crate) fn end_error(&self, pf: f64, vf: f64, af: f64, b: &Bounds) -> Option<f64> {
+    pub(crate) fn end_error(&self, pf: f64, vf: f64, af: f64, b: &Limits) -> Option<f64> {
         let mut check = EndCheck::new(b, vf, crate::math::abs(pf));
         for s in self.segments() {
             if !check.segment(b, s) {
@@ -799,7 +791,7 @@ mod tests {
     #[test]
     fn check_segments_is_the_built_profile() {
         let mut next = crate::math::xorshift(0x1234_5678_9abc_def0);
-        let bounds = Bounds {
+        let bounds = Limits {
             vmax: 2.0,
             vmin: -1.5,
             amax: 1.0,

@@ -15,23 +15,9 @@
 //! the interval is missed, whatever the conditioning; close pairs of roots are separated by
 //! their critical point.
 
+use crate::bounds::{MAX_DEGREE, MAX_ITERATIONS, MAX_ROOTS, QUARTIC_CRITICAL, QUARTIC_POLISH};
 use crate::math::abs;
 use crate::tolerance;
-
-/// Highest degree handled; coefficient arrays have `MAX_DEGREE + 1` entries.
-pub(crate) const MAX_DEGREE: usize = 4;
-
-/// Iteration cap of the safeguarded Newton search on one monotone piece. Bisection alone
-/// (geometric across orders of magnitude) narrows any bracket of normalized values to an
-/// ulp in about 70 steps; Newton normally converges in under ten.
-pub(crate) const MAX_ITERATIONS: usize = 100;
-
-/// Most roots reported: each of the `MAX_DEGREE` monotone pieces gives at most one refined
-/// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point. (A derivative
-/// with near-zero values at its own critical points reports those twice over, and can
-/// split the interval finer; roots beyond the capacity are then dropped, never written out
-/// of bounds. Seen in no test.)
-pub(crate) const MAX_ROOTS: usize = 2 * MAX_DEGREE + 1;
 
 /// The roots found, in no particular order; a near-double root may appear more than once.
 pub(crate) type Roots = heapless::Vec<f64, MAX_ROOTS>;
@@ -285,19 +271,6 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
     roots_rec(&c, n, lo, hi, &mut out);
     out
 }
-
-/// Newton steps on each root of [`quartic_in`]'s closed form: from its error (a few ulps
-/// of the coefficients' magnitude, amplified by the conditioning of a simple, separated
-/// root) two steps reach rounding and one more proves it; a fourth spares a root that
-/// starts further off the fallback (over the 40,000 inputs of the fixed worst-case sets,
-/// 138 of 5,815 quartics fall back, one more with three steps).
-const QUARTIC_POLISH: usize = 4;
-
-/// Newton steps on the slope of [`quartic_in`]'s quartic, from the midpoint of two roots
-/// or a complex pair's real part to the critical point near it: the midpoint of a close
-/// pair lies within a few percent of the pair's width from it, and three steps reach it
-/// to far below that width (the value there moves by the square of the error).
-const QUARTIC_CRITICAL: usize = 3;
 
 /// The real roots in `[lo, hi]` of the quartic `c` (`c[4] != 0`) by Ferrari's closed form,
 /// each polished by Newton's method on `c`, plus an end within rounding of a root (as

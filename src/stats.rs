@@ -40,12 +40,12 @@ impl Loop {
     #[must_use]
     pub const fn bound(self) -> usize {
         match self {
-            Loop::RootRefine => crate::roots::MAX_ITERATIONS,
-            Loop::Polish => crate::step1::POLISH_ITERATIONS,
-            Loop::Step2Root => crate::step2::ROOT_BISECTIONS,
-            Loop::Step2Edge => crate::step2::EDGE_BISECTIONS,
-            Loop::SyncPasses => crate::step1::MAX_EXTREMALS,
-            Loop::SyncRounds => 2,
+            Loop::RootRefine => crate::bounds::MAX_ITERATIONS,
+            Loop::Polish => crate::bounds::POLISH_ITERATIONS,
+            Loop::Step2Root => crate::bounds::ROOT_BISECTIONS,
+            Loop::Step2Edge => crate::bounds::EDGE_BISECTIONS,
+            Loop::SyncPasses => crate::bounds::MAX_EXTREMALS,
+            Loop::SyncRounds => crate::bounds::SYNC_ROUNDS_PER_DOF,
         }
     }
 

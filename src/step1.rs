@@ -83,40 +83,12 @@
 //! its orientation) is false where the acceleration of the faster profile never changes
 //! sign; see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
 
+use crate::bounds::{CROSSING_SAMPLES, MAX_EXTREMALS, POLISH_HALVINGS, POLISH_ITERATIONS};
 use crate::math::{abs, sort, sqrt_pos};
-use crate::profile::{Bounds, Profile, ProfileKind};
+use crate::problem::{DofProblem, Oriented, Units};
+use crate::profile::{Profile, ProfileKind};
 use crate::roots::{self, roots_in};
 use crate::tolerance;
-
-/// One DOF's problem in real units, inside the limits.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct DofProblem {
-    pub p0: f64,
-    pub v0: f64,
-    pub a0: f64,
-    pub pf: f64,
-    pub vf: f64,
-    pub af: f64,
-    pub bounds: Bounds,
-    pub jmax: f64,
-}
-
-/// The problem in normalized units and one orientation (J = 1).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Oriented {
-    pub up: bool,
-    pub v0: f64,
-    pub a0: f64,
-    pub d: f64,
-    pub vf: f64,
-    pub af: f64,
-    pub vmax: f64,
-    pub vmin: f64,
-    pub amax: f64,
-    pub amin: f64,
-    /// The larger |position| of start and target.
-    pub p_abs: f64,
-}
 
 /// Jerk pattern of the seven segments, in units of the oriented jerk.
 const PATTERN: [f64; 7] = [1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0];
@@ -124,61 +96,6 @@ const PATTERN: [f64; 7] = [1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0];
 /// Which plateaus a family has (for the name), by segment index 1 (acc0), 3 (vel), 5 (acc1).
 fn kind_of(up: bool, t: &[f64; 7]) -> ProfileKind {
     ProfileKind::from_shape(up, t[1] > 0.0, t[3] > 0.0, t[5] > 0.0)
-}
-
-/// Normalization of a DOF problem: time, velocity and position units.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Units {
-    pub a: f64,
-    pub t: f64,
-    pub v: f64,
-    pub p: f64,
-}
-
-impl DofProblem {
-    /// The acceleration unit is the largest acceleration the motion can use: the limit,
-    /// unless the velocity range caps it lower (a triangle that sweeps the whole range peaks
-    /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the
-    /// target. With the limit alone, a motion whose accelerations are 1e-12 of it (vmax 1,
-    /// J 1, amax 1e12) would be computed among terms of order 1 and lose every digit.
-    pub(crate) fn units(&self) -> Units {
-        let b = &self.bounds;
-        let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
-        let a = b
-            .amax
-            .max(-b.amin)
-            .min(reachable)
-            .max(abs(self.a0))
-            .max(abs(self.af));
-        let t = a / self.jmax;
-        let v = a * t;
-        Units { a, t, v, p: v * t }
-    }
-
-    pub(crate) fn oriented(&self, u: &Units, up: bool) -> Oriented {
-        let s = if up { 1.0 } else { -1.0 };
-        let b = &self.bounds;
-        let (vmax, vmin, amax, amin) = if up {
-            (b.vmax, b.vmin, b.amax, b.amin)
-        } else {
-            (-b.vmin, -b.vmax, -b.amin, -b.amax)
-        };
-        // Three divisions, then products (a division costs several multiplications).
-        let (iv, ia, ip) = (1.0 / u.v, 1.0 / u.a, 1.0 / u.p);
-        Oriented {
-            up,
-            v0: s * self.v0 * iv,
-            a0: s * self.a0 * ia,
-            d: s * (self.pf - self.p0) * ip,
-            vf: s * self.vf * iv,
-            af: s * self.af * ia,
-            vmax: vmax * iv,
-            vmin: vmin * iv,
-            amax: amax * ia,
-            amin: amin * ia,
-            p_abs: abs(self.p0).max(abs(self.pf)) * ip,
-        }
-    }
 }
 
 /// A candidate profile: its orientation, its normalized segment durations, and its
@@ -222,11 +139,6 @@ struct Best<'a> {
     /// checked.
     defer: bool,
 }
-
-/// Most distinct extremal durations kept per DOF. The families give at most five distinct
-/// valid durations (the minimum and the ends of two blocked intervals); the rest is room
-/// for the same profile found twice with durations apart by more than rounding.
-pub(crate) const MAX_EXTREMALS: usize = 8;
 
 /// The valid profiles step 1 found for one DOF, one per distinct duration: the ends of the
 /// intervals of feasible durations. Each is kept as its orientation and normalized segment
@@ -333,7 +245,7 @@ impl Extremals {
         // (Its check may have been deferred: see `Best::defer`.)
         if d > 0.0
             && !out
-                .end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
+                .end_error(pr.pf, pr.vf, pr.af, &pr.limits)
                 .is_some_and(|e| e <= 1.0)
         {
             return false;
@@ -368,7 +280,7 @@ fn build_into(out: &mut Profile, pr: &DofProblem, ts: f64, up: bool, t: &[f64; 7
     for ((s, &ti), pj) in segs.iter_mut().zip(t).zip(PATTERN) {
         *s = (ti * ts, pj * j);
     }
-    out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind_of(up, t), &pr.bounds);
+    out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind_of(up, t), &pr.limits);
 }
 
 /// The end error and the duration of the profile [`build`] would build, without building
@@ -377,7 +289,7 @@ fn check(pr: &DofProblem, u: &Units, up: bool, t: &[f64; 7]) -> Option<(f64, f64
     crate::profile::check_segments(
         (pr.p0, pr.v0, pr.a0),
         &segments(pr, u, up, t),
-        &pr.bounds,
+        &pr.limits,
         (pr.pf, pr.vf, pr.af),
     )
 }
@@ -671,7 +583,7 @@ fn relative_miss(o: &Oriented, t: &[f64; 7]) -> f64 {
 /// with their normalized durations and whether they already end on the target: at most
 /// two per root (the two signs of `none`'s trough).
 struct Pairs {
-    kept: heapless::Vec<(f64, bool, f64, f64), { 2 * crate::roots::MAX_ROOTS }>,
+    kept: heapless::Vec<(f64, bool, f64, f64), { 2 * crate::bounds::MAX_ROOTS }>,
 }
 
 impl Pairs {
@@ -792,20 +704,11 @@ impl Affine {
     }
 }
 
-/// Iteration cap of the Newton polish of a root pair. Quadratic convergence from a root of
-/// the eliminated polynomial reaches machine precision in one or two steps; the cap only
-/// stops a pathological case.
-pub(crate) const POLISH_ITERATIONS: usize = 6;
-
 /// How far (relative to the candidate's total duration) the polish can move a segment
 /// duration of a root pair of the quartic families (`acc0`, `acc1`, `none`): the pair
 /// comes from the quartic root, accurate to far better than this except at a tangency,
 /// where (in `none`) both signs of the trough meet, and both stay in.
 const POLISH_REACH: f64 = 1e-3;
-
-/// Step halvings tried per polish iteration before giving up (a step of 1/16 that still
-/// does not reduce the residual means the residual is at rounding level).
-pub(crate) const POLISH_HALVINGS: usize = 5;
 
 /// End velocity and position residuals of normalized durations `t` (J = 1), and their
 /// derivatives with respect to each segment duration: lengthening segment k by δ shifts
@@ -1197,10 +1100,6 @@ const CORNER_SHARE: f64 = 1.0 / 16.0;
 /// the ramp vanishes exactly at lo its rounding leaves D′ finite but near 1e8 (a chord ratio
 /// of 1e7); at a smooth end the ratio is of the order of one.
 const CORNER_STEEP: f64 = 1e3;
-
-/// Sample points of [`crossing`]: two ends and seven turning-point candidates (room to
-/// spare).
-const CROSSING_SAMPLES: usize = 12;
 
 /// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
 fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
@@ -1993,7 +1892,7 @@ impl Minimum {
             build_into(out, pr, self.ts, self.up, &self.t);
             if !self.checked
                 && !out
-                    .end_error(pr.pf, pr.vf, pr.af, &pr.bounds)
+                    .end_error(pr.pf, pr.vf, pr.af, &pr.limits)
                     .is_some_and(|e| e <= 1.0)
             {
                 return false;
@@ -2240,6 +2139,7 @@ pub(crate) fn refine(pr: &DofProblem, units: &Units, b: &Bracket) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::problem::Limits;
 
     struct Rng(u64);
     impl Rng {
@@ -2260,7 +2160,7 @@ mod tests {
     /// Whether `pr` is a problem step 1 takes: the state inside the limits, and the target's
     /// braking velocity within them.
     fn takes(pr: &DofProblem) -> bool {
-        let b = &pr.bounds;
+        let b = &pr.limits;
         let bf = pr.vf - pr.af * pr.af.abs() / (2.0 * pr.jmax);
         crate::validate::state_inside(pr) && (b.vmin..=b.vmax).contains(&bf)
     }
@@ -2353,7 +2253,7 @@ mod tests {
                 } else {
                     rng.sym() * amax * 0.3
                 },
-                bounds: Bounds {
+                limits: Limits {
                     vmax,
                     vmin: -vmax,
                     amax,
@@ -2374,7 +2274,7 @@ mod tests {
             }
             let prof = build(&pr, &u, m.up, &m.t);
             assert_eq!(prof.duration().to_bits(), m.duration().to_bits(), "{pr:?}");
-            let err = prof.end_error(pr.pf, pr.vf, pr.af, &pr.bounds);
+            let err = prof.end_error(pr.pf, pr.vf, pr.af, &pr.limits);
             assert!(
                 err.is_some_and(|e| e <= tolerance::LAST_RESORT),
                 "{pr:?}: end error {err:?}"
@@ -2439,7 +2339,7 @@ mod tests {
                 pf: rng.sym() * 10.0 * rng.log(1e-3, 10.0),
                 vf,
                 af,
-                bounds: Bounds {
+                limits: Limits {
                     vmax,
                     vmin,
                     amax,
@@ -2512,7 +2412,7 @@ mod tests {
                 pf: rng.sym() * 100.0,
                 vf,
                 af,
-                bounds: Bounds {
+                limits: Limits {
                     vmax,
                     vmin,
                     amax,

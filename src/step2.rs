@@ -37,31 +37,14 @@
 //! dip family's dense spreads. A root is kept when the profile built from it in real
 //! units meets the target within the end tolerances and stays inside the limits.
 
+use crate::bounds::{
+    CRUISE_SUBDIVISIONS, DIP_POINTS, DIP_SAMPLES, EDGE_BISECTIONS, GUESS_STEPS, MAX_CORNERS,
+    MAX_POINTS, ROOT_BISECTIONS,
+};
 use crate::math::{abs, sort, sqrt_pos};
+use crate::problem::{DofProblem, Units};
 use crate::profile::{Profile, ProfileKind};
-use crate::step1::{DofProblem, Units};
 use crate::tolerance;
-
-/// Steps on a sign change: Illinois interpolation, with every other step checked to have
-/// halved the interval or followed by a (geometric) bisection, so at most two steps per
-/// halving. Where the residual has a square-root corner next to the root (a ramp that just
-/// vanishes), interpolation gains little and the bisections carry the search: from one
-/// normalized unit down to 2⁻⁵² of the root, about 110 steps were seen over the campaign of
-/// `tests/iterations.rs`. 240 allows 120 halvings (a bracket of 1 around a root of 1e-20
-/// to full precision); the loop also stops once the bracket is two ulp wide.
-pub(crate) const ROOT_BISECTIONS: usize = 240;
-
-/// Bisection steps locating the edge of a family's domain between a realizable and an
-/// unrealizable sample: 60 steps pin it to 1e-18 of the interval.
-pub(crate) const EDGE_BISECTIONS: usize = 60;
-
-/// Samples per smooth piece of the cruise family's equation (between breakpoints): the
-/// displacement is monotone or has one turn on most pieces; four samples separate the
-/// roots of a turn.
-const CRUISE_SUBDIVISIONS: usize = 4;
-
-/// Samples of the trough (or hold) over its interval in the dip family.
-const DIP_SAMPLES: usize = 24;
 
 /// The problem in normalized units and one orientation, with the target duration.
 #[derive(Clone, Copy, Debug)]
@@ -426,9 +409,6 @@ fn quadratic(c2: f64, c1: f64, c0: f64) -> [Option<f64>; 2] {
     [Some(x1), Some(x2)]
 }
 
-/// Most corners of one dip variant.
-const MAX_CORNERS: usize = 12;
-
 /// The corners of a dip variant's domain: the values of its variable at which a segment
 /// length or a peak reaches its bound (a ramp of zero length, a peak at the limit, the
 /// trough at the minimum). The domain is an interval between such corners; near an
@@ -747,9 +727,6 @@ fn illinois(
     !(abs(x - missed) <= 4.0 * f64::EPSILON * abs(x)) && accept(x)
 }
 
-/// Sample points of a dip scan: uniform, geometric toward the lower end, and the corners.
-const DIP_POINTS: usize = 2 * DIP_SAMPLES + 1 + 3 * MAX_CORNERS;
-
 /// Relative nudge (of the interval's width) of the points placed on both sides of each
 /// corner, so that a domain narrower than the sampling still gets a point inside.
 const CORNER_NUDGE: f64 = 1e-9;
@@ -811,9 +788,6 @@ fn corner_points(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) 
     sort(xs.get_mut(..n).unwrap_or(&mut []));
     n
 }
-
-/// Newton steps of [`from_guess`] before it leaves the root to the scans.
-const GUESS_STEPS: usize = 6;
 
 /// The cruise family's root by Newton's method from [`cruise_guess`] (the cruise velocity
 /// that would cover the displacement in the whole duration, d/T, corrected for the
@@ -924,9 +898,6 @@ pub(crate) enum Stages {
     All,
 }
 
-/// Most sample points of a scan.
-const MAX_POINTS: usize = 64;
-
 /// Writes to `out` a profile of DOF problem `pr` (its state inside the limits) that lasts
 /// exactly `duration` \[s\]; `false` if neither family finds one (`out` is then
 /// unspecified). `stages` picks the stages that run (see [`Stages`]).
@@ -959,12 +930,12 @@ pub(crate) fn fixed_duration(
         for (s, (&t, &j)) in segs.iter_mut().zip(sh.t.iter().zip(sh.j.iter())) {
             *s = (t * u.t, j * sgn * pr.jmax);
         }
-        out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind, &pr.bounds);
+        out.set_seven(pr.p0, pr.v0, pr.a0, &segs, kind, &pr.limits);
         // Clamped segments (a slightly negative one set to zero) shorten the profile.
         if !(abs(out.duration() - duration) <= tolerance::SAME_DURATION * duration) {
             return false;
         }
-        match out.end_error(pr.pf, pr.vf, pr.af, &pr.bounds) {
+        match out.end_error(pr.pf, pr.vf, pr.af, &pr.limits) {
             Some(err) if err <= 1.0 => {
                 out.snap_end(pr.pf, pr.vf, pr.af);
                 true

@@ -43,8 +43,9 @@ use crate::brake::{self, Brake};
 use crate::error::Error;
 use crate::input::{DurationDiscretization, Input, Synchronization};
 use crate::math::abs;
+use crate::problem::{DofProblem, Units};
 use crate::profile::Profile;
-use crate::step1::{self, DofProblem, Extremals, Minimum, Units};
+use crate::step1::{self, Extremals, Minimum};
 use crate::step2::{self, Stages};
 use crate::tolerance;
 use crate::trajectory::Trajectory;
@@ -89,7 +90,7 @@ impl Plan {
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
-            let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.bounds, pr.jmax);
+            let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.limits, pr.jmax);
             let inner = DofProblem {
                 p0: br.p,
                 v0: br.v,
@@ -274,7 +275,7 @@ fn after_brake(
     if !solve(out) {
         return false;
     }
-    out.prepend_brake((pr.p0, pr.v0, pr.a0), &br.segments, &br.pieces, &pr.bounds);
+    out.prepend_brake((pr.p0, pr.v0, pr.a0), &br.segments, &br.pieces, &pr.limits);
     true
 }
 
@@ -566,7 +567,7 @@ fn synchronize<const N: usize>(
         t = r;
     }
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncPasses);
-    for _ in 0..N * step1::MAX_EXTREMALS {
+    for _ in 0..N * crate::bounds::MAX_EXTREMALS {
         tally.tick();
         let mut moved = false;
         for (i, plan) in plans.iter().enumerate() {
@@ -759,9 +760,9 @@ fn phase<const N: usize>(
                 .iter()
                 .map(|s| (s.duration, lambda * s.jerk)),
             lead_profile.kind(),
-            &p.bounds,
+            &p.limits,
         );
-        match prof.end_error(p.pf, p.vf, p.af, &p.bounds) {
+        match prof.end_error(p.pf, p.vf, p.af, &p.limits) {
             Some(err) if err <= 1.0 => prof.snap_end(p.pf, p.vf, p.af),
             _ => return false,
         }

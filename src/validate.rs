@@ -5,8 +5,7 @@
 use crate::error::Error;
 use crate::input::Input;
 use crate::math::abs;
-use crate::profile::Bounds;
-use crate::step1::DofProblem;
+use crate::problem::{DofProblem, Limits};
 use crate::tolerance;
 
 fn finite(dof: usize, field: &'static str, x: f64) -> Result<f64, Error> {
@@ -99,7 +98,7 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
         pf,
         vf,
         af,
-        bounds: Bounds {
+        limits: Limits {
             vmax,
             vmin,
             amax,
@@ -114,7 +113,7 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
 /// States within [`tolerance::STATE_ON_LIMIT`] of a limit count as inside.
 #[must_use]
 pub(crate) fn state_inside(pr: &DofProblem) -> bool {
-    let b = &pr.bounds;
+    let b = &pr.limits;
     let vt = tolerance::STATE_ON_LIMIT * (b.vmax - b.vmin);
     let at = tolerance::STATE_ON_LIMIT * (b.amax - b.amin);
     let bv = braking_velocity(pr.v0, pr.a0, pr.jmax);

@@ -1,0 +1,104 @@
+//! One DOF's problem: its limits, its state and target in real units ([`DofProblem`]),
+//! the units that normalize it ([`Units`]), and the problem in those units in one
+//! orientation ([`Oriented`]), the frame steps 1 and 2 solve in.
+//!
+//! Normalized, the jerk limit and the acceleration scale of the motion are 1, so the
+//! solver's equations have coefficients of order one whatever the user's units. An
+//! orientation is "up" as given, or "down" with every sign mirrored (the limits
+//! swapped), so that one piece of code treats both directions.
+
+use crate::math::{abs, sqrt_pos};
+
+/// Limits of one DOF in the form the checks use.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Limits {
+    pub vmax: f64,
+    pub vmin: f64,
+    pub amax: f64,
+    pub amin: f64,
+}
+
+/// One DOF's problem in real units, inside the limits.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DofProblem {
+    pub p0: f64,
+    pub v0: f64,
+    pub a0: f64,
+    pub pf: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub limits: Limits,
+    pub jmax: f64,
+}
+
+/// The problem in normalized units and one orientation (J = 1).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Oriented {
+    pub up: bool,
+    pub v0: f64,
+    pub a0: f64,
+    pub d: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub vmax: f64,
+    pub vmin: f64,
+    pub amax: f64,
+    pub amin: f64,
+    /// The larger |position| of start and target.
+    pub p_abs: f64,
+}
+
+/// Normalization of a DOF problem: time, velocity and position units.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Units {
+    pub a: f64,
+    pub t: f64,
+    pub v: f64,
+    pub p: f64,
+}
+
+impl DofProblem {
+    /// The acceleration unit is the largest acceleration the motion can use: the limit,
+    /// unless the velocity range caps it lower (a triangle that sweeps the whole range peaks
+    /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the
+    /// target. With the limit alone, a motion whose accelerations are 1e-12 of it (vmax 1,
+    /// J 1, amax 1e12) would be computed among terms of order 1 and lose every digit.
+    pub(crate) fn units(&self) -> Units {
+        let b = &self.limits;
+        let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
+        let a = b
+            .amax
+            .max(-b.amin)
+            .min(reachable)
+            .max(abs(self.a0))
+            .max(abs(self.af));
+        let t = a / self.jmax;
+        let v = a * t;
+        Units { a, t, v, p: v * t }
+    }
+
+    pub(crate) fn oriented(&self, u: &Units, up: bool) -> Oriented {
+        let s = if up { 1.0 } else { -1.0 };
+        let b = &self.limits;
+        let (vmax, vmin, amax, amin) = if up {
+            (b.vmax, b.vmin, b.amax, b.amin)
+        } else {
+            (-b.vmin, -b.vmax, -b.amin, -b.amax)
+        };
+        // Three divisions, then products (a division costs several multiplications).
+        let (iv, ia, ip) = (1.0 / u.v, 1.0 / u.a, 1.0 / u.p);
+        Oriented {
+            up,
+            v0: s * self.v0 * iv,
+            a0: s * self.a0 * ia,
+            d: s * (self.pf - self.p0) * ip,
+            vf: s * self.vf * iv,
+            af: s * self.af * ia,
+            vmax: vmax * iv,
+            vmin: vmin * iv,
+            amax: amax * ia,
+            amin: amin * ia,
+            p_abs: abs(self.p0).max(abs(self.pf)) * ip,
+        }
+    }
+}
