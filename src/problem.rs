@@ -102,3 +102,23 @@ impl DofProblem {
         }
     }
 }
+
+impl Oriented {
+    /// The problem run backward in time and mirrored in sign: the state (v0, a0) becomes
+    /// (vf, −af), the target (vf, af) becomes (v0, −a0), the acceleration limits
+    /// (amax, amin) become (−amin, −amax); the displacement and the velocity limits stay.
+    /// A profile of one, its segments in reverse order, is a profile of the other with the
+    /// same jerks: the step-1 pattern (+J, 0, −J, 0, −J, 0, +J) is its own reverse. So a
+    /// family solved for a lobe held at the maximum solves the mirrored family too.
+    pub(crate) fn reversed(&self) -> Self {
+        Self {
+            v0: self.vf,
+            a0: -self.af,
+            vf: self.v0,
+            af: -self.a0,
+            amax: -self.amin,
+            amin: -self.amax,
+            ..*self
+        }
+    }
+}

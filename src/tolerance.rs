@@ -113,6 +113,30 @@ pub(crate) const ORIENTATION_BAND: f64 = 1e-6;
 /// are common (a segment of zero length) and must not be lost to rounding.
 pub(crate) const ROOT_INTERVAL: f64 = 1e-6;
 
+/// Slack of the normalized pre-check of a candidate (`step1::plausible`), relative to the scale
+/// of each quantity: a thousand times the end tolerances and the limit slack, so that the
+/// pre-check never rejects what the exact check in real units would accept; it only
+/// spares building the profiles of candidates that are far off.
+pub(crate) const PLAUSIBLE: f64 = 1e-6;
+
+/// Relative margin on the best duration within which a family is still searched: the
+/// pruning by duration must never drop a candidate that the tiers of `step1::Best` would keep
+/// (a precise one within [`PRECISE_WINDOW`] of a loose best), nor one that the
+/// snapping of ramps into plateaus makes a little shorter when built.
+pub(crate) const PRUNE_MARGIN: f64 = 1e-6;
+
+/// How far (relative to the candidate's total duration) the polish can move a segment
+/// duration of a root pair of the quartic families (`acc0`, `acc1`, `none`): the pair
+/// comes from the quartic root, accurate to far better than this except at a tangency,
+/// where (in `none`) both signs of the trough meet, and both stay in.
+pub(crate) const POLISH_REACH: f64 = 1e-3;
+
+/// How much steeper than the chord a `step1::crossing` bracket's lower end must be to count as
+/// a square-root corner (see `step1::corner_root`). There D′ grows as 1/√(vp − lo), and where
+/// the ramp vanishes exactly at lo its rounding leaves D′ finite but near 1e8 (a chord ratio
+/// of 1e7); at a smooth end the ratio is of the order of one.
+pub(crate) const CORNER_STEEP: f64 = 1e3;
+
 /// A polynomial value at a critical point this small relative to the magnitude of its
 /// terms counts as a double root (a tangency) and is reported as a candidate. The rounding
 /// of a Horner evaluation is about 1e-15, but the coefficients carry the rounding of the

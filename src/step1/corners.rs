@@ -2,9 +2,10 @@
 //! rounding: the corners (a first or last ramp of zero length), the coast (no jerk at all)
 //! and the loop back onto a moving target the state already lies on.
 
-use super::select::{Best, PLAUSIBLE, may_reach};
+use super::select::{Best, may_reach};
 use crate::math::{abs, sqrt_pos};
 use crate::problem::Oriented;
+use crate::tolerance;
 
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
 /// last ramp has zero length, so that the acceleration reaches the target acceleration
@@ -21,7 +22,7 @@ use crate::problem::Oriented;
 pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
-    let rounding = PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
+    let rounding = tolerance::PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
     // Most corners miss the displacement by far: they are not offered then.
     let offer = |best: &mut Best<'_>, t: [f64; 7]| {
         if may_reach(o, &t) {

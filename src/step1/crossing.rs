@@ -4,7 +4,7 @@
 //! the plateau families (`…Zero…`), which reach the velocity limit: the same rise and fall
 //! at vp = V with a cruise between.
 
-use super::select::{Best, PLAUSIBLE, Trust};
+use super::select::{Best, Trust};
 use crate::bounds::CROSSING_SAMPLES;
 use crate::math::{abs, sort, sqrt_pos};
 use crate::problem::Oriented;
@@ -158,7 +158,7 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     // and is not sampled. (Membership with slack: on a kink, where two pieces' candidates
     // meet, rounding may put both a hair outside.)
     if lo < 0.0 {
-        let slack = PLAUSIBLE * (abs(c1) + abs(c2) + a * a + am * am);
+        let slack = tolerance::PLAUSIBLE * (abs(c1) + abs(c2) + a * a + am * am);
         let on = |x: f64, c: f64, lim: f64, held: bool| {
             if held {
                 x - c >= lim * lim - slack
@@ -191,7 +191,7 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     // rounding error off its target needs a profile whose travel is below an ulp of them).
     let scale =
         |s: &Sample| abs(o.d) + o.p_abs + (abs(v0) + abs(s.vp) + abs(vf)) * s.t.iter().sum::<f64>();
-    let tangent = |s: &Sample| abs(s.r) <= PLAUSIBLE * scale(s);
+    let tangent = |s: &Sample| abs(s.r) <= tolerance::PLAUSIBLE * scale(s);
     if lo >= 0.0 && top.r < 0.0 && !tangent(top) {
         return;
     }
@@ -241,7 +241,7 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             };
             // (A corner: the slope at the lower end is infinite, or finite only by the
             // rounding of a ramp that vanishes there.)
-            let corner = !(abs(p.slope) * (x - p.vp) <= CORNER_STEEP * abs(s.r - p.r));
+            let corner = !(abs(p.slope) * (x - p.vp) <= tolerance::CORNER_STEEP * abs(s.r - p.r));
             let root = if !corner || start - p.vp > CORNER_SHARE * (x - p.vp) {
                 roots::monotone_root_from(
                     p.vp,
@@ -314,9 +314,3 @@ pub(super) fn crossing_low(o: &Oriented) -> f64 {
 /// which a first guess of its root sends the search to [`corner_root`] (above it, the
 /// guess from the fit in vp converges faster).
 pub(super) const CORNER_SHARE: f64 = 1.0 / 16.0;
-
-/// How much steeper than the chord a [`crossing`] bracket's lower end must be to count as
-/// a square-root corner (see [`corner_root`]). There D′ grows as 1/√(vp − lo), and where
-/// the ramp vanishes exactly at lo its rounding leaves D′ finite but near 1e8 (a chord ratio
-/// of 1e7); at a smooth end the ratio is of the order of one.
-pub(super) const CORNER_STEEP: f64 = 1e3;

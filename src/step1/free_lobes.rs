@@ -3,9 +3,9 @@
 //! velocity and position equations) in the peak, or, where one sign of the trough alone is
 //! possible, the displacement solved on its monotone pieces.
 
-use super::polish::{Affine, POLISH_REACH, Pairs, relative_miss, worth_polishing};
+use super::polish::{Affine, Pairs, relative_miss, worth_polishing};
 use super::prune::{Caps, out_of_reach};
-use super::select::{Best, PLAUSIBLE, Trust};
+use super::select::{Best, Trust};
 use crate::math::{abs, sqrt_pos};
 use crate::problem::Oriented;
 use crate::roots::{self, roots_in};
@@ -24,7 +24,7 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
     // a2 = −√(a1² + k) ≤ a1, so k ≥ 0. Where k lies clearly beyond rounding, it leaves one
     // of the two (on the 1-DOF worst-case set, 909 of the 1,110 root pairs the polish
     // check turned down were of the other kind, with a negative ramp).
-    let k_slack = PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
+    let k_slack = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
     let peak_below = a0 < 0.0 && k >= -k_slack;
     let trough_above = af > 0.0 && k <= k_slack;
     // (A peak below zero towards af < 0 rises to af at the end, from a trough at most af:
@@ -110,13 +110,13 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
             }
             // A sign whose segments come out clearly negative before the polish lies
             // outside the family (the polish only moves the pair by the conditioning of
-            // the root, far less than POLISH_REACH of the profile); so does a peak or a
+            // the root, far less than tolerance::POLISH_REACH of the profile); so does a peak or a
             // trough clearly beyond the acceleration limits (this family holds neither),
             // and a pair that clearly crosses zero between them is `crossing`'s.
             // (Both signs of the trough meet the velocity equation, which holds a2²; only
             // the true one the displacement.)
             let t = fam.at(a1, a2);
-            let reach = POLISH_REACH * t.iter().map(|x| abs(*x)).sum::<f64>();
+            let reach = tolerance::POLISH_REACH * t.iter().map(|x| abs(*x)).sum::<f64>();
             if a1 > o.amax + reach || a2 < o.amin - reach || (a1 > reach && a2 < -reach) {
                 continue;
             }
@@ -208,7 +208,8 @@ pub(super) fn none_monotone(
         .max(abs(lo))
         .max(abs(hi))
         .max(sqrt_pos(abs(k)));
-    let tangent = PLAUSIBLE * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
+    let tangent =
+        tolerance::PLAUSIBLE * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
     // The samples (variable, residual): the ends and the turning points.
     let mut pts = [(0.0, 0.0); 4];
     let mut n = 0;

@@ -10,30 +10,60 @@ use crate::problem::Oriented;
 use crate::roots::roots_in;
 use crate::tolerance;
 
-/// `PosTrapNegTri`: peak held at A for h1, trough a2 free.
-pub(super) fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
-    let (a, a0, af, v0, vf, d) = (o.amax, o.a0, o.af, o.v0, o.vf, o.d);
-    // Crossing profiles (a2 ≤ 0) are `crossing`'s; here a trough above zero (af > 0).
-    if a > caps.peak || !(af > 0.0) {
+/// `PosTrapNegTri` with its trough above zero: the peak held at A for h1, the trough a2
+/// free; or, with `reversed`, `PosTriNegTrap` with its peak below zero, the same family
+/// of the problem run backward ([`Oriented::reversed`]: its held peak is the trough held
+/// at Am, its trough above zero the peak a1 = −a2 below zero, its segments in reverse
+/// order).
+///
+/// With the hold h1 from the velocity equation, the position equation is a quartic in a2,
+/// whose roots in the interval the family's constraints leave are the candidates.
+// (Inlined into `solve`, as the two functions it replaces were: its two calls differ
+// only in the branches on `reversed`.)
+#[inline(always)]
+pub(super) fn held_lobe(o: &Oriented, caps: &Caps, best: &mut Best<'_>, reversed: bool) {
+    // Crossing profiles (a2 ≤ 0) are `crossing`'s; here a trough above zero (af > 0),
+    // asked before the reversed problem is formed.
+    let (a, af, peak) = if reversed {
+        (-o.amin, -o.a0, -caps.trough)
+    } else {
+        (o.amax, o.af, caps.peak)
+    };
+    if a > peak || !(af > 0.0) {
         return;
     }
+    let (r, trough) = if reversed {
+        (o.reversed(), -caps.peak)
+    } else {
+        (*o, caps.trough)
+    };
+    let (a0, v0, vf, d) = (r.a0, r.v0, r.vf, r.d);
     let s = tolerance::ROOT_INTERVAL;
-    let fam = Affine {
-        base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
-        dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+    // The segments (h1, a2 free) of the problem as given: reversed, in reverse order.
+    let fam = if reversed {
+        Affine {
+            base: [af, 0.0, 0.0, 0.0, a, 0.0, a - a0],
+            dx: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+            dy: [-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0],
+        }
+    } else {
+        Affine {
+            base: [a - a0, 0.0, a, 0.0, 0.0, 0.0, af],
+            dx: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            dy: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+        }
     };
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
     // (A hold of at least zero: a2² ≥ A² − a0²/2 + af²/2 + v0 − vf, from h1 below.)
     let held = a * a - 0.5 * a0 * a0 + 0.5 * af * af + v0 - vf;
-    let lowest = o.amin.max(caps.trough).max(0.0).max(sqrt_pos(held));
+    let lowest = r.amin.max(trough).max(0.0).max(sqrt_pos(held));
     let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
         return;
     };
     let longest = |x: f64| (x / a - 2.0) * x + c0;
-    if out_of_reach(o, longest(lo).max(longest(hi))) {
+    if out_of_reach(&r, longest(lo).max(longest(hi))) {
         return;
     }
     // With u0 = v0 − a0²/2 and uf = vf − af²/2 (factored with sympy from its 15 monomials):
@@ -53,53 +83,6 @@ pub(super) fn acc0(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
     for a2 in roots_in(c, lo, hi) {
         let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
         pairs.keep_worth(o, &fam, h1, a2, best);
-    }
-    pairs.polish_shortest_first(o, &fam, best);
-}
-
-/// `PosTriNegTrap`: peak a1 free, trough held at Am for h2.
-pub(super) fn acc1(o: &Oriented, caps: &Caps, best: &mut Best<'_>) {
-    let (am, a0, af, v0, vf, d) = (o.amin, o.a0, o.af, o.v0, o.vf, o.d);
-    // Crossing profiles (a1 ≥ 0) are `crossing`'s; here a peak below zero (a0 < 0).
-    if am < caps.trough || !(a0 < 0.0) {
-        return;
-    }
-    let s = tolerance::ROOT_INTERVAL;
-    let fam = Affine {
-        base: [-a0, 0.0, -am, 0.0, 0.0, 0.0, af - am],
-        dx: [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        dy: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
-    };
-    // Only peaks whose profile would beat the best so far: the duration
-    // T(a1) = 2a1 − a0 − 2Am + af + h2(a1) is a convex quadratic in a1 (Am < 0).
-    let c0 = -a0 - 2.0 * am + af + (am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / am;
-    // (A hold of at least zero: a1² ≥ Am² + a0²/2 − af²/2 − v0 + vf, from h2 below.)
-    let held = am * am + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf;
-    let highest = o.amax.min(caps.peak).min(0.0).min(-sqrt_pos(held));
-    let Some((lo, hi)) = best.shorter_where(-1.0 / am, 2.0, c0, a0.max(am) - s, highest + s) else {
-        return;
-    };
-    let longest = |x: f64| (2.0 - x / am) * x + c0;
-    if out_of_reach(o, longest(lo).max(longest(hi))) {
-        return;
-    }
-    // With u0 = v0 − a0²/2 and uf = vf − af²/2, as in `acc0`:
-    // Am²(u0 + uf) + Am(a0³/3 − af³/3 + 2(a0·u0 − af·uf) + 2d) + (u0 − uf)(u0 + uf).
-    let (u0, uf) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
-    let c0 = am * am * (u0 + uf)
-        + am * ((a0 * a0 * a0 - af * af * af) * (1.0 / 3.0) + 2.0 * (a0 * u0 - af * uf) + 2.0 * d)
-        + (u0 - uf) * (u0 + uf);
-    let c = [
-        c0,
-        2.0 * am * a0 * a0 - 4.0 * am * v0,
-        am * am - a0 * a0 + 2.0 * v0,
-        -2.0 * am,
-        1.0,
-    ];
-    let mut pairs = Pairs::new();
-    for a1 in roots_in(c, lo, hi) {
-        let h2 = (am * am + 0.5 * a0 * a0 - a1 * a1 - 0.5 * af * af - v0 + vf) / am;
-        pairs.keep_worth(o, &fam, a1, h2, best);
     }
     pairs.polish_shortest_first(o, &fam, best);
 }

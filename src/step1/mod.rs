@@ -105,7 +105,7 @@ use self::corners::{coast, corners, loop_back};
 use self::crossing::{Sample, crossing, plateau, sample};
 use self::decide::{orientation_decides, plateau_decides};
 use self::free_lobes::none;
-use self::held_lobe::{acc0, acc1};
+use self::held_lobe::held_lobe;
 use self::prune::caps;
 use self::select::{Best, Trust};
 use crate::problem::{DofProblem, Units};
@@ -221,8 +221,8 @@ pub(super) fn solve(
         // instructions, the mean 0.2 %.
         if o.a0 < 0.0 || o.af > 0.0 {
             let caps = caps(o);
-            acc0(o, &caps, &mut best);
-            acc1(o, &caps, &mut best);
+            held_lobe(o, &caps, &mut best, false);
+            held_lobe(o, &caps, &mut best, true);
             none(o, &caps, &mut best, decide);
         }
         crossing(o, top, &mut best);

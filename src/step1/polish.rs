@@ -8,6 +8,7 @@ use super::shape::PATTERN;
 use crate::bounds::{POLISH_HALVINGS, POLISH_ITERATIONS};
 use crate::math::abs;
 use crate::problem::Oriented;
+use crate::tolerance;
 
 /// The normalized duration of the root pair of a quartic family with normalized
 /// durations `t`, its end miss relative to its scale ([`end_miss`]), and whether it
@@ -25,12 +26,12 @@ pub(super) fn worth_polishing(
     best: &Best<'_>,
 ) -> Option<(f64, f64, bool)> {
     let duration = t.iter().map(|x| abs(*x)).sum::<f64>();
-    if t.iter().any(|&ti| ti < -POLISH_REACH * duration) || !best.may_win(duration) {
+    if t.iter().any(|&ti| ti < -tolerance::POLISH_REACH * duration) || !best.may_win(duration) {
         return None;
     }
     let (miss, scale) = end_miss(o, t, false);
     let relative = miss / scale;
-    (relative <= POLISH_REACH).then_some((duration, relative, miss <= polish_floor(o)))
+    (relative <= tolerance::POLISH_REACH).then_some((duration, relative, miss <= polish_floor(o)))
 }
 
 /// The end miss of `t` relative to its scale ([`end_miss`], negative segments as they
@@ -118,12 +119,6 @@ impl Affine {
         t
     }
 }
-
-/// How far (relative to the candidate's total duration) the polish can move a segment
-/// duration of a root pair of the quartic families (`acc0`, `acc1`, `none`): the pair
-/// comes from the quartic root, accurate to far better than this except at a tangency,
-/// where (in `none`) both signs of the trough meet, and both stay in.
-pub(super) const POLISH_REACH: f64 = 1e-3;
 
 /// End velocity and position residuals of normalized durations `t` (J = 1), and their
 /// derivatives with respect to each segment duration: lengthening segment k by δ shifts

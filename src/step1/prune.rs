@@ -2,9 +2,9 @@
 //! limit's caps on the peak and trough accelerations ([`Caps`]), and the reach of short
 //! profiles ([`out_of_reach`]).
 
-use super::select::PLAUSIBLE;
 use crate::math::{abs, sqrt_pos};
 use crate::problem::Oriented;
+use crate::tolerance;
 
 /// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
 /// velocity limit alone (with [`PLAUSIBLE`] slack, so they only ever widen an interval).
@@ -26,7 +26,7 @@ pub(super) struct Caps {
 }
 
 pub(super) fn caps(o: &Oriented) -> Caps {
-    let slack = PLAUSIBLE * (o.vmax - o.vmin).max(abs(o.v0)).max(abs(o.vf));
+    let slack = tolerance::PLAUSIBLE * (o.vmax - o.vmin).max(abs(o.v0)).max(abs(o.vf));
     let (a0, af) = (o.a0, o.af);
     let over_start = 0.5 * a0 * a0 + 0.5 * af.max(0.0) * af.max(0.0);
     let over_end = 0.5 * af * af + 0.5 * (-a0).max(0.0) * (-a0).max(0.0);
@@ -48,6 +48,6 @@ pub(super) fn out_of_reach(o: &Oriented, t: f64) -> bool {
     let swing = 0.25 * am * t * t;
     let most = (t * o.vmax).min((t * o.v0.max(o.vf) + swing).max(0.0));
     let least = (t * o.vmin).max((t * o.v0.min(o.vf) - swing).min(0.0));
-    let slack = PLAUSIBLE * (abs(o.d) + o.p_abs + t * (o.vmax - o.vmin));
+    let slack = tolerance::PLAUSIBLE * (abs(o.d) + o.p_abs + t * (o.vmax - o.vmin));
     o.d > most + slack || o.d < least - slack
 }

@@ -4,7 +4,6 @@
 //! work can no longer win. The winner is a [`Minimum`], kept as its shape.
 
 use super::extremals::Extremals;
-use super::polish::POLISH_REACH;
 use super::shape::{PATTERN, build_into, check};
 use crate::math::{abs, sqrt_pos};
 use crate::problem::{DofProblem, Oriented, Units};
@@ -53,12 +52,6 @@ pub(super) struct Best<'a> {
     pub(super) defer: bool,
 }
 
-/// Relative margin on the best duration within which a family is still searched: the
-/// pruning by duration must never drop a candidate that the tiers of [`Best`] would keep
-/// (a precise one within [`tolerance::PRECISE_WINDOW`] of a loose best), nor one that the
-/// snapping of ramps into plateaus makes a little shorter when built.
-pub(super) const PRUNE_MARGIN: f64 = 1e-6;
-
 impl Best<'_> {
     /// The duration of the best candidate so far \[s\], if any.
     pub(super) fn best_duration(&self) -> Option<f64> {
@@ -80,7 +73,8 @@ impl Best<'_> {
         let Some(best) = self.best_duration() else {
             return true;
         };
-        t * (1.0 - 2.0 * POLISH_REACH) <= best * (1.0 + PRUNE_MARGIN) / self.units.t
+        t * (1.0 - 2.0 * tolerance::POLISH_REACH)
+            <= best * (1.0 + tolerance::PRUNE_MARGIN) / self.units.t
     }
 
     /// The part of [lo, hi] where a family's normalized duration
@@ -102,7 +96,7 @@ impl Best<'_> {
         if collecting || !(c2 > 0.0) {
             return Some((lo, hi));
         }
-        let bound = best * (1.0 + PRUNE_MARGIN) / self.units.t;
+        let bound = best * (1.0 + tolerance::PRUNE_MARGIN) / self.units.t;
         // c2·x² + c1·x + (c0 − bound) < 0 between the roots.
         let q = c0 - bound;
         let disc = c1 * c1 - 4.0 * c2 * q;
@@ -251,12 +245,6 @@ pub(super) enum Trust {
     Exact,
 }
 
-/// Slack of the normalized pre-check of a candidate ([`plausible`]), relative to the scale
-/// of each quantity: a thousand times the end tolerances and the limit slack, so that the
-/// pre-check never rejects what the exact check in real units would accept; it only
-/// spares building the profiles of candidates that are far off.
-pub(super) const PLAUSIBLE: f64 = 1e-6;
-
 /// Whether the normalized candidate `t` (J = 1) can pass the exact check: every segment end
 /// within the acceleration limits, every velocity extremum within the velocity limits, and
 /// the end near the target, each with [`PLAUSIBLE`] slack.
@@ -265,7 +253,7 @@ pub(super) fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
         (o.vmax - o.vmin).max(abs(o.v0)),
         (o.amax - o.amin).max(abs(o.a0)),
     );
-    let (vs, as_) = (PLAUSIBLE * vr, PLAUSIBLE * ar);
+    let (vs, as_) = (tolerance::PLAUSIBLE * vr, tolerance::PLAUSIBLE * ar);
     let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
     // Position scale: the travel, the magnitude of the positions (their rounding), and the
     // drift of a velocity's rounding over long segments (see `tolerance::DRIFT_ULPS`).
@@ -295,7 +283,9 @@ pub(super) fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
             travel += ti * (abs(v) + ti * (abs(a) + ti));
         }
     }
-    abs(v - o.vf) <= vs && abs(a - o.af) <= as_ && abs(p - o.d) <= PLAUSIBLE * travel + vs
+    abs(v - o.vf) <= vs
+        && abs(a - o.af) <= as_
+        && abs(p - o.d) <= tolerance::PLAUSIBLE * travel + vs
 }
 
 /// Whether the normalized candidate `t` may end near the target position, a cheaper test
@@ -315,7 +305,7 @@ pub(super) fn may_reach(o: &Oriented, t: &[f64; 7]) -> bool {
         return false;
     }
     let (miss, scale) = end_miss(o, t, true);
-    miss <= 2.0 * PLAUSIBLE * scale
+    miss <= 2.0 * tolerance::PLAUSIBLE * scale
 }
 
 /// How far the normalized candidate `t` ends from the target position, and the scale of
