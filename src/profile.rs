@@ -537,7 +537,7 @@ impl Profile {
 
     /// [`Profile::from_segments`] of exactly seven segments (the basic profiles of steps 1
     /// and 2), from an array, in place (a loop of known length, without the iterator's
-    /// look-ahead: 0.7 % fewer instructions at 6 DOFs, 1.4 % at 1).
+    /// look-ahead).
     pub(crate) fn set_seven(
         &mut self,
         p: f64,
@@ -602,7 +602,7 @@ impl Profile {
     /// X.001–X.009 tree computed it) the profile that first runs `brake` (the tree's
     /// intermediate segments, from the state (p, v, a)) and then `main`, in place: `main`'s
     /// segments move up behind the brake's (no second 0.7 KB profile to build, fill and
-    /// copy: the 1-DOF mean 0.5 %, the 6-DOF mean 0.9 % fewer instructions). They are kept
+    /// copy). They are kept
     /// as they are, so the basic profile stays exact; the junction carries only the
     /// rounding of integrating the brake (relative 1e-16 of the largest velocity the brake
     /// passes through).

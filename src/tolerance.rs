@@ -126,9 +126,9 @@ pub(crate) const PLAUSIBLE: f64 = 1e-6;
 pub(crate) const PRUNE_MARGIN: f64 = 1e-6;
 
 /// How far (relative to the candidate's total duration) the polish can move a segment
-/// duration of a root pair of the quartic families (`acc0`, `acc1`, `none`): the pair
+/// duration of a root pair of the quartic families (`held_lobe`, `free_lobes`): the pair
 /// comes from the quartic root, accurate to far better than this except at a tangency,
-/// where (in `none`) both signs of the trough meet, and both stay in.
+/// where (in `free_lobes`) both signs of the trough meet, and both stay in.
 pub(crate) const POLISH_REACH: f64 = 1e-3;
 
 /// How much steeper than the chord a `step1::crossing` bracket's lower end must be to count as
@@ -195,7 +195,7 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// steps shrink by halves), so the rule does not fire there; were it to, the error would
 /// be of the order of the step, and 1e-10 keeps the duration of a crossing profile (which
 /// moves with its velocity at the crossing) well within the 1e-9 at which durations are
-/// compared with Ruckig's (1e-7 saved another 1 % of the instructions and would not).
+/// compared with Ruckig's (1e-7 would not).
 pub(crate) const FINAL_NEWTON_STEP: f64 = 1e-10;
 
 /// [`FINAL_NEWTON_STEP`] for the crossing equation (`step1::crossing`), whose search takes
@@ -223,8 +223,8 @@ pub(crate) const NEWTON_ROUNDING_ULPS: f64 = 8.0;
 /// the duration is given, so the root's error moves only the end position, which the end
 /// check of the built profile then measures (one that misses is not taken, and the scans
 /// go on). On a smooth piece the error after such a step is of the order of its square,
-/// 1e-12 of the iterate, within the 1e-9 end tolerance. Measured on 500 6-DOF inputs: one
-/// residual evaluation fewer in most solves, 1.5 % fewer instructions.
+/// 1e-12 of the iterate, within the 1e-9 end tolerance, and it spares a residual evaluation in
+/// most solves.
 pub(crate) const FIXED_NEWTON_STEP: f64 = 1e-6;
 
 /// A crossing root's displacement residual (normalized, relative to the displacement's
@@ -237,17 +237,15 @@ pub(crate) const DEFER_RESIDUAL: f64 = 1e-12;
 
 /// The relative Newton step of the crossing velocity below which `step1::estimate` keeps
 /// the quadratic fit's root as it is: a thousandth, far below [`ESTIMATE_MARGIN`] (an
-/// estimate only ranks the DOFs). On the worst-case sets it changed the number of inputs
-/// that needed a second round by none (53, 51 and 46 of 10,000 at 3, 6 and 7 DOFs) and
-/// spared 0.9 % of the 6-DOF instructions.
+/// estimate only ranks the DOFs): a step below it does not change which DOFs
+/// synchronization solves first.
 pub(crate) const ESTIMATE_STEP: f64 = 1e-3;
 
 /// The share of the largest estimated minimum duration within which a DOF's estimate
 /// makes synchronization solve it with step 1 before any step 2 (`sync::solve_with`): 2 %.
-/// On the 10,000 6-DOF inputs of the worst-case set, the estimates with a margin of zero
-/// missed the DOF that sets the time on 60 inputs, 57 with 2 %, 53 with 30 %: the misses
-/// are where another family than the estimate's is the minimum, which no margin of a few
-/// per cent catches; 2 % also covers the estimate's error where it has stopped early
+/// The estimates miss the DOF that sets the time mostly where another family than the
+/// estimate's is the minimum, which no margin of a few per cent catches (30 % catches
+/// hardly more); 2 % covers the estimate's error where it has stopped early
 /// ([`ESTIMATE_STEP`]), for 0.02 more DOFs solved per input.
 pub(crate) const ESTIMATE_MARGIN: f64 = 0.02;
 
@@ -278,7 +276,7 @@ pub(crate) const EDGE_STEP: f64 = 1e-12;
 /// motion and its profile misses the target, the search goes on to the bracket's end.
 pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
 
-/// End miss of a root pair of the `none` family (relative to its scale, see
+/// End miss of a root pair of the `free_lobes` family (relative to its scale, see
 /// `step1::end_miss`) up to which the pair is polished whatever the other sign of its
 /// trough gives: a true root misses only by its conditioning. Over the 80,000 inputs of
 /// the worst-case sets (fixed and `--seed 20261214`, 1/3/6/7 DOFs) the pairs that
@@ -286,7 +284,7 @@ pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
 /// sign's root) by at least 3.9e-7.
 pub(crate) const SIGN_DOUBT: f64 = 1e-10;
 
-/// Factor by which a root pair of the `none` family must miss the target worse than the
+/// Factor by which a root pair of the `free_lobes` family must miss the target worse than the
 /// pair of the other sign of its trough (same peak) to count as that sign's root and not
 /// be polished (above [`SIGN_DOUBT`] only). Over the same 80,000 inputs, pairs with both
 /// signs near the root (a trough near zero, a tangency) missed within a factor 5 of each

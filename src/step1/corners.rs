@@ -15,7 +15,7 @@ use crate::tolerance;
 ///
 /// A corner that crosses zero acceleration (ending on the −J ramp into af ≤ 0, or
 /// starting on the −J ramp from a0 ≥ 0) is the crossing profile at vp = bf or vp = b0,
-/// which [`crossing`] samples and offers within rounding where it is the lower end of its
+/// which [`crossing`](super::crossing::crossing) samples and offers within rounding where it is the lower end of its
 /// velocity range, max(b0, bf). The others are offered here, and those two also where the
 /// other braking velocity lies above by no more than rounding (the corner then needs a
 /// ramp a rounding error below zero, which `Best::offer` clamps).
@@ -66,7 +66,7 @@ pub(super) fn coast(o: &Oriented, best: &mut Best<'_>) {
 }
 
 /// The shortest loop that leaves a state lying exactly on a moving target and returns to
-/// it (asked for by synchronization: a later arrival). There the resultant of `none`
+/// it (asked for by synchronization: a later arrival). There the resultant of `free_lobes`
 /// vanishes identically (displacement 0, equal velocities and accelerations), so it is
 /// solved directly: the velocity equation gives the trough a2 = −a1, and the
 /// displacement 2a1³ + (4v0 − 2a0²)·a1 = 0 gives a1² = a0² − 2v0.

@@ -128,12 +128,60 @@ pub(super) fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64)
 /// range is vp ≥ 0 (D grows) and D(V) falls short of d by more than rounding, there is no
 /// root and no tangency (the plateau covers the rest), and nothing else is sampled.
 pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
-    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let lo = crossing_low(o);
     let hi = o.vmax;
     if !(lo <= hi) {
         return;
     }
+    // The scale of the displacement's rounding: its terms (velocities over the duration),
+    // and the magnitude of the positions it is the difference of (a state at rest a
+    // rounding error off its target needs a profile whose travel is below an ulp of them).
+    let scale = |s: &Sample| {
+        abs(o.d) + o.p_abs + (abs(o.v0) + abs(s.vp) + abs(o.vf)) * s.t.iter().sum::<f64>()
+    };
+    let tangent = |s: &Sample| abs(s.r) <= tolerance::PLAUSIBLE * scale(s);
+    if lo >= 0.0 && top.r < 0.0 && !tangent(top) {
+        return;
+    }
+    let (mut xs, n) = crossing_samples(o, lo, hi);
+    let pts = xs.get_mut(..n).unwrap_or(&mut []);
+    sort(pts);
+    let mut prev: Option<Sample> = None;
+    let mut prev_duration = 0.0;
+    for &x in pts.iter() {
+        #[allow(clippy::float_cmp)] // exact: the top sample is this one, already computed
+        let s = if x == top.vp { *top } else { sample(o, x) };
+        if tangent(&s) {
+            let _ = best.offer(o, s.t);
+        }
+        // (The durations grow with vp, both ramps lengthening: a bracket whose lower end
+        // is already too long to beat the best so far holds no root that could.)
+        if let Some(p) = prev
+            && p.vp < x
+            && p.r != 0.0
+            && s.r != 0.0
+            && (p.r < 0.0) != (s.r < 0.0)
+            && best.may_win(prev_duration)
+        {
+            let root = bracket_root(o, &p, &s);
+            // Exact where the displacement is met to well within the end tolerance.
+            let s = sample(o, root);
+            let trust = if abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
+                Trust::Exact
+            } else {
+                Trust::Valid
+            };
+            let _ = best.offer_checked(o, s.t, trust);
+        }
+        prev_duration = s.t.iter().sum::<f64>();
+        prev = Some(s);
+    }
+}
+
+/// The samples of [`crossing`]'s equation on [lo, hi]: the two ends, and the turning
+/// points of D that lie between them (unsorted), with their number.
+fn crossing_samples(o: &Oriented, lo: f64, hi: f64) -> ([f64; CROSSING_SAMPLES], usize) {
+    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (c1, c2) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
     let mut xs = [0.0; CROSSING_SAMPLES];
     let mut n = 0;
@@ -186,17 +234,14 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             push(x);
         }
     }
-    // The scale of the displacement's rounding: its terms (velocities over the duration),
-    // and the magnitude of the positions it is the difference of (a state at rest a
-    // rounding error off its target needs a profile whose travel is below an ulp of them).
-    let scale =
-        |s: &Sample| abs(o.d) + o.p_abs + (abs(v0) + abs(s.vp) + abs(vf)) * s.t.iter().sum::<f64>();
-    let tangent = |s: &Sample| abs(s.r) <= tolerance::PLAUSIBLE * scale(s);
-    if lo >= 0.0 && top.r < 0.0 && !tangent(top) {
-        return;
-    }
-    let pts = xs.get_mut(..n).unwrap_or(&mut []);
-    sort(pts);
+    (xs, n)
+}
+
+/// The root of [`crossing`]'s equation between the samples `p` and `s` (`p.vp < s.vp`,
+/// residuals of opposite signs), by Halley's steps, or in z = √(vp − lo) near a
+/// square-root corner at the lower end ([`corner_root`]).
+fn bracket_root(o: &Oriented, p: &Sample, s: &Sample) -> f64 {
+    let x = s.vp;
     // The residual with the slope whose Newton step is Halley's, f/(f′ − f·f″/(2f′)): with
     // qk = 1/pk and p′k = qk/2 on a triangle (pk² = vp − ck), 0 on a held ramp,
     // D″ = q1 + q2 − vp·(p′1·q1² + p′2·q2²) + (p′1 + p′2)/2.
@@ -208,72 +253,33 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
         let f2 = q1 + q2 - vp * (d1 * q1 * q1 + d2 * q2 * q2) + 0.5 * (d1 + d2);
         (s.r, s.slope - s.r * f2 / (2.0 * s.slope))
     };
-    let mut prev: Option<Sample> = None;
-    let mut prev_duration = 0.0;
-    for &x in pts.iter() {
-        #[allow(clippy::float_cmp)] // exact: the top sample is this one, already computed
-        let s = if x == top.vp { *top } else { sample(o, x) };
-        if tangent(&s) {
-            let _ = best.offer(o, s.t);
-        }
-        // (The durations grow with vp, both ramps lengthening: a bracket whose lower end
-        // is already too long to beat the best so far holds no root that could.)
-        if let Some(p) = prev
-            && p.vp < x
-            && p.r != 0.0
-            && s.r != 0.0
-            && (p.r < 0.0) != (s.r < 0.0)
-            && best.may_win(prev_duration)
-        {
-            // From Newton's first step off the upper end (on 500 6-DOF inputs 6 % fewer
-            // evaluations than from the chord's root), the chord's root where that step
-            // leaves the bracket.
-            // The root of the quadratic with the upper end's value and slope and the lower
-            // end's value (D is convex where vp ≥ 0), else Newton's first step, else the chord's.
-            let fit = x - fit_below(s.r, s.slope, p.r, x - p.vp);
-            let newton = x - s.r / s.slope;
-            let start = if fit > p.vp && fit < x {
-                fit
-            } else if newton > p.vp && newton < x {
-                newton
-            } else {
-                p.vp - p.r * (x - p.vp) / (s.r - p.r)
-            };
-            // (A corner: the slope at the lower end is infinite, or finite only by the
-            // rounding of a ramp that vanishes there.)
-            let corner = !(abs(p.slope) * (x - p.vp) <= tolerance::CORNER_STEEP * abs(s.r - p.r));
-            let root = if !corner || start - p.vp > CORNER_SHARE * (x - p.vp) {
-                roots::monotone_root_from(
-                    p.vp,
-                    p.r,
-                    x,
-                    start,
-                    tolerance::FINAL_HALLEY_STEP,
-                    &residual,
-                )
-            } else {
-                corner_root(o, p.vp, p.r, &s, start)
-            };
-            // Exact where the displacement is met to well within the end tolerance.
-            let s = sample(o, root);
-            let trust = if abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
-                Trust::Exact
-            } else {
-                Trust::Valid
-            };
-            let _ = best.offer_checked(o, s.t, trust);
-        }
-        prev_duration = s.t.iter().sum::<f64>();
-        prev = Some(s);
+    // The first guess: the root of the quadratic with the upper end's value and slope and
+    // the lower end's value (D is convex where vp ≥ 0), else Newton's first step, else the
+    // chord's.
+    let fit = x - fit_below(s.r, s.slope, p.r, x - p.vp);
+    let newton = x - s.r / s.slope;
+    let start = if fit > p.vp && fit < x {
+        fit
+    } else if newton > p.vp && newton < x {
+        newton
+    } else {
+        p.vp - p.r * (x - p.vp) / (s.r - p.r)
+    };
+    // (A corner: the slope at the lower end is infinite, or finite only by the
+    // rounding of a ramp that vanishes there.)
+    let corner = !(abs(p.slope) * (x - p.vp) <= tolerance::CORNER_STEEP * abs(s.r - p.r));
+    if !corner || start - p.vp > CORNER_SHARE * (x - p.vp) {
+        roots::monotone_root_from(p.vp, p.r, x, start, tolerance::FINAL_HALLEY_STEP, &residual)
+    } else {
+        corner_root(o, p.vp, p.r, s, start)
     }
 }
 
 /// The root of a [`crossing`] bracket from `lo` (residual `r_lo`) to the sample `top`
 /// where a ramp vanishes at `lo` and the first guess lies near it ([`CORNER_SHARE`]):
 /// there D has a square-root corner (an infinite slope), along which Newton's steps in vp
-/// crawl (seen: 14 evaluations for a root 3e-5 of the bracket above the corner). In
-/// z = √(vp − lo) D is smooth, and the root is solved there, from the first `guess` in vp
-/// (a fit in z, with D's curvature in z, lay three times too far on the slowest inputs).
+/// crawl. In z = √(vp − lo) D is smooth, and the root is solved there, from the first
+/// `guess` in vp taken to z.
 /// Its steps end where they move vp by [`tolerance::FINAL_NEWTON_STEP`] of the bracket's
 /// velocities (a step δz moves vp by 2z·δz; at the guess's z, capped at 1e-6 of z), not
 /// of z: the residual is only as fine as vp, whose rounding, seen from z, lies far above
@@ -297,7 +303,7 @@ pub(super) fn corner_root(o: &Oriented, lo: f64, r_lo: f64, top: &Sample, guess:
 /// How far below the upper end of a bracket of width `w` the root lies of the quadratic
 /// that has the residual `r` and slope `slope` at that end and the residual `r_lo` at the
 /// lower one (convex: its curvature is clamped at zero), in the stable form (no division
-/// by the curvature): the first guess of a crossing root ([`crossing`], [`refine`]).
+/// by the curvature): the first guess of a crossing root ([`crossing`], [`refine`](super::estimate::refine)).
 pub(super) fn fit_below(r: f64, slope: f64, r_lo: f64, w: f64) -> f64 {
     let c = ((r_lo - r + slope * w) / (w * w)).max(0.0);
     let disc = (slope * slope - 4.0 * c * r).max(0.0);

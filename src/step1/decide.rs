@@ -62,7 +62,7 @@ pub(super) fn plateau_decides(o: &Oriented) -> bool {
 /// only motion of two ramps (held or not) that reaches the target velocity and
 /// acceleration (the other kind needs a trough or peak beyond a0 and af, which the single
 /// ramp's velocity gain rules out), and its displacement lies off the target's by more than
-/// the band: every corner ([`corners`]) misses the target, and none is offered.
+/// the band: every corner ([`corners`](super::corners::corners)) misses the target, and none is offered.
 pub(super) fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
     let (v0, a0, vf, af) = (up.v0, up.a0, up.vf, up.af);
     let dv = vf - v0;
@@ -71,16 +71,19 @@ pub(super) fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<boo
     // rises first, below it falls first.
     let ramp = 0.5 * abs(af - a0) * (a0 + af);
     let fastest = if dv >= ramp {
-        rise_first(up, dv + spread)
+        two_ramps(up, 1.0, sqrt_pos(dv + spread), dv + spread)
     } else {
-        fall_first(up, -sqrt_pos(spread - dv))
+        {
+            let trough = -sqrt_pos(spread - dv);
+            two_ramps(up, -1.0, trough, trough * trough)
+        }
     };
     if a0 + af > fastest.duration && dv < spread {
         return (gap_decides(up, &fastest), false);
     }
     if -(a0 + af) > fastest.duration && dv > -spread {
         // (In the mirror the same gap, below the V of the acceleration.)
-        let mirrored = rise_first(down, -dv + spread);
+        let mirrored = two_ramps(down, 1.0, sqrt_pos(-dv + spread), -dv + spread);
         return (gap_decides(down, &mirrored).map(|u| !u), false);
     }
     let side = fastest.side(up);
@@ -103,7 +106,7 @@ pub(super) fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
     let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
     let root = sqrt_pos(s);
     let first_end = Fastest::of(o, -1.0, [o.a0 - root, 0.0, o.af - root]);
-    let second = fall_first(o, -root);
+    let second = two_ramps(o, -1.0, -root, root * root);
     let (near, far) = (fastest.side(o)?, second.side(o)?);
     if near == far {
         return Some(near);
@@ -131,8 +134,7 @@ pub(super) fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
 
 /// Bounds on the displacement of every motion of `o` from (v0, a0) to (vf, af) whose
 /// duration T lies in [lo, hi] (at least |af − a0|): [`gap_decides`]'s first stretch,
-/// where they are far tighter than [`lens_low`]'s (seen deciding an input that it left
-/// to the exhaustive search). The jerk limits keep the acceleration at least
+/// where they are mostly far tighter than [`lens_low`]'s. The jerk limits keep the acceleration at least
 /// L(t) = max(a0 − t, af − (T − t)), whose two ramps meet at tc = (a0 − af + T)/2; with
 /// D = vf·T − ∫ t·a dt = v0·T + ∫ (T − t)·a dt, every such motion covers at most
 /// U(T) = vf·T − ∫ t·L dt and at least B(T) = v0·T + ∫ (T − t)·L dt. With e = a0 − af
@@ -286,30 +288,16 @@ impl Fastest {
     }
 }
 
-/// The motion of `o` that rises to a peak of √`peak_sq` (held at the limit where it
-/// passes it) and falls to the target acceleration.
-pub(super) fn rise_first(o: &Oriented, peak_sq: f64) -> Fastest {
-    let (a0, af, a) = (o.a0, o.af, o.amax);
-    let peak = sqrt_pos(peak_sq);
-    if peak <= a {
-        Fastest::of(o, 1.0, [peak - a0, 0.0, peak - af])
+/// The motion of `o` with jerk (j, 0, −j), j = ±1, whose extreme acceleration is `level`
+/// (a peak where j = 1, a trough ≤ 0 where j = −1) of square `level_sq`, held at the limit
+/// in that direction where `level` passes it (the hold makes up the velocity of the part
+/// of the lobe beyond the limit), ending on the target acceleration.
+pub(super) fn two_ramps(o: &Oriented, j: f64, level: f64, level_sq: f64) -> Fastest {
+    let lim = if j > 0.0 { o.amax } else { o.amin };
+    if j * level <= j * lim {
+        Fastest::of(o, j, [j * (level - o.a0), 0.0, j * (level - o.af)])
     } else {
-        Fastest::of(o, 1.0, [a - a0, (peak_sq - a * a) / a, a - af])
-    }
-}
-
-/// The motion of `o` that falls to the trough `trough` ≤ 0 (held at the limit where it
-/// passes it) and rises to the target acceleration; the velocity it gains is the same
-/// either way (the hold makes up the trough's square).
-pub(super) fn fall_first(o: &Oriented, trough: f64) -> Fastest {
-    let (a0, af, am) = (o.a0, o.af, o.amin);
-    if trough >= am {
-        Fastest::of(o, -1.0, [a0 - trough, 0.0, af - trough])
-    } else {
-        Fastest::of(
-            o,
-            -1.0,
-            [a0 - am, (am * am - trough * trough) / am, af - am],
-        )
+        let hold = j * (level_sq - lim * lim) / lim;
+        Fastest::of(o, j, [j * (lim - o.a0), hold, j * (lim - o.af)])
     }
 }

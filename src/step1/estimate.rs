@@ -9,7 +9,7 @@ use crate::tolerance;
 /// A cheap estimate of the minimum duration \[s\] of problem `pr` (normalized by
 /// `units`), or `None` where neither orientation has a crossing range, for
 /// synchronization to rank the DOFs by (`sync`) before it solves any. It takes the first
-/// orientation whose crossing equation D(vp) = d ([`crossing`]) has its root in the range
+/// orientation whose crossing equation D(vp) = d ([`crossing`](super::crossing::crossing)) has its root in the range
 /// [lo, V] (D(lo) ≤ d): the plateau profile where D(V) ≤ d, else the crossing profile one
 /// Newton step from the root of a quadratic that has D's value and slope at V and its
 /// value at lo (D is convex for vp ≥ 0, so the quadratic is close; the lower end has no
@@ -20,9 +20,7 @@ use crate::tolerance;
 /// with vp). Where no orientation has the root in range (D(lo) > d in
 /// each), the longest of the profiles at vp = lo. It is no bound: the true minimum may be
 /// another family's, or the other orientation's, shorter or longer; where the estimate
-/// misranks DOFs, synchronization finds out and solves more of them. On the 10,000
-/// 6-DOF inputs of the worst-case set (with the Newton step always taken) the estimate
-/// lies between 1.5 % below and 0.6 % above the minimum for 98 % of the DOFs.
+/// misranks DOFs, synchronization finds out and solves more of them.
 #[inline(never)]
 pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<Estimate> {
     // The longest of the crossing profiles at the lower ends of their ranges, in the
@@ -62,10 +60,8 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<Estimate> {
     }
     // No root in range: the minimum is a profile without a crossing (from a0 < 0 or
     // towards af > 0), and the lowest crossing profiles, which travel too far, bound it
-    // (seen, not proven: on the 3- and 7-DOF worst-case sets, 1,332 such DOFs had minima
-    // between 0.44 and 1.00 of that bound, median 0.88). Where it bounds, it ranks the DOF
-    // as slow as it is at most, and cannot hide the DOF that sets the time. (The factor
-    // 1.15 it had came from minima that included their brakes, which the bound does not.)
+    // (observed, not proven). Where it bounds, it ranks the DOF as slow as it is at most,
+    // and cannot hide the DOF that sets the time.
     longest_bottom.map(|t| Estimate {
         value: t,
         refine: None,

@@ -13,7 +13,7 @@ use crate::tolerance;
 
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
-pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
+pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
@@ -22,8 +22,7 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
     // a1² = a2² − k ≤ af² − k). The middle ramp falls (a1 ≥ a2): a trough above zero
     // needs a1 ≥ a2 = √(a1² + k), so k ≤ 0, and a peak below zero needs
     // a2 = −√(a1² + k) ≤ a1, so k ≥ 0. Where k lies clearly beyond rounding, it leaves one
-    // of the two (on the 1-DOF worst-case set, 909 of the 1,110 root pairs the polish
-    // check turned down were of the other kind, with a negative ramp).
+    // of the two: the other's root pairs would have a negative ramp.
     let k_slack = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
     let peak_below = a0 < 0.0 && k >= -k_slack;
     let trough_above = af > 0.0 && k <= k_slack;
@@ -77,10 +76,10 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
     };
     // Decision: with one sign of the trough alone, the one k admits beyond rounding, the
     // displacement is solved on its monotone pieces, not through the quartic, whose roots
-    // hold the other sign's too ([`none_monotone`]).
+    // hold the other sign's too ([`free_lobes_monotone`]).
     let sigma = if peak_below { -1.0 } else { 1.0 };
     if decide && peak_below != trough_above && sigma * k < -k_slack {
-        none_monotone(o, &fam, k, sigma, (lo, hi), best);
+        free_lobes_monotone(o, &fam, k, sigma, (lo, hi), best);
         return;
     }
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
@@ -140,7 +139,7 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
     pairs.polish_shortest_first(o, &fam, best);
 }
 
-/// [`none`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k), for k of
+/// [`free_lobes`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k), for k of
 /// the opposite sign, beyond rounding) and the peak a1 in `range`, solved on the monotone
 /// pieces of their displacement and offered to `best`.
 ///
@@ -164,7 +163,7 @@ pub(super) fn none(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool)
 /// (|a1| < |a2| in the one, a1 > a2 > 0 in the other), so the pieces are taken shortest
 /// first, each only while its shorter end may still win. Each root meets the target
 /// velocity and acceleration by construction, and the position to rounding.
-pub(super) fn none_monotone(
+pub(super) fn free_lobes_monotone(
     o: &Oriented,
     fam: &Affine,
     k: f64,

@@ -1,87 +1,81 @@
 //! Step 1 for one DOF: the time-optimal profile from a state inside the limits to a valid
-//! target.
+//! target, and (for synchronization) every extremal profile, whose durations bound the
+//! intervals of durations the DOF cannot take.
 //!
 //! # Method
-//! Work in normalized units, in which the jerk limit and the acceleration scale of the
-//! motion `a` are 1 (`a` the acceleration limit, or less where the velocity range caps the
-//! usable acceleration; time unit `a/J`, velocity unit `a²/J`, position unit `a³/J²`), and in an
-//! *orientation*: "up" as given, "down" with all signs mirrored (limits swapped), so that
-//! one piece of code treats both directions.
-//!
-//! In an orientation, every time-optimal profile has the jerk pattern
-//! (+J, 0, −J, 0, −J, 0, +J): an acceleration lobe up (a triangle, or a trapezoid held at
-//! the maximum acceleration `A`), an optional plateau at the maximum velocity `V` (zero
-//! acceleration), and a lobe down (held at the minimum acceleration `Am` if it reaches it)
-//! ending on a +J ramp to the target acceleration. Pontryagin's principle allows at most
-//! two jerk switches on unconstrained arcs; the holds and the plateau are the constrained
-//! arcs. The plateau-free profiles split by whether the acceleration crosses zero between
-//! the lobes (peak a1 ≥ 0 ≥ trough a2), and the equations they need:
+//! The problem is solved normalized and in an orientation ([`crate::problem`]): jerk 1,
+//! "up" as given or "down" mirrored. In an orientation every time-optimal profile has the
+//! jerk pattern (+J, 0, −J, 0, −J, 0, +J) (`shape.rs`): an acceleration lobe up (a
+//! triangle, or a trapezoid held at the maximum acceleration A), an optional plateau at
+//! the maximum velocity V, and a lobe down (held at the minimum acceleration Am if it
+//! reaches it) ending on a +J ramp to the target acceleration. Pontryagin's principle
+//! allows at most two jerk switches on unconstrained arcs; the holds and the plateau are
+//! the constrained arcs. The plateau-free profiles split by whether the acceleration
+//! crosses zero between the lobes (peak a1 ≥ 0 ≥ trough a2):
 //!
 //! | profiles | free variable | equation |
 //! |---|---|---|
-//! | plateau (`…Zero…`) | none | closed form: both lobes are fixed by `V` |
-//! | crossing (every family, held or not) | velocity vp at the crossing | D(vp) = d, monotone between closed-form turning points ([`crossing`]) |
-//! | `PosTrapNegTri`, trough above zero | trough a2 | quartic in a2 |
-//! | `PosTriNegTrap`, peak below zero | peak a1 | quartic in a1 |
-//! | `PosTriNegTri`, no crossing | peak a1 | quartic in a1 (resultant) |
-//! | corners | none | closed form: a ramp of zero length fixes one variable |
+//! | plateau (`…Zero…`) | none | closed form: both lobes are fixed by V |
+//! | crossing (every family, held or not) | velocity vp at the crossing | D(vp) = d, monotone between closed-form turning points |
+//! | `PosTrapNegTri`, trough above zero; `PosTriNegTrap`, peak below zero | the free lobe's level | quartic |
+//! | `PosTriNegTri`, no crossing | peak a1 | quartic (resultant), or D monotone on pieces |
+//! | corners, coast, loop back | none | closed form: a ramp of zero length fixes a variable |
 //!
-//! A crossing profile is a rise to (vp, 0) and a fall from there, so one scalar equation in
-//! vp covers every family at once; its displacement has a closed-form slope, and the
-//! kinks where a ramp reaches its limit mark which family a root belongs to. The profiles
-//! without a crossing exist only from a0 < 0 or towards af > 0 (in the orientation's
-//! frame); for them the velocity equation, linear in the hold times and in the squares
-//! of the acceleration levels, is eliminated, leaving one polynomial per family whose real
-//! roots in the (narrow) interval the variable must lie in are the candidates. Each
-//! candidate is integrated in real units, exactly as its profile would be built, and kept
-//! if it ends on the target and stays inside the limits (`profile::check_segments`, which
-//! stores no profile). The candidates that meet all of it by construction (the plateau
-//! with a cruise of at least zero, a converged crossing root: `Trust::Exact`) skip that
-//! integration in a calculation (`Best::defer`): their profile is checked where it is
-//! built, and should that check fail, the calculation runs again with every candidate
-//! checked (`sync::solve`). The shortest one wins, and is returned as its shape ([`Minimum`]),
-//! built only where it is wanted (a synchronized DOF mostly takes a step-2 profile).
+//! Which function produces each [`crate::ProfileKind`] (the `Neg…` kinds are the same
+//! functions in the down orientation; the kinds with two lobes of one sign are step 2's):
 //!
-//! # Selection
-//! Two decisions are taken first. Where the motion runs forward at both ends of an
-//! orientation (its fastest rise never runs backward, and it arrives forward, slowing
-//! down) and the plateau profile fits, it is the optimum (`plateau_decides`, proven), and
-//! nothing else is solved. Otherwise the displacement of the fastest motion to the target
-//! velocity and acceleration (two ramps, no regard to position) decides the orientation
-//! (`orientation_decides`: a larger displacement is up, a smaller one down; where the
-//! durations from that motion's on have a gap, the same against the motions at the gap's
-//! ends and bounds on the first stretch's displacements, `gap_decides`; argued by
-//! continuity and Pontryagin's principle, and compared with the exhaustive search on 20
-//! million random problems, 99.98 % of them decided; all 10,000 of the 1-DOF worst-case
-//! set, 9,998 of the unseen one).
-//! Every family is then solved in the orientation decided, or in both where none is
-//! (the one towards the target first), the closed-form ones first (the plateau, and the
-//! corners of the plateau-free families: a first or last ramp of zero length, not where
-//! the orientation was decided without a gap, since the fastest motion is then the only
-//! corner and misses), so that their durations are an early bound that spares the work on
-//! longer candidates, then the quartic families, then the crossing; every valid candidate
-//! competes. Work is skipped
-//! where it provably cannot win: the velocity limit caps the peak and the trough (`Caps`),
-//! which excludes the held lobes where they cannot fit and narrows the root intervals;
-//! a candidate that fails a cheap normalized check (`plausible`) is not integrated in real
-//! units; the `PosTrapNegTri` and `PosTriNegTrap` roots are searched only where the
-//! family's duration, a convex quadratic in its variable, beats the best so far
-//! (`Best::shorter_where`); the quartic families are not solved where their profiles are
-//! too short to cover the displacement (`out_of_reach`: the velocity drifts by at most
-//! A·T from either end); `roots.rs` proves most intervals root-free by a Taylor bound
-//! before solving the quartic. The root pairs of a quartic family are polished and
-//! checked shortest first, each only while it may still win (`Pairs`); a pair of `none`
-//! whose trough's other sign is the one that lands on the target is that sign's root and
-//! is not polished (`tolerance::SIGN_DOUBT`, `tolerance::SIGN_SEPARATION`). The crossing
-//! equation is sampled only at its ends and turning points (it is continuously
-//! differentiable across the kinks where a ramp reaches its limit), and a sign change is
-//! refined only where the profile at its lower end may still win (the durations grow with
-//! vp). For synchronization
-//! (`min_time_all`) nothing is pruned: every valid candidate's duration is wanted. If no candidate meets the end
+//! | kind | function | file |
+//! |---|---|---|
+//! | `Idle` | [`solve`] (the state exactly on the target) | `mod.rs` |
+//! | `PosTriZeroNegTri`, `PosTrapZeroNegTri`, `PosTriZeroNegTrap`, `PosTrapZeroNegTrap` | `plateau` | `crossing.rs` |
+//! | `PosTriNegTri`, `PosTrapNegTri`, `PosTriNegTrap`, `PosTrapNegTrap` crossing zero | `crossing` | `crossing.rs` |
+//! | `PosTrapNegTri` with its trough above zero | `held_lobe(…, false)` | `held_lobe.rs` |
+//! | `PosTriNegTrap` with its peak below zero | `held_lobe(…, true)`, the time reversal of the above | `held_lobe.rs` |
+//! | `PosTriNegTri` without a crossing | `free_lobes`, `free_lobes_monotone` | `free_lobes.rs` |
+//! | plateau-free kinds with a first or last ramp of zero length | `corners` | `corners.rs` |
+//! | `PosTriZeroNegTri` with every ramp of zero length | `coast` | `corners.rs` |
+//! | `PosTriNegTri` leaving a moving target and returning to it | `loop_back` | `corners.rs` |
+//!
+//! Every candidate is offered to the selection (`select.rs`): integrated in real units
+//! exactly as its profile would be built and kept if it ends on the target inside the
+//! limits (or, where it meets all of that by construction, checked when built), the
+//! shortest winning. The winner is returned as its shape ([`Minimum`]), built only where it
+//! is output.
+//!
+//! # Kröger's decision trees and this selection
+//! Kröger's step 1 picks the family of the minimum-time profile with decision tree 1A, a
+//! sequence of comparisons of the target with the positions of boundary profiles, and the
+//! ends of an inoperative interval with trees 1B and 1C. Here:
+//! * the tree's first question, which way the motion must run, is
+//!   `decide::orientation_decides`: the displacement of the fastest motion to the target
+//!   velocity and acceleration against the target's (with `decide::gap_decides` where the
+//!   feasible durations from that motion on have a gap), proven by continuity and
+//!   Pontryagin's principle, and compared with the exhaustive search in the test
+//!   `orientation_decision_is_exact`; undecided, both orientations are solved;
+//! * the question whether the velocity-plateau profile is the answer is
+//!   `decide::plateau_decides`, proven where the motion runs forward at both ends;
+//! * the deeper questions, which lobe is a triangle and which is held, are no decisions:
+//!   the crossing equation covers every such family at once (its kinks, where a ramp
+//!   reaches its limit, tell the family of a root), and the quartic families are solved
+//!   on the narrow intervals their constraints leave, shortest first, each only while it
+//!   may still win;
+//! * trees 1B and 1C are replaced by collecting every valid extremal profile
+//!   ([`min_time_all`], [`Extremals`]); synchronization reads the inoperative intervals
+//!   from their sorted durations.
+//!
+//! # Work skipped where it cannot win
+//! The closed-form candidates come first (the plateau, the corners), so their durations
+//! bound the rest. The velocity limit caps the peak and the trough (`prune::Caps`); the
+//! quartic families are not solved where their profiles are too short to cover the
+//! displacement (`prune::out_of_reach`) or where their duration, a convex quadratic in
+//! their variable, cannot beat the best so far (`Best::shorter_where`); a candidate that
+//! fails a cheap normalized check (`select::plausible`) is not integrated in real units;
+//! root pairs are polished only while they may still win (`polish::Pairs`). For
+//! synchronization ([`min_time_all`]) nothing is pruned. If no candidate meets the end
 //! tolerances, the nearest within `tolerance::LAST_RESORT` of them is returned. A broader
-//! decision that was tried (a valid plateau profile excludes the plateau-free families of
-//! its orientation) is false where the acceleration of the faster profile never changes
-//! sign; see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
+//! decision once tried (a valid plateau profile excludes the plateau-free families of its
+//! orientation) is false where the acceleration of the faster profile never changes sign;
+//! see `tests/data/regressions_1dof.csv`, `found_slow_brake_on_both_limits_*`.
 
 mod corners;
 mod crossing;
@@ -104,11 +98,11 @@ pub(crate) use select::Minimum;
 use self::corners::{coast, corners, loop_back};
 use self::crossing::{Sample, crossing, plateau, sample};
 use self::decide::{orientation_decides, plateau_decides};
-use self::free_lobes::none;
+use self::free_lobes::free_lobes;
 use self::held_lobe::held_lobe;
 use self::prune::caps;
 use self::select::{Best, Trust};
-use crate::problem::{DofProblem, Units};
+use crate::problem::{DofProblem, Oriented, Units};
 
 /// The time-optimal profile of one DOF whose state is inside the limits; `None` if no
 /// candidate passed the checks (a numerical failure).
@@ -196,7 +190,7 @@ pub(super) fn solve(
         }
     }
     // The orientation towards the target first: its candidates are mostly the shorter,
-    // and bound the other's (on the 100 slowest 1-DOF inputs 5 % fewer instructions).
+    // and bound the other's.
     let ([o_up, o_down], [top_up, top_down]) = (&orient, &tops);
     let (first, second) = if pr.pf >= pr.p0 {
         ((o_up, top_up), (o_down, top_down))
@@ -207,28 +201,41 @@ pub(super) fn solve(
         if only.is_some_and(|up| up != o.up) {
             continue;
         }
-        if at_target {
-            loop_back(o, &mut best);
-        }
-        coast(o, &mut best);
-        if !cornerless {
-            corners(o, &mut best);
-        }
-        // The profiles without a crossing exist only from a0 < 0 or towards af > 0. They
-        // come before the crossing's: where one of them wins, mostly by far (seen: a
-        // crossing root 3.4 times longer), its duration spares the refinement of the
-        // crossing's brackets; the two slowest 1-DOF inputs take 11 % and 16 % fewer
-        // instructions, the mean 0.2 %.
-        if o.a0 < 0.0 || o.af > 0.0 {
-            let caps = caps(o);
-            held_lobe(o, &caps, &mut best, false);
-            held_lobe(o, &caps, &mut best, true);
-            none(o, &caps, &mut best, decide);
-        }
-        crossing(o, top, &mut best);
+        families(o, top, &mut best, at_target, cornerless, decide);
     }
     if at_target {
         return Some(Minimum::IDLE);
     }
     best.winner()
+}
+
+/// Every family of orientation `o` but the plateau (whose ramps `top` holds), offered to
+/// `best`: the closed-form edges first (the loop back where the state lies `at_target`,
+/// the coast, the corners unless the orientation was decided `cornerless`), then the
+/// quartic families, then the crossing.
+fn families(
+    o: &Oriented,
+    top: &Sample,
+    best: &mut Best<'_>,
+    at_target: bool,
+    cornerless: bool,
+    decide: bool,
+) {
+    if at_target {
+        loop_back(o, best);
+    }
+    coast(o, best);
+    if !cornerless {
+        corners(o, best);
+    }
+    // The profiles without a crossing exist only from a0 < 0 or towards af > 0. They
+    // come before the crossing's: where one of them wins, mostly by far, its duration
+    // spares the refinement of the crossing's brackets.
+    if o.a0 < 0.0 || o.af > 0.0 {
+        let caps = caps(o);
+        held_lobe(o, &caps, best, false);
+        held_lobe(o, &caps, best, true);
+        free_lobes(o, &caps, best, decide);
+    }
+    crossing(o, top, best);
 }

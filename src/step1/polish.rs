@@ -17,7 +17,7 @@ use crate::tolerance;
 /// worth the polish: no segment clearly negative, a duration that may still win
 /// ([`Best::may_win`], asked again before the polish: [`Pairs::polish_shortest_first`]),
 /// and an end near the target position. The polish moves the pair by at most
-/// [`POLISH_REACH`] of the duration, and a true root misses the target only by its
+/// [`POLISH_REACH`](crate::tolerance::POLISH_REACH) of the duration, and a true root misses the target only by its
 /// conditioning; a spurious one (the other sign of a squared variable, which the
 /// eliminated polynomial cannot tell apart) misses it by far.
 pub(super) fn worth_polishing(
@@ -43,7 +43,7 @@ pub(super) fn relative_miss(o: &Oriented, t: &[f64; 7]) -> f64 {
 
 /// The root pairs of one quartic family that are worth the polish ([`worth_polishing`]),
 /// with their normalized durations and whether they already end on the target: at most
-/// two per root (the two signs of `none`'s trough).
+/// two per root (the two signs of `free_lobes`'s trough).
 pub(super) struct Pairs {
     pub(super) kept: heapless::Vec<(f64, bool, f64, f64), { 2 * crate::bounds::MAX_ROOTS }>,
 }

@@ -7,7 +7,7 @@ use crate::problem::Oriented;
 use crate::tolerance;
 
 /// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
-/// velocity limit alone (with [`PLAUSIBLE`] slack, so they only ever widen an interval).
+/// velocity limit alone (with [`PLAUSIBLE`](crate::tolerance::PLAUSIBLE) slack, so they only ever widen an interval).
 ///
 /// Up, the velocity rises while the acceleration is positive. With peak a1 ≥ 0 reached
 /// from a0 and the acceleration back at zero, the velocity is v0 + a1² − a0²/2 ≤ V. If

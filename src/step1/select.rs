@@ -64,7 +64,7 @@ impl Best<'_> {
     }
 
     /// Whether a candidate of normalized duration `t`, before its polish (which moves it
-    /// by at most [`POLISH_REACH`] of itself), can still beat the best so far; always
+    /// by at most [`POLISH_REACH`](crate::tolerance::POLISH_REACH) of itself), can still beat the best so far; always
     /// while collecting every candidate or before any.
     pub(super) fn may_win(&self, t: f64) -> bool {
         if self.all.is_some() {
@@ -79,7 +79,7 @@ impl Best<'_> {
 
     /// The part of [lo, hi] where a family's normalized duration
     /// T(x) = c2·x² + c1·x + c0 (c2 > 0) is shorter than the best candidate so far (with
-    /// [`PRUNE_MARGIN`]); the whole of it while collecting every candidate or before any;
+    /// [`PRUNE_MARGIN`](crate::tolerance::PRUNE_MARGIN)); the whole of it while collecting every candidate or before any;
     /// `None` where no such x exists.
     pub(super) fn shorter_where(
         &self,
@@ -234,20 +234,20 @@ pub(super) enum Trust {
     /// units.
     Nothing,
     /// Nothing, but the candidate mostly passes: the check in real units only (a polished
-    /// root pair of a quartic family that may still win, outside synchronization: each of
-    /// the 145 such pairs of the 10,000 1-DOF worst-case inputs passed the pre-check).
+    /// root pair of a quartic family that may still win, outside synchronization, which
+    /// mostly passes the pre-check).
     Likely,
-    /// The limits and the target velocity and acceleration (a [`crossing`] profile, or the
+    /// The limits and the target velocity and acceleration (a [`crossing`](super::crossing::crossing) profile, or the
     /// plateau's): the check in real units only.
     Valid,
     /// All of that and the target position to rounding (the plateau, a converged
-    /// [`crossing`] root): its check may be deferred to its build (`Best::defer`).
+    /// [`crossing`](super::crossing::crossing) root): its check may be deferred to its build (`Best::defer`).
     Exact,
 }
 
 /// Whether the normalized candidate `t` (J = 1) can pass the exact check: every segment end
 /// within the acceleration limits, every velocity extremum within the velocity limits, and
-/// the end near the target, each with [`PLAUSIBLE`] slack.
+/// the end near the target, each with [`PLAUSIBLE`](crate::tolerance::PLAUSIBLE) slack.
 pub(super) fn plausible(o: &Oriented, t: &[f64; 7]) -> bool {
     let (vr, ar) = (
         (o.vmax - o.vmin).max(abs(o.v0)),

@@ -166,8 +166,8 @@ fn minimum_profile_is_the_checked_candidate() {
 
 /// Step 1's decisions lose nothing against the exhaustive search: where the orientation
 /// is decided (`orientation_decides`), the exhaustive search finds nothing shorter in
-/// the other one, and where `none` solves one trough sign on its monotone pieces
-/// (`none_monotone`), it finds what the quartic and its polish find, to 1e-12. Random
+/// the other one, and where `free_lobes` solves one trough sign on its monotone pieces
+/// (`free_lobes_monotone`), it finds what the quartic and its polish find, to 1e-12. Random
 /// in-limit problems over the whole state space (targets at rest and moving,
 /// accelerations at zero, on a limit or anywhere), symmetric and directional limits.
 /// `OTG_DECISION_CASES` sets the count (default 20,000).
