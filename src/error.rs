@@ -17,7 +17,9 @@ pub enum Error {
         /// Input field.
         field: &'static str,
     },
-    /// The control cycle time is not a positive finite number.
+    /// The control cycle time is not between [`crate::MIN_CYCLE_TIME`] and
+    /// [`crate::MAX_CYCLE_TIME`] (1e-12 and 1e12 s), or is NaN; reported by the calls that
+    /// use it (see [`crate::Otg::new`]).
     InvalidCycleTime,
     /// A maximum limit (`max_velocity`, `max_acceleration`, `max_jerk`) is not positive.
     NonPositiveLimit {
@@ -70,7 +72,12 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Error::NonFinite { dof, field } => write!(f, "dof {dof}: {field} is not finite"),
-            Error::InvalidCycleTime => write!(f, "cycle time must be positive and finite"),
+            Error::InvalidCycleTime => write!(
+                f,
+                "cycle time must lie in [{:e}, {:e}] s",
+                crate::tolerance::MIN_CYCLE_TIME,
+                crate::tolerance::MAX_CYCLE_TIME
+            ),
             Error::NonPositiveLimit { dof, field } => {
                 write!(f, "dof {dof}: {field} must be positive")
             }

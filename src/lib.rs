@@ -34,5 +34,5 @@ pub use output::{Output, Status};
 pub use profile::{
     DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment,
 };
-pub use tolerance::{MAX_MAGNITUDE, MIN_LIMIT};
+pub use tolerance::{MAX_CYCLE_TIME, MAX_MAGNITUDE, MIN_CYCLE_TIME, MIN_LIMIT};
 pub use trajectory::{State, Trajectory};

@@ -2,10 +2,22 @@
 //! `step` that caches the trajectory while the input stays consistent with it.
 
 use crate::error::Error;
-use crate::input::Input;
+use crate::input::{DurationDiscretization, Input};
 use crate::output::{Output, Status};
 use crate::sync;
+use crate::tolerance::{MAX_CYCLE_TIME, MIN_CYCLE_TIME};
 use crate::trajectory::Trajectory;
+
+/// Rejects a cycle time outside [`MIN_CYCLE_TIME`] to [`MAX_CYCLE_TIME`] (and NaN): the
+/// range in which rounding a duration to whole cycles, the state past the end of a motion
+/// and the time accumulated cycle by cycle stay finite.
+fn check_cycle_time(cycle_time: f64) -> Result<(), Error> {
+    if (MIN_CYCLE_TIME..=MAX_CYCLE_TIME).contains(&cycle_time) {
+        Ok(())
+    } else {
+        Err(Error::InvalidCycleTime)
+    }
+}
 
 /// The cached trajectory and what it was calculated for. The trajectory's storage is kept
 /// whether or not it holds a calculation, so that a new one is calculated into it in place
@@ -34,9 +46,25 @@ pub struct Otg<const N: usize> {
 }
 
 impl<const N: usize> Otg<N> {
-    /// A generator for the control cycle `cycle_time` \[s\]. An invalid cycle time (not
-    /// positive and finite) is reported by every [`Otg::step`] as
-    /// [`Error::InvalidCycleTime`].
+    /// A generator for the control cycle `cycle_time` \[s\], which must lie between
+    /// [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] (1e-12 and 1e12 s, both included). A
+    /// cycle time outside them (NaN included) is reported as [`Error::InvalidCycleTime`]
+    /// by every call that uses it: every [`Otg::step`], and [`Otg::calculate`] /
+    /// [`Otg::calculate_into`] of an input with [`DurationDiscretization::Discrete`]. A
+    /// calculation with [`DurationDiscretization::Continuous`] and [`Otg::min_durations`]
+    /// do not use it, so a generator for offline calculations only may be given any.
+    ///
+    /// ```
+    /// use otg::{DurationDiscretization, Error, Input, Otg};
+    ///
+    /// let mut otg = Otg::<1>::new(0.0);
+    /// let mut input = Input::<1>::new([1.0], [2.0], [10.0]);
+    /// input.target_position = [1.0];
+    /// assert!(otg.calculate(&input).is_ok());
+    /// assert_eq!(otg.step(&input), Err(Error::InvalidCycleTime));
+    /// input.duration_discretization = DurationDiscretization::Discrete;
+    /// assert_eq!(otg.calculate(&input).err(), Some(Error::InvalidCycleTime));
+    /// ```
     #[must_use]
     pub const fn new(cycle_time: f64) -> Self {
         Self {
@@ -73,6 +101,11 @@ impl<const N: usize> Otg<N> {
     /// Any [`Error`] describing an invalid input: non-finite or out-of-range numbers,
     /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
     /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
+    /// With [`DurationDiscretization::Discrete`] (whatever the synchronization), a cycle
+    /// time not between [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] is
+    /// [`Error::InvalidCycleTime`], checked before the input; with
+    /// [`DurationDiscretization::Continuous`] the cycle time is not used.
+    /// [`Error::NoProfile`] is a numerical failure of the solver.
     pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
         let mut traj = Trajectory::idle();
         self.calculate_into(input, &mut traj)?;
@@ -99,6 +132,9 @@ impl<const N: usize> Otg<N> {
     /// # Ok::<(), otg::Error>(())
     /// ```
     pub fn calculate_into(&self, input: &Input<N>, out: &mut Trajectory<N>) -> Result<(), Error> {
+        if input.duration_discretization == DurationDiscretization::Discrete {
+            check_cycle_time(self.cycle_time)?;
+        }
         let checked = sync::check(input)?;
         sync::solve(input, &checked, self.cycle_time, out)
     }
@@ -109,7 +145,8 @@ impl<const N: usize> Otg<N> {
     /// calculation of every DOF alone.
     ///
     /// # Errors
-    /// As [`Otg::calculate`].
+    /// As [`Otg::calculate`], but the cycle time is not used (so never
+    /// [`Error::InvalidCycleTime`]).
     ///
     /// ```
     /// use otg::{Input, Otg};
@@ -131,15 +168,15 @@ impl<const N: usize> Otg<N> {
     /// state on the time-optimal trajectory to the target.
     ///
     /// # Errors
-    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`]. A rejected input (every
-    /// error but [`Error::NoProfile`]) leaves the cached trajectory unchanged. The new
+    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`] for a cycle time not between
+    /// [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] whatever the discretization (checked
+    /// first: a step advances by the cycle time). A rejected input (every error but
+    /// [`Error::NoProfile`]) leaves the cached trajectory unchanged. The new
     /// trajectory is calculated in place of the cached one, so a solver failure
     /// ([`Error::NoProfile`], a numerical failure after validation) leaves no cache: the
     /// next step calculates anew.
     pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
-        if !(self.cycle_time.is_finite() && self.cycle_time > 0.0) {
-            return Err(Error::InvalidCycleTime);
-        }
+        check_cycle_time(self.cycle_time)?;
         // The cached trajectory is advanced in place, and calculated in place (a trajectory
         // is some 600 bytes per DOF; neither a cycle on the cache nor a new calculation
         // copies it). An invalid input is rejected before anything is written, so the

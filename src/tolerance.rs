@@ -299,3 +299,25 @@ pub(crate) const QUARTIC_CRITICAL_NEAR: f64 = 2.0;
 /// and far below what the end-state checks can tell (the roots are polished again in the
 /// family's own equations).
 pub(crate) const QUARTIC_SETTLE: f64 = 1e-12;
+
+/// Smallest control cycle time accepted \[s\], by every call that uses the cycle time
+/// (`Otg::step`, and `Otg::calculate` with whole cycles). Rounding a duration up to whole
+/// cycles divides it by the cycle time, and the quotient must be a finite number: with
+/// every input within [`MAX_MAGNITUDE`] and every limit at least [`MIN_LIMIT`], the
+/// longest time-optimal motion is below 1e96 s (braking an acceleration of 1e12 at a jerk
+/// of 1e-12 takes 1e24 s and gains a velocity of 5e35; braking that at 1e-12 covers 1.3e83,
+/// which the way back at a velocity of 1e-12 takes 1.3e95 s to cover; `tests/cycle_time.rs`
+/// calculates it), so cycles of 1e-12 s number at most 1e108, far inside the range of
+/// `f64` (a cycle time of 5e-324 made the quotient of a 1 s motion infinite). The value
+/// mirrors [`MIN_LIMIT`]: no drive has a cycle below a picosecond.
+pub const MIN_CYCLE_TIME: f64 = MIN_LIMIT;
+
+/// Largest control cycle time accepted \[s\] (see [`MIN_CYCLE_TIME`]): a time is an input
+/// magnitude like any other, bounded by [`MAX_MAGNITUDE`] as `minimum_duration` is. Past
+/// the end of its motion a DOF continues from the target (a disabled DOF from its current
+/// state) as p + v·t + a·t²/2: one cycle of 1e12 s moves it at most 1e12 + 1e24 + 5e35,
+/// and the time the generator accumulates cycle by cycle (k·1e12 after k cycles) reaches
+/// the 1e148 s at which a·t² overflows only after 1e136 cycles (a cycle time of 1e308
+/// overflowed in the first). A whole number of such cycles is a duration of at most
+/// 1e96 + 1e12 s.
+pub const MAX_CYCLE_TIME: f64 = MAX_MAGNITUDE;

@@ -7,7 +7,7 @@
 
 mod common;
 
-use otg::{Error, Input, MAX_MAGNITUDE, MIN_LIMIT, Otg};
+use otg::{Error, Input, MAX_CYCLE_TIME, MAX_MAGNITUDE, MIN_CYCLE_TIME, MIN_LIMIT, Otg};
 
 /// Three DOFs at rest, moving to a nearby target, with modest symmetric limits: valid.
 fn base() -> Input<3> {
@@ -138,6 +138,9 @@ fn invalid_cycle_time() {
         f64::NAN,
         f64::INFINITY,
         f64::NEG_INFINITY,
+        // Positive and finite, but outside [MIN_CYCLE_TIME, MAX_CYCLE_TIME].
+        f64::MIN_POSITIVE,
+        1e308,
     ] {
         let mut otg = Otg::<3>::new(cycle);
         assert_eq!(
@@ -158,8 +161,8 @@ fn invalid_cycle_time() {
     }
     assert!(!Error::InvalidCycleTime.to_string().is_empty());
     assert!(Error::InvalidCycleTime.to_string().contains("cycle"));
-    // Tiny and large cycle times are fine.
-    for cycle in [f64::MIN_POSITIVE, 1e-9, 1e3] {
+    // Tiny and large cycle times are fine, up to the ends of the range.
+    for cycle in [MIN_CYCLE_TIME, 1e-9, 1e3, MAX_CYCLE_TIME] {
         assert!(
             Otg::<3>::new(cycle).step(&base()).is_ok(),
             "cycle time {cycle}"
