@@ -2,11 +2,29 @@
 
 use core::fmt;
 
-/// Why an input was rejected. Every variant names the degree of freedom (`dof`, counted
-/// from 0) and, where it applies, the input field (as spelled in [`crate::Input`]).
+/// Why an input was rejected. A variant about one degree of freedom names it (`dof`,
+/// counted from 0) and, where it applies, the input field (as spelled in
+/// [`crate::Input`]); [`Error::InvalidCycleTime`] and [`Error::InvalidMinimumDuration`]
+/// concern the whole motion and name no DOF.
 ///
-/// On an error the generator's state is untouched: the next valid input continues from the
-/// trajectory it had.
+/// On a rejected input (every error but [`Error::NoProfile`]) the generator's state is
+/// untouched: the next valid input continues from the trajectory it had. After
+/// [`Error::NoProfile`], a failure of the solver after validation, [`crate::Otg::step`]
+/// keeps no trajectory, and the next step calculates anew.
+///
+/// ```
+/// use otg::{Error, Input, Otg};
+///
+/// let otg = Otg::<2>::new(0.001);
+/// let mut input = Input::<2>::new([1.0; 2], [1.0; 2], [1.0; 2]);
+/// input.max_jerk[1] = 0.0;
+/// let e = otg.calculate(&input).err();
+/// assert_eq!(e, Some(Error::NonPositiveLimit { dof: 1, field: "max_jerk" }));
+/// assert_eq!(e.map(|e| e.to_string()).as_deref(), Some("dof 1: max_jerk must be positive"));
+/// input.max_jerk[1] = 1.0;
+/// input.minimum_duration = Some(-1.0);
+/// assert_eq!(otg.calculate(&input).err(), Some(Error::InvalidMinimumDuration));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Error {
