@@ -42,42 +42,42 @@ pub enum DurationDiscretization {
 /// Input of one calculation, for `N` degrees of freedom (DOFs). Plain data: the caller may
 /// change any field, limits included, from one cycle to the next.
 ///
-/// Units are the caller's: positions in [unit], velocities in [unit/s], accelerations in
-/// [unit/s²], jerks in [unit/s³], times in \[s\].
+/// Units are the caller's: positions in \[unit\], velocities in \[unit/s\], accelerations in
+/// \[unit/s²\], jerks in \[unit/s³\], times in \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Input<const N: usize> {
-    /// Current position [unit].
+    /// Current position \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub current_position: [f64; N],
-    /// Current velocity [unit/s].
+    /// Current velocity \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub current_velocity: [f64; N],
-    /// Current acceleration [unit/s²].
+    /// Current acceleration \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub current_acceleration: [f64; N],
-    /// Target position [unit].
+    /// Target position \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub target_position: [f64; N],
-    /// Target velocity [unit/s].
+    /// Target velocity \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub target_velocity: [f64; N],
-    /// Target acceleration [unit/s²].
+    /// Target acceleration \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub target_acceleration: [f64; N],
-    /// Maximum velocity, positive [unit/s].
+    /// Maximum velocity, positive \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub max_velocity: [f64; N],
-    /// Maximum acceleration, positive [unit/s²].
+    /// Maximum acceleration, positive \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub max_acceleration: [f64; N],
-    /// Maximum jerk, positive [unit/s³]; the jerk is limited to ±`max_jerk`.
+    /// Maximum jerk, positive \[unit/s³\]; the jerk is limited to ±`max_jerk`.
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
     pub max_jerk: [f64; N],
-    /// Minimum velocity, negative [unit/s]; `None` means `-max_velocity`.
+    /// Minimum velocity, negative \[unit/s\]; `None` means `-max_velocity`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
     pub min_velocity: Option<[f64; N]>,
-    /// Minimum acceleration, negative [unit/s²]; `None` means `-max_acceleration`.
+    /// Minimum acceleration, negative \[unit/s²\]; `None` means `-max_acceleration`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
     pub min_acceleration: Option<[f64; N]>,
     /// How the DOFs are coordinated in time.

@@ -15,13 +15,13 @@ pub enum Status {
 /// The state for the next control cycle, and facts about the trajectory it lies on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Output<const N: usize> {
-    /// Position one cycle later [unit].
+    /// Position one cycle later \[unit\].
     pub new_position: [f64; N],
-    /// Velocity one cycle later [unit/s].
+    /// Velocity one cycle later \[unit/s\].
     pub new_velocity: [f64; N],
-    /// Acceleration one cycle later [unit/s²].
+    /// Acceleration one cycle later \[unit/s²\].
     pub new_acceleration: [f64; N],
-    /// Jerk in force at the new state [unit/s³].
+    /// Jerk in force at the new state \[unit/s³\].
     pub new_jerk: [f64; N],
     /// Whether the motion has ended.
     pub status: Status,

@@ -221,13 +221,13 @@ pub const MAX_INTERMEDIATE: usize = 3;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DofState {
-    /// Position [unit].
+    /// Position \[unit\].
     pub position: f64,
-    /// Velocity [unit/s].
+    /// Velocity \[unit/s\].
     pub velocity: f64,
-    /// Acceleration [unit/s²].
+    /// Acceleration \[unit/s²\].
     pub acceleration: f64,
-    /// Jerk of the segment in force at that instant [unit/s³].
+    /// Jerk of the segment in force at that instant \[unit/s³\].
     pub jerk: f64,
 }
 
@@ -237,13 +237,13 @@ pub struct DofState {
 pub struct Segment {
     /// Duration \[s\] (may be zero).
     pub duration: f64,
-    /// Jerk [unit/s³].
+    /// Jerk \[unit/s³\].
     pub jerk: f64,
-    /// Position at the start of the segment [unit].
+    /// Position at the start of the segment \[unit\].
     pub position: f64,
-    /// Velocity at the start of the segment [unit/s].
+    /// Velocity at the start of the segment \[unit/s\].
     pub velocity: f64,
-    /// Acceleration at the start of the segment [unit/s²].
+    /// Acceleration at the start of the segment \[unit/s²\].
     pub acceleration: f64,
 }
 

@@ -5,13 +5,13 @@ use crate::profile::{DofState, Profile};
 /// The state of every DOF at an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State<const N: usize> {
-    /// Position of each DOF [unit].
+    /// Position of each DOF \[unit\].
     pub position: [f64; N],
-    /// Velocity of each DOF [unit/s].
+    /// Velocity of each DOF \[unit/s\].
     pub velocity: [f64; N],
-    /// Acceleration of each DOF [unit/s²].
+    /// Acceleration of each DOF \[unit/s²\].
     pub acceleration: [f64; N],
-    /// Jerk in force at that instant [unit/s³].
+    /// Jerk in force at that instant \[unit/s³\].
     pub jerk: [f64; N],
 }
 
