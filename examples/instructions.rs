@@ -7,6 +7,8 @@
 //! cargo run --release --example instructions -- --dofs N --index K
 //! ```
 //!
+//! (`--help` lists the options.)
+//!
 //! `K` indexes the seeded set of `examples/common/inputs.rs` for `N` DOFs (1, 3, 6 or 7);
 //! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set), and
 //! with `--indices K1,K2,…` in place of `--index`, the listed ones (a profile of a chosen
@@ -19,6 +21,7 @@
 mod inputs;
 
 use std::hint::black_box;
+use std::process::ExitCode;
 
 use otg::{Input, Otg, Trajectory};
 
@@ -77,47 +80,90 @@ fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
     );
 }
 
-fn main() {
-    let (mut dofs, mut index, mut all) = (1, 0, false);
-    let mut list = Vec::new();
-    let mut seed = inputs::SEED;
+const USAGE: &str = "\
+usage: instructions [--dofs N] [--index K [--all] | --indices K1,K2,...] [--seed S]
+  --dofs N         DOF count of the set: 1, 3, 6 or 7 (default 1)
+  --index K        calculate input K of the set (default 0)
+  --all            calculate every input from 0 to K
+  --indices K1,..  calculate the listed inputs
+  --seed S         take the set of `worst_case --seed S`
+  -h, --help       print this text";
+
+/// The command line.
+struct Options {
+    dofs: usize,
+    index: usize,
+    all: bool,
+    list: Vec<usize>,
+    seed: u64,
+}
+
+/// Reads the command line; `Ok(None)` for `--help`.
+fn parse_args() -> Result<Option<Options>, String> {
+    let mut opts = Options {
+        dofs: 1,
+        index: 0,
+        all: false,
+        list: Vec::new(),
+        seed: inputs::SEED,
+    };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        if a == "--all" {
-            all = true;
-            continue;
-        }
-        if a == "--indices" {
-            let v = args.next().unwrap_or_default();
-            list = v
-                .split(',')
-                .map(|k| {
-                    k.trim()
-                        .parse()
-                        .expect("--indices: numbers, comma-separated")
-                })
-                .collect();
-            continue;
-        }
-        let v: usize = args
-            .next()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or_else(|| panic!("{a} needs a number"));
         match a.as_str() {
-            "--seed" => seed = v as u64,
-            "--dofs" => dofs = v,
-            "--index" => index = v,
-            _ => panic!(
-                "unknown argument {a:?} (--dofs N --index K [--all] | --indices K1,K2,… [--seed S])"
-            ),
+            "-h" | "--help" => return Ok(None),
+            "--all" => {
+                opts.all = true;
+                continue;
+            }
+            "--dofs" | "--index" | "--indices" | "--seed" => {}
+            _ => return Err(format!("unknown argument {a:?}")),
+        }
+        let value = args.next().ok_or_else(|| format!("{a} needs a value"))?;
+        let bad = |what: &str| format!("{a}: expected {what}, got {value:?}");
+        match a.as_str() {
+            "--dofs" => {
+                opts.dofs = match value.parse() {
+                    Ok(n @ (1 | 3 | 6 | 7)) => n,
+                    _ => return Err(bad("1, 3, 6 or 7")),
+                };
+            }
+            "--index" => opts.index = value.parse().map_err(|_| bad("an integer"))?,
+            "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
+            _ => {
+                opts.list = value
+                    .split(',')
+                    .map(|k| k.trim().parse())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| bad("integers, comma-separated"))?;
+            }
         }
     }
+    Ok(Some(opts))
+}
+
+fn main() -> ExitCode {
+    let Options {
+        dofs,
+        index,
+        all,
+        list,
+        seed,
+    } = match parse_args() {
+        Ok(Some(opts)) => opts,
+        Ok(None) => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("instructions: {e}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
     match dofs {
         1 => run::<1>(index, all, &list, seed),
         3 => run::<3>(index, all, &list, seed),
         6 => run::<6>(index, all, &list, seed),
-        7 => run::<7>(index, all, &list, seed),
-        _ => panic!("--dofs must be 1, 3, 6 or 7"),
+        _ => run::<7>(index, all, &list, seed),
     }
     // With `--features stats`: the mean and largest iteration counts of the bounded loops.
     for l in otg::stats::LOOPS {
@@ -130,4 +176,5 @@ fn main() {
             );
         }
     }
+    ExitCode::SUCCESS
 }

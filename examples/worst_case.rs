@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE] [--top K]
-//!     [--seed S]
+//!     [--seed S] [--help]
 //! ```
 //!
 //! Per DOF count, `N` inputs (default 10,000; 200 in a debug build, which only shows that
@@ -28,6 +28,7 @@
 
 use std::hint::black_box;
 use std::io::Write;
+use std::process::ExitCode;
 use std::time::Instant;
 
 use otg::{Input, Otg, Status, Trajectory};
@@ -166,26 +167,82 @@ fn json<const N: usize>(i: &Input<N>) -> String {
     )
 }
 
-fn main() {
-    let mut count = if cfg!(debug_assertions) { 200 } else { 10_000 };
-    let mut reps = 5;
-    let mut dump = None;
-    let mut top = None;
-    let mut seed = inputs::SEED;
+const USAGE: &str = "\
+usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S]
+  --count N    inputs per DOF count (default 10000; 200 in a debug build)
+  --reps R     calculations per input, of which the fastest is timed (default 5)
+  --dump FILE  also write every input to FILE as a JSON line of the CLI
+  --top K      list the K slowest inputs per DOF count on standard error
+  --seed S     draw the set from seed S instead of the fixed one
+  -h, --help   print this text";
+
+/// The command line.
+struct Options {
+    count: usize,
+    reps: u32,
+    dump: Option<std::fs::File>,
+    top: Option<usize>,
+    seed: u64,
+}
+
+/// Reads the command line; `Ok(None)` for `--help`.
+fn parse_args() -> Result<Option<Options>, String> {
+    let mut opts = Options {
+        count: if cfg!(debug_assertions) { 200 } else { 10_000 },
+        reps: 5,
+        dump: None,
+        top: None,
+        seed: inputs::SEED,
+    };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
+        if a == "-h" || a == "--help" {
+            return Ok(None);
+        }
+        if !["--count", "--reps", "--dump", "--top", "--seed"].contains(&a.as_str()) {
+            return Err(format!("unknown argument {a:?}"));
+        }
+        let value = args.next().ok_or_else(|| format!("{a} needs a value"))?;
+        let bad = |what: &str| format!("{a}: expected {what}, got {value:?}");
+        let positive = || match value.parse::<usize>() {
+            Ok(n) if n >= 1 => Ok(n),
+            _ => Err(bad("a positive integer")),
+        };
         match a.as_str() {
-            "--count" => count = value().parse().expect("--count: a number"),
-            "--reps" => reps = value().parse().expect("--reps: a number"),
-            "--dump" => dump = Some(std::fs::File::create(value()).expect("--dump: a file")),
-            "--top" => top = Some(value().parse().expect("--top: a number")),
-            "--seed" => seed = value().parse().expect("--seed: a number"),
-            _ => panic!(
-                "unknown argument {a:?} (--count N, --reps R, --dump FILE, --top K, --seed S)"
-            ),
+            "--count" => opts.count = positive()?,
+            "--reps" => {
+                opts.reps =
+                    u32::try_from(positive()?).map_err(|_| bad("a positive integer below 2^32"))?
+            }
+            "--top" => opts.top = Some(value.parse().map_err(|_| bad("an integer"))?),
+            "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
+            _ => {
+                let file = std::fs::File::create(&value).map_err(|e| format!("{value}: {e}"))?;
+                opts.dump = Some(file);
+            }
         }
     }
+    Ok(Some(opts))
+}
+
+fn main() -> ExitCode {
+    let Options {
+        count,
+        reps,
+        mut dump,
+        top,
+        seed,
+    } = match parse_args() {
+        Ok(Some(opts)) => opts,
+        Ok(None) => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("worst_case: {e}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
     if cfg!(debug_assertions) {
         println!("(debug build: timings are not meaningful; use --release)");
     }
@@ -207,4 +264,5 @@ fn main() {
     run::<3>(count, seed, reps, &mut dump, top);
     run::<6>(count, seed, reps, &mut dump, top);
     run::<7>(count, seed, reps, &mut dump, top);
+    ExitCode::SUCCESS
 }
