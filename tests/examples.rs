@@ -5,6 +5,8 @@
 //! The examples are run from the target directory of the test
 //! (`target/<profile>/examples/`), after a `cargo build --example` of each.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -69,4 +71,62 @@ fn worst_case_usage() {
 #[test]
 fn instructions_usage() {
     check("instructions");
+}
+
+/// `paper_example` prints the intermediate pieces and segment counts the calculation gives,
+/// and its documentation names the same pieces (it once announced "four intermediate
+/// segments (NegLin, NegLin, PosLinHld)", three names).
+#[test]
+fn paper_example_names_its_pieces() {
+    let mut input = otg::Input::<1>::new([300.0], [300.0], [900.0]);
+    input.current_position = [-100.0];
+    input.current_velocity = [-270.0];
+    input.current_acceleration = [-450.0];
+    input.target_position = [300.0];
+    input.target_velocity = [-100.0];
+    let traj = otg::Otg::<1>::new(0.001)
+        .calculate(&input)
+        .expect("a trajectory");
+    let prof = &traj.profiles()[0];
+    let names: Vec<&str> = prof.intermediate().iter().map(|p| p.as_str()).collect();
+    let n: usize = prof
+        .intermediate()
+        .iter()
+        .map(|&p| common::piece_len(p))
+        .sum();
+    let out = Command::new(example("paper_example"))
+        .output()
+        .expect("paper_example runs");
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = format!(
+        "intermediate: {} pieces of {n} segments: {}",
+        names.len(),
+        names.join(" → ")
+    );
+    assert!(stdout.contains(&line), "{line:?} not in\n{stdout}");
+    let main = format!(
+        "main profile: {}, {} segments",
+        prof.kind(),
+        prof.segments().len() - n
+    );
+    assert!(stdout.contains(&main), "{main:?} not in\n{stdout}");
+    let source = include_str!("../examples/paper_example.rs");
+    let said = match names.as_slice() {
+        [a, b, c] => format!(
+            "three pieces, {a}, {b} and {c}, of {} segments",
+            ["zero", "one", "two", "three", "four", "five"][n]
+        ),
+        _ => panic!("the paper's example has three pieces, not {names:?}"),
+    };
+    let doc: String = source
+        .lines()
+        .take_while(|l| l.starts_with("//!"))
+        .map(|l| l.trim_start_matches("//!").trim())
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(
+        doc.contains(&said),
+        "{said:?} not in the documentation: {doc}"
+    );
 }
