@@ -1,6 +1,6 @@
 //! The call pattern of a firmware control loop: a fixed cycle, one `step` per cycle, the
-//! output fed back as the next current state, limits changed at run time, and errors
-//! handled by holding the last safe state.
+//! output fed back as the next current state, limits changed at run time, and a rejected
+//! setpoint handled by following the last valid trajectory.
 //!
 //! ```text
 //! cargo run --example firmware_loop
@@ -9,15 +9,21 @@
 //! Three axes of a gantry run at 1 kHz (simulated: the "drive" applies the commanded state
 //! exactly). Mid-motion the operator lowers the velocity limits (the state is then beyond
 //! the new limits, and the generator brings it back inside first), and a corrupted
-//! setpoint (NaN) arrives for 5 cycles: the generator rejects it, and the loop holds the
-//! last safe state, commanding zero jerk, until a valid setpoint returns.
+//! setpoint (NaN) arrives for 5 cycles: the generator rejects it and keeps its trajectory,
+//! and the loop steps on with the last setpoint it accepted, so that the axes keep moving
+//! along the trajectory they were on (a drive cannot stop dead: commanding the last
+//! position again with a non-zero velocity would be a step in the motion). Once a valid
+//! setpoint returns, the motion goes on from where it is.
+//!
+//! The loop checks what a drive would: every commanded state follows from the one before
+//! within the jerk limit (no jump in position, velocity or acceleration).
 
-use otg::{Input, Otg, Status};
+use otg::{Input, Otg, Output, Status};
 
 /// Control cycle [s].
 const CYCLE: f64 = 0.001;
 
-/// The state the loop last commanded: what it holds while the generator reports errors.
+/// The state the loop last commanded, per axis: position, velocity, acceleration.
 #[derive(Clone, Copy)]
 struct Command {
     position: [f64; 3],
@@ -25,11 +31,43 @@ struct Command {
     acceleration: [f64; 3],
 }
 
+impl Command {
+    fn of(out: &Output<3>) -> Self {
+        Self {
+            position: out.new_position,
+            velocity: out.new_velocity,
+            acceleration: out.new_acceleration,
+        }
+    }
+
+    /// Whether `next`, one cycle later, follows from this state with a jerk of at most
+    /// `max_jerk` (per axis, up to rounding): the acceleration moves by at most J·dt, the
+    /// velocity and position deviate from the constant-acceleration extrapolation by at
+    /// most J·dt²/2 and J·dt³/6.
+    fn reaches(&self, next: &Command, max_jerk: &[f64; 3]) -> bool {
+        (0..3).all(|i| {
+            let (p, v, a, j) = (
+                self.position[i],
+                self.velocity[i],
+                self.acceleration[i],
+                max_jerk[i],
+            );
+            let slack = 1.0 + 1e-6;
+            let dp = next.position[i] - (p + v * CYCLE + a * CYCLE * CYCLE / 2.0);
+            let dv = next.velocity[i] - (v + a * CYCLE);
+            let da = next.acceleration[i] - a;
+            dp.abs() <= slack * j * CYCLE.powi(3) / 6.0 + 1e-15 * p.abs().max(1.0)
+                && dv.abs() <= slack * j * CYCLE * CYCLE / 2.0 + 1e-15
+                && da.abs() <= slack * j * CYCLE + 1e-12
+        })
+    }
+}
+
 fn main() {
     let mut otg = Otg::<3>::new(CYCLE);
     let mut input = Input::<3>::new([0.5, 0.5, 0.2], [2.0, 2.0, 1.0], [20.0, 20.0, 10.0]);
     input.target_position = [0.8, -0.4, 0.1];
-    let mut last_safe = Command {
+    let mut commanded = Command {
         position: input.current_position,
         velocity: input.current_velocity,
         acceleration: input.current_acceleration,
@@ -50,43 +88,56 @@ fn main() {
             setpoint.target_position[1] = f64::NAN;
             event = "corrupted setpoint";
         }
-        match otg.step(&setpoint) {
+        let out = match otg.step(&setpoint) {
             Ok(out) => {
-                recalculations += u32::from(out.new_calculation);
-                last_safe = Command {
-                    position: out.new_position,
-                    velocity: out.new_velocity,
-                    acceleration: out.new_acceleration,
-                };
-                // Feed back: the drive reached the commanded state.
-                input.current_position = out.new_position;
-                input.current_velocity = out.new_velocity;
-                input.current_acceleration = out.new_acceleration;
-                if out.status == Status::Finished {
-                    println!(
-                        "{cycle:5} {:9.3} {:9.5} {:9.5} {:9.5} {:9.5}   finished, synchronized in {:.3} s",
-                        f64::from(cycle) * CYCLE,
-                        out.new_position[0],
-                        out.new_position[1],
-                        out.new_position[2],
-                        out.new_velocity[0],
-                        out.duration
-                    );
-                    break;
-                }
+                // Accepted: it is the setpoint from now on.
+                input = setpoint;
+                out
             }
             Err(e) => {
-                // Hold the last safe state: command it again (the simulated drive stays on
-                // it). The generator keeps its trajectory, so once a valid setpoint returns
-                // the motion resumes from exactly that state.
+                // Rejected. The generator keeps its trajectory, and `input` is the last
+                // accepted setpoint with the state fed back: stepping with it is a cached
+                // step along that trajectory (no calculation), so the axes move on as
+                // planned instead of stopping dead.
                 errors += 1;
-                input.current_position = last_safe.position;
-                input.current_velocity = last_safe.velocity;
-                input.current_acceleration = last_safe.acceleration;
                 if errors == 1 {
-                    println!("        error: {e}; holding the last safe state");
+                    println!("        error: {e}; following the last valid trajectory");
+                }
+                match otg.step(&input) {
+                    Ok(out) => out,
+                    // (Not reached: a cached step cannot fail. Without a cache, left by a
+                    // solver failure, the step calculates anew from the current state; if
+                    // that fails too, no trajectory is left to follow, and the firmware
+                    // hands over to the drive's own quick stop.)
+                    Err(e) => {
+                        eprintln!("cycle {cycle}: {e}; quick stop");
+                        std::process::exit(1);
+                    }
                 }
             }
+        };
+        recalculations += u32::from(out.new_calculation);
+        let next = Command::of(&out);
+        assert!(
+            commanded.reaches(&next, &input.max_jerk),
+            "cycle {cycle}: the commanded state jumps"
+        );
+        commanded = next;
+        // Feed back: the drive reached the commanded state.
+        input.current_position = out.new_position;
+        input.current_velocity = out.new_velocity;
+        input.current_acceleration = out.new_acceleration;
+        if out.status == Status::Finished {
+            println!(
+                "{cycle:5} {:9.3} {:9.5} {:9.5} {:9.5} {:9.5}   finished, synchronized in {:.3} s",
+                f64::from(cycle) * CYCLE,
+                out.new_position[0],
+                out.new_position[1],
+                out.new_position[2],
+                out.new_velocity[0],
+                out.duration
+            );
+            break;
         }
         if !event.is_empty() || cycle % 250 == 0 {
             println!(

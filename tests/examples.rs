@@ -130,3 +130,34 @@ fn paper_example_names_its_pieces() {
         "{said:?} not in the documentation: {doc}"
     );
 }
+
+/// `firmware_loop` runs to its end: it asserts itself that every commanded state follows
+/// from the one before within the jerk limit, also in the cycles that reject the corrupted
+/// setpoint (where it once commanded the last position again while reporting a velocity
+/// of 0.2 m/s), and its table shows the axes moving on in those cycles.
+#[test]
+fn firmware_loop_moves_on_through_rejected_setpoints() {
+    let out = Command::new(example("firmware_loop"))
+        .output()
+        .expect("firmware_loop runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("5 cycles rejected"), "{stdout}");
+    // The x positions of the rejected cycles' rows: all different.
+    let mut xs: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.ends_with("corrupted setpoint"))
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    assert_eq!(xs.len(), 5, "{stdout}");
+    xs.dedup();
+    assert_eq!(
+        xs.len(),
+        5,
+        "the axes stand still while rejecting:\n{stdout}"
+    );
+}
