@@ -2,8 +2,9 @@
 //!
 //! `cargo bench --bench calculate` (add `-- --warm-up-time 1 --measurement-time 2` for a
 //! quick look). The inputs are random Type V problems inside the limits (current state with
-//! velocity and acceleration, target with non-zero velocity and acceleration), drawn by a
-//! small xorshift generator with a fixed seed, so every run times the same work:
+//! velocity and acceleration, target with non-zero velocity and acceleration), drawn by the
+//! shared xorshift64* generator (`examples/common/rng.rs`, through `inputs.rs`) with a
+//! fixed seed, so every run times the same work:
 //!
 //! * `calculate/1dof`: mean time of one 1-DOF calculation over [`SET`] inputs;
 //! * `calculate/1dof_slowest`: the one input of that set that a pre-pass found slowest

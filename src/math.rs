@@ -60,16 +60,18 @@ pub(crate) fn sort_by_key<T: Copy>(xs: &mut [T], key: impl Fn(&T) -> f64) {
     }
 }
 
-/// A seeded xorshift generator of uniform numbers in [0, 1), for the unit tests' random
-/// cases.
+/// A seeded xorshift64* generator of uniform numbers in [0, 1), for the unit tests' random
+/// cases (the seed must not be 0). The examples, tests and benches share the same
+/// algorithm in `examples/common/rng.rs` (which the crate cannot include): from the same
+/// seed, each call here returns what `Rng(seed).unit()` returns there.
 #[cfg(test)]
 pub(crate) fn xorshift(seed: u64) -> impl FnMut() -> f64 {
     let mut state = seed;
     move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 
@@ -77,16 +79,28 @@ pub(crate) fn xorshift(seed: u64) -> impl FnMut() -> f64 {
 mod tests {
     use super::*;
 
+    /// `xorshift` gives the numbers of the shared generator of the examples, tests and
+    /// benches, as pinned in `tests/rng.rs` (the first three from the worst-case set's seed).
+    #[test]
+    fn xorshift_is_the_shared_generator() {
+        let mut uniform = xorshift(0x0057_0C4A_5E00_2026);
+        for k in [
+            0xb_5ea4_8be8_fb3d_u64,
+            0xd_ef9c_a171_f031,
+            0x1e_d310_333f_3e4c,
+        ] {
+            let expected = k as f64 / (1_u64 << 53) as f64;
+            assert_eq!(uniform().to_bits(), expected.to_bits());
+        }
+    }
+
     /// `cbrt` agrees with libm's to a few ulps over thirty decades either side of one,
     /// subnormals, both signs, and the exact cases.
     #[test]
     fn cube_root_matches_libm() {
-        let mut state = 0x0bad_5eed_u64;
+        let mut uniform = xorshift(0x0bad_5eed);
         for k in 0..100_000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let u = uniform();
             let x = libm::pow(10.0, 60.0 * u - 30.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
             let (ours, theirs) = (cbrt(x), libm::cbrt(x));
             assert!(

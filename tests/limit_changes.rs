@@ -8,22 +8,10 @@
 
 use otg::{Input, Otg, Status};
 
-struct Rng(u64);
+#[path = "../examples/common/rng.rs"]
+mod rng;
 
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.next()).exp()
-    }
-}
+use rng::Rng;
 
 fn inside(v: f64, a: f64, vmax: f64, amax: f64, jmax: f64, tol: f64) -> bool {
     let b = v + a * a.abs() / (2.0 * jmax);
@@ -34,19 +22,19 @@ fn run(seed: u64) -> Result<(), String> {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let dt = 0.001;
     let (vmax0, amax0, jmax0) = (
-        rng.log_range(0.5, 2.0),
-        rng.log_range(1.0, 4.0),
-        rng.log_range(5.0, 40.0),
+        rng.log_uniform(0.5, 2.0),
+        rng.log_uniform(1.0, 4.0),
+        rng.log_uniform(5.0, 40.0),
     );
     let mut input = Input::<1>::new([vmax0], [amax0], [jmax0]);
-    input.current_position = [rng.range(-1.0, 1.0)];
-    input.target_position = [rng.range(-2.0, 2.0)];
+    input.current_position = [rng.uniform(-1.0, 1.0)];
+    input.target_position = [rng.uniform(-2.0, 2.0)];
     // Target velocity: a fraction of the smallest velocity limit the run may set, and zero
     // acceleration, so that the target stays valid under every limit change.
-    input.target_velocity = [rng.range(-0.05, 0.05) * vmax0];
+    input.target_velocity = [rng.uniform(-0.05, 0.05) * vmax0];
     let mut otg = Otg::<1>::new(dt);
-    let changes: Vec<usize> = (0..rng.range(1.0, 4.0) as usize)
-        .map(|_| rng.range(0.0, 3000.0) as usize)
+    let changes: Vec<usize> = (0..rng.uniform(1.0, 4.0) as usize)
+        .map(|_| rng.uniform(0.0, 3000.0) as usize)
         .collect();
     let (mut p, mut v, mut a) = (input.current_position[0], 0.0, 0.0);
     let mut was_inside = true;
@@ -55,9 +43,9 @@ fn run(seed: u64) -> Result<(), String> {
     // and a cut velocity limit makes the way back slow: allow up to 5000 s.
     for cycle in 0..5_000_000 {
         if changes.contains(&cycle) {
-            input.max_velocity = [vmax0 * rng.log_range(0.1, 10.0)];
-            input.max_acceleration = [amax0 * rng.log_range(0.1, 10.0)];
-            input.max_jerk = [jmax0 * rng.log_range(0.1, 10.0)];
+            input.max_velocity = [vmax0 * rng.log_uniform(0.1, 10.0)];
+            input.max_acceleration = [amax0 * rng.log_uniform(0.1, 10.0)];
+            input.max_jerk = [jmax0 * rng.log_uniform(0.1, 10.0)];
             // Keep the target valid: |vf| <= vmax.
             input.target_velocity[0] =
                 input.target_velocity[0].clamp(-input.max_velocity[0], input.max_velocity[0]);

@@ -12,32 +12,10 @@ use otg::Input;
 /// Seed of the input generator.
 pub const SEED: u64 = 0x0057_0C4A_5E00_2026;
 
-/// Xorshift64* generator: deterministic and tiny.
-pub struct Rng(pub u64);
+#[path = "rng.rs"]
+mod rng;
 
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1_u64 << 53) as f64
-    }
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-    pub fn sym(&mut self) -> f64 {
-        self.uniform(-1.0, 1.0)
-    }
-    pub fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-}
+pub use rng::Rng;
 
 /// Fills DOF `i` of `input`: inside the limits, or (with `beyond`) beyond them.
 pub fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize, beyond: bool) {
