@@ -19,6 +19,10 @@ mod otg;
 mod output;
 mod profile;
 mod roots;
+/// Test support, not part of the stable API: iteration counts of the bounded loops, for
+/// the tests and measuring examples (recorded with the `stats` feature). Hidden from the
+/// docs; it may change in any release.
+#[doc(hidden)]
 pub mod stats;
 mod step1;
 mod step2;
