@@ -2,7 +2,10 @@
 """Writes tests/data/regressions_1dof.csv: hand-picked hard single-DOF cases, with Ruckig
 0.19.4's duration where it is meaningful (run with tools/.venv/bin/python)."""
 import csv, math, sys
-sys.path.insert(0, '/work/main/tools')
+from pathlib import Path
+# The repository's root, found from this script (tools/), not from one machine's checkout.
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / 'tools'))
 from gen_reference import solve, Case, Limits
 from ruckig import Ruckig
 
