@@ -21,6 +21,10 @@ mod output;
 mod problem;
 mod profile;
 mod roots;
+/// Test support, not part of the stable API: iteration counts of the bounded loops, for
+/// the tests and measuring examples (recorded with the `stats` feature). Hidden from the
+/// docs; it may change in any release.
+#[doc(hidden)]
 pub mod stats;
 mod step1;
 mod step2;
@@ -36,5 +40,5 @@ pub use output::{Output, Status};
 pub use profile::{
     DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment,
 };
-pub use tolerance::{MAX_MAGNITUDE, MIN_LIMIT};
+pub use tolerance::{MAX_CYCLE_TIME, MAX_MAGNITUDE, MIN_CYCLE_TIME, MIN_LIMIT};
 pub use trajectory::{State, Trajectory};

@@ -1,0 +1,163 @@
+//! The examples as programs: the command lines of the measuring examples (`worst_case`,
+//! `instructions`): `--help` prints the usage on standard output and exits 0; an unknown
+//! flag prints it on standard error and exits 2; neither panics.
+//!
+//! The examples are run from the target directory of the test
+//! (`target/<profile>/examples/`), after a `cargo build --example` of each.
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The path of example `name` in the target directory of this test.
+fn example(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test's own path");
+    // target/<profile>/deps/<test> → target/<profile>/examples/<name>
+    let dir = exe
+        .parent()
+        .and_then(|deps| deps.parent())
+        .expect("target/<profile>")
+        .join("examples");
+    // Built (a moment where `cargo test` has built it already), so that a run of this test
+    // alone does not run a stale binary.
+    let mut build = Command::new(env!("CARGO"));
+    build.args(["build", "--quiet", "--example", name]);
+    if !cfg!(debug_assertions) {
+        build.arg("--release");
+    }
+    let status = build.status().expect("cargo build");
+    assert!(status.success(), "cargo build --example {name} failed");
+    dir.join(format!("{name}{}", std::env::consts::EXE_SUFFIX))
+}
+
+fn check(name: &str) {
+    let path = example(name);
+    let run = |args: &[&str]| -> Output {
+        Command::new(&path)
+            .args(args)
+            .output()
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+    };
+    let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+    for help in ["--help", "-h"] {
+        let out = run(&[help]);
+        let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+        assert_eq!(out.status.code(), Some(0), "{name} {help}: {stderr}");
+        assert!(
+            stdout.starts_with(&format!("usage: {name}")),
+            "{name} {help}: {stdout}"
+        );
+        assert!(!stderr.contains("panicked"), "{name} {help}: {stderr}");
+    }
+    for bad in [&["--no-such-flag"][..], &["--seed"], &["--seed", "x"]] {
+        let out = run(bad);
+        let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+        assert_eq!(out.status.code(), Some(2), "{name} {bad:?}: {stderr}");
+        assert!(
+            stderr.contains(&format!("usage: {name}")),
+            "{name} {bad:?}: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{name} {bad:?}: {stderr}");
+        assert!(stdout.is_empty(), "{name} {bad:?}: {stdout}");
+    }
+}
+
+#[test]
+fn worst_case_usage() {
+    check("worst_case");
+}
+
+#[test]
+fn instructions_usage() {
+    check("instructions");
+}
+
+/// `paper_example` prints the intermediate pieces and segment counts the calculation gives,
+/// and its documentation names the same pieces (it once announced "four intermediate
+/// segments (NegLin, NegLin, PosLinHld)", three names).
+#[test]
+fn paper_example_names_its_pieces() {
+    let mut input = otg::Input::<1>::new([300.0], [300.0], [900.0]);
+    input.current_position = [-100.0];
+    input.current_velocity = [-270.0];
+    input.current_acceleration = [-450.0];
+    input.target_position = [300.0];
+    input.target_velocity = [-100.0];
+    let traj = otg::Otg::<1>::new(0.001)
+        .calculate(&input)
+        .expect("a trajectory");
+    let prof = &traj.profiles()[0];
+    let names: Vec<&str> = prof.intermediate().iter().map(|p| p.as_str()).collect();
+    let n: usize = prof
+        .intermediate()
+        .iter()
+        .map(|&p| common::piece_len(p))
+        .sum();
+    let out = Command::new(example("paper_example"))
+        .output()
+        .expect("paper_example runs");
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = format!(
+        "intermediate: {} pieces of {n} segments: {}",
+        names.len(),
+        names.join(" → ")
+    );
+    assert!(stdout.contains(&line), "{line:?} not in\n{stdout}");
+    let main = format!(
+        "main profile: {}, {} segments",
+        prof.kind(),
+        prof.segments().len() - n
+    );
+    assert!(stdout.contains(&main), "{main:?} not in\n{stdout}");
+    let source = include_str!("../examples/paper_example.rs");
+    let said = match names.as_slice() {
+        [a, b, c] => format!(
+            "three pieces, {a}, {b} and {c}, of {} segments",
+            ["zero", "one", "two", "three", "four", "five"][n]
+        ),
+        _ => panic!("the paper's example has three pieces, not {names:?}"),
+    };
+    let doc: String = source
+        .lines()
+        .take_while(|l| l.starts_with("//!"))
+        .map(|l| l.trim_start_matches("//!").trim())
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(
+        doc.contains(&said),
+        "{said:?} not in the documentation: {doc}"
+    );
+}
+
+/// `firmware_loop` runs to its end: it asserts itself that every commanded state follows
+/// from the one before within the jerk limit, also in the cycles that reject the corrupted
+/// setpoint (where it once commanded the last position again while reporting a velocity
+/// of 0.2 m/s), and its table shows the axes moving on in those cycles.
+#[test]
+fn firmware_loop_moves_on_through_rejected_setpoints() {
+    let out = Command::new(example("firmware_loop"))
+        .output()
+        .expect("firmware_loop runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("5 cycles rejected"), "{stdout}");
+    // The x positions of the rejected cycles' rows: all different.
+    let mut xs: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.ends_with("corrupted setpoint"))
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    assert_eq!(xs.len(), 5, "{stdout}");
+    xs.dedup();
+    assert_eq!(
+        xs.len(),
+        5,
+        "the axes stand still while rejecting:\n{stdout}"
+    );
+}
