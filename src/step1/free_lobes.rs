@@ -14,7 +14,7 @@ use crate::tolerance;
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
 pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
-    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
     let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
     // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
@@ -26,43 +26,9 @@ pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide:
     let k_slack = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + 0.5 * (a0 * a0 + af * af));
     let peak_below = a0 < 0.0 && k >= -k_slack;
     let trough_above = af > 0.0 && k <= k_slack;
-    // (A peak below zero towards af < 0 rises to af at the end, from a trough at most af:
-    // a1² + k = a2² ≥ af², so a1 ≤ −√(af² − k). Above it the last ramp is negative.)
-    let mut top = f64::NEG_INFINITY;
-    if peak_below {
-        top = if af < 0.0 {
-            -sqrt_pos(af * af - k)
-        } else {
-            0.0
-        };
-    }
-    if trough_above && af * af - k >= 0.0 {
-        top = top.max(sqrt_pos(af * af - k));
-    }
-    if top == f64::NEG_INFINITY {
+    let Some((lo, hi)) = peak_range(o, caps, k, peak_below, trough_above) else {
         return;
-    }
-    // The trough within the limits (this family holds no acceleration): below zero
-    // (from a0 < 0) a2 ≥ amin, so a1² = a2² − k ≤ amin² − k; above zero a2 ≤ af.
-    let mut widest_sq = f64::NEG_INFINITY;
-    if peak_below {
-        widest_sq = o.amin * o.amin - k;
-    }
-    if trough_above {
-        widest_sq = widest_sq.max(af * af - k);
-    }
-    if !(widest_sq >= 0.0) {
-        return;
-    }
-    let s = tolerance::ROOT_INTERVAL;
-    // (A trough above zero alone: the peak lies above it, a1 ≥ √(−k).)
-    let floor = if peak_below {
-        f64::NEG_INFINITY
-    } else {
-        sqrt_pos(-k)
     };
-    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)).max(floor) - s;
-    let hi = o.amax.min(caps.peak).min(top) + s;
     // The duration T = 2(a1 − a2) + af − a0, with |a2| = sqrt(a1² + k), is at most:
     let widest = abs(lo).max(abs(hi));
     let reach = sqrt_pos(widest * widest + k);
@@ -82,6 +48,72 @@ pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide:
         free_lobes_monotone(o, &fam, k, sigma, (lo, hi), best);
         return;
     }
+    free_lobes_quartic(o, &fam, k, (peak_below, trough_above), (lo, hi), best);
+}
+
+/// The interval of [`free_lobes`]'s peak a1, widened by `tolerance::ROOT_INTERVAL`, from
+/// the kinds the velocity equation's `k` admits (`peak_below`, `trough_above`); `None`
+/// where it is empty.
+fn peak_range(
+    o: &Oriented,
+    caps: &Caps,
+    k: f64,
+    peak_below: bool,
+    trough_above: bool,
+) -> Option<(f64, f64)> {
+    let (a0, af) = (o.a0, o.af);
+    // (A peak below zero towards af < 0 rises to af at the end, from a trough at most af:
+    // a1² + k = a2² ≥ af², so a1 ≤ −√(af² − k). Above it the last ramp is negative.)
+    let mut top = f64::NEG_INFINITY;
+    if peak_below {
+        top = if af < 0.0 {
+            -sqrt_pos(af * af - k)
+        } else {
+            0.0
+        };
+    }
+    if trough_above && af * af - k >= 0.0 {
+        top = top.max(sqrt_pos(af * af - k));
+    }
+    if top == f64::NEG_INFINITY {
+        return None;
+    }
+    // The trough within the limits (this family holds no acceleration): below zero
+    // (from a0 < 0) a2 ≥ amin, so a1² = a2² − k ≤ amin² − k; above zero a2 ≤ af.
+    let mut widest_sq = f64::NEG_INFINITY;
+    if peak_below {
+        widest_sq = o.amin * o.amin - k;
+    }
+    if trough_above {
+        widest_sq = widest_sq.max(af * af - k);
+    }
+    if !(widest_sq >= 0.0) {
+        return None;
+    }
+    let s = tolerance::ROOT_INTERVAL;
+    // (A trough above zero alone: the peak lies above it, a1 ≥ √(−k).)
+    let floor = if peak_below {
+        f64::NEG_INFINITY
+    } else {
+        sqrt_pos(-k)
+    };
+    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)).max(floor) - s;
+    let hi = o.amax.min(caps.peak).min(top) + s;
+    Some((lo, hi))
+}
+
+/// [`free_lobes`] through the quartic: the roots a1 in [lo, hi] of the resultant of the
+/// velocity and position equations, each with the trough signs the kinds admit, kept
+/// where worth the polish and polished shortest first.
+fn free_lobes_quartic(
+    o: &Oriented,
+    fam: &Affine,
+    k: f64,
+    (peak_below, trough_above): (bool, bool),
+    (lo, hi): (f64, f64),
+    best: &mut Best<'_>,
+) {
+    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
     // The resultant's constant term, 8r² − 9q(q + 2a0² − 4v0)² (factored: a tenth of the
@@ -136,7 +168,7 @@ pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide:
             pairs.keep(duration, settled, a1, a2);
         }
     }
-    pairs.polish_shortest_first(o, &fam, best);
+    pairs.polish_shortest_first(o, fam, best);
 }
 
 /// [`free_lobes`]'s profiles with the trough of sign `sigma` alone (a2 = σ·√(a1² + k), for k of
@@ -163,6 +195,8 @@ pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide:
 /// (|a1| < |a2| in the one, a1 > a2 > 0 in the other), so the pieces are taken shortest
 /// first, each only while its shorter end may still win. Each root meets the target
 /// velocity and acceleration by construction, and the position to rounding.
+// (One function, longer than most: the sampling and the root search share the closures
+// of the pair, the displacement and its slope, which a split would pass around.)
 pub(super) fn free_lobes_monotone(
     o: &Oriented,
     fam: &Affine,
