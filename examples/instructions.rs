@@ -19,6 +19,8 @@
 
 #[path = "common/inputs.rs"]
 mod inputs;
+#[path = "common/usage.rs"]
+mod usage;
 
 use std::hint::black_box;
 use std::process::ExitCode;
@@ -148,16 +150,9 @@ fn main() -> ExitCode {
         all,
         list,
         seed,
-    } = match parse_args() {
-        Ok(Some(opts)) => opts,
-        Ok(None) => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("instructions: {e}\n{USAGE}");
-            return ExitCode::from(2);
-        }
+    } = match usage::options_or_exit("instructions", USAGE, parse_args) {
+        Ok(opts) => opts,
+        Err(code) => return code,
     };
     match dofs {
         1 => run::<1>(index, all, &list, seed),

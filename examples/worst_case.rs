@@ -38,6 +38,8 @@ const CYCLE: f64 = 0.001;
 
 #[path = "common/inputs.rs"]
 mod inputs;
+#[path = "common/usage.rs"]
+mod usage;
 
 use inputs::inputs_seeded;
 
@@ -232,16 +234,9 @@ fn main() -> ExitCode {
         mut dump,
         top,
         seed,
-    } = match parse_args() {
-        Ok(Some(opts)) => opts,
-        Ok(None) => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("worst_case: {e}\n{USAGE}");
-            return ExitCode::from(2);
-        }
+    } = match usage::options_or_exit("worst_case", USAGE, parse_args) {
+        Ok(opts) => opts,
+        Err(code) => return code,
     };
     if cfg!(debug_assertions) {
         println!("(debug build: timings are not meaningful; use --release)");
