@@ -135,15 +135,22 @@ fn x_005(w: &mut Walk) {
 /// acceleration `ae`; would braking `ae` back to zero overshoot the maximum velocity?
 /// No: PosLin (one +J ramp until the velocity is inside). Yes: PosLinNegLin (raise to a
 /// peak and back to zero so that the velocity lands exactly on its maximum).
+///
+/// X.005 chose this node because `ae` is at most the limit; where the velocity reaches its
+/// minimum just as the acceleration reaches its limit (a state on the boundary between
+/// X.006 and X.007), `ae` and the peak come out a rounding error above the limit, so both
+/// are held to it: the two nodes then give the same motion, and the state after it lies
+/// on the acceleration limit, not beyond it (seen: 7e-11 of the limit beyond it, outside
+/// what step 1 accepts, from v = vmax, a = amax).
 fn x_006(w: &mut Walk) {
-    let ae = sqrt_pos(w.a * w.a + 2.0 * w.j * (w.b.vmin - w.v));
+    let ae = sqrt_pos(w.a * w.a + 2.0 * w.j * (w.b.vmin - w.v)).min(w.b.amax);
     if w.b.vmin + ae * ae / (2.0 * w.j) <= w.b.vmax {
         w.push((ae - w.a) / w.j, w.j);
         w.v = w.b.vmin;
         w.piece(Intermediate::PosLin);
     } else {
         // Peak ap: v + (2ap² − a²)/(2J) = vmax.
-        let ap = sqrt_pos(w.j * (w.b.vmax - w.v) + 0.5 * w.a * w.a);
+        let ap = sqrt_pos(w.j * (w.b.vmax - w.v) + 0.5 * w.a * w.a).min(w.b.amax);
         w.push((ap - w.a) / w.j, w.j);
         w.push(ap / w.j, -w.j);
         w.v = w.b.vmax;
