@@ -304,7 +304,10 @@ impl Walk {
             v,
             a,
             total: 0.0,
-            a_terms: crate::math::abs(a),
+            // Nothing rounded yet: the start state is given (the current state, or the end
+            // of a brake), and a plateau from it keeps its acceleration, so that the profile
+            // starts exactly there (snapped, a state one ulp beyond a limit lost that ulp).
+            a_terms: 0.0,
         }
     }
 
@@ -338,7 +341,10 @@ impl Walk {
                 }
             }
         }
-        self.a_terms = crate::math::abs(a) + crate::math::abs(j * t);
+        // (A ramp of zero length rounds nothing.)
+        if t > 0.0 {
+            self.a_terms = crate::math::abs(a) + crate::math::abs(j * t);
+        }
         let seg = Segment {
             duration: t,
             jerk: j,
