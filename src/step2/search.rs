@@ -1,0 +1,249 @@
+//! Root searches of step 2's displacement equations over sample points: sign changes
+//! refined by Newton's method where the residual has a slope (`roots::monotone_root`) or by
+//! Illinois steps where it has none, the edge of a family's domain between a realizable
+//! and an unrealizable sample, and the closest sample for a tangency.
+
+use super::frame::Frame;
+use crate::bounds::{EDGE_BISECTIONS, ROOT_BISECTIONS};
+use crate::math::abs;
+use crate::tolerance;
+
+/// Finds a root of `residual` on the sorted sample points `xs` for which `accept` (the
+/// full check of the profile) holds; see the module documentation. Between a realizable
+/// and an unrealizable sample at most `gap` apart the domain's edge is not searched: the
+/// realizable one stands for it (see `dips`). Where no sign change holds such a root,
+/// the sample closest to zero is offered (a tangency), if its residual is at most what
+/// the check of a profile of `frame` tolerates ([`Frame::tolerable`]; beyond it no
+/// profile passes; over the
+/// 30,000 inputs of the 3-, 6- and 7-DOF worst-case sets each of the 314 offers of the
+/// closest sample failed).
+pub(super) fn scan(
+    xs: &[f64],
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    margin: &impl Fn(f64) -> (f64, f64),
+    increasing: bool,
+    gap: f64,
+    frame: &Frame,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    let residual = &|x: f64| sloped(x).map(|(r, _)| r);
+    let mut prev: Option<(f64, Option<f64>)> = None;
+    // The sample closest to a root: a tangency (a double root, as on the edge of the
+    // feasible durations, just above an extremal one) shows no sign change.
+    let mut closest: Option<(f64, f64)> = None;
+    for &x in xs {
+        let fx = residual(x);
+        if let Some(v) = fx
+            && closest.is_none_or(|(_, c)| abs(v) < c)
+        {
+            closest = Some((x, abs(v)));
+        }
+        if let Some((xp, fp)) = prev
+            && xp < x
+        {
+            let hit = match (fp, fx) {
+                (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, increasing, accept),
+                // A residual that grows over the domain has no root beyond its edge from
+                // a sample already above zero (or before it from one below): the edge
+                // search is spared.
+                (Some(_), None) | (None, Some(_)) if x - xp <= gap => false,
+                (Some(a), None) if !(increasing && a > 0.0) => {
+                    let (xe, fe) = edge(xp, x, residual, margin);
+                    bracket(xp, a, xe, fe, sloped, increasing, accept) || (xe > xp && accept(xe))
+                }
+                (None, Some(b)) if !(increasing && b < 0.0) => {
+                    let (xe, fe) = edge(x, xp, residual, margin);
+                    bracket(xe, fe, x, b, sloped, increasing, accept) || (xe < x && accept(xe))
+                }
+                (Some(_), None) | (None, Some(_)) => false,
+                (None, None) => false,
+            };
+            if hit {
+                return true;
+            }
+        }
+        prev = Some((x, fx));
+    }
+    closest.is_some_and(|(x, r)| r <= frame.tolerable() && accept(x))
+}
+
+/// Whether `m` lies strictly between `a` and `b` (a bisection that can still shrink).
+fn strictly_between(m: f64, a: f64, b: f64) -> bool {
+    m > a.min(b) && m < a.max(b)
+}
+
+/// The last realizable point between `good` (realizable) and `bad`, and its residual.
+/// Where the family has a continuous `margin` with a slope (its cruise time: realizable
+/// where it is at least zero; NaN where there is none), the edge is its root, found by
+/// Newton steps kept inside the bracket; otherwise by bisection. Either way
+/// [`EDGE_BISECTIONS`] bounds the steps.
+fn edge(
+    good: f64,
+    bad: f64,
+    residual: &impl Fn(f64) -> Option<f64>,
+    margin: &impl Fn(f64) -> (f64, f64),
+) -> (f64, f64) {
+    let (mut g, mut b) = (good, bad);
+    let mut fg = residual(good).unwrap_or(0.0);
+    let (mg, sg) = margin(good);
+    let (mb, sb) = margin(bad);
+    let sloped = mg >= 0.0 && mb < 0.0;
+    // The Newton step from the last point evaluated (on either side), and the length of
+    // the step before. The first from an end whose slope is finite (at a turning velocity
+    // a vanishing ramp makes it infinite), else a bisection first.
+    let first = if sg.is_finite() {
+        g - mg / sg
+    } else {
+        b - mb / sb
+    };
+    let (mut x, mut newton) = (g, if sloped { first } else { f64::NAN });
+    let mut last_step = f64::INFINITY;
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Edge);
+    for _ in 0..EDGE_BISECTIONS {
+        tally.tick();
+        // Newton while it stays in the bracket and at least halves its step; bisection
+        // otherwise.
+        let m = if strictly_between(newton, g, b) && 2.0 * abs(newton - x) <= last_step {
+            newton
+        } else {
+            0.5 * (g + b)
+        };
+        last_step = abs(m - x);
+        x = m;
+        if !strictly_between(m, g, b) {
+            break;
+        }
+        let (mm, sm) = if sloped {
+            margin(m)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        newton = m - mm / sm;
+        match residual(m) {
+            Some(fm) => {
+                g = m;
+                fg = fm;
+                // On the edge: Newton would move by no more than rounding (the bad end of
+                // the bracket may still lie far off; it need not come closer).
+                if abs(newton - m) <= tolerance::EDGE_STEP * abs(m) {
+                    break;
+                }
+            }
+            None => b = m,
+        }
+        if abs(b - g) <= 4.0 * f64::EPSILON * abs(g).max(abs(b)) {
+            break;
+        }
+    }
+    (g, fg)
+}
+
+/// Bisects a sign change of `residual` on [lo, hi] and offers the root to `accept`.
+fn bracket(
+    lo: f64,
+    flo: f64,
+    hi: f64,
+    fhi: f64,
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    newton: bool,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    if flo == 0.0 {
+        return accept(lo);
+    }
+    if fhi == 0.0 {
+        return accept(hi);
+    }
+    if (flo < 0.0) == (fhi < 0.0) {
+        return false;
+    }
+    // A residual that knows its slope (the cruise family) converges by Newton.
+    // (Outside the family's domain the residual is NaN, which ends the search.)
+    if newton {
+        let f = |x: f64| sloped(x).unwrap_or((f64::NAN, f64::NAN));
+        return accept(crate::roots::monotone_root(
+            lo,
+            flo,
+            hi,
+            fhi,
+            tolerance::FIXED_NEWTON_STEP,
+            &f,
+        ));
+    }
+    illinois(lo, flo, hi, fhi, &|x| sloped(x).map(|(r, _)| r), accept)
+}
+
+/// Illinois search of a sign change (for residuals without a known slope).
+fn illinois(
+    mut lo: f64,
+    mut flo: f64,
+    mut hi: f64,
+    fhi: f64,
+    residual: &impl Fn(f64) -> Option<f64>,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    // Illinois (regula falsi that halves the weight of an end kept twice), with a
+    // bisection step whenever an interpolation step fails to halve the interval: the
+    // residual is smooth on most brackets (a few steps), merely continuous on some (the
+    // bisection bound holds).
+    let mut fhi = fhi;
+    let mut side = 0_i8;
+    let mut width = abs(hi - lo);
+    // A residual this small is mostly the root to rounding (the residual of a linear
+    // equation, as the held variant's is, comes out so at the first interpolation, after
+    // which the far end of the bracket would only be bisected down to it). It is offered
+    // once; should its profile miss the target, the search goes on.
+    let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).max(abs(fhi));
+    // The point offered for that residual, if its profile missed.
+    let mut missed = f64::NAN;
+    let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
+    for k in 0..ROOT_BISECTIONS {
+        tally.tick();
+        let interpolated = hi - fhi * (hi - lo) / (fhi - flo);
+        let bisect = k % 2 == 1 && abs(hi - lo) > 0.5 * width;
+        if k % 2 == 1 {
+            width = abs(hi - lo);
+        }
+        // Bisection steps are geometric across orders of magnitude (a root near zero in a
+        // bracket reaching to 1).
+        let m = if !bisect && strictly_between(interpolated, lo, hi) {
+            interpolated
+        } else {
+            crate::roots::midpoint(lo.min(hi), lo.max(hi))
+        };
+        if !strictly_between(m, lo, hi) || abs(hi - lo) <= 2.0 * f64::EPSILON * abs(m) {
+            break;
+        }
+        let Some(fm) = residual(m) else {
+            break;
+        };
+        if fm == 0.0 {
+            return accept(m);
+        }
+        if abs(fm) <= zero {
+            if accept(m) {
+                return true;
+            }
+            zero = -1.0;
+            missed = m;
+        }
+        if (fm < 0.0) == (flo < 0.0) {
+            lo = m;
+            flo = fm;
+            if side == -1 {
+                fhi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = m;
+            fhi = fm;
+            if side == 1 {
+                flo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    let x = if abs(flo) <= abs(fhi) { lo } else { hi };
+    // (Not the point that missed again, to rounding: the same profile.)
+    !(abs(x - missed) <= 4.0 * f64::EPSILON * abs(x)) && accept(x)
+}
