@@ -11,10 +11,10 @@
 //! ([`Samples`]).
 
 use super::frame::Frame;
-use super::search::scan;
 use super::shape::Shape;
 use crate::bounds::{CRUISE_SUBDIVISIONS, GUESS_STEPS, MAX_POINTS};
 use crate::math::{abs, sort, sqrt_pos};
+use crate::roots::scan;
 use crate::tolerance;
 
 /// A fastest change of velocity at full jerk: segments of jerk (s, 0, −s).
@@ -367,7 +367,7 @@ impl Samples {
     }
 }
 
-/// Scans the cruise family's residual at the sorted points `pts` (see `search::scan`);
+/// Scans the cruise family's residual at the sorted points `pts` (see `roots::scan`);
 /// `build` checks a root's profile.
 pub(super) fn scan_at(
     f: &Frame,
@@ -382,9 +382,15 @@ pub(super) fn scan_at(
         let (m, slope) = cruise_margin(f, vc);
         (m - aim, slope)
     };
-    scan(pts, &residual_of(f), &margin, true, 0.0, f, &mut |vc| {
-        build(f, cruise(f, vc))
-    })
+    scan(
+        pts,
+        &residual_of(f),
+        &margin,
+        true,
+        0.0,
+        &|| f.tolerable(),
+        &mut |vc| build(f, cruise(f, vc)),
+    )
 }
 
 #[cfg(test)]

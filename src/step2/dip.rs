@@ -9,11 +9,11 @@
 //! its bound) and then at dense spreads ([`dips`]).
 
 use super::frame::Frame;
-use super::search::scan;
 use super::shape::Shape;
 use crate::bounds::{DIP_POINTS, DIP_SAMPLES, MAX_CORNERS};
 use crate::math::{sort, sqrt_pos};
 use crate::problem::{DofProblem, Units};
+use crate::roots::{quadratic, scan};
 use crate::tolerance;
 
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
@@ -101,23 +101,6 @@ fn dip(f: &Frame, variant: Dip, x: f64) -> Option<Shape> {
         first_up: true,
         second_up: true,
     })
-}
-
-/// The real roots of c2·x² + c1·x + c0 (a degree drop handled).
-fn quadratic(c2: f64, c1: f64, c0: f64) -> [Option<f64>; 2] {
-    if c2 == 0.0 {
-        return [if c1 == 0.0 { None } else { Some(-c0 / c1) }, None];
-    }
-    let disc = c1 * c1 - 4.0 * c2 * c0;
-    if disc < 0.0 {
-        return [None, None];
-    }
-    // The stable pair: q = −(c1 + sign(c1)·√disc)/2, roots q/c2 and c0/q.
-    let r = sqrt_pos(disc);
-    let q = -0.5 * (c1 + if c1 < 0.0 { -r } else { r });
-    let x1 = q / c2;
-    let x2 = if q == 0.0 { x1 } else { c0 / q };
-    [Some(x1), Some(x2)]
 }
 
 /// The corners of a dip variant's domain: the values of its variable at which a segment
@@ -321,7 +304,7 @@ pub(super) fn dips(
                 &no_margin,
                 false,
                 f64::INFINITY,
-                &f,
+                &|| f.tolerable(),
                 &mut |x| build(&f, dip(&f, variant, x)),
             ) {
                 return true;

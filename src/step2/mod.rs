@@ -18,7 +18,7 @@
 //!   family takes over. The variable is the trough or a peak's hold; the duration and the
 //!   velocity change fix the peaks in closed form, the displacement is the equation left.
 //!
-//! Each equation is solved over fixed sample points (`search::scan`): the breakpoints of
+//! Each equation is solved over fixed sample points (`roots::scan`): the breakpoints of
 //! its pieces, subdivided, or the corners of the dip variants' domains. Sign changes are
 //! refined (the cruise family's by Newton's method, the dip family's by Illinois steps and
 //! bisection), the edge of the cruise family's domain by Newton steps on the cruise time,
@@ -39,7 +39,6 @@
 mod cruise;
 mod dip;
 mod frame;
-mod search;
 mod shape;
 
 use crate::problem::{DofProblem, Units};

@@ -1,29 +1,36 @@
-//! Root searches of step 2's displacement equations over sample points: sign changes
-//! refined by Newton's method where the residual has a slope (`roots::monotone_root`) or by
-//! Illinois steps where it has none, the edge of a family's domain between a realizable
-//! and an unrealizable sample, and the closest sample for a tangency.
+//! Roots of a function of one variable through its values at fixed sample points, as step
+//! 2's families need them: the function may be undefined (`None`) outside a domain that
+//! the samples straddle, and each root found is offered to the caller's check, the search
+//! going on where it is refused. [`scan`] walks the samples; a sign change is refined by
+//! [`monotone_root`] where the function grows and has a slope (step 2's cruise residual),
+//! otherwise by Illinois steps ([`illinois`]); the edge of the domain between a sample
+//! inside it and one outside is found by [`edge`].
 
-use super::frame::Frame;
+use super::monotone::{midpoint, monotone_root};
 use crate::bounds::{EDGE_BISECTIONS, ROOT_BISECTIONS};
 use crate::math::abs;
 use crate::tolerance;
 
-/// Finds a root of `residual` on the sorted sample points `xs` for which `accept` (the
-/// full check of the profile) holds; see the module documentation. Between a realizable
-/// and an unrealizable sample at most `gap` apart the domain's edge is not searched: the
-/// realizable one stands for it (see `dips`). Where no sign change holds such a root,
-/// the sample closest to zero is offered (a tangency), if its residual is at most what
-/// the check of a profile of `frame` tolerates ([`Frame::tolerable`]; beyond it no
-/// profile passes; over the
-/// 30,000 inputs of the 3-, 6- and 7-DOF worst-case sets each of the 314 offers of the
-/// closest sample failed).
-pub(super) fn scan(
+/// Offers to `accept` the roots of the residual `sloped` (its value and slope) between the
+/// sorted sample points `xs` until `accept` takes one; `false` if it takes none.
+///
+/// With `increasing`, the residual grows strictly over its domain and its slope is known:
+/// sign changes are refined by Newton's method, and no edge is searched beyond a sample
+/// above zero (or before one below). Otherwise the slope is ignored and sign changes are
+/// refined by Illinois steps. Between a sample inside the domain and one outside, the
+/// domain's edge is located ([`edge`]; by Newton steps on `margin`, the family's
+/// continuous margin to its edge, where it has one) and the piece up to it searched,
+/// unless the two lie at most `gap` apart: the sample inside then stands for the edge.
+/// Where no sign change yields a root that `accept` takes, the sample closest to zero is
+/// offered (a tangency: a double root shows no sign change) if its residual is at most
+/// `tolerable()`, the largest residual the caller's check can pass.
+pub(crate) fn scan(
     xs: &[f64],
     sloped: &impl Fn(f64) -> Option<(f64, f64)>,
     margin: &impl Fn(f64) -> (f64, f64),
     increasing: bool,
     gap: f64,
-    frame: &Frame,
+    tolerable: &impl Fn() -> f64,
     accept: &mut impl FnMut(f64) -> bool,
 ) -> bool {
     let residual = &|x: f64| sloped(x).map(|(r, _)| r);
@@ -64,7 +71,7 @@ pub(super) fn scan(
         }
         prev = Some((x, fx));
     }
-    closest.is_some_and(|(x, r)| r <= frame.tolerable() && accept(x))
+    closest.is_some_and(|(x, r)| r <= tolerable() && accept(x))
 }
 
 /// Whether `m` lies strictly between `a` and `b` (a bisection that can still shrink).
@@ -72,11 +79,11 @@ fn strictly_between(m: f64, a: f64, b: f64) -> bool {
     m > a.min(b) && m < a.max(b)
 }
 
-/// The last realizable point between `good` (realizable) and `bad`, and its residual.
-/// Where the family has a continuous `margin` with a slope (its cruise time: realizable
-/// where it is at least zero; NaN where there is none), the edge is its root, found by
-/// Newton steps kept inside the bracket; otherwise by bisection. Either way
-/// [`EDGE_BISECTIONS`] bounds the steps.
+/// The last point of the domain between `good` (inside it) and `bad` (outside), and its
+/// residual. Where the function has a continuous `margin` with a slope that is at least
+/// zero exactly on the domain (step 2's cruise time; NaN where there is none), the edge is
+/// its root, found by Newton steps kept inside the bracket; otherwise by bisection. Either
+/// way [`EDGE_BISECTIONS`] bounds the steps.
 fn edge(
     good: f64,
     bad: f64,
@@ -138,7 +145,9 @@ fn edge(
     (g, fg)
 }
 
-/// Bisects a sign change of `residual` on [lo, hi] and offers the root to `accept`.
+/// Refines a sign change of the residual `sloped` on [lo, hi], by Newton's method where
+/// `newton` (the residual is monotone there and `sloped` gives its slope), else by
+/// [`illinois`], and offers the root to `accept`.
 fn bracket(
     lo: f64,
     flo: f64,
@@ -157,11 +166,11 @@ fn bracket(
     if (flo < 0.0) == (fhi < 0.0) {
         return false;
     }
-    // A residual that knows its slope (the cruise family) converges by Newton.
-    // (Outside the family's domain the residual is NaN, which ends the search.)
+    // A residual that knows its slope converges by Newton. (Outside the function's domain
+    // the residual is NaN, which ends the search.)
     if newton {
         let f = |x: f64| sloped(x).unwrap_or((f64::NAN, f64::NAN));
-        return accept(crate::roots::monotone_root(
+        return accept(monotone_root(
             lo,
             flo,
             hi,
@@ -173,7 +182,9 @@ fn bracket(
     illinois(lo, flo, hi, fhi, &|x| sloped(x).map(|(r, _)| r), accept)
 }
 
-/// Illinois search of a sign change (for residuals without a known slope).
+/// The root of a sign change of `residual` on [lo, hi] by Illinois steps (for residuals
+/// without a known slope), offered to `accept`; also, once, a point whose residual is
+/// within [`tolerance::BRACKET_RESIDUAL`] of the bracket's.
 fn illinois(
     mut lo: f64,
     mut flo: f64,
@@ -192,9 +203,9 @@ fn illinois(
     // A residual this small is mostly the root to rounding (the residual of a linear
     // equation, as the held variant's is, comes out so at the first interpolation, after
     // which the far end of the bracket would only be bisected down to it). It is offered
-    // once; should its profile miss the target, the search goes on.
+    // once; should `accept` refuse it, the search goes on.
     let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).max(abs(fhi));
-    // The point offered for that residual, if its profile missed.
+    // The point offered for that residual, if `accept` refused it.
     let mut missed = f64::NAN;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
     for k in 0..ROOT_BISECTIONS {
@@ -209,7 +220,7 @@ fn illinois(
         let m = if !bisect && strictly_between(interpolated, lo, hi) {
             interpolated
         } else {
-            crate::roots::midpoint(lo.min(hi), lo.max(hi))
+            midpoint(lo.min(hi), lo.max(hi))
         };
         if !strictly_between(m, lo, hi) || abs(hi - lo) <= 2.0 * f64::EPSILON * abs(m) {
             break;
@@ -244,6 +255,6 @@ fn illinois(
         }
     }
     let x = if abs(flo) <= abs(fhi) { lo } else { hi };
-    // (Not the point that missed again, to rounding: the same profile.)
+    // (Not the refused point again, to rounding: `accept` would refuse it again.)
     !(abs(x - missed) <= 4.0 * f64::EPSILON * abs(x)) && accept(x)
 }
