@@ -1,6 +1,7 @@
 //! Evaluation of a polynomial of degree at most four (Horner, written out for degree four),
 //! its derivative, and a cheap proof that an interval holds no root ([`root_free`]).
 
+use super::Roots;
 use crate::bounds::MAX_DEGREE;
 use crate::math::abs;
 use crate::tolerance;
@@ -72,4 +73,15 @@ pub(super) fn root_free(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64) -
     // the double-root threshold anywhere in it.
     let (_, magnitude) = eval(c, abs(lo).max(abs(hi)));
     q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * f64::EPSILON * (q0 + bound)
+}
+
+/// Appends to `out` each end of `[lo, hi]` at which `c` is zero up to rounding (a root a
+/// hair outside the interval), unless `out` holds it already (a root found exactly there).
+pub(super) fn push_ends(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) {
+    for x in [lo, hi] {
+        let (f, m) = eval(c, x);
+        if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.contains(&x) {
+            let _ = out.push(x);
+        }
+    }
 }

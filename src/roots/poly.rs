@@ -5,7 +5,7 @@
 //! into monotone pieces, each refined by a safeguarded Newton search.
 
 use super::Roots;
-use super::eval::{derivative, eval, eval_with_derivative, root_free};
+use super::eval::{derivative, eval, eval_with_derivative, push_ends, root_free};
 use super::monotone::monotone_root_from;
 use super::quartic::{cubic_in, quartic_in};
 use crate::bounds::{MAX_DEGREE, MAX_ROOTS};
@@ -144,13 +144,7 @@ pub(crate) fn roots_in(c: [f64; MAX_DEGREE + 1], lo: f64, hi: f64) -> Roots {
     if n == 2 {
         // In closed form, plus an end within rounding of a root (a root a hair outside).
         quadratic_in(&c, lo, hi, &mut out);
-        for x in [lo, hi] {
-            let (f, m) = eval(&c, x);
-            // (Not twice: a root found exactly on the end.)
-            if abs(f) <= tolerance::DOUBLE_ROOT * m && !out.contains(&x) {
-                let _ = out.push(x);
-            }
-        }
+        push_ends(&c, lo, hi, &mut out);
         return out;
     }
     if n == 4 && quartic_in(&c, lo, hi, &mut out) {

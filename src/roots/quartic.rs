@@ -4,7 +4,7 @@
 //! Newton's method on the polynomial itself.
 
 use super::Roots;
-use super::eval::{eval, eval_with_derivative};
+use super::eval::{eval, eval_with_derivative, push_ends};
 use crate::bounds::{MAX_DEGREE, QUARTIC_CRITICAL, QUARTIC_POLISH};
 use crate::math::abs;
 use crate::tolerance;
@@ -203,13 +203,7 @@ pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut 
             let _ = out.push(x);
         }
     }
-    // An end within rounding of a root (a root a hair outside), once.
-    for x in [lo, hi] {
-        let (fx, mx) = eval(c, x);
-        if abs(fx) <= tolerance::DOUBLE_ROOT * mx && !out.contains(&x) {
-            let _ = out.push(x);
-        }
-    }
+    push_ends(c, lo, hi, out);
     true
 }
 

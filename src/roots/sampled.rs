@@ -50,19 +50,9 @@ pub(crate) fn scan(
         {
             let hit = match (fp, fx) {
                 (Some(a), Some(b)) => bracket(xp, a, x, b, sloped, increasing, accept),
-                // A residual that grows over the domain has no root beyond its edge from
-                // a sample already above zero (or before it from one below): the edge
-                // search is spared.
                 (Some(_), None) | (None, Some(_)) if x - xp <= gap => false,
-                (Some(a), None) if !(increasing && a > 0.0) => {
-                    let (xe, fe) = edge(xp, x, residual, margin);
-                    bracket(xp, a, xe, fe, sloped, increasing, accept) || (xe > xp && accept(xe))
-                }
-                (None, Some(b)) if !(increasing && b < 0.0) => {
-                    let (xe, fe) = edge(x, xp, residual, margin);
-                    bracket(xe, fe, x, b, sloped, increasing, accept) || (xe < x && accept(xe))
-                }
-                (Some(_), None) | (None, Some(_)) => false,
+                (Some(a), None) => up_to_edge(xp, a, x, sloped, margin, increasing, accept),
+                (None, Some(b)) => up_to_edge(x, b, xp, sloped, margin, increasing, accept),
                 (None, None) => false,
             };
             if hit {
@@ -72,6 +62,39 @@ pub(crate) fn scan(
         prev = Some((x, fx));
     }
     closest.is_some_and(|(x, r)| r <= tolerable() && accept(x))
+}
+
+/// Searches the piece of the domain from the sample `inside` it (residual `f_inside`) up
+/// to its edge towards the sample `outside`: offers to `accept` the root of a sign change
+/// there, else the edge itself (see [`scan`]).
+fn up_to_edge(
+    inside: f64,
+    f_inside: f64,
+    outside: f64,
+    sloped: &impl Fn(f64) -> Option<(f64, f64)>,
+    margin: &impl Fn(f64) -> (f64, f64),
+    increasing: bool,
+    accept: &mut impl FnMut(f64) -> bool,
+) -> bool {
+    let rightward = outside > inside;
+    // A residual that grows over the domain has no root beyond its edge from a sample
+    // already above zero (or before it from one below): the edge search is spared.
+    if increasing
+        && (if rightward {
+            f_inside > 0.0
+        } else {
+            f_inside < 0.0
+        })
+    {
+        return false;
+    }
+    let residual = &|x: f64| sloped(x).map(|(r, _)| r);
+    let (xe, fe) = edge(inside, outside, residual, margin);
+    if rightward {
+        bracket(inside, f_inside, xe, fe, sloped, increasing, accept) || (xe > inside && accept(xe))
+    } else {
+        bracket(xe, fe, inside, f_inside, sloped, increasing, accept) || (xe < inside && accept(xe))
+    }
 }
 
 /// Whether `m` lies strictly between `a` and `b` (a bisection that can still shrink).
