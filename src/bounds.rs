@@ -5,7 +5,7 @@
 //!
 //! This module imports nothing, so that every module may use it without a cycle.
 
-// Roots (`roots.rs`): polynomials of degree at most four, and monotone functions.
+// Roots (`roots/`): polynomials of degree at most four, monotone and sampled functions.
 
 /// Highest degree handled; coefficient arrays have `MAX_DEGREE + 1` entries.
 pub(crate) const MAX_DEGREE: usize = 4;
@@ -54,7 +54,7 @@ pub(crate) const POLISH_HALVINGS: usize = 5;
 /// spare).
 pub(crate) const CROSSING_SAMPLES: usize = 12;
 
-// Step 2 (`step2.rs`): profiles of a prescribed duration.
+// Step 2 (`step2/`): profiles of a prescribed duration.
 
 /// Steps on a sign change: Illinois interpolation, with every other step checked to have
 /// halved the interval or followed by a (geometric) bisection, so at most two steps per
