@@ -1,0 +1,132 @@
+//! Every DOF's profile of the synchronization time, once a round has set it (phase
+//! synchronization aside, `phase`): the limiting DOF's minimum first, then the DOFs step 1
+//! has not solved by step 2's quick stages (where those find none, step 1 solves the DOF,
+//! which may move the time), then the solved ones ([`Plan::profile_of`]); at the end every
+//! moving DOF is made to end at the same instant.
+
+use super::plan::Plan;
+use super::{Fail, Pass, Round, same};
+use crate::error::Error;
+use crate::profile::Profile;
+use crate::step2::Stages;
+use crate::trajectory::Trajectory;
+
+/// Without synchronization: every DOF's minimum profile, and the longest as the
+/// trajectory's duration. (Every DOF is solved then: none is left to step 2.)
+pub(super) fn minimum_profiles<const N: usize>(
+    plans: &[Option<Plan>; N],
+    traj: &mut Trajectory<N>,
+) -> Result<(), Fail> {
+    for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
+        if let Some(plan) = plan {
+            if !plan.min_profile(prof) {
+                return Err(Fail::Unverified);
+            }
+            traj.duration = traj.duration.max(prof.duration());
+        }
+    }
+    Ok(())
+}
+
+/// The limiting DOF at its own minimum takes its minimum profile, built first: the
+/// synchronization time `t` is then its duration bit for bit (a minimum whose check was
+/// deferred carries the sum of its segments, which the build's snapping of ramps onto
+/// plateaus may move by rounding). Not in whole cycles, which set the time themselves.
+/// Returns the synchronization time and the DOF so built, if any.
+pub(super) fn limiting_first<const N: usize>(
+    pass: &Pass,
+    plans: &[Option<Plan>; N],
+    profiles: &mut [Profile; N],
+    limiting: Option<usize>,
+    t: f64,
+) -> Result<(f64, Option<usize>), Fail> {
+    if let Some(k) = limiting
+        && !pass.discrete
+        && let (Some(Some(plan)), Some(prof)) = (plans.get(k), profiles.get_mut(k))
+        && !plan.resting
+        && same(t, plan.t_min)
+    {
+        if !plan.min_profile(prof) {
+            return Err(Fail::Unverified);
+        }
+        return Ok((prof.duration(), Some(k)));
+    }
+    Ok((t, None))
+}
+
+/// Every enabled DOF's profile of duration `t` but DOF `built`'s: the unsolved DOFs first,
+/// as one that moves the time leaves the rest of the round undone (`Round::Again`).
+pub(super) fn fill_profiles<const N: usize>(
+    pass: &Pass,
+    plans: &mut [Option<Plan>; N],
+    profiles: &mut [Profile; N],
+    t: f64,
+    built: Option<usize>,
+) -> Result<Round, Fail> {
+    if let Round::Again = unsolved_profiles(pass, plans, profiles, t)? {
+        return Ok(Round::Again);
+    }
+    for (i, (prof, plan)) in profiles.iter_mut().zip(plans.iter()).enumerate() {
+        if let Some(plan) = plan
+            && plan.solved
+            && built != Some(i)
+        {
+            plan.profile_of(t, i, prof)?;
+        }
+    }
+    Ok(Round::Done)
+}
+
+/// Step 2's quick profile of duration `t` for every DOF that step 1 has not solved, those
+/// with a moving target first (only they have inoperative intervals). Step 2's quick
+/// stages find almost every profile; where they find none, the time may lie in an
+/// inoperative interval of the DOF or below its minimum, and only step 1 tells: it solves
+/// the DOF, which then either takes its profile with the solved ones or moves the time
+/// (`Round::Again`).
+fn unsolved_profiles<const N: usize>(
+    pass: &Pass,
+    plans: &mut [Option<Plan>; N],
+    profiles: &mut [Profile; N],
+    t: f64,
+) -> Result<Round, Fail> {
+    for moving in [true, false] {
+        for (i, (plan, prof)) in plans.iter_mut().zip(profiles.iter_mut()).enumerate() {
+            if let Some(plan) = plan
+                && !plan.solved
+                && plan.moving_target() == moving
+                && !plan.fixed(t, Stages::Quick, prof)
+            {
+                plan.quick_missed = t;
+                if !plan.solve(pass.all, pass.verify) {
+                    return Err(Fail::Error(Error::NoProfile { dof: i }));
+                }
+                if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
+                    return Ok(Round::Again);
+                }
+            }
+        }
+    }
+    Ok(Round::Done)
+}
+
+/// Sets the trajectory's duration (the longest profile, at least `t`) and makes every
+/// moving DOF end at that instant (their segment sums may differ in the last ulps, or by
+/// up to `NEAR_DURATION` where an extremal profile stood in).
+pub(super) fn end_together<const N: usize>(
+    plans: &[Option<Plan>; N],
+    traj: &mut Trajectory<N>,
+    t: f64,
+) {
+    traj.duration = traj
+        .profiles
+        .iter()
+        .map(Profile::duration)
+        .fold(t, f64::max);
+    for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
+        if let Some(plan) = plan
+            && !plan.resting
+        {
+            prof.end_at(traj.duration);
+        }
+    }
+}

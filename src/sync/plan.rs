@@ -1,0 +1,243 @@
+//! One enabled DOF's plan ([`Plan`]): its problem, the brake in front where its state is
+//! beyond the limits, step 1's results once it has run, and the profile of a given
+//! duration ([`Plan::profile_of`]) by step 1's minimum or extremal profiles or by step 2.
+
+use super::{Fail, same};
+use crate::brake::{self, Brake};
+use crate::error::Error;
+use crate::problem::{DofProblem, Units};
+use crate::profile::Profile;
+use crate::step1::{self, Extremals, Minimum};
+use crate::step2::{self, Stages};
+use crate::tolerance;
+use crate::validate;
+
+/// One enabled DOF, planned: its problem, the intermediate motion the X.001–X.009 tree
+/// placed first (if its state is beyond the limits), and step 1's results from there.
+pub(super) struct Plan {
+    pub(super) problem: DofProblem,
+    pub(super) inner: DofProblem,
+    /// The normalization of `inner` (`DofProblem::units`), for step 1 and step 2.
+    pub(super) units: Units,
+    pub(super) brake: Option<Brake>,
+    pub(super) t_brake: f64,
+    /// Step 1's minimum from the state after the brake, as a shape (built only where a
+    /// DOF takes it), and the duration of brake and minimum together.
+    pub(super) min: Minimum,
+    pub(super) t_min: f64,
+    /// Step 1's extremal profiles, for a DOF solved with them (`None` before: an empty
+    /// list is 600 bytes to write).
+    pub(super) extremals: Option<Extremals>,
+    /// At rest on a target at rest: stays idle for any duration.
+    pub(super) resting: bool,
+    /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
+    /// are unset, and the DOF can take a duration only by step 2.
+    pub(super) solved: bool,
+    /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
+    /// them (`step1::estimate`, after the brake); infinite where there is none.
+    pub(super) estimate: f64,
+    /// Where `estimate` is an upper bound still to be refined, what refines it
+    /// (`step1::refine`).
+    pub(super) refine: Option<step1::Bracket>,
+    /// The duration at which step 2's quick stages found no profile (NaN before), so that
+    /// the profile of that duration runs only the rest.
+    pub(super) quick_missed: f64,
+}
+
+impl Plan {
+    /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
+    /// normalization; step 1 is left to [`Plan::solve`].
+    pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+        let (inner, brake) = if validate::state_inside(pr) {
+            (*pr, None)
+        } else {
+            let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.limits, pr.jmax);
+            let inner = DofProblem {
+                p0: br.p,
+                v0: br.v,
+                a0: br.a,
+                ..*pr
+            };
+            (inner, Some(br))
+        };
+        let t_brake = brake
+            .as_ref()
+            .map_or(0.0, |b| b.segments.iter().map(|s| s.0).sum());
+        #[allow(clippy::float_cmp)] // exact: a bit-identical state needs no motion
+        let resting = brake.is_none()
+            && pr.p0 == pr.pf
+            && pr.v0 == 0.0
+            && pr.a0 == 0.0
+            && pr.vf == 0.0
+            && pr.af == 0.0;
+        // (Assigned, not `insert`ed: the plan, 1.3 KB, is then built in its slot rather than
+        // built beside it and moved in; 2.9 % fewer instructions at 6 DOFs.)
+        *slot = Some(Self {
+            problem: *pr,
+            inner,
+            units: inner.units(),
+            brake,
+            t_brake,
+            min: Minimum::IDLE,
+            t_min: 0.0,
+            extremals: None,
+            resting,
+            solved: false,
+            estimate: f64::INFINITY,
+            refine: None,
+            quick_missed: f64::NAN,
+        });
+    }
+
+    /// Whether the target moves (a target exactly at rest does not: it can be reached
+    /// early and held, and it has no inoperative interval).
+    #[allow(clippy::float_cmp)] // exact zero: a target at rest
+    pub(super) fn moving_target(&self) -> bool {
+        self.problem.vf != 0.0 || self.problem.af != 0.0
+    }
+
+    /// The durations of step 1's extremal profiles, increasing (none before it ran, or
+    /// without them).
+    pub(super) fn extremal_durations(&self) -> &[f64] {
+        self.extremals.as_ref().map_or(&[], Extremals::durations)
+    }
+
+    /// Runs step 1: the minimum, and with `all` the extremal profiles; `false` if step 1
+    /// finds no profile. Without `verify`, step 1 defers the check of the candidates that
+    /// are valid by construction to their build (`step1::min_time`).
+    #[inline(never)]
+    pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
+        // A target at rest has no inoperative interval (the DOF can always come to rest on
+        // it later: every duration from the minimum on is feasible), so its minimum alone
+        // matters and the decisions of step 1 may end the search early.
+        let min = if all && self.moving_target() {
+            let extremals = self.extremals.insert(Extremals::new());
+            step1::min_time_all(&self.inner, &self.units, extremals, verify)
+        } else {
+            step1::min_time(&self.inner, &self.units, verify)
+        };
+        let Some(min) = min else {
+            return false;
+        };
+        self.min = min;
+        self.t_min = self.t_brake + min.duration();
+        self.solved = true;
+        true
+    }
+
+    /// Writes the minimum profile (the brake, if any, then step 1's) to `out`; `false` if
+    /// its deferred check fails (see `step1::Minimum::profile`).
+    #[must_use]
+    pub(super) fn min_profile(&self, out: &mut Profile) -> bool {
+        after_brake(&self.problem, self.brake.as_ref(), out, |m| {
+            self.min.profile(&self.inner, m)
+        })
+    }
+
+    /// The end of the inoperative interval that holds duration `t`, if one does.
+    #[inline(never)]
+    pub(super) fn blocked_until(&self, t: f64) -> Option<f64> {
+        let ext = self.extremal_durations();
+        let mut k = ext.len();
+        while k >= 2 {
+            let (Some(&l), Some(&r)) = (ext.get(k - 2), ext.get(k - 1)) else {
+                break;
+            };
+            let (l, r) = (self.t_brake + l, self.t_brake + r);
+            if t > l && t < r && !same(t, l) && !same(t, r) {
+                return Some(r);
+            }
+            k -= 2;
+        }
+        None
+    }
+
+    /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
+    /// if step 2 finds none. `stages` picks step 2's stages (`step2::fixed_duration`).
+    #[inline(never)]
+    pub(super) fn fixed(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
+        after_brake(&self.problem, self.brake.as_ref(), out, |m| {
+            step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, stages, m)
+        })
+    }
+
+    /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
+    /// intervals) to `out`.
+    pub(super) fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+        if self.resting || same(t, self.t_min) {
+            return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        let (pr, brake) = (&self.problem, self.brake.as_ref());
+        let extremal = |out: &mut Profile, d: f64| {
+            after_brake(pr, brake, out, |m| {
+                self.extremals
+                    .as_ref()
+                    .is_some_and(|e| e.profile(&self.inner, d, m))
+            })
+        };
+        // The end of an inoperative interval: that extremal profile.
+        if let Some(&d) = self
+            .extremal_durations()
+            .iter()
+            .find(|&&d| same(t, self.t_brake + d))
+            && extremal(out, d)
+        {
+            return Ok(());
+        }
+        // (Where the quick stages found nothing at this very duration, the rest.)
+        #[allow(clippy::float_cmp)] // exact: the duration the quick stages were given
+        let stages = if self.quick_missed == t {
+            Stages::Rest
+        } else {
+            Stages::All
+        };
+        if self.fixed(t, stages, out) {
+            return Ok(());
+        }
+        // Just above an extremal duration the step-2 equation has a near-double root that
+        // rounding can lift off zero; the extremal profile itself ends within
+        // [`tolerance::NEAR_DURATION`] of `t`.
+        let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+        if near(self.t_min) {
+            return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        if let Some(&d) = self
+            .extremal_durations()
+            .iter()
+            .find(|&&d| near(self.t_brake + d))
+            && extremal(out, d)
+        {
+            return Ok(());
+        }
+        // A target at rest can be reached early and held: the last resort just above the
+        // minimum (see `tolerance::REST_PAD`).
+        let d = self.t_min;
+        if !self.moving_target() && d <= t && t - d <= tolerance::REST_PAD * t {
+            if !self.min_profile(out) {
+                return Err(Fail::Unverified);
+            }
+            out.append_rest(t - d);
+            return Ok(());
+        }
+        Err(Fail::Error(Error::NoProfile { dof }))
+    }
+}
+
+/// Writes to `out` the profile that `solve` finds from the state after the brake (if
+/// any), preceded by the brake (`solve` writes to `out`, and the brake goes in front);
+/// `false` if `solve` finds none.
+fn after_brake(
+    pr: &DofProblem,
+    brake: Option<&Brake>,
+    out: &mut Profile,
+    solve: impl FnOnce(&mut Profile) -> bool,
+) -> bool {
+    let Some(br) = brake else {
+        return solve(out);
+    };
+    if !solve(out) {
+        return false;
+    }
+    out.prepend_brake((pr.p0, pr.v0, pr.a0), &br.segments, &br.pieces, &pr.limits);
+    true
+}
