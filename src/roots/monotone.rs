@@ -56,6 +56,9 @@ pub(crate) fn monotone_root(
 /// inside the bracket; the value at `hi` is not needed, only the sign of `f_lo`), with the
 /// relative last step `within` (see [`converged`]) in place of
 /// [`tolerance::FINAL_NEWTON_STEP`].
+///
+/// (One loop, kept whole: its safeguards share the bracket, the last two steps, the last
+/// Newton step and the best iterate.)
 pub(crate) fn monotone_root_from(
     mut lo: f64,
     f_lo: f64,

@@ -14,11 +14,11 @@ use crate::tolerance;
 
 /// Appends to `out` the roots in `[lo, hi]` of the polynomial `c` of degree `n`: every
 /// sign change between consecutive critical points, refined (by [`monotone_root_from`],
-/// from the root of the parabola that has zero slope at a critical end: on the 100 slowest
-/// 1-DOF inputs 2.4 % fewer instructions than from the chord's), plus every critical point (or
-/// interval end) where the value is zero up to rounding (a double root, or a root pair
-/// closer than rounding can separate; both roots of a pair that does change sign are
-/// refined as well).
+/// from the root of the parabola that has zero slope at a critical end: near that end the
+/// polynomial is that parabola to second order, where the chord misses its curvature),
+/// plus every critical point (or interval end) where the value is zero up to rounding (a
+/// double root, or a root pair closer than rounding can separate; both roots of a pair
+/// that does change sign are refined as well).
 pub(super) fn roots_rec(c: &[f64; MAX_DEGREE + 1], n: usize, lo: f64, hi: f64, out: &mut Roots) {
     if n == 0 {
         return;

@@ -47,7 +47,7 @@ pub(super) fn cubic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Ro
 }
 
 /// cos x for 0 ≤ x ≤ π/3, by its Taylor series to x¹⁶ (the next term is below 2e-15 there).
-/// (`libm::cos` reduces any argument, with tables: 8.2 KB more flash in the firmware image.)
+/// (Not `libm::cos`: it reduces any argument, with tables the firmware image would carry.)
 fn cos_small(x: f64) -> f64 {
     let y = x * x;
     // 1 − y/2! + y²/4! − … + y⁸/16!, by Horner: c ← 1 − y/((2k)(2k − 1))·c.
@@ -68,63 +68,22 @@ fn cos_small(x: f64) -> f64 {
 /// where the quartic comes within rounding of zero, which the search reports as a root),
 /// a polish that does not settle. Those are left to [`roots_rec`], which misses no root
 /// whatever the conditioning. Only the roots that may lie in the interval are polished.
-/// Over the 80,000 inputs of the worst-case sets (fixed and `--seed 20261214`, 1/3/6/7
-/// DOFs) it took 9,761 of the 9,914 quartics it was given and found the same roots as
-/// [`roots_rec`] to 1e-9 in each.
+/// Where it takes a quartic, it finds the roots [`roots_rec`] finds (the test
+/// `quartic_closed_form_agrees_with_the_monotone_pieces`).
 ///
 /// [`roots_rec`]: super::poly::roots_rec
 /// [`roots_in`]: super::roots_in
 pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut Roots) -> bool {
-    let [c0, c1, c2, c3, c4] = *c;
+    let c4 = c[4];
     let x_max = abs(lo).max(abs(hi));
     let (_, magnitude) = eval(c, x_max);
     let lead = abs(c4) * (x_max * x_max) * (x_max * x_max);
     if !(lead > tolerance::QUARTIC_DEGENERATE * magnitude) {
         return false;
     }
-    // x⁴ + a x³ + b x² + e x + f; with x = y − a/4: y⁴ + p y² + q y + r.
-    let inv = 1.0 / c4;
-    let (a, b, e, f) = (c3 * inv, c2 * inv, c1 * inv, c0 * inv);
-    let shift = 0.25 * a;
-    let a2 = a * a;
-    let p = b - 0.375 * a2;
-    let q = e - 0.5 * a * b + 0.125 * a2 * a;
-    let r = f - 0.25 * a * e + 0.0625 * a2 * b - (3.0 / 256.0) * a2 * a2;
-    // Ferrari: y⁴ + p y² + q y + r = (y² + p/2 + m)² − (s·y − q/(2s))², s = √(2m), where m
-    // is a root of the resolvent m³ + p m² + (p²/4 − r) m − q²/8 (the largest, positive
-    // where q ≠ 0).
-    let m = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q);
-    let scale = abs(p) + crate::math::sqrt_pos(abs(r)) + crate::math::sqrt_pos(abs(q));
-    if !(m > tolerance::QUARTIC_DEGENERATE * scale) {
+    let Some(Ferrari { shift, ys, centres }) = ferrari(c) else {
         return false;
-    }
-    let sq = crate::math::sqrt_pos(2.0 * m);
-    let half_q = 0.5 * q / sq;
-    // y² − s·y + (p/2 + m + q/(2s)) and y² + s·y + (p/2 + m − q/(2s)); the real parts of
-    // their complex pairs.
-    let mut ys = [f64::NAN; 4];
-    let mut centres = [f64::NAN; 2];
-    for (k, (bq, tq)) in [(-sq, 0.5 * p + m + half_q), (sq, 0.5 * p + m - half_q)]
-        .into_iter()
-        .enumerate()
-    {
-        let disc = bq * bq - 4.0 * tq;
-        if !(abs(disc) > tolerance::QUARTIC_DEGENERATE * (bq * bq + 4.0 * abs(tq))) {
-            return false;
-        }
-        if disc > 0.0 {
-            let root = crate::math::sqrt_pos(disc);
-            let big = -0.5 * (bq + if bq < 0.0 { -root } else { root });
-            if let Some(y) = ys.get_mut(2 * k) {
-                *y = big;
-            }
-            if let Some(y) = ys.get_mut(2 * k + 1) {
-                *y = tq / big;
-            }
-        } else if let Some(centre) = centres.get_mut(k) {
-            *centre = -0.5 * bq - shift;
-        }
-    }
+    };
     // Polished on `c` itself where they may lie in the interval (the others only enter the
     // tests below, against a separation far above the closed form's error).
     let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
@@ -205,6 +164,69 @@ pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut 
     }
     push_ends(c, lo, hi, out);
     true
+}
+
+/// The candidates of Ferrari's closed form (see [`ferrari`]).
+struct Ferrari {
+    /// x = y − shift.
+    shift: f64,
+    /// The real roots y of the two quadratic factors (NaN where a factor has none).
+    ys: [f64; 4],
+    /// The real parts x of the factors' complex pairs (NaN where a factor has real roots).
+    centres: [f64; 2],
+}
+
+/// Ferrari's closed form of the quartic `c` (`c[4] != 0`): the depressed quartic, its
+/// resolvent cubic's largest root m, and the two quadratic factors it gives; `None` where
+/// m or a factor's discriminant lies within rounding of zero (a degenerate split, or a
+/// double root of a factor).
+#[inline]
+fn ferrari(c: &[f64; MAX_DEGREE + 1]) -> Option<Ferrari> {
+    let [c0, c1, c2, c3, c4] = *c;
+    // x⁴ + a x³ + b x² + e x + f; with x = y − a/4: y⁴ + p y² + q y + r.
+    let inv = 1.0 / c4;
+    let (a, b, e, f) = (c3 * inv, c2 * inv, c1 * inv, c0 * inv);
+    let shift = 0.25 * a;
+    let a2 = a * a;
+    let p = b - 0.375 * a2;
+    let q = e - 0.5 * a * b + 0.125 * a2 * a;
+    let r = f - 0.25 * a * e + 0.0625 * a2 * b - (3.0 / 256.0) * a2 * a2;
+    // Ferrari: y⁴ + p y² + q y + r = (y² + p/2 + m)² − (s·y − q/(2s))², s = √(2m), where m
+    // is a root of the resolvent m³ + p m² + (p²/4 − r) m − q²/8 (the largest, positive
+    // where q ≠ 0).
+    let m = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q);
+    let scale = abs(p) + crate::math::sqrt_pos(abs(r)) + crate::math::sqrt_pos(abs(q));
+    if !(m > tolerance::QUARTIC_DEGENERATE * scale) {
+        return None;
+    }
+    let sq = crate::math::sqrt_pos(2.0 * m);
+    let half_q = 0.5 * q / sq;
+    // y² − s·y + (p/2 + m + q/(2s)) and y² + s·y + (p/2 + m − q/(2s)); the real parts of
+    // their complex pairs.
+    let mut ys = [f64::NAN; 4];
+    let mut centres = [f64::NAN; 2];
+    for (k, (bq, tq)) in [(-sq, 0.5 * p + m + half_q), (sq, 0.5 * p + m - half_q)]
+        .into_iter()
+        .enumerate()
+    {
+        let disc = bq * bq - 4.0 * tq;
+        if !(abs(disc) > tolerance::QUARTIC_DEGENERATE * (bq * bq + 4.0 * abs(tq))) {
+            return None;
+        }
+        if disc > 0.0 {
+            let root = crate::math::sqrt_pos(disc);
+            let big = -0.5 * (bq + if bq < 0.0 { -root } else { root });
+            if let Some(y) = ys.get_mut(2 * k) {
+                *y = big;
+            }
+            if let Some(y) = ys.get_mut(2 * k + 1) {
+                *y = tq / big;
+            }
+        } else if let Some(centre) = centres.get_mut(k) {
+            *centre = -0.5 * bq - shift;
+        }
+    }
+    Some(Ferrari { shift, ys, centres })
 }
 
 /// Whether the critical point of the quartic `c` near `x` (Newton's method on the slope,

@@ -179,8 +179,9 @@ fn cruise_margin(f: &Frame, vc: f64) -> (f64, f64) {
 /// ramps; from d/T itself where the guess leaves the family's domain), with
 /// a bracketed safeguarded search once a step crosses the root; `false` (the scans take
 /// over) if a step leaves the family's domain or the velocity limits, or if no root is
-/// found within [`GUESS_STEPS`]. A synchronized DOF mostly cruises, and this takes a
-/// few evaluations where the scans' bracketing samples would take four more.
+/// found within [`GUESS_STEPS`]. A synchronized DOF mostly cruises, and Newton's method
+/// from a close guess reaches the root in fewer evaluations than bracketing it between
+/// samples would.
 pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>) -> bool) -> bool {
     let residual = residual_of(f);
     let mut accept = |vc: f64| build(f, cruise(f, vc));
@@ -254,8 +255,7 @@ pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>
 /// covers about τk·(vk + vc)/2 (exactly so for a ramp that starts and ends at zero
 /// acceleration, whose velocity is symmetric about its midpoint), so
 /// d ≈ vc·T − τ1·(vc − v0)/2 − τ2·(vc − vf)/2, solved for vc with the ramps' durations
-/// taken at `plain`. Measured on 500 6-DOF inputs: 15 % fewer residual evaluations than
-/// from d/T (a second such step gained nothing more).
+/// taken at `plain`. One step only: a second did not pay for its evaluation.
 fn cruise_guess(f: &Frame, plain: f64) -> f64 {
     let r = ramps(f, plain);
     let (t1, t2) = (r.r1.duration(), r.r2.duration());

@@ -28,16 +28,23 @@
 //! the DOFs with a moving target first, as only they have inoperative intervals). Where
 //! those find none, step 1 solves the DOF: if its minimum or an inoperative interval moves
 //! the time, the round starts over (at most once per DOF); else it takes its profile as a
-//! solved DOF does (from step 2's remaining stages). On the 10,000 6-DOF inputs of the
-//! worst-case set, 1.03 DOFs per input are solved and 0.5 % of the inputs take a second
-//! round. Every DOF's own minimum is then known only where it was solved
-//! (`Trajectory::min_durations`; `Otg::min_durations` computes them all).
+//! solved DOF does (from step 2's remaining stages). Every DOF's own minimum is then known
+//! only where it was solved (`Trajectory::min_durations`; `Otg::min_durations` computes
+//! them all).
 //!
 //! # Phase synchronization
 //! When the displacement, current velocity and acceleration, and target velocity and
 //! acceleration of every enabled DOF are the limiting DOF's scaled by one factor λᵢ per
 //! DOF, the limiting DOF's profile scaled by λᵢ moves DOF i on the straight line; it is
 //! used where it respects DOF i's limits (jerk, acceleration, velocity).
+//!
+//! # Guarantee
+//! The synchronization time is the one solving every DOF would give: one solved DOF's
+//! minimum, the minimum duration or the end of an inoperative interval, and every DOF
+//! left unsolved reached it by a checked step-2 profile. Every enabled DOF's profile lasts
+//! exactly that time (`Profile::end_at`) and ends exactly on its target; a disabled DOF
+//! has an empty profile that continues its current state at constant acceleration; a DOF
+//! at rest on a target at rest stays idle.
 //!
 //! # Where
 //! [`solve_with`] runs the rounds; `plan` holds one DOF's problem, brake and step-1
@@ -100,10 +107,10 @@ pub(crate) fn solve<const N: usize>(
     traj: &mut Trajectory<N>,
 ) -> Result<(), Error> {
     // Step 1 defers the check of the candidates valid by construction to the profiles
-    // that are built; should one of those fail it, the whole calculation runs again with
-    // every candidate checked (seen in no test: it guards rounding in extreme cases).
-    // (Any failure is retried so: a deferred candidate that would fail its check can also
-    // have misled the synchronization into a duration no DOF reaches.)
+    // that are built. Where anything fails in that pass, the whole calculation runs again
+    // with every candidate checked: a deferred candidate that would fail its check, a
+    // guard against rounding in extreme cases, can also have misled the synchronization
+    // into a duration no DOF reaches.
     match solve_with(input, c, cycle_time, traj, false) {
         Ok(()) => Ok(()),
         Err(_) => match solve_with(input, c, cycle_time, traj, true) {

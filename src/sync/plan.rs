@@ -71,7 +71,7 @@ impl Plan {
             && pr.vf == 0.0
             && pr.af == 0.0;
         // (Assigned, not `insert`ed: the plan, 1.3 KB, is then built in its slot rather than
-        // built beside it and moved in; 2.9 % fewer instructions at 6 DOFs.)
+        // built beside it and copied in.)
         *slot = Some(Self {
             problem: *pr,
             inner,
