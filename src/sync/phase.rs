@@ -105,6 +105,12 @@ fn phase<const N: usize>(
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
             return false;
         }
+        if core::ptr::eq(plan, lead) {
+            // The leading DOF keeps its own profile, with the brake's pieces and their
+            // right to start beyond the limits (a copy is checked as a motion inside them).
+            *prof = *lead_profile;
+            continue;
+        }
         if plan.resting {
             // λ = 0: it stays where it is, as its own (idle) profile.
             if !plan.min_profile(prof) {
