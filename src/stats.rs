@@ -10,17 +10,17 @@
 #[non_exhaustive]
 pub enum Loop {
     /// Safeguarded Newton on one monotone piece of a polynomial, or of step 1's crossing
-    /// or step 2's cruise equation (`roots.rs`).
+    /// or step 2's cruise equation (`roots/monotone.rs`).
     RootRefine,
     /// Newton polish of a step-1 root pair (`step1.rs`).
     Polish,
-    /// Illinois refinement of a sign change of step 2's dip family (`step2.rs`).
+    /// Illinois refinement of a sign change of step 2's dip family (`roots/sampled.rs`).
     Step2Root,
-    /// Edge search of a step-2 family's domain (`step2.rs`).
+    /// Edge search of a step-2 family's domain (`roots/sampled.rs`).
     Step2Edge,
-    /// Passes moving the synchronization time past inoperative intervals (`sync.rs`).
+    /// Passes moving the synchronization time past inoperative intervals (`sync/time.rs`).
     SyncPasses,
-    /// Rounds of synchronization, each of which solves one more DOF or ends (`sync.rs`;
+    /// Rounds of synchronization, each of which solves one more DOF or ends (`sync/mod.rs`;
     /// the bound is per DOF, for N + 1 rounds at most).
     SyncRounds,
 }

@@ -230,28 +230,29 @@ pub(crate) const ESTIMATE_MARGIN: f64 = 0.02;
 /// How far inside the cruise family's domain (a cruise time of at least zero) step 2's
 /// edge search aims, relative to the duration: eight ulps. Aiming at the edge itself, the
 /// Newton iterates may approach it from outside and never yield a realizable point
-/// (`step2::edge`); eight ulps of the duration is a cruise the end check cannot tell from
-/// none.
+/// (`roots::sampled::edge`); eight ulps of the duration is a cruise the end check cannot
+/// tell from none.
 pub(crate) const EDGE_AIM: f64 = 8.0 * f64::EPSILON;
 
 /// The relative Newton step at a realizable point at which step 2's edge search takes it
-/// for the edge of the cruise family's domain (`step2::edge`): 1e-12. The cruise time's
-/// rounding is a few ulps of the duration, which moves the Newton point by more than a
-/// few ulps of the velocity where the slope is small, so that a threshold at rounding
-/// level never fired there and the search bisected on for 30 more steps. Newton converges
-/// quadratically here, so the point is then within far less than the step of the edge;
-/// and a root that close to the edge is a profile whose cruise lasts next to nothing, in
-/// reach of the end check from the edge itself.
+/// for the edge of the cruise family's domain (`roots::sampled::edge`): 1e-12. The cruise
+/// time's rounding is a few ulps of the duration, which moves the Newton point by more
+/// than a few ulps of the velocity where the slope is small, so that a threshold at
+/// rounding level never fired there and the search bisected on for 30 more steps. Newton
+/// converges quadratically here, so the point is then within far less than the step of
+/// the edge; and a root that close to the edge is a profile whose cruise lasts next to
+/// nothing, in reach of the end check from the edge itself.
 pub(crate) const EDGE_STEP: f64 = 1e-12;
 
 /// The residual, relative to the larger of its values at a bracket's ends, at which step
-/// 2's Illinois search of the dip family takes a point for the root (`step2::illinois`):
-/// 1e-12, a thousandth of [`END_POSITION`] (the residual is a displacement, and its
-/// values at the bracket's ends are at most of the order of the motion's). On a linear
-/// residual (the variant with both peaks held) the first interpolation lands there; before,
-/// the search went on bisecting the far end of the bracket for up to 50 steps. The point
-/// is offered to the end check once: where the ends' residuals are far larger than the
-/// motion and its profile misses the target, the search goes on to the bracket's end.
+/// 2's Illinois search of the dip family takes a point for the root
+/// (`roots::sampled::illinois`): 1e-12, a thousandth of [`END_POSITION`] (the residual is
+/// a displacement, and its values at the bracket's ends are at most of the order of the
+/// motion's). On a linear residual (the variant with both peaks held) the first
+/// interpolation lands there; before, the search went on bisecting the far end of the
+/// bracket for up to 50 steps. The point is offered to the end check once: where the
+/// ends' residuals are far larger than the motion and its profile misses the target, the
+/// search goes on to the bracket's end.
 pub(crate) const BRACKET_RESIDUAL: f64 = 1e-12;
 
 /// End miss of a root pair of the `none` family (relative to its scale, see
