@@ -185,15 +185,11 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [f64; MAX_CORNERS]) -> usize {
 /// corner, so that a domain narrower than the sampling still gets a point inside.
 const CORNER_NUDGE: f64 = 1e-9;
 
-/// Each corner strictly inside (lo, hi) and its two neighbours nudged by [`CORNER_NUDGE`]
-/// of the width, within [lo, hi].
-fn nudged_corners(lo: f64, hi: f64, corners: &[f64]) -> impl Iterator<Item = f64> + '_ {
-    let w = hi - lo;
-    corners
-        .iter()
-        .filter(move |&&c| c > lo && c < hi)
-        .flat_map(move |&c| [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w])
-        .map(move |x| x.max(lo).min(hi))
+/// Corner `c` and its two neighbours nudged by [`CORNER_NUDGE`] of the width `w`, within
+/// [lo, hi].
+#[inline(always)]
+fn nudged(c: f64, w: f64, lo: f64, hi: f64) -> [f64; 3] {
+    [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w].map(|x| x.max(lo).min(hi))
 }
 
 /// Sample points over [lo, hi]: uniform, plus geometric toward `lo` (from 1e-12 of the
@@ -212,8 +208,16 @@ fn spread(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) {
         *x = lo + w * r;
         r *= GEOMETRIC_STEP;
     }
-    for (slot, x) in near.iter_mut().zip(nudged_corners(lo, hi, corners)) {
-        *slot = x;
+    let mut slots = near.iter_mut();
+    for &c in corners {
+        if !(c > lo && c < hi) {
+            continue;
+        }
+        for x in nudged(c, w, lo, hi) {
+            if let Some(slot) = slots.next() {
+                *slot = x;
+            }
+        }
     }
     sort(xs);
 }
@@ -225,11 +229,21 @@ const GEOMETRIC_STEP: f64 = 3.162_277_660_168_379_5;
 /// The ends of [lo, hi] and each corner inside with its two nudged neighbours, sorted: the
 /// first, cheap pass of a dip scan (most roots lie between corners). Returns the count.
 fn corner_points(lo: f64, hi: f64, corners: &[f64], xs: &mut [f64; DIP_POINTS]) -> usize {
+    let w = hi - lo;
     let mut n = 0;
-    for x in [lo, hi].into_iter().chain(nudged_corners(lo, hi, corners)) {
+    let mut push = |x: f64| {
         if let Some(slot) = xs.get_mut(n) {
             *slot = x;
             n += 1;
+        }
+    };
+    push(lo);
+    push(hi);
+    for &c in corners {
+        if c > lo && c < hi {
+            for x in nudged(c, w, lo, hi) {
+                push(x);
+            }
         }
     }
     sort(xs.get_mut(..n).unwrap_or(&mut []));
