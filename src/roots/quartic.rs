@@ -88,28 +88,6 @@ pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut 
     // tests below, against a separation far above the closed form's error).
     let apart = crate::math::sqrt_pos(tolerance::QUARTIC_DEGENERATE);
     let reach = apart * x_max;
-    let settle = |mut x: f64| {
-        let mut last = f64::INFINITY;
-        for _ in 0..QUARTIC_POLISH {
-            let (fx, dfx) = eval_with_derivative(c, x);
-            let step = fx / dfx;
-            if !step.is_finite() {
-                return None;
-            }
-            let size = abs(x) + x_max;
-            // Settled: a step within rounding, or one that no longer shrinks where it is
-            // already tiny (the rounding of f, amplified by a small slope).
-            if abs(step) <= tolerance::QUARTIC_SETTLE * size && abs(step) >= 0.5 * last {
-                return Some(x);
-            }
-            x -= step;
-            if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * size {
-                return Some(x);
-            }
-            last = abs(step);
-        }
-        None
-    };
     let mut real = [0.0; 4];
     let mut n = 0;
     for &y in &ys {
@@ -118,7 +96,7 @@ pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut 
         }
         let x = y - shift;
         let x = if x >= lo - reach && x <= hi + reach {
-            let Some(x) = settle(x) else {
+            let Some(x) = settle(c, x, x_max) else {
                 return false;
             };
             x
@@ -164,6 +142,33 @@ pub(super) fn quartic_in(c: &[f64; MAX_DEGREE + 1], lo: f64, hi: f64, out: &mut 
     }
     push_ends(c, lo, hi, out);
     true
+}
+
+/// Root `x` of the quartic `c` polished by Newton's method until it settles (at most
+/// [`QUARTIC_POLISH`] steps; `x_max` the interval's largest magnitude); `None` where it
+/// does not.
+#[inline]
+fn settle(c: &[f64; MAX_DEGREE + 1], mut x: f64, x_max: f64) -> Option<f64> {
+    let mut last = f64::INFINITY;
+    for _ in 0..QUARTIC_POLISH {
+        let (fx, dfx) = eval_with_derivative(c, x);
+        let step = fx / dfx;
+        if !step.is_finite() {
+            return None;
+        }
+        let size = abs(x) + x_max;
+        // Settled: a step within rounding, or one that no longer shrinks where it is
+        // already tiny (the rounding of f, amplified by a small slope).
+        if abs(step) <= tolerance::QUARTIC_SETTLE * size && abs(step) >= 0.5 * last {
+            return Some(x);
+        }
+        x -= step;
+        if abs(step) <= tolerance::NEWTON_ROUNDING_ULPS * f64::EPSILON * size {
+            return Some(x);
+        }
+        last = abs(step);
+    }
+    None
 }
 
 /// The candidates of Ferrari's closed form (see [`ferrari`]).
