@@ -19,7 +19,7 @@ pub(crate) const MAX_ITERATIONS: usize = 100;
 /// root and each of its `MAX_DEGREE + 1` ends at most one near-zero point. (A derivative
 /// with near-zero values at its own critical points reports those twice over, and can
 /// split the interval finer; roots beyond the capacity are then dropped, never written out
-/// of bounds. Seen in no test.)
+/// of bounds.)
 pub(crate) const MAX_ROOTS: usize = 2 * MAX_DEGREE + 1;
 
 /// Newton steps on each root of `roots::quartic_in`'s closed form: from its error (a few ulps
@@ -82,13 +82,13 @@ pub(crate) const MAX_CORNERS: usize = 12;
 /// Sample points of a dip scan: uniform, geometric toward the lower end, and the corners.
 pub(crate) const DIP_POINTS: usize = 2 * DIP_SAMPLES + 1 + 3 * MAX_CORNERS;
 
-/// Newton steps of `step2::from_guess` before it leaves the root to the scans.
+/// Newton steps of `step2::cruise::from_guess` before it leaves the root to the scans.
 pub(crate) const GUESS_STEPS: usize = 6;
 
 /// Most sample points of a scan.
 pub(crate) const MAX_POINTS: usize = 64;
 
-// The brake (`brake.rs`) and synchronization (`sync.rs`).
+// The brake (`brake.rs`) and synchronization (`sync/`).
 
 /// Most intermediate segments: NegLin (X.002) + NegLin (X.003) + up to three (X.008).
 pub(crate) const MAX_BRAKE_SEGMENTS: usize = 5;

@@ -112,7 +112,7 @@ pub(super) fn peak_travel(o: &Oriented, vp: f64, t: &[f64; 7], p1: f64, p2: f64)
 /// Such a profile is a rise to (vp, 0) and a fall from there ([`through_peak`]), one for
 /// every vp in [max(b0, bf), V], and its displacement D(vp) is continuously
 /// differentiable: with the ramps' durations τk and their deficits Ek = ∫ (vp − v) dt,
-/// D = vp·(τ1 + τ2) − E1 − E2, dEk/dvp = τk − pk/2 (see `step2::cruise_residual`) and
+/// D = vp·(τ1 + τ2) − E1 − E2, dEk/dvp = τk − pk/2 (see `step2::cruise::cruise_residual`) and
 /// dτk/dvp = 1/pk (a triangle's peak grows as the square root of the velocity change,
 /// a hold linearly), so D′(vp) = vp·(1/p1 + 1/p2) + (p1 + p2)/2 (p1, p2 the peak and
 /// trough magnitudes). D grows wherever vp ≥ 0; for vp < 0 it turns where
