@@ -186,6 +186,33 @@ pub const MAX_MAGNITUDE: f64 = 1e12;
 /// Smallest limit accepted (see [`MAX_MAGNITUDE`]).
 pub const MIN_LIMIT: f64 = 1e-12;
 
+/// A motion whose own acceleration scale (`DofProblem::units`: the largest of
+/// cbrt(J²·|d|), sqrt(J·|v|) at both ends and |a| at both ends) lies this far below the
+/// limits' is normalized by that scale instead of the limits'. In the limits' units its
+/// extent would be below 1e-18, and at 1e-102 the cubes of the solver's equations
+/// underflow (every displacement, velocity or acceleration alone below 1e-103, 1e-68.5
+/// or 1e-34 with limits 1, 2, 10 failed); above 1e-18 the limits' units stay, so that
+/// every ordinary input is computed bit for bit as before.
+pub(crate) const TINY_MOTION: f64 = 1e12;
+
+/// The normalized limits of a motion in its own units ([`TINY_MOTION`]) are capped here:
+/// there every boundary value is at most 1, so a profile of it that is time-optimal, or
+/// stretched to any longer duration, runs at accelerations and velocities of a few units
+/// (the brake to rest, the move and the ramp to the target each take a few time units at
+/// jerk 1; a longer duration only slows it down). Only limits above the cap are lowered
+/// (its acceleration limits lie above [`TINY_MOTION`], its velocity range above the
+/// square; a small maximum velocity beside a large minimum stays as it is), so the cap
+/// changes no answer, and keeps the powers of the limits in the equations finite (1e6 in
+/// place of 1e199 for a displacement of 1e-300).
+pub(crate) const TINY_MOTION_CAP: f64 = 1e6;
+
+/// The smallest position unit of a motion in its own units \[unit\]: a displacement below
+/// it (down to the least subnormal, 5e-324) is normalized as if it were this large, so
+/// that the time, velocity and position units stay normal numbers (the position unit of
+/// 5e-324 itself is subnormal, its inverse infinite). Normalized, such a displacement is
+/// then at least 5e-44, far above where the equations underflow.
+pub(crate) const TINY_MOTION_FLOOR: f64 = 1e-280;
+
 /// Relative size of a Newton step (of the iterate) below which the step is the last one
 /// (`roots::converged`, which also asks that the step before was a thousand times longer:
 /// beside a square-root corner, where the slope grows without bound, every step looks
