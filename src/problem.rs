@@ -56,9 +56,6 @@ pub(crate) struct Units {
     pub t: f64,
     pub v: f64,
     pub p: f64,
-    /// Whether the units are the motion's own (see [`DofProblem::units`]): the normalized
-    /// limits are then capped at [`tolerance::TINY_MOTION_CAP`].
-    pub motion: bool,
 }
 
 impl DofProblem {
@@ -67,51 +64,60 @@ impl DofProblem {
     /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the
     /// target. With the limit alone, a motion whose accelerations are 1e-12 of it (vmax 1,
     /// J 1, amax 1e12) would be computed among terms of order 1 and lose every digit.
-    ///
-    /// A motion far smaller than that (every one of cbrt(J²·|d|), sqrt(J·|v0|),
-    /// sqrt(J·|vf|), |a0|, |af| below the unit by more than [`tolerance::TINY_MOTION`])
-    /// takes its own largest of those as the unit instead (its position unit no smaller
-    /// than [`tolerance::TINY_MOTION_FLOOR`], so that the units stay normal numbers): in the limits' units its
-    /// equations would carry the cube of an extent of 1e-102 and underflow (a
-    /// displacement of 1e-103 with limits 1, 2, 10). In its own units its extent is of
-    /// order one and the limits are huge; they are capped where no profile of it can
-    /// reach (see [`tolerance::TINY_MOTION_CAP`]), and the checks in real units keep the
-    /// true ones.
     pub(crate) fn units(&self) -> Units {
         let b = &self.limits;
-        let j = self.jmax;
-        let reachable = sqrt_pos(j * (b.vmax - b.vmin));
+        let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
         let a = b
             .amax
             .max(-b.amin)
             .min(reachable)
             .max(abs(self.a0))
             .max(abs(self.af));
-        // (Compared in powers, without roots: the ordinary motion pays a few products.)
-        let small = a * (1.0 / tolerance::TINY_MOTION);
+        let t = a / self.jmax;
+        let v = a * t;
+        Units { a, t, v, p: v * t }
+    }
+
+    /// The problem with its limits lowered where they lie far beyond the motion. Where
+    /// the motion's own acceleration scale, m = the largest of cbrt(J²·|d|),
+    /// sqrt(J·|v0|), sqrt(J·|vf|), |a0| and |af|, lies more than
+    /// [`tolerance::TINY_MOTION`] below its limits' (the unit of [`DofProblem::units`]),
+    /// the acceleration limits are lowered to at most [`tolerance::TINY_MOTION_CAP`]·m and
+    /// the velocity limits to the cap times m²/J. In the limits' units such a motion's
+    /// extent is below 1e-18, and at 1e-102 the cubes of the solver's equations underflow
+    /// (a displacement of 1e-103 with limits 1, 2, 10); with the limits lowered, the units
+    /// they set keep it near 1e-10. No profile of the motion, time-optimal or stretched to
+    /// a longer duration, comes near the lowered limits (its accelerations are a few m,
+    /// its velocities a few m²/J), so the answer stays, and a profile inside the lowered
+    /// limits is inside the true ones. A displacement below
+    /// [`tolerance::TINY_MOTION_FLOOR`] counts as that large for m, so that every unit
+    /// stays a normal number. `None` for every other problem; `u` are its units.
+    #[must_use]
+    pub(crate) fn capped_to_motion(&self, u: &Units) -> Option<Self> {
+        let j = self.jmax;
+        // m < a·ε with a the acceleration unit `u.a` (ε = 1/TINY_MOTION), compared in
+        // powers, without roots: an ordinary motion pays a few products.
+        let small = u.a * (1.0 / tolerance::TINY_MOTION);
         let d = abs(self.pf - self.p0);
         let tiny = abs(self.a0).max(abs(self.af)) < small
             && j * abs(self.v0).max(abs(self.vf)) < small * small
             && j * j * d < small * small * small;
-        let a = if tiny {
-            let cj = cbrt(j);
-            (cj * cj * cbrt(d.max(tolerance::TINY_MOTION_FLOOR)))
-                .max(sqrt_pos(j * abs(self.v0)))
-                .max(sqrt_pos(j * abs(self.vf)))
-                .max(abs(self.a0))
-                .max(abs(self.af))
-        } else {
-            a
-        };
-        let t = a / j;
-        let v = a * t;
-        Units {
-            a,
-            t,
-            v,
-            p: v * t,
-            motion: tiny,
+        if !tiny {
+            return None;
         }
+        let cj = cbrt(j);
+        let m = (cj * cj * cbrt(d.max(tolerance::TINY_MOTION_FLOOR)))
+            .max(sqrt_pos(j * abs(self.v0)))
+            .max(sqrt_pos(j * abs(self.vf)))
+            .max(abs(self.a0))
+            .max(abs(self.af));
+        let cap = tolerance::TINY_MOTION_CAP;
+        let (a_cap, v_cap) = (cap * m, cap * m * m / j);
+        let mut capped = *self;
+        let l = &mut capped.limits;
+        (l.vmax, l.vmin) = (l.vmax.min(v_cap), l.vmin.max(-v_cap));
+        (l.amax, l.amin) = (l.amax.min(a_cap), l.amin.max(-a_cap));
+        Some(capped)
     }
 
     pub(crate) fn oriented(&self, u: &Units, up: bool) -> Oriented {
@@ -124,14 +130,6 @@ impl DofProblem {
         };
         // Three divisions, then products (a division costs several multiplications).
         let (iv, ia, ip) = (1.0 / u.v, 1.0 / u.a, 1.0 / u.p);
-        let (mut vmax, mut vmin, mut amax, mut amin) = (vmax * iv, vmin * iv, amax * ia, amin * ia);
-        let mut p_abs = abs(self.p0).max(abs(self.pf)) * ip;
-        if u.motion {
-            let c = tolerance::TINY_MOTION_CAP;
-            (vmax, vmin, amax, amin) = (vmax.min(c), vmin.max(-c), amax.min(c), amin.max(-c));
-            // Positions far larger than the motion only floor its tolerances; kept finite.
-            p_abs = p_abs.min(f64::MAX);
-        }
         Oriented {
             up,
             v0: s * self.v0 * iv,
@@ -139,11 +137,11 @@ impl DofProblem {
             d: s * (self.pf - self.p0) * ip,
             vf: s * self.vf * iv,
             af: s * self.af * ia,
-            vmax,
-            vmin,
-            amax,
-            amin,
-            p_abs,
+            vmax: vmax * iv,
+            vmin: vmin * iv,
+            amax: amax * ia,
+            amin: amin * ia,
+            p_abs: abs(self.p0).max(abs(self.pf)) * ip,
         }
     }
 }

@@ -459,15 +459,12 @@ impl EndCheck {
         const SHARE: f64 = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
         const ULPS: f64 = tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION;
         const DRIFT: f64 = tolerance::DRIFT_ULPS * f64::EPSILON / tolerance::END_POSITION;
-        // (The ulp of a subnormal position is the least subnormal, not eps·|p|; only for a
-        // profile that moves: a jump of one ulp is no motion to a target one ulp away.)
-        const SUBNORMAL: f64 =
-            tolerance::POSITION_ULPS * f64::from_bits(1) / tolerance::END_POSITION;
+        // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
+        const LEAST: f64 = f64::from_bits(1) / f64::EPSILON;
         let floor = (tolerance::POSITION_FLOOR * pabs)
             .min(SHARE * self.travel)
-            .max(ULPS * pabs)
-            .max(DRIFT * self.drift)
-            .max(SUBNORMAL.min(self.travel * f64::MAX));
+            .max(ULPS * pabs.max(LEAST))
+            .max(DRIFT * self.drift);
         let pscale = self.travel + floor;
         if !(v <= b.vmax + self.vtol && v >= b.vmin - self.vtol) {
             return None;

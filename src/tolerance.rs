@@ -195,22 +195,22 @@ pub const MIN_LIMIT: f64 = 1e-12;
 /// every ordinary input is computed bit for bit as before.
 pub(crate) const TINY_MOTION: f64 = 1e12;
 
-/// The normalized limits of a motion in its own units ([`TINY_MOTION`]) are capped here:
-/// there every boundary value is at most 1, so a profile of it that is time-optimal, or
-/// stretched to any longer duration, runs at accelerations and velocities of a few units
-/// (the brake to rest, the move and the ramp to the target each take a few time units at
-/// jerk 1; a longer duration only slows it down). Only limits above the cap are lowered
-/// (its acceleration limits lie above [`TINY_MOTION`], its velocity range above the
-/// square; a small maximum velocity beside a large minimum stays as it is), so the cap
-/// changes no answer, and keeps the powers of the limits in the equations finite (1e6 in
-/// place of 1e199 for a displacement of 1e-300).
+/// The limits of a motion far smaller than them ([`TINY_MOTION`]) are lowered to this
+/// multiple of the motion's own scale (`DofProblem::capped_to_motion`): every boundary
+/// value of such a motion is at most one in that scale, so a profile of it that is
+/// time-optimal, or stretched to any longer duration, runs at accelerations and
+/// velocities of a few units (the brake to rest, the move and the ramp to the target each
+/// take a few time units at jerk 1; a longer duration only slows it down). A million is
+/// far beyond that, so the lowered limits change no answer, and the units they set keep
+/// the motion's normalized extent near 1e-10 rather than 1e-102.
 pub(crate) const TINY_MOTION_CAP: f64 = 1e6;
 
-/// The smallest position unit of a motion in its own units \[unit\]: a displacement below
-/// it (down to the least subnormal, 5e-324) is normalized as if it were this large, so
-/// that the time, velocity and position units stay normal numbers (the position unit of
-/// 5e-324 itself is subnormal, its inverse infinite). Normalized, such a displacement is
-/// then at least 5e-44, far above where the equations underflow.
+/// The smallest displacement \[unit\] from which `DofProblem::capped_to_motion` takes a
+/// tiny motion's scale: a displacement below it (down to the least subnormal, 5e-324)
+/// counts as this large, so that the time, velocity and position units the lowered limits
+/// set stay normal numbers (from 5e-324 itself the position unit would be subnormal, its
+/// inverse infinite). Normalized, such a displacement is then at least 1e-54, far above
+/// where the equations underflow.
 pub(crate) const TINY_MOTION_FLOOR: f64 = 1e-280;
 
 /// Relative size of a Newton step (of the iterate) below which the step is the last one

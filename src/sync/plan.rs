@@ -72,10 +72,15 @@ impl Plan {
             && pr.af == 0.0;
         // (Assigned, not `insert`ed: the plan, 1.3 KB, is then built in its slot rather than
         // built beside it and copied in.)
+        let units = inner.units();
+        let (inner, units) = match inner.capped_to_motion(&units) {
+            Some(capped) => (capped, capped.units()),
+            None => (inner, units),
+        };
         *slot = Some(Self {
             problem: *pr,
             inner,
-            units: inner.units(),
+            units,
             brake,
             t_brake,
             min: Minimum::IDLE,
