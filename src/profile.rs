@@ -292,7 +292,8 @@ struct Walk {
     v: f64,
     a: f64,
     total: f64,
-    /// Rounding scale of the acceleration reached: the magnitudes that produced it.
+    /// Rounding scale of the acceleration reached: the magnitudes that produced it, over
+    /// every ramp since the start.
     a_terms: f64,
 }
 
@@ -320,9 +321,11 @@ impl Walk {
             // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
             // when it ends within rounding of it: its duration is adjusted, so the
             // motion stays continuous and the plateau exact.
+            // (Relative to every magnitude the acceleration carries the rounding of: a
+            // tiny ramp after a large one ends within the large one's rounding of zero.)
             let a_end = a + j * t;
-            let snap =
-                tolerance::SNAP_ACCELERATION * (crate::math::abs(a) + crate::math::abs(j * t));
+            let snap = tolerance::SNAP_ACCELERATION
+                * (self.a_terms.max(crate::math::abs(a)) + crate::math::abs(j * t));
             for level in [0.0, bounds.amax, bounds.amin] {
                 if crate::math::abs(a_end - level) <= snap {
                     let t_level = (level - a) / j;
@@ -333,7 +336,7 @@ impl Walk {
             }
         }
         if j == 0.0 {
-            // What rounding leaves after the adjusted ramp (an ulp of its terms).
+            // What rounding leaves after the adjusted ramps (an ulp of their terms).
             let snap = tolerance::SNAP_ACCELERATION * self.a_terms;
             for level in [0.0, bounds.amax, bounds.amin] {
                 if crate::math::abs(a - level) <= snap {
@@ -341,9 +344,10 @@ impl Walk {
                 }
             }
         }
-        // (A ramp of zero length rounds nothing.)
+        // (A ramp of zero length rounds nothing; one that follows others adds its terms to
+        // the rounding they left.)
         if t > 0.0 {
-            self.a_terms = crate::math::abs(a) + crate::math::abs(j * t);
+            self.a_terms = self.a_terms.max(crate::math::abs(a)) + crate::math::abs(j * t);
         }
         let seg = Segment {
             duration: t,
