@@ -335,7 +335,7 @@ fn synchronize<const N: usize>(
         fill::minimum_profiles(plans, traj)?;
         return Ok(Round::Done);
     }
-    let (t, limiting) = time::sync_time(pass, plans, lower.t, lower.limiting);
+    let (t, limiting) = time::sync_time(pass, plans, lower.t, lower.limiting, &mut traj.profiles);
     traj.limiting_dof = limiting;
     let phased = pass.sync == Synchronization::Phase;
     // The leading DOF of a phase-synchronized motion where the minimum duration or the

@@ -10,6 +10,8 @@
 use super::plan::Plan;
 use super::{Pass, same};
 use crate::bounds::MAX_EXTREMALS;
+use crate::profile::Profile;
+use crate::step2::Stages;
 use crate::tolerance;
 
 /// The lower bound of the synchronization time that the solved DOFs set.
@@ -54,11 +56,20 @@ pub(super) fn largest_minimum<const N: usize>(
 
 /// The synchronization time from the lower bound `t` that DOF `limiting` sets, and the DOF
 /// that sets the time in the end (`None` where the rounding to whole cycles moved it).
+///
+/// The intervals read from the sorted extremal durations are only presumed inoperative:
+/// one extremal missed, or two merged, flips the pairing below it, and a feasible interval
+/// reads as inoperative (seen from a state cruising on the velocity limit to a target
+/// cruising there: everything from the minimum to the dip to rest and back, where only a
+/// sliver next to that dip is). So a DOF moves the time only where step 2's quick stages
+/// find no profile of it either (written to its slot of `scratch`, which the fill
+/// overwrites).
 pub(super) fn sync_time<const N: usize>(
     pass: &Pass,
     plans: &[Option<Plan>; N],
     mut t: f64,
     mut limiting: Option<usize>,
+    scratch: &mut [Profile; N],
 ) -> (f64, Option<usize>) {
     let (discrete, dt) = (pass.discrete, pass.cycle_time);
     if discrete {
@@ -72,8 +83,11 @@ pub(super) fn sync_time<const N: usize>(
     for _ in 0..N * MAX_EXTREMALS {
         tally.tick();
         let mut moved = false;
-        for (i, plan) in plans.iter().enumerate() {
-            if let Some(r) = plan.as_ref().and_then(|p| p.blocked_until(t)) {
+        for (i, (plan, out)) in plans.iter().zip(scratch.iter_mut()).enumerate() {
+            if let Some(p) = plan
+                && let Some(r) = p.blocked_until(t)
+                && !p.fixed(t, Stages::Quick, out)
+            {
                 t = if discrete { whole_cycles(r, dt) } else { r };
                 limiting = Some(i);
                 moved = true;
