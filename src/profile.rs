@@ -292,8 +292,8 @@ struct Walk {
     v: f64,
     a: f64,
     total: f64,
-    /// Rounding scale of the acceleration reached: the magnitudes that produced it, over
-    /// every ramp since the start.
+    /// Rounding scale of the acceleration reached: the magnitudes that produced it, summed
+    /// over every segment since the start (a bound on the rounding each one added).
     a_terms: f64,
 }
 
@@ -325,7 +325,7 @@ impl Walk {
             // tiny ramp after a large one ends within the large one's rounding of zero.)
             let a_end = a + j * t;
             let snap = tolerance::SNAP_ACCELERATION
-                * (self.a_terms.max(crate::math::abs(a)) + crate::math::abs(j * t));
+                * (self.a_terms + crate::math::abs(a) + crate::math::abs(j * t));
             for level in [0.0, bounds.amax, bounds.amin] {
                 if crate::math::abs(a_end - level) <= snap {
                     let t_level = (level - a) / j;
@@ -347,7 +347,7 @@ impl Walk {
         // (A ramp of zero length rounds nothing; one that follows others adds its terms to
         // the rounding they left.)
         if t > 0.0 {
-            self.a_terms = self.a_terms.max(crate::math::abs(a)) + crate::math::abs(j * t);
+            self.a_terms += crate::math::abs(a) + crate::math::abs(j * t);
         }
         let seg = Segment {
             duration: t,
