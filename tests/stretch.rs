@@ -246,20 +246,20 @@ proptest! {
     }
 
     /// Cruising on the velocity limit, exactly or within a few ulps or a small share below
-    /// it, to a target cruising at the same velocity a cruise T0 = d/v away, at least twice
-    /// the time the ramps to rest and back take (T0 ≥ 2(v/A + A/J), A the smaller
-    /// acceleration limit), stretched by a minimum duration T0·(1 + x): a dip of the
-    /// velocity to a cruise between v and rest reaches the target in exactly that time, so
-    /// it is the duration (whole cycles of it in `Discrete`); in time and in phase
-    /// synchronization. (With T0 = v/A + A/J, the reproducer's, the displacement of the
-    /// ramps alone first grows as their cruise velocity leaves rest, by A³/(4J²) at most:
-    /// a genuine inoperative interval lies just below 2·T0.)
+    /// it, to a target cruising at the same velocity a cruise T0 = d/v away, at least the
+    /// time τ0 the ramp to rest takes, stretched by a minimum duration T = T0·(1 + x), in time or phase synchronization, Discrete or not. The cruise family (a ramp
+    /// to vc, a cruise, a ramp back) covers T exactly where the ramps alone, at the vc
+    /// whose ramps fill T, cover at most d (its displacement grows with vc, and at vc = v
+    /// it is v·T ≥ d): there the minimum duration is the duration. Elsewhere (a genuine
+    /// inoperative interval: with T0 = τ0, the reproducer's ratio, the ramps' displacement
+    /// first grows as vc leaves rest) it is at least that. At T0 = τ0 the dip to rest and
+    /// back is a valid extremal profile.
     #[test]
     fn cruise_on_the_velocity_limit_stretched(
         lim in strategies::limits(1e-2, 1e2),
         jerk_ratio in log_uniform(1e-2, 1e9),
         below in prop_oneof![Just(0.0), Just(1e-15), Just(1e-12), log_uniform(1e-9, 0.3)],
-        cruise in log_uniform(2.0, 1e3),
+        cruise in prop_oneof![Just(1.0), log_uniform(1.0, 1e3)],
         x in log_uniform(1e-6, 1.0),
         down in prop::bool::ANY,
         phase in prop::bool::weighted(0.3),
@@ -267,23 +267,39 @@ proptest! {
     ) {
         let dt = 0.001;
         let mut lim = lim;
+        lim.amin = -lim.amax;
         lim.jmax = lim.amax * jerk_ratio;
-        // The dip decelerates and accelerates back: the smaller acceleration limit bounds it.
-        let (a, j) = (lim.amax.min(-lim.amin), lim.jmax);
+        let (a, j) = (lim.amax, lim.jmax);
         let v0 = if down { lim.vmin } else { lim.vmax } * (1.0 - below);
-        let t0 = cruise * (v0.abs() / a + a / j);
+        let v = v0.abs();
+        // The ramp from v to a cruise at vc (both at zero acceleration): its duration, and
+        // the velocity change a duration τ makes.
+        let ramp = |dv: f64| if dv >= a * a / j { dv / a + a / j } else { 2.0 * (dv / j).sqrt() };
+        let change = |tau: f64| if tau >= 2.0 * a / j { a * (tau - a / j) } else { j * tau * tau / 4.0 };
+        let tau0 = ramp(v);
+        let t0 = cruise * tau0;
         let d = v0 * t0;
         let mut input = input1(0.0, v0, 0.0, d, v0, 0.0, lim);
-        let mut expected = t0 * (1.0 + x);
-        input.minimum_duration = Some(expected);
+        let t_min = t0 * (1.0 + x);
+        input.minimum_duration = Some(t_min);
         if phase {
             input.synchronization = Synchronization::Phase;
         }
+        let mut expected = t_min;
         if discrete {
             input.duration_discretization = DurationDiscretization::Discrete;
             expected = whole_cycles(expected, dt);
         }
+        // The cruise velocity whose ramps fill the duration, and their displacement.
+        let vc = v - change(0.5 * expected);
+        let covered = 0.5 * expected * (v + vc);
         let t = calc(&input, dt).map_err(TestCaseError::fail)?.duration();
-        prop_assert!(close(t, expected), "{t} vs {expected} for {input:?}");
+        // (Past rest the ramps run backwards, down to the other velocity limit.)
+        let reverse = if down { lim.vmax } else { -lim.vmin };
+        if vc >= -reverse && covered <= d.abs() * (1.0 - 1e-6) {
+            prop_assert!(close(t, expected), "{t} vs {expected} for {input:?}");
+        } else {
+            prop_assert!(t >= expected * (1.0 - 1e-12), "{t} vs {expected} for {input:?}");
+        }
     }
 }
