@@ -70,6 +70,14 @@ pub(super) fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<boo
     // The velocity gain of the single ramp from a0 to af; above it the fastest motion
     // rises first, below it falls first.
     let ramp = 0.5 * abs(af - a0) * (a0 + af);
+    // A ramp that does not cross zero acceleration and meets the target velocity (within
+    // the band) is the fastest motion, and a discontinuity of P*: just past it the gain
+    // needs a lobe beyond |a0| or |af| on the other side of zero, the branch taken below.
+    // Rounding picks either branch there, and the target is the ramp's end: undecided.
+    let band = tolerance::ORIENTATION_BAND * (abs(v0) + abs(vf) + spread);
+    if a0 * af > 0.0 && abs(dv - ramp) <= band {
+        return (None, false);
+    }
     let fastest = if dv >= ramp {
         two_ramps(up, 1.0, sqrt_pos(dv + spread), dv + spread)
     } else {

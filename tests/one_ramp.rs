@@ -1,0 +1,240 @@
+//! Issue 19, classes 1 and 2: targets a few segments away, and replanning late on a
+//! trajectory. Generated on those manifolds directly:
+//! * targets that are the end state of one, two or three segments from a random state
+//!   inside the limits (jerk ±J ramps of random durations, holds at zero jerk where the
+//!   acceleration is on a limit or zero): the answer is valid and no longer than the
+//!   construction;
+//! * states evaluated on the solver's own trajectory (`at_time`) in the last 20 % of a
+//!   motion to a moving target, and the same states moved by far less than the end
+//!   tolerances, replanned alone: the remaining time is the rest of the original.
+//!
+//! `OTG_CASES=<n>` runs `n` cases per property instead of the default; `OTG_REPORT=1`
+//! prints the miss rates instead of failing on the first misses.
+
+mod common;
+
+use common::{Limits, check_trajectory, current_inside, input1, target_valid};
+use otg::{Input, Otg, Synchronization};
+
+fn cases(default: usize) -> usize {
+    std::env::var("OTG_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+fn report_only() -> bool {
+    std::env::var("OTG_REPORT").is_ok_and(|s| s == "1")
+}
+
+/// The tests' generator: xorshift64*, uniform in [0, 1).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        let s = &mut self.0;
+        *s ^= *s >> 12;
+        *s ^= *s << 25;
+        *s ^= *s >> 27;
+        (s.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn log(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.next()).exp()
+    }
+    fn limits(&mut self) -> Limits {
+        let (vmax, amax, jmax) = (
+            self.log(1e-2, 1e2),
+            self.log(1e-2, 1e2),
+            self.log(1e-1, 1e3),
+        );
+        if self.next() < 0.3 {
+            Limits {
+                vmax,
+                vmin: -vmax * self.log(0.2, 5.0),
+                amax,
+                amin: -amax * self.log(0.2, 5.0),
+                jmax,
+            }
+        } else {
+            Limits::symmetric(vmax, amax, jmax)
+        }
+    }
+    /// A current state inside `l`.
+    fn state(&mut self, l: &Limits) -> (f64, f64) {
+        loop {
+            let v = l.vmin + (l.vmax - l.vmin) * self.next();
+            let a = l.amin + (l.amax - l.amin) * self.next();
+            if current_inside(v, a, l) {
+                return (v, a);
+            }
+        }
+    }
+}
+
+fn solve<const N: usize>(otg: &Otg<N>, input: &Input<N>) -> Result<f64, String> {
+    let traj = otg
+        .calculate(input)
+        .map_err(|e| format!("error {e:?} for {input:?}"))?;
+    check_trajectory(input, &traj).map_err(|e| format!("{e} for {input:?}"))?;
+    Ok(traj.duration())
+}
+
+/// Fails with the first misses unless `OTG_REPORT=1`; prints the miss rate.
+fn conclude(name: &str, misses: &[String], tried: usize) {
+    println!(
+        "{name}: {} of {tried} missed ({:.3} %)",
+        misses.len(),
+        100.0 * misses.len() as f64 / tried.max(1) as f64
+    );
+    if !report_only() {
+        assert!(
+            misses.is_empty(),
+            "{name}: {} of {tried} missed; first:\n{}",
+            misses.len(),
+            misses
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join("\n")
+        );
+    }
+}
+
+/// States on the solver's own trajectories to a moving target, in the last 20 % of the
+/// motion, replanned alone (and moved by `nudge` of their scales, far below the end
+/// tolerances): the remaining time is the rest of the original within 1e-6 of its
+/// duration.
+fn replan_late(seed: u64, nudge: f64, count: usize, name: &str) {
+    let mut rng = Rng(seed);
+    let otg = Otg::<1>::new(0.001);
+    let (mut misses, mut tried) = (Vec::new(), 0);
+    while tried < count {
+        let l = rng.limits();
+        let (v0, a0) = rng.state(&l);
+        let (vf, af) = loop {
+            let (v, a) = (
+                l.vmin + (l.vmax - l.vmin) * rng.next(),
+                l.amin + (l.amax - l.amin) * rng.next(),
+            );
+            if target_valid(v, a, &l) {
+                break (v, a);
+            }
+        };
+        let (p0, pf) = ((rng.next() - 0.5) * 10.0, (rng.next() - 0.5) * 10.0);
+        let input = input1(p0, v0, a0, pf, vf, af, l);
+        let Ok(traj) = otg.calculate(&input) else {
+            continue;
+        };
+        let total = traj.duration();
+        let t = total * (0.8 + 0.2 * rng.next());
+        if t.is_nan() || t >= total {
+            continue;
+        }
+        tried += 1;
+        let s = traj.at_time(t);
+        let mut state = (s.position[0], s.velocity[0], s.acceleration[0]);
+        if nudge > 0.0 {
+            let mut wiggle = |x: f64, scale: f64| x + (2.0 * rng.next() - 1.0) * nudge * scale;
+            state = (
+                wiggle(state.0, state.0.abs().max(pf.abs())),
+                wiggle(state.1, l.vmax - l.vmin),
+                wiggle(state.2, l.amax - l.amin),
+            );
+        }
+        if !current_inside(state.1, state.2, &l) {
+            continue;
+        }
+        let replan = input1(state.0, state.1, state.2, pf, vf, af, l);
+        let rest = total - t;
+        match solve(&otg, &replan) {
+            Ok(d) if (d - rest).abs() <= 1e-6 * total => {}
+            Ok(d) => misses.push(format!(
+                "{d} vs the rest {rest} of {total} (at {t}) for {replan:?}"
+            )),
+            Err(e) => misses.push(e),
+        }
+    }
+    conclude(name, &misses, tried);
+}
+
+#[test]
+fn replanned_late_on_own_trajectory() {
+    replan_late(0x1a7e_0000_0000_0019, 0.0, cases(2000), "replanned late");
+}
+
+#[test]
+fn replanned_late_nudged() {
+    replan_late(
+        0x1a7e_0000_0000_0119,
+        1e-14,
+        cases(2000),
+        "replanned late, nudged",
+    );
+}
+
+fn expect(input: &Input<1>, cycle: f64, expected: f64) {
+    let d = solve(&Otg::<1>::new(cycle), input).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        (d - expected).abs() <= 1e-9 * expected,
+        "{d} vs {expected} for {input:?}"
+    );
+}
+
+/// Issue 19's reproducers: the target is one −J ramp away (the fastest motion to the
+/// target velocity and acceleration is that ramp; the decision took the other branch).
+#[test]
+fn one_negative_ramp_away() {
+    let l = Limits::symmetric(0.9099909325416569, 0.6212522396883209, 5.238024958113916);
+    let input = input1(
+        0.0,
+        0.47131256272920863,
+        -0.12736980541140486,
+        0.03582556721178793,
+        0.44560588263860773,
+        -0.5343477623609688,
+        l,
+    );
+    expect(&input, 0.001, 0.07769683424649176);
+    let l = Limits::symmetric(0.04086871224439469, 1.5841432711443606, 18.0061705276124);
+    let input = input1(
+        0.0,
+        0.026067001891523816,
+        -0.583636525263698,
+        0.00034662441722396417,
+        0.013373394444515189,
+        -0.8931730595045393,
+        l,
+    );
+    expect(
+        &input,
+        0.001,
+        (-0.583636525263698 + 0.8931730595045393) / 18.0061705276124,
+    );
+}
+
+/// Issue 19's phase-synchronized reproducer: one +J ramp of 0.010864735421 s.
+#[test]
+fn one_positive_ramp_away_phase() {
+    let l = Limits {
+        vmax: 2523.828474238688,
+        vmin: -5685.56974574566,
+        amax: 536404.8593774535,
+        amin: -536404.8593774535,
+        jmax: 5771063.0053681685,
+    };
+    let mut input = input1(
+        141.10885610434565,
+        -4664.461811720662,
+        25548.39168734639,
+        93.17217531666634,
+        -4046.27001311774,
+        88249.46433882054,
+        l,
+    );
+    input.synchronization = Synchronization::Phase;
+    expect(
+        &input,
+        0.0005,
+        (88249.46433882054 - 25548.39168734639) / 5771063.0053681685,
+    );
+}
