@@ -70,6 +70,71 @@ impl Rng {
     }
 }
 
+fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f64) {
+    (
+        p + t * (v + t * (a / 2.0 + t * j / 6.0)),
+        v + t * (a + t * j / 2.0),
+        a + t * j,
+    )
+}
+
+/// A motion of up to `n` segments from (p, v, a): each a ±J ramp of random length within
+/// the acceleration limits, or a ramp onto a limit or onto zero acceleration followed by
+/// a hold there. `None` if it leaves the velocity limits or ends on an invalid target.
+/// Returns the end state and the duration.
+fn segments(
+    rng: &mut Rng,
+    l: &Limits,
+    start: (f64, f64, f64),
+    n: usize,
+) -> Option<((f64, f64, f64), f64)> {
+    let (mut p, mut v, mut a) = start;
+    let mut total = 0.0;
+    let scale = (l.amax - l.amin) / l.jmax;
+    for _ in 0..n {
+        let up = rng.next() < 0.5;
+        let j = if up { l.jmax } else { -l.jmax };
+        let room = if up { l.amax - a } else { a - l.amin } / l.jmax;
+        let hold = rng.next() < 0.4;
+        let (t, h, level) = if hold {
+            // Onto a limit or onto zero acceleration, then hold there.
+            let level = if rng.next() < 0.5 {
+                0.0
+            } else if up {
+                l.amax
+            } else {
+                l.amin
+            };
+            let t = (level - a) / j;
+            if t.is_nan() || t < 0.0 {
+                continue;
+            }
+            (t, rng.next() * scale, Some(level))
+        } else {
+            (rng.next() * room, 0.0, None)
+        };
+        // The velocity extremum inside the ramp, where the acceleration crosses zero.
+        let a_end = a + j * t;
+        if (a < 0.0) != (a_end < 0.0) {
+            let ext = v - a * a / (2.0 * j);
+            if !(l.vmin..=l.vmax).contains(&ext) {
+                return None;
+            }
+        }
+        (p, v, a) = integrate(p, v, a, j, t);
+        total += t;
+        if let Some(level) = level {
+            a = level;
+            (p, v, a) = integrate(p, v, a, 0.0, h);
+            total += h;
+        }
+        if !(l.vmin..=l.vmax).contains(&v) {
+            return None;
+        }
+    }
+    (total > 0.0 && target_valid(v, a, l)).then_some(((p, v, a), total))
+}
+
 fn solve<const N: usize>(otg: &Otg<N>, input: &Input<N>) -> Result<f64, String> {
     let traj = otg
         .calculate(input)
@@ -98,6 +163,35 @@ fn conclude(name: &str, misses: &[String], tried: usize) {
                 .join("\n")
         );
     }
+}
+
+/// Targets `n` segments (at most) away: never an error, a valid trajectory, and no
+/// longer than the construction (1e-9 relative).
+fn few_segments_away(seed: u64, n: usize, count: usize, name: &str) {
+    let mut rng = Rng(seed);
+    let otg = Otg::<1>::new(0.001);
+    let (mut misses, mut tried) = (Vec::new(), 0);
+    while tried < count {
+        let l = rng.limits();
+        let (v0, a0) = rng.state(&l);
+        let p0 = (rng.next() - 0.5) * 10.0;
+        let Some(((pf, vf, af), t)) = segments(&mut rng, &l, (p0, v0, a0), n) else {
+            continue;
+        };
+        tried += 1;
+        let input = input1(p0, v0, a0, pf, vf, af, l);
+        match solve(&otg, &input) {
+            Ok(d) if d <= t * (1.0 + 1e-9) => {}
+            Ok(d) => misses.push(format!("{d} vs {t} ({}x) for {input:?}", d / t)),
+            Err(e) => misses.push(e),
+        }
+    }
+    conclude(name, &misses, tried);
+}
+
+#[test]
+fn one_segment_away() {
+    few_segments_away(0x0e0e_1234_5678_9abc, 1, cases(3000), "one segment");
 }
 
 /// States on the solver's own trajectories to a moving target, in the last 20 % of the

@@ -50,6 +50,60 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
+/// The single ramp from a0 to af, where it meets the target velocity (the remainder of any
+/// profile on its last ramp, or a target one ramp away), and that ramp with a cruise at zero
+/// acceleration before it (from a0 = 0) or after it (onto af = 0), the cruise lasting what
+/// the displacement leaves. The ramp's duration comes from the accelerations alone: the
+/// corners take their levels from the velocity equation, whose square root amplifies the
+/// rounding of vf − v0 (a ramp of 1e-5 s at 44 m/s ended 2 tolerances off the target), and
+/// the families near a vanishing lobe lose it to the same rounding. Every orientation holds
+/// the ramp: +J in slot 0 or 6, −J in slot 2 or 4, the cruise in slot 3.
+pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
+    let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
+    let r = af - a0;
+    // The ramp's velocity gain, |r|·(a0 + af)/2 for either sign of the jerk.
+    let gain = 0.5 * abs(r) * (a0 + af);
+    // Relative to the velocities of the motion itself, not to the range: a state within
+    // the end tolerance of a target at rest is no ramp away (a ramp of 2e-20 s that leaves
+    // v0 = −1e-19 as it is would beat the exact profile).
+    let vs = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + abs(gain));
+    if !(abs(v0 + gain - vf) <= vs) {
+        return;
+    }
+    let (t, j) = (abs(r), if r >= 0.0 { 1.0 } else { -1.0 });
+    // The ramp after a cruise of `first`, or before one of `last`.
+    let ramp = |first: f64, last: f64| {
+        let mut t7 = [0.0, 0.0, 0.0, first + last, 0.0, 0.0, 0.0];
+        match (r >= 0.0, first > 0.0) {
+            (true, true) => t7[6] = t,
+            (true, false) => t7[0] = t,
+            (false, true) => t7[4] = t,
+            (false, false) => t7[2] = t,
+        }
+        t7
+    };
+    let (d_ramp, _, _) = crate::profile::integrate(0.0, v0, a0, j, t);
+    if t > 0.0 {
+        let t7 = ramp(0.0, 0.0);
+        if may_reach(o, &t7) {
+            let _ = best.offer(o, t7);
+        }
+    }
+    // The cruise, where the acceleration at its level is zero to the pre-check's slack.
+    let az = tolerance::PLAUSIBLE * (o.amax - o.amin);
+    for (first, level, v) in [(true, a0, v0), (false, af, vf)] {
+        if abs(level) <= az && v != 0.0 {
+            let h = (o.d - d_ramp) / v;
+            if h > 0.0 {
+                let t7 = if first { ramp(h, 0.0) } else { ramp(0.0, h) };
+                if may_reach(o, &t7) {
+                    let _ = best.offer(o, t7);
+                }
+            }
+        }
+    }
+}
+
 /// The coast: where the state moves at the target's velocity with the target's
 /// acceleration zero, and the target lies ahead, holding that velocity until it is reached
 /// (no jerk at all). It is the limit of the crossing family as its peak velocity falls to
