@@ -108,6 +108,14 @@ pub(crate) const NEGATIVE_DURATION: f64 = 1e-6;
 /// lies a hundred times above them.
 pub(crate) const ORIENTATION_BAND: f64 = 1e-6;
 
+/// Normalized velocity (in units of the lobes' own, A²/J, plus the levels' squares) beyond
+/// which step 1 also offers the two-ramp profiles with their level refined on the end
+/// position (`step1::two_ramps`): there the rounding of vf − v0, some 1e-16·|v|, moves a
+/// level taken from the velocity equation by as much, and the duration error it makes,
+/// times |v|, reaches the end tolerance (1e-9 of the travel) near |v| ~ 1e7. 1e4 leaves a
+/// thousandfold margin, and spares the refinement on ordinary inputs.
+pub(crate) const FAST_STATE: f64 = 1e4;
+
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
 /// are common (a segment of zero length) and must not be lost to rounding.

@@ -150,7 +150,11 @@ fn conclude(name: &str, misses: &[String], tried: usize) {
         misses.len(),
         100.0 * misses.len() as f64 / tried.max(1) as f64
     );
-    if !report_only() {
+    if report_only() {
+        for m in misses {
+            eprintln!("{name}: {m}");
+        }
+    } else {
         assert!(
             misses.is_empty(),
             "{name}: {} of {tried} missed; first:\n{}",
@@ -192,6 +196,18 @@ fn few_segments_away(seed: u64, n: usize, count: usize, name: &str) {
 #[test]
 fn one_segment_away() {
     few_segments_away(0x0e0e_1234_5678_9abc, 1, cases(3000), "one segment");
+}
+
+#[test]
+#[ignore = "open: 0.1 to 0.2 per cent still miss (issue 19); run with --ignored"]
+fn two_segments_away() {
+    few_segments_away(0x7a0b_c0de_2222_0001, 2, cases(2000), "two segments");
+}
+
+#[test]
+#[ignore = "open: 0.1 to 0.2 per cent still miss (issue 19); run with --ignored"]
+fn three_segments_away() {
+    few_segments_away(0x3333_0bad_cafe_0003, 3, cases(2000), "three segments");
 }
 
 /// States on the solver's own trajectories to a moving target, in the last 20 % of the

@@ -104,6 +104,61 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
     }
 }
 
+/// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both
+/// roots of their level from the velocity equation (a1² = vf − v0 + (a0² + af²)/2, or
+/// a2² = (a0² + af²)/2 − (vf − v0)), each refined by one Newton step on the end position:
+/// the remainder of a profile on its last two ramps, or a target two ramps away. Offered only
+/// from states fast beyond [`tolerance::FAST_STATE`], where the level from the velocity
+/// alone misses the position (see there); the families and corners hold the others.
+pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
+    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    let spread = 0.5 * (a0 * a0 + af * af);
+    if !(abs(v0).max(abs(vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+        return;
+    }
+    let dv = vf - v0;
+    let slack = tolerance::ROOT_INTERVAL * (o.amax - o.amin);
+    // j = 1: peak, segments 0 and 2; j = −1: trough, segments 4 and 6. With the level
+    // x, the ramps last t1 = j(x − a0) and t2 = j(x − af), T = t1 + t2, and the end
+    // position is v0·T + a0·T²/2 + j(T³/6 − t2³/3), whose slope in x is
+    // j·(2v0 + 2a0·T + jT² − j·t2²).
+    for j in [1.0, -1.0] {
+        let sq = j * dv + spread;
+        if !(sq >= 0.0) {
+            continue;
+        }
+        let root = sqrt_pos(sq);
+        for mut x in [root, -root] {
+            // The level must lie beyond both ends' accelerations.
+            if !(j * x >= (j * a0).max(j * af) - slack) {
+                continue;
+            }
+            // One step: the level is off by the rounding of vf − v0, and the step leaves
+            // the square of that.
+            let (t1, t2) = (j * (x - a0), j * (x - af));
+            let tt = t1 + t2;
+            let p = v0 * tt + a0 * 0.5 * tt * tt + j * (tt * tt * tt / 6.0 - t2 * t2 * t2 / 3.0);
+            let slope = j * (2.0 * v0 + 2.0 * a0 * tt + j * tt * tt - j * t2 * t2);
+            // A step beyond the pre-check's slack is no rounding: another motion's level
+            // (it would trade the position's error for the velocity's).
+            let step = (p - d) / slope;
+            if !(abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(x))) {
+                continue;
+            }
+            x -= step;
+            let (t1, t2) = (j * (x - a0), j * (x - af));
+            let t7 = if j > 0.0 {
+                [t1, 0.0, t2, 0.0, 0.0, 0.0, 0.0]
+            } else {
+                [0.0, 0.0, 0.0, 0.0, t1, 0.0, t2]
+            };
+            if may_reach(o, &t7) {
+                let _ = best.offer(o, t7);
+            }
+        }
+    }
+}
+
 /// The coast: where the state moves at the target's velocity with the target's
 /// acceleration zero, and the target lies ahead, holding that velocity until it is reached
 /// (no jerk at all). It is the limit of the crossing family as its peak velocity falls to

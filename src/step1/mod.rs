@@ -95,7 +95,7 @@ pub(crate) use estimate::{Bracket, estimate, refine};
 pub(crate) use extremals::Extremals;
 pub(crate) use select::Minimum;
 
-use self::corners::{coast, corners, loop_back, one_ramp};
+use self::corners::{coast, corners, loop_back, one_ramp, two_ramps};
 use self::crossing::{Sample, crossing, plateau, sample};
 use self::decide::{orientation_decides, plateau_decides};
 use self::free_lobes::free_lobes;
@@ -226,6 +226,7 @@ fn families(
     }
     coast(o, best);
     one_ramp(o, best);
+    two_ramps(o, best);
     if !cornerless {
         corners(o, best);
     }
