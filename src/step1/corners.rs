@@ -3,6 +3,7 @@
 //! and the loop back onto a moving target the state already lies on.
 
 use super::select::{Best, may_reach};
+use super::shape::PATTERN;
 use crate::math::{abs, sqrt_pos};
 use crate::problem::Oriented;
 use crate::tolerance;
@@ -41,13 +42,53 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
         }
         // Up to the limit, hold, down to af.
         let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
-        offer(best, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0]);
+        offer(
+            best,
+            on_position(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0], 1),
+        );
     }
     if a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding) {
         // Down to the minimum, hold, up to af.
         let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
-        offer(best, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am]);
+        offer(
+            best,
+            on_position(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am], 5),
+        );
     }
+}
+
+/// The corner `t` with its hold `k` (at a limit, its duration from the velocity equation)
+/// refined by one Newton step on the end position, from states fast beyond
+/// [`tolerance::FAST_STATE`]: there the rounding of vf − v0 in the hold's duration, times
+/// |v|, puts the end off the target (see [`two_ramps`]). A step beyond the pre-check's slack
+/// is no rounding, and leaves `t` as it is.
+fn on_position(o: &Oriented, mut t: [f64; 7], k: usize) -> [f64; 7] {
+    let spread = 0.5 * (o.a0 * o.a0 + o.af * o.af);
+    if !(abs(o.v0).max(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+        return t;
+    }
+    // The end position, and its slope in the hold's duration: the velocity at the hold's
+    // end plus its acceleration times the time after it.
+    let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+    let (mut slope, mut after) = (0.0, 0.0);
+    for (i, (&ti, &j)) in t.iter().zip(PATTERN.iter()).enumerate() {
+        let ti = ti.max(0.0);
+        (p, v, a) = crate::profile::integrate(p, v, a, j, ti);
+        if i == k {
+            slope = v;
+        } else if i > k {
+            after += ti;
+        }
+    }
+    let hold_a = if k == 1 { o.amax } else { o.amin };
+    slope += hold_a * after;
+    let step = (p - o.d) / slope;
+    if let Some(h) = t.get_mut(k)
+        && abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(*h))
+    {
+        *h -= step;
+    }
+    t
 }
 
 /// The single ramp from a0 to af, where it meets the target velocity (the remainder of any
