@@ -288,6 +288,10 @@ fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
     let inp = input::<N>(r)?;
     let mut otg = Otg::<N>::new(r.cycle_time.unwrap_or(DEFAULT_CYCLE_TIME));
     let out = otg.step(&inp).map_err(|e| e.to_string())?;
+    // A solver failure is reported as such, not hidden by the safety layer of `step`.
+    if let Some(f) = out.fallback {
+        return Err(f.error.to_string());
+    }
     let traj = *otg
         .trajectory()
         .ok_or("no trajectory after a successful step")?;

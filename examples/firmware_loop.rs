@@ -105,10 +105,9 @@ fn main() {
                 }
                 match otg.step(&input) {
                     Ok(out) => out,
-                    // (Not reached: a cached step cannot fail. Without a cache, left by a
-                    // solver failure, the step calculates anew from the current state; if
-                    // that fails too, no trajectory is left to follow, and the firmware
-                    // hands over to the drive's own quick stop.)
+                    // (Not reached: a cached step cannot fail, and `input` was accepted
+                    // before; a solver failure does not fail a step either, its safety
+                    // layer answers and says so in `out.fallback`.)
                     Err(e) => {
                         eprintln!("cycle {cycle}: {e}; quick stop");
                         std::process::exit(1);

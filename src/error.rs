@@ -8,9 +8,10 @@ use core::fmt;
 /// concern the whole motion and name no DOF.
 ///
 /// On a rejected input (every error but [`Error::NoProfile`]) the generator's state is
-/// untouched: the next valid input continues from the trajectory it had. After
-/// [`Error::NoProfile`], a failure of the solver after validation, [`crate::Otg::step`]
-/// keeps no trajectory, and the next step calculates anew.
+/// untouched: the next valid input continues from the trajectory it had.
+/// [`Error::NoProfile`], a failure of the solver after validation, is returned by the
+/// calculations; [`crate::Otg::step`] never returns it but falls back to its safety layer
+/// (see [`crate::Fallback`]).
 ///
 /// ```
 /// use otg::{Error, Input, Otg};
@@ -79,7 +80,7 @@ pub enum Error {
     /// `minimum_duration` is not a finite number in [0, [`crate::MAX_MAGNITUDE`]].
     InvalidMinimumDuration,
     /// The solver found no profile: a numerical failure that tests have not produced; please
-    /// report the input.
+    /// report the input. ([`crate::Otg::step`] falls back instead, see [`crate::Fallback`].)
     NoProfile {
         /// Degree of freedom.
         dof: usize,

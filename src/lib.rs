@@ -14,6 +14,7 @@
 mod bounds;
 mod brake;
 mod error;
+mod fallback;
 mod input;
 mod math;
 mod otg;
@@ -36,7 +37,7 @@ mod validate;
 pub use error::Error;
 pub use input::{DurationDiscretization, Input, Synchronization};
 pub use otg::Otg;
-pub use output::{Output, Status};
+pub use output::{Fallback, Output, Status};
 pub use profile::{
     DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment,
 };

@@ -2,8 +2,9 @@
 //! `step` that caches the trajectory while the input stays consistent with it.
 
 use crate::error::Error;
+use crate::fallback;
 use crate::input::{DurationDiscretization, Input};
-use crate::output::{Output, Status};
+use crate::output::{Fallback, Output, Status};
 use crate::sync;
 use crate::tolerance::{MAX_CYCLE_TIME, MIN_CYCLE_TIME};
 use crate::trajectory::Trajectory;
@@ -31,6 +32,8 @@ struct Cache<const N: usize> {
     trajectory: Trajectory<N>,
     /// Time along the trajectory of the last returned state \[s\].
     time: f64,
+    /// Whether `trajectory` is the safety layer's (then the next step calculates anew).
+    fallback: Option<Fallback<N>>,
 }
 
 /// On-line trajectory generator for `N` degrees of freedom.
@@ -73,6 +76,7 @@ impl<const N: usize> Otg<N> {
                 expected: None,
                 trajectory: Trajectory::idle(),
                 time: 0.0,
+                fallback: None,
             },
         }
     }
@@ -86,9 +90,11 @@ impl<const N: usize> Otg<N> {
     /// Forgets the cached trajectory: the next [`Otg::step`] calculates anew.
     pub fn reset(&mut self) {
         self.cache.expected = None;
+        self.cache.fallback = None;
     }
 
-    /// The cached trajectory, if any.
+    /// The cached trajectory, if any (after a step on the safety layer, its trajectory:
+    /// see [`Fallback`]).
     #[must_use]
     pub fn trajectory(&self) -> Option<&Trajectory<N>> {
         self.cache.expected.as_ref().map(|_| &self.cache.trajectory)
@@ -167,26 +173,70 @@ impl<const N: usize> Otg<N> {
     /// Advances one control cycle: returns the state `cycle_time` after the input's current
     /// state on the time-optimal trajectory to the target.
     ///
+    /// Where the synchronized calculation of a valid input fails (a numerical failure of
+    /// the solver, which [`Otg::calculate`] reports as [`Error::NoProfile`]), the step does
+    /// not fail: the safety layer gives a jerk-limited next state inside the limits, each
+    /// DOF on its own minimum-time profile or stopping, and says so in
+    /// [`Output::fallback`] (see [`Fallback`]). The step after it calculates anew.
+    ///
     /// # Errors
-    /// As [`Otg::calculate`], and [`Error::InvalidCycleTime`] for a cycle time not between
-    /// [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] whatever the discretization (checked
-    /// first: a step advances by the cycle time). A rejected input (every error but
-    /// [`Error::NoProfile`]) leaves the cached trajectory unchanged. The new
-    /// trajectory is calculated in place of the cached one, so a solver failure
-    /// ([`Error::NoProfile`], a numerical failure after validation) leaves no cache: the
-    /// next step calculates anew.
+    /// The rejected inputs of [`Otg::calculate`] (never [`Error::NoProfile`]), and
+    /// [`Error::InvalidCycleTime`] for a cycle time not between [`MIN_CYCLE_TIME`] and
+    /// [`MAX_CYCLE_TIME`] whatever the discretization (checked first: a step advances by
+    /// the cycle time). A rejected input leaves the cached trajectory unchanged.
     pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
+        self.advance(input, None)
+    }
+
+    /// Test hook, not part of the API: [`Otg::step`] with its synchronized calculation
+    /// failing (where the step calculates), and the own minimum-time calculation of every
+    /// DOF `i` with `stop[i]` failing too, so that the safety layer runs. Nothing else
+    /// calls it, so [`Otg::step`] is what it always is.
+    ///
+    /// # Errors
+    /// As [`Otg::step`].
+    #[doc(hidden)]
+    pub fn step_with_failure(
+        &mut self,
+        input: &Input<N>,
+        stop: [bool; N],
+    ) -> Result<Output<N>, Error> {
+        self.advance(input, Some(&stop))
+    }
+
+    /// [`Otg::step`], with the failures `forced` forced where it is `Some` (see
+    /// [`Otg::step_with_failure`]).
+    #[inline]
+    fn advance(
+        &mut self,
+        input: &Input<N>,
+        forced: Option<&[bool; N]>,
+    ) -> Result<Output<N>, Error> {
         check_cycle_time(self.cycle_time)?;
         // The cached trajectory is advanced in place, and calculated in place (a trajectory
         // is some 600 bytes per DOF; neither a cycle on the cache nor a new calculation
         // copies it). An invalid input is rejected before anything is written, so the
-        // cache survives it; a solver failure after validation leaves no cache.
+        // cache survives it. A fallback trajectory serves one cycle only.
         let cache = &mut self.cache;
-        let new_calculation = !matches!(&cache.expected, Some(e) if e == input);
+        let new_calculation =
+            cache.fallback.is_some() || !matches!(&cache.expected, Some(e) if e == input);
         if new_calculation {
             let checked = sync::check(input)?;
             cache.expected = None;
-            sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory)?;
+            cache.fallback = None;
+            let solved = match forced {
+                None => sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory),
+                Some(_) => Err(Error::NoProfile { dof: 0 }),
+            };
+            if let Err(error) = solved {
+                let stop = forced.copied().unwrap_or([false; N]);
+                cache.fallback = Some(fallback::trajectory(
+                    input,
+                    error,
+                    &stop,
+                    &mut cache.trajectory,
+                ));
+            }
             cache.time = 0.0;
         }
         cache.time += self.cycle_time;
@@ -215,6 +265,7 @@ impl<const N: usize> Otg<N> {
             limiting_dof: trajectory.limiting_dof(),
             min_durations: *trajectory.min_durations(),
             phase_synchronized: trajectory.phase_synchronized(),
+            fallback: cache.fallback,
         })
     }
 }

@@ -1,5 +1,7 @@
 //! What [`crate::Otg::step`] returns each cycle.
 
+use crate::error::Error;
+
 /// Whether the motion is still under way.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -10,6 +12,29 @@ pub enum Status {
     /// carried on past the end at the target velocity and acceleration (exactly the target
     /// when those are zero).
     Finished,
+}
+
+/// What [`crate::Otg::step`] did when the synchronized calculation of a valid input failed
+/// (a solver failure after validation, which [`crate::Otg::calculate`] reports as an
+/// error): instead of the synchronized trajectory, each enabled DOF moves on its own
+/// minimum-time profile to its target (unsynchronized; `minimum_duration` and whole
+/// cycles not kept), and a DOF whose own calculation fails too stops: a jerk-limited
+/// motion to rest (zero velocity and acceleration) inside its limits, after the
+/// X.001–X.009 brake where its state lies beyond them ([`crate::ProfileKind::Stop`]).
+/// The motion keeps every limit and the jerk bound.
+///
+/// The fallback trajectory is the cached one ([`crate::Otg::trajectory`]) for that cycle
+/// only: every step after a fallback calculates anew (so `step` stays a function of its
+/// input, and returns to the synchronized trajectory as soon as its calculation
+/// succeeds). [`Status::Finished`] on a fallback means every DOF has reached its target or,
+/// for a stopped DOF, rest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fallback<const N: usize> {
+    /// The error of the synchronized calculation.
+    pub error: Error,
+    /// The DOFs that stop (their own minimum-time calculation failed too); the other
+    /// enabled DOFs move on their own minimum-time profiles.
+    pub stopped: [bool; N],
 }
 
 /// The state for the next control cycle, and facts about the trajectory it lies on.
@@ -40,4 +65,7 @@ pub struct Output<const N: usize> {
     /// Whether the motion is phase-synchronized (see
     /// [`crate::Trajectory::phase_synchronized`]).
     pub phase_synchronized: bool,
+    /// `Some` where the synchronized calculation failed and the safety layer gave the new
+    /// state (see [`Fallback`]); log it, and please report the input.
+    pub fallback: Option<Fallback<N>>,
 }

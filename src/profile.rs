@@ -27,6 +27,8 @@ pub const MAX_SEGMENTS: usize = 13;
 pub enum ProfileKind {
     /// Already at the target: no motion.
     Idle,
+    /// The safety layer's stop to rest, short of the target (see [`crate::Fallback`]).
+    Stop,
     PosTriNegTri,
     PosTrapNegTri,
     PosTriNegTrap,
@@ -129,6 +131,7 @@ impl ProfileKind {
         use ProfileKind::*;
         match self {
             Idle => "Idle",
+            Stop => "Stop",
             PosTriNegTri => "PosTriNegTri",
             PosTrapNegTri => "PosTrapNegTri",
             PosTriNegTrap => "PosTriNegTrap",

@@ -62,6 +62,10 @@ fn run(seed: u64) -> Result<(), String> {
         let out = otg
             .step(&input)
             .map_err(|e| format!("cycle {cycle}: {e}"))?;
+        // (The safety layer would hide a solver failure, which this test exists to find.)
+        if let Some(f) = out.fallback {
+            return Err(format!("cycle {cycle}: {}", f.error));
+        }
         let (np, nv, na) = (
             out.new_position[0],
             out.new_velocity[0],

@@ -142,6 +142,17 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
     Ok(out)
 }
 
+/// The own minimum-time profile of DOF problem `pr` alone, written to `out` (the safety
+/// layer's, `crate::fallback`), and its duration; `None` where step 1 finds none.
+#[inline(never)]
+#[cold]
+pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
+    let mut slot = None;
+    Plan::prepare(&mut slot, pr);
+    let plan = slot.as_mut()?;
+    (plan.solve(false, true) && plan.min_profile(out)).then_some(plan.t_min)
+}
+
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
 /// failed (then every candidate is checked, see [`solve`]).
 #[derive(Clone, Copy, Debug)]
