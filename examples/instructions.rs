@@ -13,12 +13,15 @@
 //! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set), and
 //! with `--indices K1,K2,…` in place of `--index`, the listed ones (a profile of a chosen
 //! set, such as the slowest that `worst_case --top` names); `--seed S` takes the set of
-//! `worst_case --seed S`. Built
+//! `worst_case --seed S`, `--set NAME` the manifold set of `worst_case --set NAME`
+//! (`examples/common/manifolds.rs`). Built
 //! with `--features stats`, it also prints the mean and largest iteration counts of the
 //! solver's bounded loops.
 
 #[path = "common/inputs.rs"]
 mod inputs;
+#[path = "common/manifolds.rs"]
+mod manifolds;
 #[path = "common/usage.rs"]
 mod usage;
 
@@ -37,9 +40,9 @@ fn measured_calculation<const N: usize>(
     otg.calculate_into(input, traj).is_ok()
 }
 
-fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
+fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64, name: &str) {
     let last = list.iter().copied().max().unwrap_or(index);
-    let set = inputs::inputs_seeded::<N>(last + 1, seed);
+    let set = manifolds::manifold_set::<N>(name, last + 1, seed).unwrap_or_default();
     let otg = Otg::<N>::new(0.001);
     let mut traj = Trajectory::idle();
     // How many of `inputs` solve.
@@ -83,12 +86,13 @@ fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64) {
 }
 
 const USAGE: &str = "\
-usage: instructions [--dofs N] [--index K [--all] | --indices K1,K2,...] [--seed S]
+usage: instructions [--dofs N] [--index K [--all] | --indices K1,K2,...] [--seed S] [--set NAME]
   --dofs N         DOF count of the set: 1, 3, 6 or 7 (default 1)
   --index K        calculate input K of the set (default 0)
   --all            calculate every input from 0 to K
   --indices K1,..  calculate the listed inputs
   --seed S         take the set of `worst_case --seed S`
+  --set NAME       take the manifold set NAME of `worst_case --set NAME` (default fixed)
   -h, --help       print this text";
 
 /// The command line.
@@ -98,6 +102,7 @@ struct Options {
     all: bool,
     list: Vec<usize>,
     seed: u64,
+    set: String,
 }
 
 /// Reads the command line; `Ok(None)` for `--help`.
@@ -108,6 +113,7 @@ fn parse_args() -> Result<Option<Options>, String> {
         all: false,
         list: Vec::new(),
         seed: inputs::SEED,
+        set: "fixed".to_string(),
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -117,7 +123,7 @@ fn parse_args() -> Result<Option<Options>, String> {
                 opts.all = true;
                 continue;
             }
-            "--dofs" | "--index" | "--indices" | "--seed" => {}
+            "--dofs" | "--index" | "--indices" | "--seed" | "--set" => {}
             _ => return Err(format!("unknown argument {a:?}")),
         }
         let value = args.next().ok_or_else(|| format!("{a} needs a value"))?;
@@ -131,6 +137,8 @@ fn parse_args() -> Result<Option<Options>, String> {
             }
             "--index" => opts.index = value.parse().map_err(|_| bad("an integer"))?,
             "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
+            "--set" if manifolds::SETS.contains(&value.as_str()) => opts.set = value,
+            "--set" => return Err(bad(&manifolds::SETS.join(", "))),
             _ => {
                 opts.list = value
                     .split(',')
@@ -150,15 +158,16 @@ fn main() -> ExitCode {
         all,
         list,
         seed,
+        set,
     } = match usage::options_or_exit("instructions", USAGE, parse_args) {
         Ok(opts) => opts,
         Err(code) => return code,
     };
     match dofs {
-        1 => run::<1>(index, all, &list, seed),
-        3 => run::<3>(index, all, &list, seed),
-        6 => run::<6>(index, all, &list, seed),
-        _ => run::<7>(index, all, &list, seed),
+        1 => run::<1>(index, all, &list, seed, &set),
+        3 => run::<3>(index, all, &list, seed, &set),
+        6 => run::<6>(index, all, &list, seed, &set),
+        _ => run::<7>(index, all, &list, seed, &set),
     }
     // With `--features stats`: the mean and largest iteration counts of the bounded loops.
     for l in otg::stats::LOOPS {

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cargo run --release --example worst_case -- [--count N] [--reps R] [--dump FILE] [--top K]
-//!     [--seed S] [--help]
+//!     [--seed S] [--set NAME] [--help]
 //! ```
 //!
 //! Per DOF count, `N` inputs (default 10,000; 200 in a debug build, which only shows that
@@ -18,6 +18,13 @@
 //!
 //! `--seed S` draws the set from another seed: inputs of the same kinds that no tuning of the
 //! solver has seen (the fixed set is the one its thresholds were measured on).
+//!
+//! `--set NAME` times a manifold set of `examples/common/manifolds.rs` in place of the
+//! fixed one (`fixed`, the default): states at the extremes of the accepted range or exactly
+//! on a limit, targets one or two segments away, states late on the solver's own
+//! trajectories replanned alone or synchronized with a slower DOF, and such states
+//! stretched by a minimum duration or whole cycles. An input that fails counts with the
+//! cost of its failure.
 //!
 //! `--top K` lists the K slowest inputs per DOF count on standard error
 //! (`slowest <dofs> <index> <ns>`), for `tools/instructions.sh`.
@@ -38,10 +45,10 @@ const CYCLE: f64 = 0.001;
 
 #[path = "common/inputs.rs"]
 mod inputs;
+#[path = "common/manifolds.rs"]
+mod manifolds;
 #[path = "common/usage.rs"]
 mod usage;
-
-use inputs::inputs_seeded;
 
 /// Fastest of `reps` full calculations of `input`, in nanoseconds, and whether it succeeded.
 fn time_one<const N: usize>(otg: &Otg<N>, input: &Input<N>, reps: u32) -> (u64, bool) {
@@ -101,11 +108,12 @@ fn cached_step<const N: usize>(set: &[Input<N>]) -> Option<f64> {
 fn run<const N: usize>(
     count: usize,
     seed: u64,
+    set_name: &str,
     reps: u32,
     dump: &mut Option<std::fs::File>,
     top: Option<usize>,
 ) {
-    let set = inputs_seeded::<N>(count, seed);
+    let set = manifolds::manifold_set::<N>(set_name, count, seed).unwrap_or_default();
     if let Some(f) = dump.as_mut() {
         for input in &set {
             let _ = writeln!(f, "{}", json(input));
@@ -170,12 +178,14 @@ fn json<const N: usize>(i: &Input<N>) -> String {
 }
 
 const USAGE: &str = "\
-usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S]
+usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S] [--set NAME]
   --count N    inputs per DOF count (default 10000; 200 in a debug build)
   --reps R     calculations per input, of which the fastest is timed (default 5)
   --dump FILE  also write every input to FILE as a JSON line of the CLI
   --top K      list the K slowest inputs per DOF count on standard error
   --seed S     draw the set from seed S instead of the fixed one
+  --set NAME   time a manifold set: fixed (default), extreme, on_limit, ramp, replan,
+               replan_slow, stretch
   -h, --help   print this text";
 
 /// The command line.
@@ -185,6 +195,7 @@ struct Options {
     dump: Option<std::fs::File>,
     top: Option<usize>,
     seed: u64,
+    set: String,
 }
 
 /// Reads the command line; `Ok(None)` for `--help`.
@@ -195,13 +206,14 @@ fn parse_args() -> Result<Option<Options>, String> {
         dump: None,
         top: None,
         seed: inputs::SEED,
+        set: "fixed".to_string(),
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         if a == "-h" || a == "--help" {
             return Ok(None);
         }
-        if !["--count", "--reps", "--dump", "--top", "--seed"].contains(&a.as_str()) {
+        if !["--count", "--reps", "--dump", "--top", "--seed", "--set"].contains(&a.as_str()) {
             return Err(format!("unknown argument {a:?}"));
         }
         let value = args.next().ok_or_else(|| format!("{a} needs a value"))?;
@@ -218,6 +230,8 @@ fn parse_args() -> Result<Option<Options>, String> {
             }
             "--top" => opts.top = Some(value.parse().map_err(|_| bad("an integer"))?),
             "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
+            "--set" if manifolds::SETS.contains(&value.as_str()) => opts.set = value,
+            "--set" => return Err(bad(&manifolds::SETS.join(", "))),
             _ => {
                 let file = std::fs::File::create(&value).map_err(|e| format!("{value}: {e}"))?;
                 opts.dump = Some(file);
@@ -234,6 +248,7 @@ fn main() -> ExitCode {
         mut dump,
         top,
         seed,
+        set,
     } = match usage::options_or_exit("worst_case", USAGE, parse_args) {
         Ok(opts) => opts,
         Err(code) => return code,
@@ -241,7 +256,9 @@ fn main() -> ExitCode {
     if cfg!(debug_assertions) {
         println!("(debug build: timings are not meaningful; use --release)");
     }
-    println!("full calculation [ns], fastest of {reps} per input; cached step [ns per cycle]");
+    println!(
+        "set {set}: full calculation [ns], fastest of {reps} per input; cached step [ns per cycle]"
+    );
     println!(
         "{:>4} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7} {:>12} {:>10}",
         "dofs",
@@ -255,9 +272,9 @@ fn main() -> ExitCode {
         "worst input",
         "cached"
     );
-    run::<1>(count, seed, reps, &mut dump, top);
-    run::<3>(count, seed, reps, &mut dump, top);
-    run::<6>(count, seed, reps, &mut dump, top);
-    run::<7>(count, seed, reps, &mut dump, top);
+    run::<1>(count, seed, &set, reps, &mut dump, top);
+    run::<3>(count, seed, &set, reps, &mut dump, top);
+    run::<6>(count, seed, &set, reps, &mut dump, top);
+    run::<7>(count, seed, &set, reps, &mut dump, top);
     ExitCode::SUCCESS
 }

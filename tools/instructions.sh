@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
 # Instruction counts of full calculations under valgrind's callgrind (repeatable from run to
 # run, unlike times), for the regression set tests/data/instruction_regressions.txt: the 10
-# inputs of the worst-case set (examples/common/inputs.rs) with the highest counts.
+# inputs of the worst-case set (examples/common/inputs.rs) with the highest counts, and the
+# slowest input of each manifold set (examples/common/manifolds.rs) per DOF count.
 #
 #   tools/instructions.sh            # check: fails if any count grew more than 10 % over
 #                                    # the recorded one (prints every change)
-#   tools/instructions.sh --select   # re-select: the 20 slowest inputs per DOF count of
-#                                    # 10,000 (by time), counted, the 10 highest recorded
+#   tools/instructions.sh --select   # re-select the fixed set's rows: the 20 slowest
+#                                    # inputs per DOF count of 10,000 (by time), counted,
+#                                    # the 10 highest recorded (the manifold rows kept)
+#   tools/instructions.sh --select-manifolds
+#                                    # re-select the manifold rows: per set and DOF count,
+#                                    # the 5 slowest of 10,000 (by time), counted, the
+#                                    # highest recorded (the fixed set's rows kept)
+#
+# A row is "dofs index instructions [set]"; without a set it is the fixed set's.
 #
 # Counting: examples/instructions runs one calculation inside `measured_calculation`,
 # and callgrind counts only there (--toggle-collect).
@@ -19,18 +27,19 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 data=tests/data/instruction_regressions.txt
 cargo build --quiet --release --example instructions --example worst_case
+# count DOFS INDEX [SET]
 count() {
     local out
     out="$(mktemp)"
     valgrind --tool=callgrind --toggle-collect='*measured_calculation*' \
         --callgrind-out-file="$out" target/release/examples/instructions \
-        --dofs "$1" --index "$2" >/dev/null 2>&1
+        --dofs "$1" --index "$2" --set "${3:-fixed}" >/dev/null 2>&1
     grep '^summary:' "$out" | awk '{print $2}'
     rm -f "$out"
 }
 
 if [[ "${1:-}" == --select ]]; then
-    candidates="$(target/release/examples/worst_case --count 10000 --reps 5 --top 20 2>&1 >/dev/null \
+    candidates="$(target/release/examples/worst_case --count 10000 --reps 5 --top 5 2>&1 >/dev/null \
         | awk '$1 == "slowest" {print $2, $3}')"
     rows="$(while read -r dofs index; do
         echo "$dofs $index $(count "$dofs" "$index")"
@@ -40,20 +49,43 @@ if [[ "${1:-}" == --select ]]; then
         echo "# instruction counts of one full calculation (callgrind, x86-64 release, rustc $(rustc --version | awk '{print $2}')),"
         echo "# chosen among the 20 slowest by time per DOF count of 10,000 by tools/instructions.sh --select."
         echo "# tools/instructions.sh (run by .ci/run) fails when a count grows more than 10 %."
-        echo "# dofs index instructions"
+        echo "# Then, with a fourth column naming the set, the slowest input per DOF count of each manifold"
+        echo "# set (examples/common/manifolds.rs: the highest count of the 5 slowest by time of 10,000),"
+        echo "# selected by tools/instructions.sh --select-manifolds."
+        echo "# dofs index instructions [set]"
         echo "$rows"
-    } >"$data"
+        grep -E '^[0-9]+ [0-9]+ [0-9]+ [a-z_]+$' "$data" || true
+    } >"$data.new"
+    mv "$data.new" "$data"
+    cat "$data"
+    exit 0
+fi
+
+if [[ "${1:-}" == --select-manifolds ]]; then
+    rows="$(for set in extreme on_limit ramp replan replan_slow stretch; do
+        target/release/examples/worst_case --set "$set" --count 10000 --reps 5 --top 5 2>&1 >/dev/null \
+            | awk '$1 == "slowest" {print $2, $3}' \
+            | while read -r dofs index; do
+                echo "$dofs $index $(count "$dofs" "$index" "$set") $set"
+            done | sort -k1,1n -k3,3nr | awk '!seen[$1]++'
+    done)"
+    {
+        grep -vE '^[0-9]+ [0-9]+ [0-9]+ [a-z_]+$' "$data"
+        echo "$rows"
+    } >"$data.new"
+    mv "$data.new" "$data"
     cat "$data"
     exit 0
 fi
 
 status=0
-printf '%4s %6s %12s %12s %8s\n' dofs index recorded now change
-while read -r dofs index recorded; do
+printf '%4s %6s %12s %12s %8s %s\n' dofs index recorded now change set
+while read -r dofs index recorded set; do
     [[ "$dofs" == \#* || -z "$dofs" ]] && continue
-    now="$(count "$dofs" "$index")"
+    set="${set:-fixed}"
+    now="$(count "$dofs" "$index" "$set")"
     change="$(awk -v a="$now" -v b="$recorded" 'BEGIN {printf "%+.1f%%", 100 * (a - b) / b}')"
-    printf '%4s %6s %12s %12s %8s\n' "$dofs" "$index" "$recorded" "$now" "$change"
+    printf '%4s %6s %12s %12s %8s %s\n' "$dofs" "$index" "$recorded" "$now" "$change" "$set"
     if awk -v a="$now" -v b="$recorded" -v g="$GROWTH" 'BEGIN {exit !(a > b * g)}'; then
         echo "  ^ grew more than 10 %"
         status=1
