@@ -79,8 +79,14 @@ impl Pairs {
     /// may still beat the best so far ([`Best::may_win`]): a short valid candidate spares
     /// the polish and the check of every longer one. (A quartic's roots come in the order
     /// of its variable, not of the duration.) A pair that already ends on the target to
-    /// the polish's rounding floor is offered as it is.
-    pub(super) fn polish_shortest_first(mut self, o: &Oriented, fam: &Affine, best: &mut Best<'_>) {
+    /// the polish's rounding floor is offered as it is. (By reference: moved, the pairs
+    /// were copied into the call.)
+    pub(super) fn polish_shortest_first(
+        &mut self,
+        o: &Oriented,
+        fam: &Affine,
+        best: &mut Best<'_>,
+    ) {
         crate::math::sort_by_key(&mut self.kept, |p| p.0);
         for &(duration, settled, x, y) in self.kept.iter() {
             if best.may_win(duration) {

@@ -279,17 +279,23 @@ pub(super) struct Samples {
 }
 
 impl Samples {
-    /// The ends, and the velocities at which a ramp turns direction: there the ramps'
-    /// time τ1 + τ2 is least (it falls below the lower one, rises above the upper one, and
-    /// is concave between them), so each of the at most two pieces of the family's domain
-    /// holds one of them. Then the kinks where a ramp reaches the acceleration limit, and
-    /// zero. Only those within the velocity limits, in this order.
-    pub(super) fn breakpoints(f: &Frame) -> Self {
-        let mut s = Self {
+    /// No points yet (see [`Samples::breakpoints`]).
+    pub(super) fn new() -> Self {
+        Self {
             xs: [0.0; MAX_POINTS],
             n: 0,
             breaks: 0,
-        };
+        }
+    }
+
+    /// Sets the points to the breakpoints: the ends, and the velocities at which a ramp
+    /// turns direction (there the ramps' time τ1 + τ2 is least: it falls below the lower
+    /// one, rises above the upper one, and is concave between them, so each of the at
+    /// most two pieces of the family's domain holds one of them); then the kinks where a
+    /// ramp reaches the acceleration limit, and zero. Only those within the velocity
+    /// limits, in this order. (Filled in place: returned, the points were copied.)
+    pub(super) fn breakpoints(&mut self, f: &Frame) {
+        self.n = 0;
         let (v0, a0, vf, af) = (f.o.v0, f.o.a0, f.o.vf, f.o.af);
         for x in [
             f.o.vmin,
@@ -302,16 +308,15 @@ impl Samples {
             vf + 0.5 * af * af - f.o.amax * f.o.amax,
             vf - 0.5 * af * af + f.o.amin * f.o.amin,
         ] {
-            if let Some(slot) = s.xs.get_mut(s.n)
+            if let Some(slot) = self.xs.get_mut(self.n)
                 && x >= f.o.vmin
                 && x <= f.o.vmax
             {
                 *slot = x;
-                s.n += 1;
+                self.n += 1;
             }
         }
-        s.breaks = s.n;
-        s
+        self.breaks = self.n;
     }
 
     /// The first (at most) four breakpoints, sorted, in `buf`: the ends and the turning

@@ -90,7 +90,8 @@ pub(crate) fn fixed_duration(
     if first && cruise::from_guess(&f, &mut build) {
         return true;
     }
-    let mut samples = cruise::Samples::breakpoints(&f);
+    let mut samples = cruise::Samples::new();
+    samples.breakpoints(&f);
     let mut few = [0.0; 4];
     if first && cruise::scan_at(&f, samples.first(&mut few), &mut build) {
         return true;
