@@ -35,58 +35,84 @@ impl Ramp {
     }
 }
 
-/// The durations of the rising ramp (jerk +1, hold, −1) from acceleration `a` to zero
-/// that raises the velocity by `dv` ≥ a·|a|/2: the peak ap with ap² = dv + a²/2 (at least
-/// a), held at `amax` where it would exceed it, for h = (dv − amax² + a²/2)/amax.
-#[inline(always)]
-fn rising(dv: f64, a: f64, amax: f64) -> [f64; 3] {
-    let ap = sqrt_pos(dv + 0.5 * a * a).max(a);
-    if ap > amax {
-        let h = (dv - amax * amax + 0.5 * a * a) / amax;
-        [amax - a, h.max(0.0), amax]
-    } else {
-        [ap - a, 0.0, ap]
-    }
-}
-
-/// The ramp from (v, a) to (vc, 0), rising (s = +1) where `rise` ([`rising`]); falling,
-/// it is the rising ramp of the problem mirrored (every sign flipped, the limits
-/// (amax, amin) → (−amin, −amax)).
-#[inline(always)]
-fn ramp(v: f64, a: f64, vc: f64, amax: f64, amin: f64, rise: bool) -> Ramp {
-    if rise {
-        Ramp {
-            s: 1.0,
-            t: rising(vc - v, a, amax),
-        }
-    } else {
-        Ramp {
-            s: -1.0,
-            t: rising(v - vc, -a, -amin),
-        }
-    }
-}
-
 /// The ramp from (v, a) to (vc, 0). It rises when vc lies at or above the velocity at
 /// which the acceleration can first be brought to zero, v + a·|a|/2, and falls otherwise.
+/// Rising, its peak ap has ap² = vc − v + a²/2 (at least a), held at `amax` where it would
+/// exceed it, for h = (vc − v − amax² + a²/2)/amax; falling, it is the rising ramp of the
+/// problem mirrored (every sign flipped, the limits (amax, amin) → (−amin, −amax)).
+//
+// The mirrored branches are written out: as two inlined calls of one rising ramp (and
+// `ramp_from` as this ramp time-reversed), LLVM merges them into one ramp that selects
+// between their arguments, which costs more on step 2's hottest path than the branches.
 fn ramp_to(v: f64, a: f64, vc: f64, amax: f64, amin: f64) -> Ramp {
-    ramp(v, a, vc, amax, amin, vc >= v + 0.5 * a * abs(a))
+    if vc >= v + 0.5 * a * abs(a) {
+        let ap = sqrt_pos(vc - v + 0.5 * a * a).max(a);
+        if ap > amax {
+            let h = (vc - v - amax * amax + 0.5 * a * a) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax - a, h.max(0.0), amax],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap - a, 0.0, ap],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(v - vc + 0.5 * a * a)).min(a);
+        if am < amin {
+            let h = (vc - v + amin * amin - 0.5 * a * a) / amin;
+            Ramp {
+                s: -1.0,
+                t: [a - amin, h.max(0.0), -amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [a - am, 0.0, -am],
+            }
+        }
+    }
 }
 
 /// The ramp from (vc, 0) to (vf, af), by time reversal: a motion run backwards with its
 /// signs flipped keeps its velocity and jerk and flips its acceleration, so this ramp is
-/// the one from (vf, −af) to (vc, 0) under the limits (−amin, −amax), its segments
-/// reversed (and so its jerk's sign at each end). It rises when the velocity at which the
-/// target's acceleration began, vf − af·|af|/2, lies at or above vc, that is where the
-/// reversed ramp falls; at the tie, where either is a single segment, both rise (the
-/// direction names the zero-length lobe in the profile's kind).
+/// [`ramp_to`]'s from (vf, −af) to (vc, 0) under the limits (−amin, −amax), its segments
+/// reversed (and so its jerk's sign at each end), here with the reversal worked into each
+/// branch. It rises when the velocity at which the target's acceleration began,
+/// vf − af·|af|/2, lies at or above vc, that is where the reversed ramp falls; at the tie,
+/// where either is a single segment, it rises (the direction names the zero-length lobe in
+/// the profile's kind).
 fn ramp_from(vc: f64, vf: f64, af: f64, amax: f64, amin: f64) -> Ramp {
-    let rise = vf - 0.5 * af * abs(af) >= vc;
-    let r = ramp(vf, -af, vc, -amin, -amax, !rise);
-    let [t1, h, t3] = r.t;
-    Ramp {
-        s: -r.s,
-        t: [t3, h, t1],
+    if vf - 0.5 * af * abs(af) >= vc {
+        let ap = sqrt_pos(vf - vc + 0.5 * af * af).max(af);
+        if ap > amax {
+            let h = (vf - vc - amax * amax + 0.5 * af * af) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax, h.max(0.0), amax - af],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap, 0.0, ap - af],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(vc - vf + 0.5 * af * af)).min(af);
+        if am < amin {
+            let h = (vf - vc + amin * amin - 0.5 * af * af) / amin;
+            Ramp {
+                s: -1.0,
+                t: [-amin, h.max(0.0), af - amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [-am, 0.0, af - am],
+            }
+        }
     }
 }
 
