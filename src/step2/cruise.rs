@@ -35,58 +35,84 @@ impl Ramp {
     }
 }
 
-/// The durations of the rising ramp (jerk +1, hold, −1) from acceleration `a` to zero
-/// that raises the velocity by `dv` ≥ a·|a|/2: the peak ap with ap² = dv + a²/2 (at least
-/// a), held at `amax` where it would exceed it, for h = (dv − amax² + a²/2)/amax.
-#[inline(always)]
-fn rising(dv: f64, a: f64, amax: f64) -> [f64; 3] {
-    let ap = sqrt_pos(dv + 0.5 * a * a).max(a);
-    if ap > amax {
-        let h = (dv - amax * amax + 0.5 * a * a) / amax;
-        [amax - a, h.max(0.0), amax]
-    } else {
-        [ap - a, 0.0, ap]
-    }
-}
-
-/// The ramp from (v, a) to (vc, 0), rising (s = +1) where `rise` ([`rising`]); falling,
-/// it is the rising ramp of the problem mirrored (every sign flipped, the limits
-/// (amax, amin) → (−amin, −amax)).
-#[inline(always)]
-fn ramp(v: f64, a: f64, vc: f64, amax: f64, amin: f64, rise: bool) -> Ramp {
-    if rise {
-        Ramp {
-            s: 1.0,
-            t: rising(vc - v, a, amax),
-        }
-    } else {
-        Ramp {
-            s: -1.0,
-            t: rising(v - vc, -a, -amin),
-        }
-    }
-}
-
 /// The ramp from (v, a) to (vc, 0). It rises when vc lies at or above the velocity at
 /// which the acceleration can first be brought to zero, v + a·|a|/2, and falls otherwise.
+/// Rising, its peak ap has ap² = vc − v + a²/2 (at least a), held at `amax` where it would
+/// exceed it, for h = (vc − v − amax² + a²/2)/amax; falling, it is the rising ramp of the
+/// problem mirrored (every sign flipped, the limits (amax, amin) → (−amin, −amax)).
+//
+// The mirrored branches are written out: as two inlined calls of one rising ramp (and
+// `ramp_from` as this ramp time-reversed), LLVM merges them into one ramp that selects
+// between their arguments, which costs more on step 2's hottest path than the branches.
 fn ramp_to(v: f64, a: f64, vc: f64, amax: f64, amin: f64) -> Ramp {
-    ramp(v, a, vc, amax, amin, vc >= v + 0.5 * a * abs(a))
+    if vc >= v + 0.5 * a * abs(a) {
+        let ap = sqrt_pos(vc - v + 0.5 * a * a).max(a);
+        if ap > amax {
+            let h = (vc - v - amax * amax + 0.5 * a * a) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax - a, h.max(0.0), amax],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap - a, 0.0, ap],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(v - vc + 0.5 * a * a)).min(a);
+        if am < amin {
+            let h = (vc - v + amin * amin - 0.5 * a * a) / amin;
+            Ramp {
+                s: -1.0,
+                t: [a - amin, h.max(0.0), -amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [a - am, 0.0, -am],
+            }
+        }
+    }
 }
 
 /// The ramp from (vc, 0) to (vf, af), by time reversal: a motion run backwards with its
 /// signs flipped keeps its velocity and jerk and flips its acceleration, so this ramp is
-/// the one from (vf, −af) to (vc, 0) under the limits (−amin, −amax), its segments
-/// reversed (and so its jerk's sign at each end). It rises when the velocity at which the
-/// target's acceleration began, vf − af·|af|/2, lies at or above vc, that is where the
-/// reversed ramp falls; at the tie, where either is a single segment, both rise (the
-/// direction names the zero-length lobe in the profile's kind).
+/// [`ramp_to`]'s from (vf, −af) to (vc, 0) under the limits (−amin, −amax), its segments
+/// reversed (and so its jerk's sign at each end), here with the reversal worked into each
+/// branch. It rises when the velocity at which the target's acceleration began,
+/// vf − af·|af|/2, lies at or above vc, that is where the reversed ramp falls; at the tie,
+/// where either is a single segment, it rises (the direction names the zero-length lobe in
+/// the profile's kind).
 fn ramp_from(vc: f64, vf: f64, af: f64, amax: f64, amin: f64) -> Ramp {
-    let rise = vf - 0.5 * af * abs(af) >= vc;
-    let r = ramp(vf, -af, vc, -amin, -amax, !rise);
-    let [t1, h, t3] = r.t;
-    Ramp {
-        s: -r.s,
-        t: [t3, h, t1],
+    if vf - 0.5 * af * abs(af) >= vc {
+        let ap = sqrt_pos(vf - vc + 0.5 * af * af).max(af);
+        if ap > amax {
+            let h = (vf - vc - amax * amax + 0.5 * af * af) / amax;
+            Ramp {
+                s: 1.0,
+                t: [amax, h.max(0.0), amax - af],
+            }
+        } else {
+            Ramp {
+                s: 1.0,
+                t: [ap, 0.0, ap - af],
+            }
+        }
+    } else {
+        let am = (-sqrt_pos(vc - vf + 0.5 * af * af)).min(af);
+        if am < amin {
+            let h = (vf - vc + amin * amin - 0.5 * af * af) / amin;
+            Ramp {
+                s: -1.0,
+                t: [-amin, h.max(0.0), af - amin],
+            }
+        } else {
+            Ramp {
+                s: -1.0,
+                t: [-am, 0.0, af - am],
+            }
+        }
     }
 }
 
@@ -279,17 +305,23 @@ pub(super) struct Samples {
 }
 
 impl Samples {
-    /// The ends, and the velocities at which a ramp turns direction: there the ramps'
-    /// time τ1 + τ2 is least (it falls below the lower one, rises above the upper one, and
-    /// is concave between them), so each of the at most two pieces of the family's domain
-    /// holds one of them. Then the kinks where a ramp reaches the acceleration limit, and
-    /// zero. Only those within the velocity limits, in this order.
-    pub(super) fn breakpoints(f: &Frame) -> Self {
-        let mut s = Self {
+    /// No points yet (see [`Samples::breakpoints`]).
+    pub(super) fn new() -> Self {
+        Self {
             xs: [0.0; MAX_POINTS],
             n: 0,
             breaks: 0,
-        };
+        }
+    }
+
+    /// Sets the points to the breakpoints: the ends, and the velocities at which a ramp
+    /// turns direction (there the ramps' time τ1 + τ2 is least: it falls below the lower
+    /// one, rises above the upper one, and is concave between them, so each of the at
+    /// most two pieces of the family's domain holds one of them); then the kinks where a
+    /// ramp reaches the acceleration limit, and zero. Only those within the velocity
+    /// limits, in this order. (Filled in place: returned, the points were copied.)
+    pub(super) fn breakpoints(&mut self, f: &Frame) {
+        self.n = 0;
         let (v0, a0, vf, af) = (f.o.v0, f.o.a0, f.o.vf, f.o.af);
         for x in [
             f.o.vmin,
@@ -302,16 +334,15 @@ impl Samples {
             vf + 0.5 * af * af - f.o.amax * f.o.amax,
             vf - 0.5 * af * af + f.o.amin * f.o.amin,
         ] {
-            if let Some(slot) = s.xs.get_mut(s.n)
+            if let Some(slot) = self.xs.get_mut(self.n)
                 && x >= f.o.vmin
                 && x <= f.o.vmax
             {
                 *slot = x;
-                s.n += 1;
+                self.n += 1;
             }
         }
-        s.breaks = s.n;
-        s
+        self.breaks = self.n;
     }
 
     /// The first (at most) four breakpoints, sorted, in `buf`: the ends and the turning
