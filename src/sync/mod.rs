@@ -111,14 +111,25 @@ pub(crate) fn solve<const N: usize>(
     // with every candidate checked: a deferred candidate that would fail its check, a
     // guard against rounding in extreme cases, can also have misled the synchronization
     // into a duration no DOF reaches.
-    match solve_with(input, c, cycle_time, traj, false) {
-        Ok(()) => Ok(()),
-        Err(_) => match solve_with(input, c, cycle_time, traj, true) {
-            Ok(()) => Ok(()),
-            Err(Fail::Error(e)) => Err(e),
-            // (Not reached: with every candidate checked, no minimum is left to verify.)
-            Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
-        },
+    // A DOF beyond the limits that runs onto its target (`plan::runs_onto_target`) is
+    // first solved without the brake; where that fails (no profile of the time without
+    // it), everything again with the brake.
+    let run_on = c.problems.iter().flatten().any(plan::runs_onto_target);
+    let passes: &[(bool, bool)] = if run_on {
+        &[(true, false), (true, true), (false, false), (false, true)]
+    } else {
+        &[(false, false), (false, true)]
+    };
+    let mut last = Fail::Unverified;
+    for &(run_on, verify) in passes {
+        match solve_with(input, c, cycle_time, traj, verify, run_on) {
+            Ok(()) => return Ok(()),
+            Err(e) => last = e,
+        }
+    }
+    match last {
+        Fail::Error(e) => Err(e),
+        Fail::Unverified => Err(Error::NoProfile { dof: 0 }),
     }
 }
 
@@ -129,14 +140,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
     for (i, (t, pr)) in out.iter_mut().zip(&c.problems).enumerate() {
         let mut slot = None;
         if let Some(pr) = pr {
-            Plan::prepare(&mut slot, pr);
-            let Some(plan) = slot.as_mut() else {
-                return Err(Error::NoProfile { dof: i });
-            };
-            if !plan.solve(false, true) {
-                return Err(Error::NoProfile { dof: i });
-            }
-            *t = plan.t_min;
+            *t = own_time(pr, &mut slot).ok_or(Error::NoProfile { dof: i })?;
         }
     }
     Ok(out)
@@ -148,9 +152,26 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
 #[cold]
 pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
     let mut slot = None;
-    Plan::prepare(&mut slot, pr);
-    let plan = slot.as_mut()?;
-    (plan.solve(false, true) && plan.min_profile(out)).then_some(plan.t_min)
+    own_time(pr, &mut slot)?;
+    let plan = slot.as_ref()?;
+    plan.min_profile(out).then_some(plan.t_min)
+}
+
+/// The own minimum duration of DOF problem `pr`, its plan solved in `slot`: without the
+/// brake where it runs onto its target (`plan::runs_onto_target`) and that finds a
+/// profile, else with it.
+fn own_time(pr: &DofProblem, slot: &mut Option<Plan>) -> Option<f64> {
+    for run_on in [true, false] {
+        if !run_on || plan::runs_onto_target(pr) {
+            Plan::prepare(slot, pr, run_on);
+            if let Some(plan) = slot.as_mut()
+                && plan.solve(false, true)
+            {
+                return Some(plan.t_min);
+            }
+        }
+    }
+    None
 }
 
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
@@ -217,6 +238,7 @@ fn solve_with<const N: usize>(
     cycle_time: f64,
     traj: &mut Trajectory<N>,
     verify: bool,
+    run_on: bool,
 ) -> Result<(), Fail> {
     let pass = Pass::new(input, c, cycle_time, verify);
     for ((prof, pr), &(p, v, a)) in traj.profiles.iter_mut().zip(&c.problems).zip(&c.held) {
@@ -227,7 +249,7 @@ fn solve_with<const N: usize>(
     let mut plans: [Option<Plan>; N] = core::array::from_fn(|_| None);
     for (slot, pr) in plans.iter_mut().zip(&c.problems) {
         if let Some(pr) = pr {
-            Plan::prepare(slot, pr);
+            Plan::prepare(slot, pr, run_on);
         }
     }
     solve_leading(&pass, &mut plans)?;
@@ -393,8 +415,8 @@ mod tests {
         let c = check(input).ok()?;
         let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
         let (Ok(()), Ok(())) = (
-            solve_with(input, &c, 0.001, &mut fast, false),
-            solve_with(input, &c, 0.001, &mut full, true),
+            solve_with(input, &c, 0.001, &mut fast, false, true),
+            solve_with(input, &c, 0.001, &mut full, true, true),
         ) else {
             panic!("one of the passes failed for {input:?}");
         };
