@@ -83,7 +83,19 @@ fn runs_onto_a_target_beyond_in_braking() {
     assert!(misses.is_empty(), "{misses:#?}");
 }
 
-/// The campaign's replans whose remaining time is still off (see the report of issue 19).
+/// A synchronized motion replanned late: every DOF's own minimum is the rest to rounding,
+/// and an inoperative interval of one DOF starting 3e-13 s below the largest of them
+/// moved the time past it, to a loop.
+#[test]
+fn minima_tied_to_rounding() {
+    let misses = misses(TIES);
+    assert!(misses.is_empty(), "{misses:#?}");
+}
+
+/// The campaign's replans whose remaining time is still off: a DOF of a phase-synchronized
+/// motion on its last ramp, whose state carries 1.7e-12 of the original's rounding (41 end
+/// tolerances of the short rest), so that its own minimum is 0.6 % longer than the rest,
+/// which the other DOFs cannot take but by a loop.
 #[test]
 #[ignore = "open: replans still answered with a loop"]
 fn open_replans() {
@@ -2777,8 +2789,9 @@ const RUNS_ON: &[Case] = &[
     },
 ];
 
-/// The campaign's replans still off (seed 1, 20,000 cases).
-const OPEN: &[Case] = &[
+/// The campaign's replans of synchronized motions whose DOFs' minima tie to rounding, where
+/// one DOF's inoperative interval starts a few ulps below the time (seed 1, 20,000 cases).
+const TIES: &[Case] = &[
     Case {
         id: 39,
         duration: 13798.500519186822,
@@ -2929,92 +2942,6 @@ const OPEN: &[Case] = &[
         min_velocity: None,
         min_acceleration: None,
         sync: Synchronization::Time,
-    },
-    Case {
-        id: 6571,
-        duration: 23.974505973908187,
-        rest: 0.06314558948235671,
-        state: [
-            &[
-                0.21379806800863252,
-                -0.020495290931454885,
-                -1.4245644231198433,
-                -1.623519486854511,
-                -0.1972977312705637,
-                0.025618421420102712,
-            ],
-            &[
-                -1.9368672732172902,
-                -0.34631397147686405,
-                -1.5966723273885524,
-                -0.10051552381960233,
-                -0.004217812563052082,
-                0.001959958206362772,
-            ],
-            &[
-                -0.1519217617849645,
-                -0.023570917613175646,
-                -0.038647800154594236,
-                0.03888003989319316,
-                0.0,
-                -0.06207743794713905,
-            ],
-        ],
-        target: [
-            &[
-                0.09125721131193835,
-                -0.0423948194273413,
-                -1.5254568791543568,
-                -1.6297820852766078,
-                -0.19749293955561245,
-                0.02565967566059714,
-            ],
-            &[
-                -1.9432938368242376,
-                -0.34705817122052607,
-                -1.5987606867388904,
-                -0.09772789792195073,
-                0.0,
-                0.0,
-            ],
-            &[
-                -0.05162574357938652,
-                0.0,
-                -0.027496466371600706,
-                0.04941198241600564,
-                0.0,
-                0.0,
-            ],
-        ],
-        limits: [
-            &[
-                3.1165980054228974,
-                0.49812007967923855,
-                6.551827246824465,
-                0.17647845861973882,
-                0.4000507759921357,
-                6.216938462856055,
-            ],
-            &[
-                0.17927617646564556,
-                0.22770589292600824,
-                7.362495871069049,
-                0.4839333065214379,
-                0.24251147611577506,
-                0.6219737967961579,
-            ],
-            &[
-                1.588329747616143,
-                0.37327892266746293,
-                0.17659719189270703,
-                0.16678825249950935,
-                14.845939976059345,
-                0.9830843049534768,
-            ],
-        ],
-        min_velocity: None,
-        min_acceleration: None,
-        sync: Synchronization::Phase,
     },
     Case {
         id: 11501,
@@ -3383,3 +3310,91 @@ const OPEN: &[Case] = &[
         sync: Synchronization::Time,
     },
 ];
+
+/// The campaign's replans still off (seed 1, 20,000 cases).
+const OPEN: &[Case] = &[Case {
+    id: 6571,
+    duration: 23.974505973908187,
+    rest: 0.06314558948235671,
+    state: [
+        &[
+            0.21379806800863252,
+            -0.020495290931454885,
+            -1.4245644231198433,
+            -1.623519486854511,
+            -0.1972977312705637,
+            0.025618421420102712,
+        ],
+        &[
+            -1.9368672732172902,
+            -0.34631397147686405,
+            -1.5966723273885524,
+            -0.10051552381960233,
+            -0.004217812563052082,
+            0.001959958206362772,
+        ],
+        &[
+            -0.1519217617849645,
+            -0.023570917613175646,
+            -0.038647800154594236,
+            0.03888003989319316,
+            0.0,
+            -0.06207743794713905,
+        ],
+    ],
+    target: [
+        &[
+            0.09125721131193835,
+            -0.0423948194273413,
+            -1.5254568791543568,
+            -1.6297820852766078,
+            -0.19749293955561245,
+            0.02565967566059714,
+        ],
+        &[
+            -1.9432938368242376,
+            -0.34705817122052607,
+            -1.5987606867388904,
+            -0.09772789792195073,
+            0.0,
+            0.0,
+        ],
+        &[
+            -0.05162574357938652,
+            0.0,
+            -0.027496466371600706,
+            0.04941198241600564,
+            0.0,
+            0.0,
+        ],
+    ],
+    limits: [
+        &[
+            3.1165980054228974,
+            0.49812007967923855,
+            6.551827246824465,
+            0.17647845861973882,
+            0.4000507759921357,
+            6.216938462856055,
+        ],
+        &[
+            0.17927617646564556,
+            0.22770589292600824,
+            7.362495871069049,
+            0.4839333065214379,
+            0.24251147611577506,
+            0.6219737967961579,
+        ],
+        &[
+            1.588329747616143,
+            0.37327892266746293,
+            0.17659719189270703,
+            0.16678825249950935,
+            14.845939976059345,
+            0.9830843049534768,
+        ],
+    ],
+    min_velocity: None,
+    min_acceleration: None,
+    sync: Synchronization::Phase,
+}];
