@@ -114,22 +114,22 @@ pub(crate) fn solve<const N: usize>(
     // A DOF beyond the limits that runs onto its target (`plan::runs_onto_target`) is
     // first solved without the brake; where that fails (no profile of the time without
     // it), everything again with the brake.
-    let run_on = c.problems.iter().flatten().any(plan::runs_onto_target);
-    let passes: &[(bool, bool)] = if run_on {
-        &[(true, false), (true, true), (false, false), (false, true)]
-    } else {
-        &[(false, false), (false, true)]
+    let mut last = match solve_with(input, c, cycle_time, traj, false, true) {
+        Ok(()) => return Ok(()),
+        Err(_) => solve_with(input, c, cycle_time, traj, true, true),
     };
-    let mut last = Fail::Unverified;
-    for &(run_on, verify) in passes {
-        match solve_with(input, c, cycle_time, traj, verify, run_on) {
+    // (Asked only on failure: nothing to pay where the first pass succeeds.)
+    if last.is_err() && c.problems.iter().flatten().any(plan::runs_onto_target) {
+        last = match solve_with(input, c, cycle_time, traj, false, false) {
             Ok(()) => return Ok(()),
-            Err(e) => last = e,
-        }
+            Err(_) => solve_with(input, c, cycle_time, traj, true, false),
+        };
     }
     match last {
-        Fail::Error(e) => Err(e),
-        Fail::Unverified => Err(Error::NoProfile { dof: 0 }),
+        Ok(()) => Ok(()),
+        Err(Fail::Error(e)) => Err(e),
+        // (Not reached: with every candidate checked, no minimum is left to verify.)
+        Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
     }
 }
 
