@@ -92,10 +92,14 @@ fn minima_tied_to_rounding() {
     assert!(misses.is_empty(), "{misses:#?}");
 }
 
-/// The campaign's replans whose remaining time is still off: a DOF of a phase-synchronized
-/// motion on its last ramp, whose state carries 1.7e-12 of the original's rounding (41 end
-/// tolerances of the short rest), so that its own minimum is 0.6 % longer than the rest,
-/// which the other DOFs cannot take but by a loop.
+/// The replans whose remaining time is still off. A DOF's profile ends off its target by
+/// the rounding of its whole walk (3.2e-14 after 41 s of travel ~100; 1.7e-12 in case
+/// 6571, phase-synchronized), and a state on its last ramp carries that: dozens of end
+/// tolerances of the short rest from there. The exact optimum from that state is then a
+/// little longer than the rest (a lobe of the cube root of the miss: +0.07 %, +0.6 %),
+/// and a DOF onto a moving target synchronized with it cannot take that but by a loop.
+/// Step 1 is right for the state it is given; the cure is a trajectory whose last
+/// segments are consistent with its target to their own rounding (`profile.rs`).
 #[test]
 #[ignore = "open: replans still answered with a loop"]
 fn open_replans() {
@@ -3311,90 +3315,109 @@ const TIES: &[Case] = &[
     },
 ];
 
-/// The campaign's replans still off (seed 1, 20,000 cases).
-const OPEN: &[Case] = &[Case {
-    id: 6571,
-    duration: 23.974505973908187,
-    rest: 0.06314558948235671,
-    state: [
-        &[
-            0.21379806800863252,
-            -0.020495290931454885,
-            -1.4245644231198433,
-            -1.623519486854511,
-            -0.1972977312705637,
-            0.025618421420102712,
+/// The replans still off: the campaign's (seed 1, 20,000 cases) and the property's.
+const OPEN: &[Case] = &[
+    Case {
+        id: 6571,
+        duration: 23.974505973908187,
+        rest: 0.06314558948235671,
+        state: [
+            &[
+                0.21379806800863252,
+                -0.020495290931454885,
+                -1.4245644231198433,
+                -1.623519486854511,
+                -0.1972977312705637,
+                0.025618421420102712,
+            ],
+            &[
+                -1.9368672732172902,
+                -0.34631397147686405,
+                -1.5966723273885524,
+                -0.10051552381960233,
+                -0.004217812563052082,
+                0.001959958206362772,
+            ],
+            &[
+                -0.1519217617849645,
+                -0.023570917613175646,
+                -0.038647800154594236,
+                0.03888003989319316,
+                0.0,
+                -0.06207743794713905,
+            ],
         ],
-        &[
-            -1.9368672732172902,
-            -0.34631397147686405,
-            -1.5966723273885524,
-            -0.10051552381960233,
-            -0.004217812563052082,
-            0.001959958206362772,
+        target: [
+            &[
+                0.09125721131193835,
+                -0.0423948194273413,
+                -1.5254568791543568,
+                -1.6297820852766078,
+                -0.19749293955561245,
+                0.02565967566059714,
+            ],
+            &[
+                -1.9432938368242376,
+                -0.34705817122052607,
+                -1.5987606867388904,
+                -0.09772789792195073,
+                0.0,
+                0.0,
+            ],
+            &[
+                -0.05162574357938652,
+                0.0,
+                -0.027496466371600706,
+                0.04941198241600564,
+                0.0,
+                0.0,
+            ],
         ],
-        &[
-            -0.1519217617849645,
-            -0.023570917613175646,
-            -0.038647800154594236,
-            0.03888003989319316,
-            0.0,
-            -0.06207743794713905,
+        limits: [
+            &[
+                3.1165980054228974,
+                0.49812007967923855,
+                6.551827246824465,
+                0.17647845861973882,
+                0.4000507759921357,
+                6.216938462856055,
+            ],
+            &[
+                0.17927617646564556,
+                0.22770589292600824,
+                7.362495871069049,
+                0.4839333065214379,
+                0.24251147611577506,
+                0.6219737967961579,
+            ],
+            &[
+                1.588329747616143,
+                0.37327892266746293,
+                0.17659719189270703,
+                0.16678825249950935,
+                14.845939976059345,
+                0.9830843049534768,
+            ],
         ],
-    ],
-    target: [
-        &[
-            0.09125721131193835,
-            -0.0423948194273413,
-            -1.5254568791543568,
-            -1.6297820852766078,
-            -0.19749293955561245,
-            0.02565967566059714,
+        min_velocity: None,
+        min_acceleration: None,
+        sync: Synchronization::Phase,
+    },
+    // The property's (seed 5, 3000 cases): DOF 0's step-2 profile ends 3.2e-14 off its
+    // target, and its one-ramp rest from this state misses it by that much.
+    Case {
+        id: 0,
+        duration: 41.04515592692244,
+        rest: 0.017717692017114928,
+        state: [
+            &[-9.269793188604325e-8, 0.0, 0.17694750840776408],
+            &[1.569583052152268e-5, 0.0, -9.986598419568624],
+            &[-0.001771769201711404, 0.0, -0.05177176920171145],
         ],
-        &[
-            -1.9432938368242376,
-            -0.34705817122052607,
-            -1.5987606867388904,
-            -0.09772789792195073,
-            0.0,
-            0.0,
-        ],
-        &[
-            -0.05162574357938652,
-            0.0,
-            -0.027496466371600706,
-            0.04941198241600564,
-            0.0,
-            0.0,
-        ],
-    ],
-    limits: [
-        &[
-            3.1165980054228974,
-            0.49812007967923855,
-            6.551827246824465,
-            0.17647845861973882,
-            0.4000507759921357,
-            6.216938462856055,
-        ],
-        &[
-            0.17927617646564556,
-            0.22770589292600824,
-            7.362495871069049,
-            0.4839333065214379,
-            0.24251147611577506,
-            0.6219737967961579,
-        ],
-        &[
-            1.588329747616143,
-            0.37327892266746293,
-            0.17659719189270703,
-            0.16678825249950935,
-            14.845939976059345,
-            0.9830843049534768,
-        ],
-    ],
-    min_velocity: None,
-    min_acceleration: None,
-    sync: Synchronization::Phase,
-}];
+        target: [&[0.0, 0.0, 0.0], &[0.0, 0.0, -9.9875], &[0.0, 0.0, -0.05]],
+        limits: [&[10.0, 10.0, 10.0], &[1.0, 1.0, 1.0], &[0.1, 0.1, 0.1]],
+        min_velocity: None,
+        min_acceleration: None,
+        sync: Synchronization::Time,
+    },
+];
