@@ -111,25 +111,14 @@ pub(crate) fn solve<const N: usize>(
     // with every candidate checked: a deferred candidate that would fail its check, a
     // guard against rounding in extreme cases, can also have misled the synchronization
     // into a duration no DOF reaches.
-    // A DOF beyond the limits that runs onto its target (`plan::runs_onto_target`) is
-    // first solved without the brake; where that fails (no profile of the time without
-    // it), everything again with the brake.
-    let mut last = match solve_with(input, c, cycle_time, traj, false, true) {
-        Ok(()) => return Ok(()),
-        Err(_) => solve_with(input, c, cycle_time, traj, true, true),
-    };
-    // (Asked only on failure: nothing to pay where the first pass succeeds.)
-    if last.is_err() && c.problems.iter().flatten().any(plan::runs_onto_target) {
-        last = match solve_with(input, c, cycle_time, traj, false, false) {
-            Ok(()) => return Ok(()),
-            Err(_) => solve_with(input, c, cycle_time, traj, true, false),
-        };
-    }
-    match last {
+    match solve_with(input, c, cycle_time, traj, false) {
         Ok(()) => Ok(()),
-        Err(Fail::Error(e)) => Err(e),
-        // (Not reached: with every candidate checked, no minimum is left to verify.)
-        Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
+        Err(_) => match solve_with(input, c, cycle_time, traj, true) {
+            Ok(()) => Ok(()),
+            Err(Fail::Error(e)) => Err(e),
+            // (Not reached: with every candidate checked, no minimum is left to verify.)
+            Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
+        },
     }
 }
 
@@ -140,7 +129,14 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
     for (i, (t, pr)) in out.iter_mut().zip(&c.problems).enumerate() {
         let mut slot = None;
         if let Some(pr) = pr {
-            *t = own_time(pr, &mut slot).ok_or(Error::NoProfile { dof: i })?;
+            Plan::prepare(&mut slot, pr);
+            let Some(plan) = slot.as_mut() else {
+                return Err(Error::NoProfile { dof: i });
+            };
+            if !plan.solve(false, true) {
+                return Err(Error::NoProfile { dof: i });
+            }
+            *t = plan.t_min;
         }
     }
     Ok(out)
@@ -152,26 +148,9 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
 #[cold]
 pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
     let mut slot = None;
-    own_time(pr, &mut slot)?;
-    let plan = slot.as_ref()?;
-    plan.min_profile(out).then_some(plan.t_min)
-}
-
-/// The own minimum duration of DOF problem `pr`, its plan solved in `slot`: without the
-/// brake where it runs onto its target (`plan::runs_onto_target`) and that finds a
-/// profile, else with it.
-fn own_time(pr: &DofProblem, slot: &mut Option<Plan>) -> Option<f64> {
-    for run_on in [true, false] {
-        if !run_on || plan::runs_onto_target(pr) {
-            Plan::prepare(slot, pr, run_on);
-            if let Some(plan) = slot.as_mut()
-                && plan.solve(false, true)
-            {
-                return Some(plan.t_min);
-            }
-        }
-    }
-    None
+    Plan::prepare(&mut slot, pr);
+    let plan = slot.as_mut()?;
+    (plan.solve(false, true) && plan.min_profile(out)).then_some(plan.t_min)
 }
 
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
@@ -238,7 +217,6 @@ fn solve_with<const N: usize>(
     cycle_time: f64,
     traj: &mut Trajectory<N>,
     verify: bool,
-    run_on: bool,
 ) -> Result<(), Fail> {
     let pass = Pass::new(input, c, cycle_time, verify);
     for ((prof, pr), &(p, v, a)) in traj.profiles.iter_mut().zip(&c.problems).zip(&c.held) {
@@ -249,7 +227,7 @@ fn solve_with<const N: usize>(
     let mut plans: [Option<Plan>; N] = core::array::from_fn(|_| None);
     for (slot, pr) in plans.iter_mut().zip(&c.problems) {
         if let Some(pr) = pr {
-            Plan::prepare(slot, pr, run_on);
+            Plan::prepare(slot, pr);
         }
     }
     solve_leading(&pass, &mut plans)?;
@@ -415,8 +393,8 @@ mod tests {
         let c = check(input).ok()?;
         let (mut fast, mut full) = (Trajectory::idle(), Trajectory::idle());
         let (Ok(()), Ok(())) = (
-            solve_with(input, &c, 0.001, &mut fast, false, true),
-            solve_with(input, &c, 0.001, &mut full, true, true),
+            solve_with(input, &c, 0.001, &mut fast, false),
+            solve_with(input, &c, 0.001, &mut full, true),
         ) else {
             panic!("one of the passes failed for {input:?}");
         };

@@ -45,11 +45,10 @@ pub(super) struct Plan {
 }
 
 impl Plan {
-    /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits (unless
-    /// `run_on` and the state [`runs_onto_target`]), and the normalization; step 1 is left
-    /// to [`Plan::solve`].
-    pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem, run_on: bool) {
-        let (inner, brake) = if validate::state_inside(pr) || (run_on && runs_onto_target(pr)) {
+    /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
+    /// normalization; step 1 is left to [`Plan::solve`].
+    pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+        let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
             let br = brake::plan(pr.p0, pr.v0, pr.a0, &pr.limits, pr.jmax);
@@ -231,37 +230,6 @@ impl Plan {
         }
         Err(Fail::Error(Error::NoProfile { dof }))
     }
-}
-
-/// Whether the state of `pr`, beyond the limits only by its braking velocity, may reach its
-/// target without the brake: the target lies beyond the same limit in the same sense. Along
-/// any profile whose acceleration keeps the sign of a > 0 the braking velocity
-/// v + a²/(2J) only grows (its rate is a·(1 + j/J) ≥ 0), and where the acceleration
-/// reached zero it would be v, inside; so a valid profile from such a state must end with
-/// the acceleration of that sign and a braking velocity at least the state's. This is the
-/// remainder of any trajectory onto such a target (a moving target near a velocity limit),
-/// replanned from a state on it: braking first would turn its rest into a loop. (Mirrored
-/// for a < 0.) Where no such profile exists the calculation runs again with the brake
-/// (`sync::solve`).
-pub(super) fn runs_onto_target(pr: &DofProblem) -> bool {
-    // (The signs first: most states fail there, before any division.)
-    if !(pr.a0 * pr.af > 0.0) {
-        return false;
-    }
-    let b = &pr.limits;
-    let vt = tolerance::STATE_ON_LIMIT * (b.vmax - b.vmin);
-    let at = tolerance::STATE_ON_LIMIT * (b.amax - b.amin);
-    let within = pr.v0 <= b.vmax + vt
-        && pr.v0 >= b.vmin - vt
-        && pr.a0 <= b.amax + at
-        && pr.a0 >= b.amin - at;
-    if !within {
-        return false;
-    }
-    let b0 = validate::braking_velocity(pr.v0, pr.a0, pr.jmax);
-    let bf = validate::braking_velocity(pr.vf, pr.af, pr.jmax);
-    (pr.a0 > 0.0 && pr.af > 0.0 && b0 > b.vmax && bf >= b0 - vt)
-        || (pr.a0 < 0.0 && pr.af < 0.0 && b0 < b.vmin && bf <= b0 + vt)
 }
 
 /// Writes to `out` the profile that `solve` finds from the state after the brake (if
