@@ -61,9 +61,10 @@ pub(super) fn largest_minimum<const N: usize>(
 /// one extremal missed, or two merged, flips the pairing below it, and a feasible interval
 /// reads as inoperative (seen from a state cruising on the velocity limit to a target
 /// cruising there: everything from the minimum to the dip to rest and back, where only a
-/// sliver next to that dip is). So a DOF moves the time only where step 2's quick stages
-/// find no profile of it either (written to its slot of `scratch`, which the fill
-/// overwrites).
+/// sliver next to that dip is). So where the time is stretched (a minimum duration or
+/// whole cycles), a DOF moves it only where step 2's quick stages find no profile of it
+/// either (written to its slot of `scratch`, which the fill overwrites). Elsewhere the
+/// intervals are taken as read: a false one there is a known limit.
 pub(super) fn sync_time<const N: usize>(
     pass: &Pass,
     plans: &[Option<Plan>; N],
@@ -80,13 +81,17 @@ pub(super) fn sync_time<const N: usize>(
         t = r;
     }
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::SyncPasses);
+    // Step 2 is asked only where the time is stretched, by a minimum duration or whole
+    // cycles (the false intervals seen all lay there); elsewhere its failures on the
+    // genuine intervals of moving targets cost a third more at the p99 of 3 DOFs.
+    let ask = discrete || pass.min_duration > 0.0;
     for _ in 0..N * MAX_EXTREMALS {
         tally.tick();
         let mut moved = false;
         for (i, (plan, out)) in plans.iter().zip(scratch.iter_mut()).enumerate() {
             if let Some(p) = plan
                 && let Some(r) = p.blocked_until(t)
-                && !p.fixed(t, Stages::Quick, out)
+                && !(ask && p.fixed(t, Stages::Quick, out))
             {
                 t = if discrete { whole_cycles(r, dt) } else { r };
                 limiting = Some(i);
