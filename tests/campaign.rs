@@ -14,7 +14,8 @@
 //! trajectory (its last 20 %), whose remaining time must be the rest of the original.
 //! Every case must calculate without error, and every trajectory pass the oracle
 //! (`common::check_trajectory`). A failure prints its seed, case index and input, so that
-//! it can be replayed alone with `OTG_CAMPAIGN_SEED`.
+//! it can be replayed alone with `OTG_CAMPAIGN_SEED`. `OTG_CAMPAIGN_REPLANS=0` leaves the
+//! replans out (their share of the failures is known: see docs/TESTING.md).
 
 mod common;
 #[path = "../examples/common/inputs.rs"]
@@ -152,7 +153,8 @@ fn case<const N: usize>(rng: &mut Rng, id: &str, tally: &Tally) {
     // target's motion, past the target, and needs a loop back.)
     let continuous = input.duration_discretization == DurationDiscretization::Continuous;
     let together = N == 1 || input.synchronization != Synchronization::None;
-    if continuous && together && input.minimum_duration.is_none() && rng.chance(0.2) {
+    let replans = std::env::var("OTG_CAMPAIGN_REPLANS").map_or(true, |v| v != "0");
+    if continuous && together && input.minimum_duration.is_none() && rng.chance(0.2) && replans {
         replan(rng, id, &otg, input, &traj, tally);
     }
 }
