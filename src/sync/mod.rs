@@ -143,7 +143,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
 }
 
 /// The own minimum-time profile of DOF problem `pr` alone, written to `out` (the safety
-/// layer's, `crate::fallback`), and its duration; `None` where step 1 finds none.
+/// layer's, `fallback.rs`), and its duration; `None` where step 1 finds none.
 #[inline(never)]
 #[cold]
 pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
