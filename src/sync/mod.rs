@@ -364,13 +364,10 @@ fn synchronize<const N: usize>(
         && phase::phase_led_by(plans, &mut traj.profiles, t, k)
     {
         traj.phase_synchronized = true;
-    } else {
-        // A phase attempt that failed may have overwritten the profile built first (with
-        // a scaled copy that failed its check): then every profile is filled again.
-        let built = if lead.is_some() { None } else { built };
-        if let Round::Again = fill::fill_profiles(pass, plans, &mut traj.profiles, t, built)? {
-            return Ok(Round::Again);
-        }
+    } else if let Round::Again = fill::fill_profiles(pass, plans, &mut traj.profiles, t, built)? {
+        // (A failed phase attempt leaves the leading DOF, the one built first, its own
+        // profile of the time: `phase` writes no copy over it.)
+        return Ok(Round::Again);
     }
     fill::end_together(plans, traj, t);
     Ok(Round::Done)
