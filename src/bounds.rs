@@ -88,6 +88,14 @@ pub(crate) const GUESS_STEPS: usize = 6;
 /// Most sample points of a scan.
 pub(crate) const MAX_POINTS: usize = 64;
 
+// Profiles (`profile.rs`).
+
+/// Rounds of `Profile::close_drift`: the first moves the creep's velocity by the drift,
+/// which swamps the ulp of the end position it is computed from (a creep that should
+/// move 1e-226 drifted 5e-192, an ulp of 1e-207); the second, from an end within that
+/// ulp, leaves rounding; the third proves it (its step is zero or an ulp).
+pub(crate) const DRIFT_CLOSURES: usize = 3;
+
 // The brake (`brake.rs`) and synchronization (`sync/`).
 
 /// Most intermediate segments: NegLin (X.002) + NegLin (X.003) + up to three (X.008).

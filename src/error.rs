@@ -79,6 +79,15 @@ pub enum Error {
     },
     /// `minimum_duration` is not a finite number in [0, [`crate::MAX_MAGNITUDE`]].
     InvalidMinimumDuration,
+    /// The motion lies outside what `f64` resolves at its scale: its segments would end
+    /// more than 1e-8 of the distance it covers off the target (a DOF stretched, by a slower DOF or
+    /// `minimum_duration`, over some 1e8 of its own time unit carries the rounding of its
+    /// velocity over that time). Returned by the calculations; [`crate::Otg::step`] falls
+    /// back instead, as for [`Error::NoProfile`].
+    BeyondPrecision {
+        /// Degree of freedom.
+        dof: usize,
+    },
     /// The solver found no profile: a numerical failure that tests have not produced; please
     /// report the input. ([`crate::Otg::step`] falls back instead, see [`crate::Fallback`].)
     NoProfile {
@@ -120,6 +129,10 @@ impl fmt::Display for Error {
                 f,
                 "minimum_duration must be finite, non-negative and at most {:e}",
                 crate::tolerance::MAX_MAGNITUDE
+            ),
+            Error::BeyondPrecision { dof } => write!(
+                f,
+                "dof {dof}: the motion is too long for its scale: its segments would end more than 1e-8 of its travel off the target"
             ),
             Error::NoProfile { dof } => {
                 write!(f, "dof {dof}: no profile found (numerical failure)")

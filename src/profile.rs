@@ -688,6 +688,154 @@ impl Profile {
         check.finish(b, (e.position, e.velocity, e.acceleration), (pf, vf, af))
     }
 
+    /// Makes sure the last segment ends on the target (what the snapped end state,
+    /// [`Profile::snap_end`], may hide): `false` where it cannot within
+    /// [`tolerance::LANDING`]. Every built profile passed the end check, so only the
+    /// allowance that check makes for drift can leave it off: where that allowance,
+    /// bounded by the duration and the largest velocity of the profile, stays below the
+    /// allowance for the displacement, nothing is done. Otherwise the end is integrated,
+    /// and a drift beyond the end tolerances is closed ([`Profile::close_drift`]).
+    #[inline(always)]
+    #[must_use]
+    pub(crate) fn land(&mut self, pf: f64, vf: f64, af: f64, b: &Limits, jmax: f64) -> bool {
+        let Some(first) = self.segments().first() else {
+            return true;
+        };
+        // The largest |v| of the profile: inside the limits, but for the brake of a state
+        // beyond them, which runs from v0 at most to its braking velocity, within
+        // a0²/(2J) of v0. (Compared without a division.)
+        let (v0, a0) = (crate::math::abs(first.velocity), first.acceleration);
+        let vm = if v0 > b.vmax { v0 } else { b.vmax };
+        let vm = if vm > -b.vmin { vm } else { -b.vmin };
+        let two_j = 2.0 * jmax;
+        tolerance::DRIFT_ULPS * f64::EPSILON * self.duration * (two_j * vm + a0 * a0)
+            <= tolerance::END_POSITION * two_j * crate::math::abs(pf - first.position)
+            || self.land_exactly(pf, vf, af, b)
+    }
+
+    /// The cold part of [`Profile::land`].
+    #[cold]
+    #[inline(never)]
+    fn land_exactly(&mut self, pf: f64, vf: f64, af: f64, b: &Limits) -> bool {
+        let error = self.landing_error(pf, vf, af, b);
+        if error <= 1.0 {
+            return true;
+        }
+        // (Closed as far as it goes; the end decides.)
+        self.close_drift(pf);
+        self.landing_error(pf, vf, af, b) <= tolerance::LANDING
+    }
+
+    /// The end error of the integrated segments against the target, as
+    /// [`Profile::end_error`] measures it, but without the limits (which the brake of a
+    /// state beyond them does not keep) and without the allowance for drift; infinite
+    /// where it is not a number.
+    fn landing_error(&self, pf: f64, vf: f64, af: f64, b: &Limits) -> f64 {
+        let segments = self.segments();
+        let Some(last) = segments.last() else {
+            return 0.0;
+        };
+        let (p, v, a) = integrate(
+            last.position,
+            last.velocity,
+            last.acceleration,
+            last.jerk,
+            last.duration,
+        );
+        let mut travel = 0.0;
+        let mut pabs = crate::math::abs(pf).max(crate::math::abs(p));
+        for s in segments {
+            let t = s.duration.max(0.0);
+            travel += t
+                * (crate::math::abs(s.velocity)
+                    + t * (0.5 * crate::math::abs(s.acceleration)
+                        + t * crate::math::abs(s.jerk) * (1.0 / 6.0)));
+            pabs = pabs.max(crate::math::abs(s.position));
+        }
+        // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
+        const LEAST: f64 = f64::from_bits(1) / f64::EPSILON;
+        let floor = (tolerance::POSITION_FLOOR * pabs)
+            .min(tolerance::FLOOR_SHARE * travel)
+            .max(
+                tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION * pabs.max(LEAST),
+            );
+        let ep = crate::math::abs(p - pf) / (tolerance::END_POSITION * (travel + floor));
+        let ev = crate::math::abs(v - vf)
+            / (tolerance::END_VELOCITY * (b.vmax - b.vmin).max(crate::math::abs(vf)));
+        let ea = crate::math::abs(a - af) / (tolerance::END_ACCELERATION * (b.amax - b.amin));
+        let error = ep.max(ev).max(ea);
+        if error <= f64::MAX {
+            error
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Closes the drift of a long creep: a DOF that creeps for a long time carries the
+    /// rounding of the velocity it creeps at (an ulp of the velocities before it) over
+    /// that time, and ends that far off the target. The creep's velocity (the longest
+    /// segment without jerk and acceleration) is moved by the drift over the time from
+    /// the creep to the end, where that lies within its rounding (at most
+    /// [`tolerance::DRIFT_ULPS`] of the largest velocity before it), and the segments
+    /// after it are integrated anew: the end lands on the target position, and the
+    /// velocity steps by that rounding where the creep starts. Nothing is done where there
+    /// is no such creep, and nothing more once the drift would exceed that rounding.
+    fn close_drift(&mut self, pf: f64) {
+        let Some(segments) = self.segments.get_mut(..self.len) else {
+            return;
+        };
+        let mut creep = None;
+        let mut longest = 0.0;
+        for (k, s) in segments.iter().enumerate() {
+            if s.jerk == 0.0 && s.acceleration == 0.0 && s.duration > longest {
+                longest = s.duration;
+                creep = Some(k);
+            }
+        }
+        let Some(k) = creep else {
+            return;
+        };
+        let Some((head, tail)) = segments.split_at_mut_checked(k) else {
+            return;
+        };
+        let vpeak = head
+            .iter()
+            .fold(0.0, |m: f64, s| m.max(crate::math::abs(s.velocity)));
+        let rest: f64 = tail.iter().map(|s| s.duration).sum();
+        let bound = tolerance::DRIFT_ULPS * f64::EPSILON * vpeak;
+        let mut moved = 0.0;
+        for _ in 0..crate::bounds::DRIFT_CLOSURES {
+            let Some(last) = tail.last() else {
+                return;
+            };
+            let (p_end, _, _) = integrate(
+                last.position,
+                last.velocity,
+                last.acceleration,
+                last.jerk,
+                last.duration,
+            );
+            let dv = (pf - p_end) / rest;
+            moved += dv;
+            if !(crate::math::abs(moved) <= bound) || dv == 0.0 {
+                return;
+            }
+            let mut state = None;
+            for s in tail.iter_mut() {
+                match state {
+                    None => s.velocity += dv,
+                    Some((p, v)) => {
+                        s.position = p;
+                        s.velocity = v;
+                    }
+                }
+                let (p, v, _) =
+                    integrate(s.position, s.velocity, s.acceleration, s.jerk, s.duration);
+                state = Some((p, v));
+            }
+        }
+    }
+
     /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::end_error`] has shown it
     /// is within rounding of it: a finished motion rests exactly on its target.
     pub(crate) fn snap_end(&mut self, pf: f64, vf: f64, af: f64) {

@@ -40,6 +40,16 @@ pub(crate) const POSITION_ULPS: f64 = 8.0;
 /// the drift), a fifth of the distance. 64 ulp of 1 m/s over 1000 s is 1.4e-11 m.
 pub(crate) const DRIFT_ULPS: f64 = 64.0;
 
+/// The promise every returned trajectory keeps, as a multiple of the end tolerances
+/// ([`END_POSITION`] …): its last segment ends on the target within what the candidates'
+/// end check accepts at its last resort ([`LAST_RESORT`]: 1e-8 of the distance covered,
+/// with the floors of [`POSITION_FLOOR`] and [`POSITION_ULPS`]) without their allowance
+/// for [`DRIFT_ULPS`], before the end state is snapped onto the target. A profile whose
+/// drift allowance could matter is integrated, a drift beyond the end tolerances closed
+/// where it can be (`Profile::land`), and what still breaks the promise refused
+/// ([`crate::Error::BeyondPrecision`]): never a hidden jump at the end.
+pub(crate) const LANDING: f64 = LAST_RESORT;
+
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Polished candidates land at
 /// 1e-15; 1e-9 accepts roots that the quartic's conditioning leaves less exact.

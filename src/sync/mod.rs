@@ -112,14 +112,41 @@ pub(crate) fn solve<const N: usize>(
     // guard against rounding in extreme cases, can also have misled the synchronization
     // into a duration no DOF reaches.
     match solve_with(input, c, cycle_time, traj, false) {
-        Ok(()) => Ok(()),
+        Ok(()) => {}
         Err(_) => match solve_with(input, c, cycle_time, traj, true) {
-            Ok(()) => Ok(()),
-            Err(Fail::Error(e)) => Err(e),
+            Ok(()) => {}
+            Err(Fail::Error(e)) => return Err(e),
             // (Not reached: with every candidate checked, no minimum is left to verify.)
-            Err(Fail::Unverified) => Err(Error::NoProfile { dof: 0 }),
+            Err(Fail::Unverified) => return Err(Error::NoProfile { dof: 0 }),
         },
     }
+    lands(c, traj)
+}
+
+/// The promise of [`tolerance::LANDING`]: every DOF's last segment ends on its target
+/// (a long creep's drift closed where needed: [`Profile::land`]), or the motion
+/// is beyond what `f64` resolves ([`Error::BeyondPrecision`]). A DOF on its own
+/// minimum-time profile has nothing to check: every segment of it runs at a limit, so its
+/// duration times its largest velocity is of the order of the distance it covers, and the
+/// end check's allowance for drift is a share of the travel's.
+fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(), Error> {
+    let owns = traj.min_durations;
+    for (dof, ((pr, prof), own)) in c
+        .problems
+        .iter()
+        .zip(&mut traj.profiles)
+        .zip(owns)
+        .enumerate()
+    {
+        if let Some(pr) = pr {
+            let minimal =
+                own.is_some_and(|t| prof.duration() <= t * (1.0 + tolerance::SAME_DURATION));
+            if !minimal && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {
+                return Err(Error::BeyondPrecision { dof });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Each enabled DOF's own minimum duration for the validated input `c` (0 for a disabled
