@@ -93,6 +93,7 @@ impl DofProblem {
     /// [`tolerance::TINY_MOTION_FLOOR`] counts as that large for m, so that every unit
     /// stays a normal number. `None` for every other problem; `u` are its units.
     #[must_use]
+    #[inline(always)]
     pub(crate) fn capped_to_motion(&self, u: &Units) -> Option<Self> {
         let j = self.jmax;
         // m < a·ε with a the acceleration unit `u.a` (ε = 1/TINY_MOTION), compared in

@@ -78,8 +78,6 @@ fn misses(cases: &[Case]) -> Vec<String> {
 /// onto a target beyond it in the same sense (the remainder keeps the acceleration's sign
 /// and ends before braking it): the brake turned that remainder into a loop of seconds.
 #[test]
-#[ignore = "open: braking first turns these rests into loops; the fix (solving such a DOF \
-            unbraked first) cost up to 7x the fixed set's worst case, and was taken out"]
 fn runs_onto_a_target_beyond_in_braking() {
     let misses = misses(RUNS_ON);
     assert!(misses.is_empty(), "{misses:#?}");
@@ -183,17 +181,15 @@ fn sync_mode() -> impl Strategy<Value = Synchronization> {
 proptest! {
     #![proptest_config(strategies::proptest_config(300))]
 
-    /// One DOF on the manifold, replanned late (open, as `runs_onto_a_target_beyond_in_braking`).
+    /// One DOF on the manifold, replanned late.
     #[test]
-    #[ignore = "open: see runs_onto_a_target_beyond_in_braking"]
     fn replans_one_dof_onto_beyond_target(d in dof_on(), u in fraction()) {
         replan_rest(&[d], Synchronization::Time, u)?;
     }
 
     /// Three DOFs, each on the manifold or not, synchronized, replanned late (every DOF
-    /// from `at_time`; open, as `runs_onto_a_target_beyond_in_braking`).
+    /// from `at_time`).
     #[test]
-    #[ignore = "open: see runs_onto_a_target_beyond_in_braking"]
     fn replans_synchronized_onto_beyond_targets(
         a in dof_on(),
         b in dof_on(),

@@ -112,6 +112,15 @@ impl Plan {
     /// are valid by construction to their build (`step1::min_time`).
     #[inline(never)]
     pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
+        // (A state beyond the limits that may run onto its target: the first pass tries
+        // that before the brake.)
+        if !verify
+            && self.brake.is_some()
+            && runs_onto_target(&self.problem)
+            && self.solve_unbraked(all)
+        {
+            return true;
+        }
         // A target at rest has no inoperative interval (the DOF can always come to rest on
         // it later: every duration from the minimum on is feasible), so its minimum alone
         // matters and the decisions of step 1 may end the search early.
@@ -126,6 +135,38 @@ impl Plan {
         };
         self.min = min;
         self.t_min = self.t_brake + min.duration();
+        self.solved = true;
+        true
+    }
+
+    /// [`Plan::solve`] without the brake, for a state that may run onto its target
+    /// ([`runs_onto_target`]), every candidate checked (the state is not inside the limits,
+    /// which the candidates valid by construction assume); where a profile is found the
+    /// plan drops its brake, otherwise it keeps it.
+    #[cold]
+    #[inline(never)]
+    fn solve_unbraked(&mut self, all: bool) -> bool {
+        let units = self.problem.units();
+        let (inner, units) = match self.problem.capped_to_motion(&units) {
+            Some(capped) => (capped, capped.units()),
+            None => (self.problem, units),
+        };
+        let min = if all && self.moving_target() {
+            let extremals = self.extremals.insert(Extremals::new());
+            step1::min_time_all(&inner, &units, extremals, true)
+        } else {
+            step1::min_time(&inner, &units, true)
+        };
+        let Some(min) = min else {
+            self.extremals = None;
+            return false;
+        };
+        self.inner = inner;
+        self.units = units;
+        self.brake = None;
+        self.t_brake = 0.0;
+        self.min = min;
+        self.t_min = min.duration();
         self.solved = true;
         true
     }
@@ -230,6 +271,39 @@ impl Plan {
         }
         Err(Fail::Error(Error::NoProfile { dof }))
     }
+}
+
+/// Whether the state of `pr`, beyond the limits only by its braking velocity, may reach its
+/// target without the brake (mirrored for a < 0): along any profile whose acceleration
+/// keeps the sign of a0 > 0 the braking velocity v + a²/(2J) only grows (its rate is
+/// a·(1 + j/J) ≥ 0), and where the acceleration reached zero it would be v, inside; so a
+/// profile without the brake must end with an acceleration of that sign and a braking
+/// velocity at least the state's: the remainder of a trajectory onto a moving target near
+/// its velocity limit, replanned from a state on it, where braking first turns a short
+/// rest into a loop. And it must end before the fastest fall of the acceleration,
+/// a(t) ≥ a0 − J·t, would bring the velocity to the braking velocity beyond the limit
+/// (t = a0/J), so within vmax·a0/J of the state; most states beyond fail there.
+pub(super) fn runs_onto_target(pr: &DofProblem) -> bool {
+    // (The signs first: most states fail there, before any division.)
+    if !(pr.a0 * pr.af > 0.0) {
+        return false;
+    }
+    let b = &pr.limits;
+    let vt = tolerance::STATE_ON_LIMIT * (b.vmax - b.vmin);
+    let at = tolerance::STATE_ON_LIMIT * (b.amax - b.amin);
+    let within = pr.v0 <= b.vmax + vt
+        && pr.v0 >= b.vmin - vt
+        && pr.a0 <= b.amax + at
+        && pr.a0 >= b.amin - at;
+    if !within {
+        return false;
+    }
+    let b0 = validate::braking_velocity(pr.v0, pr.a0, pr.jmax);
+    let bf = validate::braking_velocity(pr.vf, pr.af, pr.jmax);
+    let horizon = crate::math::abs(pr.a0) / pr.jmax;
+    let d = pr.pf - pr.p0;
+    (pr.a0 > 0.0 && b0 > b.vmax && bf >= b0 - vt && d <= b.vmax * horizon)
+        || (pr.a0 < 0.0 && b0 < b.vmin && bf <= b0 + vt && d >= b.vmin * horizon)
 }
 
 /// Writes to `out` the profile that `solve` finds from the state after the brake (if
