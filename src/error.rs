@@ -27,6 +27,8 @@ use core::fmt;
 /// assert_eq!(otg.calculate(&input).err(), Some(Error::InvalidMinimumDuration));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Error {
     /// A number is NaN or infinite.
@@ -34,7 +36,8 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
         /// Input field.
-        field: &'static str,
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
     },
     /// The control cycle time is not between [`crate::MIN_CYCLE_TIME`] and
     /// [`crate::MAX_CYCLE_TIME`] (1e-12 and 1e12 s), or is NaN; reported by the calls that
@@ -45,14 +48,16 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
         /// Input field.
-        field: &'static str,
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
     },
     /// A minimum limit (`min_velocity`, `min_acceleration`) is not negative.
     NonNegativeMinLimit {
         /// Degree of freedom.
         dof: usize,
         /// Input field.
-        field: &'static str,
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
     },
     /// A value lies outside the numerically supported range: magnitudes above
     /// [`crate::MAX_MAGNITUDE`] anywhere, or a limit below [`crate::MIN_LIMIT`]. Beyond it the
@@ -61,14 +66,16 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
         /// Input field.
-        field: &'static str,
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
     },
     /// The target velocity or acceleration lies beyond its limit.
     TargetBeyondLimits {
         /// Degree of freedom.
         dof: usize,
         /// Input field.
-        field: &'static str,
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
     },
     /// The target state cannot be reached without crossing a limit: arriving with the target
     /// acceleration means arriving from a velocity beyond the velocity limit
@@ -85,6 +92,48 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
     },
+}
+
+/// An input field's name. Spelled through this alias because serde's derive borrows every
+/// field written `&str` from the input, which would tie a deserialized [`Error`] to
+/// `'de: 'static`; `field_name` reads it back as the `'static` name instead.
+type FieldName = &'static str;
+
+/// Every input field an [`Error`] may name, as spelled in [`crate::Input`].
+#[cfg(feature = "serde")]
+const FIELDS: [&str; 11] = [
+    "current_position",
+    "current_velocity",
+    "current_acceleration",
+    "target_position",
+    "target_velocity",
+    "target_acceleration",
+    "max_velocity",
+    "max_acceleration",
+    "max_jerk",
+    "min_velocity",
+    "min_acceleration",
+];
+
+/// A field name read back as the `'static` name it spells (no allocation); an unknown name
+/// is an error.
+#[cfg(feature = "serde")]
+fn field_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<&'static str, D::Error> {
+    struct Name;
+    impl serde::de::Visitor<'_> for Name {
+        type Value = &'static str;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str("the name of an input field")
+        }
+        fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<&'static str, E> {
+            FIELDS
+                .iter()
+                .find(|&&f| f == v)
+                .copied()
+                .ok_or_else(|| E::unknown_variant(v, &FIELDS))
+        }
+    }
+    d.deserialize_str(Name)
 }
 
 impl fmt::Display for Error {

@@ -3,6 +3,7 @@
 /// How the degrees of freedom are coordinated in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Synchronization {
     /// All enabled DOFs reach their targets at the same instant, the earliest one at which
@@ -27,6 +28,7 @@ pub enum Synchronization {
 /// Whether the synchronization time may take any value or only whole control cycles.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum DurationDiscretization {
     /// The synchronization time is the earliest feasible one.
@@ -46,6 +48,7 @@ pub enum DurationDiscretization {
 /// \[unit/s²\], jerks in \[unit/s³\], times in \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Input<const N: usize> {
     /// Current position \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
@@ -123,19 +126,19 @@ impl<const N: usize> Input<N> {
 }
 
 #[cfg(feature = "serde")]
-mod serde_arrays {
+pub(crate) mod serde_arrays {
     //! `[T; N]` as a sequence (serde derives arrays only up to 32 and not for a generic `N`).
     use serde::de::Error as _;
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-    pub(super) fn serialize<S: Serializer, T: Serialize, const N: usize>(
+    pub(crate) fn serialize<S: Serializer, T: Serialize, const N: usize>(
         a: &[T; N],
         s: S,
     ) -> Result<S::Ok, S::Error> {
         a.as_slice().serialize(s)
     }
 
-    pub(super) fn deserialize<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
         d: D,
     ) -> Result<[T; N], D::Error> {
         let v: heapless::Vec<T, N> = heapless::Vec::deserialize(d)?;

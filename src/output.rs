@@ -5,6 +5,7 @@ use crate::error::Error;
 /// Whether the motion is still under way.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Status {
     /// The trajectory has not ended at the new state.
     Working,
@@ -29,24 +30,33 @@ pub enum Status {
 /// succeeds). [`Status::Finished`] on a fallback means every DOF has reached its target or,
 /// for a stopped DOF, rest.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Fallback<const N: usize> {
     /// The error of the synchronized calculation.
     pub error: Error,
     /// The DOFs that stop (their own minimum-time calculation failed too); the other
     /// enabled DOFs move on their own minimum-time profiles.
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub stopped: [bool; N],
 }
 
 /// The state for the next control cycle, and facts about the trajectory it lies on.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Output<const N: usize> {
     /// Position one cycle later \[unit\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub new_position: [f64; N],
     /// Velocity one cycle later \[unit/s\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub new_velocity: [f64; N],
     /// Acceleration one cycle later \[unit/s²\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub new_acceleration: [f64; N],
     /// Jerk in force at the new state \[unit/s³\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub new_jerk: [f64; N],
     /// Whether the motion has ended.
     pub status: Status,
@@ -61,6 +71,7 @@ pub struct Output<const N: usize> {
     pub limiting_dof: Option<usize>,
     /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF), where the calculation
     /// computed it (see [`crate::Trajectory::min_durations`]).
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub min_durations: [Option<f64>; N],
     /// Whether the motion is phase-synchronized (see
     /// [`crate::Trajectory::phase_synchronized`]).

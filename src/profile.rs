@@ -22,6 +22,7 @@ pub const MAX_SEGMENTS: usize = 13;
 /// `PosTriPosTri` without plateau dips between its two positive lobes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 #[allow(missing_docs)] // the names are the documentation; see the enum's description
 pub enum ProfileKind {
@@ -181,6 +182,7 @@ impl core::fmt::Display for ProfileKind {
 /// jerk (`Lin`: the acceleration changes linearly), `Hld` a hold at the acceleration limit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Intermediate {
     /// One ramp at −J (X.002: acceleration down to its limit; X.003: down to zero).
@@ -224,6 +226,7 @@ pub const MAX_INTERMEDIATE: usize = 3;
 /// The state of one DOF at an instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct DofState {
     /// Position \[unit\].
     pub position: f64,
@@ -238,6 +241,7 @@ pub struct DofState {
 /// One constant-jerk segment of a profile, with the state at its start.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Segment {
     /// Duration \[s\] (may be zero).
     pub duration: f64,
@@ -277,6 +281,7 @@ pub(crate) fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f6
 /// the DOF keeps the end state's acceleration (zero jerk).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Profile {
     len: usize,
     segments: [Segment; MAX_SEGMENTS],

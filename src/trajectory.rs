@@ -4,22 +4,32 @@ use crate::profile::{DofState, Profile};
 
 /// The state of every DOF at an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct State<const N: usize> {
     /// Position of each DOF \[unit\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub position: [f64; N],
     /// Velocity of each DOF \[unit/s\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub velocity: [f64; N],
     /// Acceleration of each DOF \[unit/s²\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub acceleration: [f64; N],
     /// Jerk in force at that instant \[unit/s³\].
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub jerk: [f64; N],
 }
 
 /// A trajectory for `N` DOFs: one [`Profile`] per DOF, all starting at time 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Trajectory<const N: usize> {
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub(crate) profiles: [Profile; N],
     pub(crate) duration: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
     pub(crate) min_durations: [Option<f64>; N],
     pub(crate) limiting_dof: Option<usize>,
     pub(crate) phase_synchronized: bool,
