@@ -30,8 +30,11 @@ struct Cache<const N: usize> {
     /// the trajectory holds no calculation.
     expected: Option<Input<N>>,
     trajectory: Trajectory<N>,
-    /// Time along the trajectory of the last returned state \[s\].
-    time: f64,
+    /// Cycles along the trajectory up to the last returned state, a whole number: its time
+    /// is `cycles · cycle_time`, one rounding, so that it equals a duration of whole cycles
+    /// (`n · cycle_time`) at its last cycle exactly (a time accumulated cycle by cycle fell
+    /// short of it by rounding: the state one J·ε off the target, the status one cycle late).
+    cycles: f64,
     /// Whether `trajectory` is the safety layer's (then the next step calculates anew).
     fallback: Option<Fallback<N>>,
 }
@@ -75,7 +78,7 @@ impl<const N: usize> Otg<N> {
             cache: Cache {
                 expected: None,
                 trajectory: Trajectory::idle(),
-                time: 0.0,
+                cycles: 0.0,
                 fallback: None,
             },
         }
@@ -237,10 +240,10 @@ impl<const N: usize> Otg<N> {
                     &mut cache.trajectory,
                 ));
             }
-            cache.time = 0.0;
+            cache.cycles = 0.0;
         }
-        cache.time += self.cycle_time;
-        let time = cache.time;
+        cache.cycles += 1.0;
+        let time = cache.cycles * self.cycle_time;
         let trajectory = &cache.trajectory;
         let s = trajectory.at_time(time);
         let mut expected = *input;

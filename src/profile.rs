@@ -726,14 +726,13 @@ impl Profile {
         }
     }
 
-    /// Lets the profile end at `t` instead of its own end, a rounding error later
-    /// (synchronized DOFs whose segment sums differ in the last ulp): between the two it
-    /// rests on its end state, so that at `t` every synchronized DOF is exactly on its
-    /// target, and the extrapolation past the end starts from `t`.
+    /// Lets the profile end at `t` instead of its own end (synchronized DOFs whose segment
+    /// sums differ in the last ulps): a later `t` rests on the end state between the two, an
+    /// earlier one (within rounding, for whole cycles) cuts that rounding off, so that at `t`
+    /// every synchronized DOF is exactly on its target, and the extrapolation past the end
+    /// starts from `t`.
     pub(crate) fn end_at(&mut self, t: f64) {
-        if t > self.duration {
-            self.duration = t;
-        }
+        self.duration = t;
     }
 
     /// Duration of the profile \[s\].
@@ -774,7 +773,13 @@ impl Profile {
     #[must_use]
     pub fn at_time(&self, t: f64) -> DofState {
         let mut start = 0.0;
-        for s in self.segments() {
+        // From its duration on, the end state (the segments may sum a rounding past it).
+        let segments = if t < self.duration {
+            self.segments()
+        } else {
+            &[]
+        };
+        for s in segments {
             let end = start + s.duration;
             if t < end {
                 let tau = (t - start).max(0.0);

@@ -111,17 +111,24 @@ fn unsolved_profiles<const N: usize>(
 
 /// Sets the trajectory's duration (the longest profile, at least `t`) and makes every
 /// moving DOF end at that instant (their segment sums may differ in the last ulps, or by
-/// up to `NEAR_DURATION` where an extremal profile stood in).
+/// up to `NEAR_DURATION` where an extremal profile stood in). In whole cycles the duration
+/// is `t` itself where the longest lies within rounding of it, so that the last cycle
+/// (`n · cycle_time`, the same product) lands on the target exactly: a brake's segments
+/// summed a few ulps past it.
 pub(super) fn end_together<const N: usize>(
     plans: &[Option<Plan>; N],
     traj: &mut Trajectory<N>,
     t: f64,
+    discrete: bool,
 ) {
     traj.duration = traj
         .profiles
         .iter()
         .map(Profile::duration)
         .fold(t, f64::max);
+    if discrete && same(traj.duration, t) {
+        traj.duration = t;
+    }
     for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
         if let Some(plan) = plan
             && !plan.resting

@@ -369,7 +369,7 @@ fn synchronize<const N: usize>(
         // profile of the time: `phase` writes no copy over it.)
         return Ok(Round::Again);
     }
-    fill::end_together(plans, traj, t);
+    fill::end_together(plans, traj, t, pass.discrete);
     Ok(Round::Done)
 }
 
