@@ -1,6 +1,7 @@
 //! The examples as programs: the command lines of the measuring examples (`worst_case`,
-//! `instructions`): `--help` prints the usage on standard output and exits 0; an unknown
-//! flag prints it on standard error and exits 2; neither panics.
+//! `instructions`) and of the plotting ones (`paper_fig3`, `hybrid_switching`): `--help`
+//! prints the usage on standard output and exits 0; an unknown flag prints it on standard
+//! error and exits 2; neither panics.
 //!
 //! The examples are run from the target directory of the test
 //! (`target/<profile>/examples/`), after a `cargo build --example` of each.
@@ -71,6 +72,46 @@ fn worst_case_usage() {
 #[test]
 fn instructions_usage() {
     check("instructions");
+}
+
+#[test]
+fn plotting_examples_usage() {
+    check("paper_fig3");
+    check("hybrid_switching");
+}
+
+/// The plotting examples write their figures where `--out` says, and `hybrid_switching`
+/// reports every DOF on target at the same cycle (it exits non-zero otherwise).
+#[test]
+fn plotting_examples_draw() {
+    let dir = std::env::temp_dir().join(format!("otg-plots-{}", std::process::id()));
+    for (name, figures) in [
+        ("paper_fig3", &["fig3.svg"][..]),
+        ("hybrid_switching", &["fig4.svg", "fig5.svg"]),
+    ] {
+        let out = Command::new(example(name))
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .expect("the example runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{name}: {stdout}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        for f in figures {
+            let svg = std::fs::read_to_string(dir.join(f)).expect("the figure");
+            assert!(svg.starts_with("<svg") && svg.contains("</svg>"), "{f}");
+        }
+        if name == "hybrid_switching" {
+            assert!(
+                stdout.contains("every DOF on target at the same cycle"),
+                "{stdout}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// `paper_example` prints the intermediate pieces and segment counts the calculation gives,
