@@ -22,6 +22,7 @@ pub const MAX_SEGMENTS: usize = 13;
 /// `PosTriPosTri` without plateau dips between its two positive lobes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 #[allow(missing_docs)] // the names are the documentation; see the enum's description
 pub enum ProfileKind {
@@ -181,6 +182,7 @@ impl core::fmt::Display for ProfileKind {
 /// jerk (`Lin`: the acceleration changes linearly), `Hld` a hold at the acceleration limit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Intermediate {
     /// One ramp at −J (X.002: acceleration down to its limit; X.003: down to zero).
@@ -224,6 +226,7 @@ pub const MAX_INTERMEDIATE: usize = 3;
 /// The state of one DOF at an instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct DofState {
     /// Position \[unit\].
     pub position: f64,
@@ -238,6 +241,7 @@ pub struct DofState {
 /// One constant-jerk segment of a profile, with the state at its start.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Segment {
     /// Duration \[s\] (may be zero).
     pub duration: f64,
@@ -277,6 +281,7 @@ pub(crate) fn integrate(p: f64, v: f64, a: f64, j: f64, t: f64) -> (f64, f64, f6
 /// the DOF keeps the end state's acceleration (zero jerk).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Profile {
     len: usize,
     segments: [Segment; MAX_SEGMENTS],
@@ -869,14 +874,13 @@ impl Profile {
         }
     }
 
-    /// Lets the profile end at `t` instead of its own end, a rounding error later
-    /// (synchronized DOFs whose segment sums differ in the last ulp): between the two it
-    /// rests on its end state, so that at `t` every synchronized DOF is exactly on its
-    /// target, and the extrapolation past the end starts from `t`.
+    /// Lets the profile end at `t` instead of its own end (synchronized DOFs whose segment
+    /// sums differ in the last ulps): a later `t` rests on the end state between the two, an
+    /// earlier one (within rounding, for whole cycles) cuts that rounding off, so that at `t`
+    /// every synchronized DOF is exactly on its target, and the extrapolation past the end
+    /// starts from `t`.
     pub(crate) fn end_at(&mut self, t: f64) {
-        if t > self.duration {
-            self.duration = t;
-        }
+        self.duration = t;
     }
 
     /// Duration of the profile \[s\].
@@ -917,7 +921,13 @@ impl Profile {
     #[must_use]
     pub fn at_time(&self, t: f64) -> DofState {
         let mut start = 0.0;
-        for s in self.segments() {
+        // From its duration on, the end state (the segments may sum a rounding past it).
+        let segments = if t < self.duration {
+            self.segments()
+        } else {
+            &[]
+        };
+        for s in segments {
             let end = start + s.duration;
             if t < end {
                 let tau = (t - start).max(0.0);
