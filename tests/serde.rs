@@ -131,6 +131,7 @@ fn errors_replay() {
         Error::InvalidMinimumDuration,
         Error::TargetUnreachable { dof: 3 },
         Error::NoProfile { dof: 7 },
+        Error::BeyondPrecision { dof: 2 },
     ];
     for (dof, field) in fields.into_iter().enumerate() {
         errors.extend([

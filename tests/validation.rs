@@ -52,7 +52,9 @@ fn rejects<const N: usize>(input: &Input<N>, expected: Error) {
                 "{text:?} does not name dof {dof}"
             );
         }
-        Error::TargetUnreachable { dof } | Error::NoProfile { dof } => {
+        Error::TargetUnreachable { dof }
+        | Error::NoProfile { dof }
+        | Error::BeyondPrecision { dof } => {
             assert!(
                 text.contains(&dof.to_string()),
                 "{text:?} does not name dof {dof}"
@@ -409,6 +411,8 @@ fn target_unreachable() {
 fn no_profile_display() {
     let text = Error::NoProfile { dof: 7 }.to_string();
     assert!(!text.is_empty() && text.contains('7'), "{text:?}");
+    let text = Error::BeyondPrecision { dof: 5 }.to_string();
+    assert!(text.contains("dof 5") && text.contains("1e-8"), "{text:?}");
 }
 
 /// The first invalid DOF is reported.
