@@ -1,5 +1,6 @@
 //! What the caller gives each cycle: the current state, the target state and the limits.
 
+
 /// How the degrees of freedom are coordinated in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -22,6 +23,13 @@ pub enum Synchronization {
     /// Every DOF moves on its own minimum time; each reaches its target when its own
     /// profile ends.
     None,
+    /// Time synchronization only where it is needed (Ruckig's `TimeIfNecessary`): the
+    /// synchronization time is set as with [`Synchronization::Time`], from every DOF in
+    /// this mode, but a DOF whose target is at rest (target velocity and acceleration
+    /// exactly zero) moves on its own minimum-time profile and waits on its target; only
+    /// the DOFs with a moving target take profiles of the synchronization time, so that
+    /// they arrive together (and move on at their target velocities together).
+    TimeIfNecessary,
 }
 
 /// Whether the synchronization time may take any value or only whole control cycles.
@@ -82,6 +90,17 @@ pub struct Input<const N: usize> {
     pub min_acceleration: Option<[f64; N]>,
     /// How the DOFs are coordinated in time.
     pub synchronization: Synchronization,
+    /// Each DOF's own synchronization mode, in place of `synchronization` for every DOF
+    /// (`None`: `synchronization` for all; Ruckig's `per_dof_synchronization`). A DOF in
+    /// [`Synchronization::None`] moves on its own minimum-time profile and takes no part in
+    /// the synchronization time (nor in `minimum_duration` and whole cycles); the other
+    /// DOFs are synchronized among themselves, each as its mode says: phase
+    /// synchronization applies where every synchronized DOF is in
+    /// [`Synchronization::Phase`] (else those DOFs are time-synchronized, as Ruckig ends
+    /// up doing), and a DOF in [`Synchronization::TimeIfNecessary`] with a target at rest
+    /// keeps its own minimum-time profile. The trajectory lasts the longest of all.
+    #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
+    pub per_dof_synchronization: Option<[Synchronization; N]>,
     /// Whether the synchronization time is rounded up to whole control cycles.
     pub duration_discretization: DurationDiscretization,
     /// A lower bound on the synchronization time \[s\] (ignored with
@@ -115,10 +134,21 @@ impl<const N: usize> Input<N> {
             min_velocity: None,
             min_acceleration: None,
             synchronization: Synchronization::Time,
+            per_dof_synchronization: None,
             duration_discretization: DurationDiscretization::Continuous,
             minimum_duration: None,
             enabled: [true; N],
         }
+    }
+
+    /// The synchronization mode of DOF `i`: its entry of `per_dof_synchronization`, or
+    /// `synchronization`.
+    #[must_use]
+    pub(crate) fn synchronization_of(&self, i: usize) -> Synchronization {
+        self.per_dof_synchronization
+            .as_ref()
+            .and_then(|m| m.get(i).copied())
+            .unwrap_or(self.synchronization)
     }
 }
 
@@ -148,17 +178,17 @@ mod serde_arrays {
 mod serde_option_arrays {
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-    pub(super) fn serialize<S: Serializer, const N: usize>(
-        a: &Option<[f64; N]>,
+    pub(super) fn serialize<S: Serializer, T: Serialize, const N: usize>(
+        a: &Option<[T; N]>,
         s: S,
     ) -> Result<S::Ok, S::Error> {
         a.as_ref().map(|x| x.as_slice()).serialize(s)
     }
 
-    pub(super) fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+    pub(super) fn deserialize<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
         d: D,
-    ) -> Result<Option<[f64; N]>, D::Error> {
-        let v: Option<heapless::Vec<f64, N>> = Option::deserialize(d)?;
+    ) -> Result<Option<[T; N]>, D::Error> {
+        let v: Option<heapless::Vec<T, N>> = Option::deserialize(d)?;
         match v {
             None => Ok(None),
             Some(v) => v

@@ -33,6 +33,16 @@ fn limit(dof: usize, field: &'static str, x: f64, sign: f64) -> Result<f64, Erro
     Ok(x)
 }
 
+/// The input's `minimum_duration` as a number of seconds (0 where absent); it must lie in
+/// `[0, MAX_MAGNITUDE]`.
+pub(crate) fn minimum_duration<const N: usize>(input: &Input<N>) -> Result<f64, Error> {
+    match input.minimum_duration {
+        None => Ok(0.0),
+        Some(t) if (0.0..=tolerance::MAX_MAGNITUDE).contains(&t) => Ok(t),
+        Some(_) => Err(Error::InvalidMinimumDuration),
+    }
+}
+
 /// Braking velocity: the velocity at which the acceleration reaches zero when it is driven
 /// there at full jerk `j`.
 #[must_use]

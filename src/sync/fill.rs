@@ -110,23 +110,59 @@ fn unsolved_profiles<const N: usize>(
 }
 
 /// Sets the trajectory's duration (the longest profile, at least `t`) and makes every
-/// moving DOF end at that instant (their segment sums may differ in the last ulps, or by
-/// up to `NEAR_DURATION` where an extremal profile stood in).
+/// moving synchronized DOF end at the same instant, the end of the longest of them (their
+/// segment sums may differ in the last ulps, or by up to `NEAR_DURATION` where an
+/// extremal profile stood in).
+///
+/// With `apart` (see `Pass::apart`), a DOF on its own minimum (`Plan::own`,
+/// `Plan::early`) keeps its own end; one not
+/// synchronized (`Plan::own`) whose minimum outlasts the synchronized DOFs sets the
+/// duration, and is then the limiting DOF.
 pub(super) fn end_together<const N: usize>(
     plans: &[Option<Plan>; N],
     traj: &mut Trajectory<N>,
     t: f64,
+    apart: bool,
 ) {
-    traj.duration = traj
+    if !apart {
+        traj.duration = traj
+            .profiles
+            .iter()
+            .map(Profile::duration)
+            .fold(t, f64::max);
+        for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
+            if let Some(plan) = plan
+                && !plan.resting
+            {
+                prof.end_at(traj.duration);
+            }
+        }
+        return;
+    }
+    let own = |plan: &Option<Plan>| plan.as_ref().is_some_and(|p| p.own);
+    let end = traj
         .profiles
         .iter()
-        .map(Profile::duration)
+        .zip(plans.iter())
+        .filter(|(_, plan)| !own(plan))
+        .map(|(prof, _)| prof.duration())
         .fold(t, f64::max);
+    traj.duration = end;
+    for (i, (prof, plan)) in traj.profiles.iter().zip(plans.iter()).enumerate() {
+        if own(plan) && prof.duration() > traj.duration {
+            traj.duration = prof.duration();
+            if !same(traj.duration, end) {
+                traj.limiting_dof = Some(i);
+            }
+        }
+    }
     for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
         if let Some(plan) = plan
             && !plan.resting
+            && !plan.own
+            && !plan.early
         {
-            prof.end_at(traj.duration);
+            prof.end_at(end);
         }
     }
 }

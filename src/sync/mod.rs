@@ -78,11 +78,7 @@ pub(crate) struct Checked<const N: usize> {
 
 /// Validates every DOF of the input (so that an error never depends on the solver).
 pub(crate) fn check<const N: usize>(input: &Input<N>) -> Result<Checked<N>, Error> {
-    let min_duration = match input.minimum_duration {
-        None => 0.0,
-        Some(t) if (0.0..=tolerance::MAX_MAGNITUDE).contains(&t) => t,
-        Some(_) => return Err(Error::InvalidMinimumDuration),
-    };
+    let min_duration = validate::minimum_duration(input)?;
     let mut c = Checked {
         problems: [None; N],
         held: [(0.0, 0.0, 0.0); N],
@@ -164,7 +160,12 @@ enum Fail {
 /// What every round of one pass of [`solve_with`] shares: the input's modes, and how step 1
 /// runs.
 struct Pass {
+    /// The mode of the synchronized DOFs: `Time` (also for `TimeIfNecessary`), `Phase`,
+    /// or `None` where no DOF is synchronized.
     sync: Synchronization,
+    /// Some DOF may keep its own minimum while others are synchronized (per-DOF modes, or
+    /// `TimeIfNecessary`): see `Plan::own` and `Plan::early`.
+    apart: bool,
     /// Whole cycles of `cycle_time`.
     discrete: bool,
     cycle_time: f64,
@@ -184,21 +185,49 @@ impl Pass {
         cycle_time: f64,
         verify: bool,
     ) -> Self {
-        let sync = input.synchronization;
+        // The mode of the synchronized DOFs (those not in `None`): phase where all of them
+        // are in `Phase`, time otherwise; `None` where no DOF is synchronized.
+        let n_enabled = c.problems.iter().filter(|p| p.is_some()).count();
+        let (sync, n_sync) = match &input.per_dof_synchronization {
+            None => match input.synchronization {
+                Synchronization::None => (Synchronization::None, 0),
+                Synchronization::Phase => (Synchronization::Phase, n_enabled),
+                _ => (Synchronization::Time, n_enabled),
+            },
+            Some(modes) => {
+                let (mut n_sync, mut all_phase) = (0, true);
+                for (m, _) in modes.iter().zip(&c.problems).filter(|(_, p)| p.is_some()) {
+                    if *m != Synchronization::None {
+                        n_sync += 1;
+                        all_phase &= *m == Synchronization::Phase;
+                    }
+                }
+                let sync = match (n_sync, all_phase) {
+                    (0, _) => Synchronization::None,
+                    (_, true) => Synchronization::Phase,
+                    _ => Synchronization::Time,
+                };
+                (sync, n_sync)
+            }
+        };
+        // Whether some DOF may keep its own minimum while others are synchronized.
+        let apart = sync != Synchronization::None
+            && (input.per_dof_synchronization.is_some()
+                || input.synchronization == Synchronization::TimeIfNecessary);
         let discrete = input.duration_discretization == DurationDiscretization::Discrete;
         // The extremal profiles matter only where a DOF may have to take a duration other
-        // than its minimum: several DOFs, a minimum duration, or whole cycles.
-        let n_enabled = c.problems.iter().filter(|p| p.is_some()).count();
+        // than its minimum: several synchronized DOFs, a minimum duration, or whole cycles.
         let all = sync != Synchronization::None
-            && (n_enabled > 1 || input.minimum_duration.is_some() || discrete);
+            && (n_sync > 1 || input.minimum_duration.is_some() || discrete);
         Self {
             sync,
+            apart,
             discrete,
             cycle_time,
             min_duration: c.min_duration,
             all,
             verify,
-            speculate: all && n_enabled > 1 && !verify,
+            speculate: all && n_sync > 1 && !verify,
         }
     }
 }
@@ -229,6 +258,17 @@ fn solve_with<const N: usize>(
         if let Some(pr) = pr {
             Plan::prepare(slot, pr);
         }
+    }
+    if pass.apart {
+        for (i, plan) in plans.iter_mut().enumerate() {
+            if let Some(plan) = plan {
+                let mode = input.synchronization_of(i);
+                plan.own = mode == Synchronization::None;
+                plan.early = mode == Synchronization::TimeIfNecessary && !plan.moving_target();
+            }
+        }
+        // The DOFs that take their own minimum whatever the time need it first.
+        solve_remaining(&mut plans, pass.all, verify, |p| p.own || p.early)?;
     }
     solve_leading(&pass, &mut plans)?;
     solve_remaining(&mut plans, pass.all, verify, |p| p.resting)?;
@@ -369,7 +409,7 @@ fn synchronize<const N: usize>(
         // profile of the time: `phase` writes no copy over it.)
         return Ok(Round::Again);
     }
-    fill::end_together(plans, traj, t);
+    fill::end_together(plans, traj, t, pass.apart);
     Ok(Round::Done)
 }
 

@@ -23,7 +23,7 @@ pub(super) fn lead_dof<const N: usize>(
             .iter()
             .zip(plans.iter())
             .enumerate()
-            .filter_map(|(i, (t, plan))| plan.as_ref().and(t.map(|t| (i, t))))
+            .filter_map(|(i, (t, plan))| plan.as_ref().filter(|p| !p.own).and(t.map(|t| (i, t))))
             .fold(None, |best: Option<(usize, f64)>, (i, ti)| match best {
                 Some((_, tb)) if tb >= ti => best,
                 _ => Some((i, ti)),
@@ -84,6 +84,13 @@ fn phase<const N: usize>(
         let Some(plan) = plan else {
             continue;
         };
+        if plan.own {
+            // Not synchronized: its own minimum, off the line.
+            if !plan.min_profile(prof) {
+                return false;
+            }
+            continue;
+        }
         let p = &plan.problem;
         let vec = boundary(p);
         let lambda = vec.get(kmax).copied().unwrap_or(0.0) / lead_ref;

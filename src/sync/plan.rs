@@ -30,6 +30,12 @@ pub(super) struct Plan {
     pub(super) extremals: Option<Extremals>,
     /// At rest on a target at rest: stays idle for any duration.
     pub(super) resting: bool,
+    /// Takes no part in the synchronization (its mode is `Synchronization::None`): moves on
+    /// its own minimum-time profile, and its minimum does not set the time.
+    pub(super) own: bool,
+    /// Sets the synchronization time with the others but keeps its own minimum-time
+    /// profile (`Synchronization::TimeIfNecessary` with a target at rest).
+    pub(super) early: bool,
     /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
     /// are unset, and the DOF can take a duration only by step 2.
     pub(super) solved: bool,
@@ -87,6 +93,8 @@ impl Plan {
             t_min: 0.0,
             extremals: None,
             resting,
+            own: false,
+            early: false,
             solved: false,
             estimate: f64::INFINITY,
             refine: None,
@@ -112,6 +120,8 @@ impl Plan {
     /// are valid by construction to their build (`step1::min_time`).
     #[inline(never)]
     pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
+        // (A DOF on its own minimum needs no extremal: it takes no other duration.)
+        let all = all && !self.own;
         // A target at rest has no inoperative interval (the DOF can always come to rest on
         // it later: every duration from the minimum on is feasible), so its minimum alone
         // matters and the decisions of step 1 may end the search early.
@@ -173,7 +183,7 @@ impl Plan {
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
     /// intervals) to `out`.
     pub(super) fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
-        if self.resting || same(t, self.t_min) {
+        if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());

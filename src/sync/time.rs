@@ -43,7 +43,7 @@ pub(super) fn largest_minimum<const N: usize>(
             Some(_) => None,
         };
         match plan {
-            Some(p) if p.solved && p.t_min > lower.t => {
+            Some(p) if p.solved && !p.own && p.t_min > lower.t => {
                 lower.t = p.t_min;
                 lower.limiting = Some(i);
             }
