@@ -1,5 +1,6 @@
 //! What the caller gives each cycle: the current state, the target state and the limits.
 
+use crate::output::Output;
 
 /// How the degrees of freedom are coordinated in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -149,6 +150,32 @@ impl<const N: usize> Input<N> {
             .as_ref()
             .and_then(|m| m.get(i).copied())
             .unwrap_or(self.synchronization)
+    }
+
+    /// Makes the output's new state (position, velocity, acceleration) the current state,
+    /// as a closed loop feeds each cycle's output back (Ruckig's `pass_to_input`): the next
+    /// [`Otg::step`](crate::Otg::step) on this input then continues the cached trajectory.
+    ///
+    /// ```
+    /// use otg::{Input, Otg, Status};
+    ///
+    /// let mut otg = Otg::<1>::new(0.01);
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// input.target_position = [1.0];
+    /// loop {
+    ///     let out = otg.step(&input)?;
+    ///     input.set_current_from(&out);
+    ///     if out.status == Status::Finished {
+    ///         break;
+    ///     }
+    /// }
+    /// assert_eq!(input.current_position, [1.0]);
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    pub fn set_current_from(&mut self, out: &Output<N>) {
+        self.current_position = out.new_position;
+        self.current_velocity = out.new_velocity;
+        self.current_acceleration = out.new_acceleration;
     }
 }
 

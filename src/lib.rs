@@ -21,6 +21,7 @@ mod otg;
 mod output;
 mod problem;
 mod profile;
+mod queries;
 mod roots;
 /// Test support, not part of the stable API: iteration counts of the bounded loops, for
 /// the tests and measuring examples (recorded with the `stats` feature). Hidden from the
@@ -41,5 +42,6 @@ pub use output::{Fallback, Output, Status};
 pub use profile::{
     DofState, Intermediate, MAX_INTERMEDIATE, MAX_SEGMENTS, Profile, ProfileKind, Segment,
 };
+pub use queries::Extrema;
 pub use tolerance::{MAX_CYCLE_TIME, MAX_MAGNITUDE, MIN_CYCLE_TIME, MIN_LIMIT};
 pub use trajectory::{State, Trajectory};

@@ -32,6 +32,13 @@ pub(crate) const FLOOR_SHARE: f64 = 1e-4;
 /// stop 8e-16 short of its target at p = 0.049 of the case above is 120 ulp off.
 pub(crate) const POSITION_ULPS: f64 = 8.0;
 
+/// Ulps of a piece's position scale (|position| at its start, |x| and the piece's travel)
+/// within which a trajectory counts as at position x (`Trajectory::first_time_at_position`):
+/// the integration of one cubic rounds a few ulps of its terms, so a position the motion
+/// only touches (an extremum, a target reached at the end of a segment whose integration
+/// stops an ulp short) is found, and a miss by more is a real miss.
+pub(crate) const AT_POSITION_ULPS: f64 = 8.0;
+
 /// Ulp of the *drift* accepted as end-position error: the drift is the sum over segments of
 /// the segment's duration times the largest |v| before it. A velocity is exact only to a
 /// few ulp of the velocities that produced it, and that error grows linearly over the

@@ -1,6 +1,7 @@
 //! A calculated trajectory of all DOFs, and its evaluation at any time.
 
 use crate::profile::{DofState, Profile};
+use crate::queries::{self, Extrema, Quantity};
 
 /// The state of every DOF at an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -87,6 +88,73 @@ impl<const N: usize> Trajectory<N> {
     #[must_use]
     pub fn profiles(&self) -> &[Profile; N] {
         &self.profiles
+    }
+
+    /// The smallest and largest position of DOF `dof` on `[0, duration()]`, with the first
+    /// times at which they are reached; `None` if `dof >= N`. Exact from the segments (the
+    /// brake's included), not sampled: a position extremum lies at a segment boundary or
+    /// where the velocity crosses zero inside a segment. A DOF whose profile ends before
+    /// the trajectory continues from its end state at constant acceleration, as
+    /// [`Trajectory::at_time`] continues it, and that motion counts.
+    ///
+    /// ```
+    /// use otg::{Input, Otg};
+    ///
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// input.current_velocity = [0.8]; // towards +, then back to the target at 0
+    /// let traj = Otg::<1>::new(0.001).calculate(&input)?;
+    /// let ext = traj.position_extrema(0).unwrap();
+    /// assert!(ext.max > 0.0 && ext.t_max > 0.0 && ext.t_max < traj.duration());
+    /// assert!((traj.at_time(ext.t_max).position[0] - ext.max).abs() < 1e-12);
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    #[must_use]
+    pub fn position_extrema(&self, dof: usize) -> Option<Extrema> {
+        self.extrema(dof, Quantity::Position)
+    }
+
+    /// The smallest and largest velocity of DOF `dof` on `[0, duration()]` and their first
+    /// times, as [`Trajectory::position_extrema`] (an extremum lies at a segment boundary
+    /// or where the acceleration crosses zero inside a segment).
+    #[must_use]
+    pub fn velocity_extrema(&self, dof: usize) -> Option<Extrema> {
+        self.extrema(dof, Quantity::Velocity)
+    }
+
+    /// The smallest and largest acceleration of DOF `dof` on `[0, duration()]` and their
+    /// first times, as [`Trajectory::position_extrema`] (the jerk is constant on each
+    /// segment, so the extrema lie at segment boundaries).
+    #[must_use]
+    pub fn acceleration_extrema(&self, dof: usize) -> Option<Extrema> {
+        self.extrema(dof, Quantity::Acceleration)
+    }
+
+    fn extrema(&self, dof: usize, q: Quantity) -> Option<Extrema> {
+        let prof = self.profiles.get(dof)?;
+        Some(queries::extrema(prof, self.duration, q))
+    }
+
+    /// The first time in `[0, duration()]` at which DOF `dof` is at `position` \[s\], or
+    /// `None` if it never is there (or `dof >= N`). Exact from the segments: the first
+    /// root of each segment's cubic, in order, with the motion after the end of a DOF's
+    /// own profile as in [`Trajectory::position_extrema`]. A position the DOF only touches
+    /// (an extremum) counts, to within a few ulps of the rounding of the positions.
+    ///
+    /// ```
+    /// use otg::{Input, Otg};
+    ///
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// input.target_position = [2.0];
+    /// let traj = Otg::<1>::new(0.001).calculate(&input)?;
+    /// let t = traj.first_time_at_position(0, 1.0).unwrap();
+    /// assert!((traj.at_time(t).position[0] - 1.0).abs() < 1e-12);
+    /// assert_eq!(traj.first_time_at_position(0, 3.0), None);
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    #[must_use]
+    pub fn first_time_at_position(&self, dof: usize, position: f64) -> Option<f64> {
+        let prof = self.profiles.get(dof)?;
+        queries::first_time_at(prof, self.duration, position)
     }
 
     /// The state of every DOF at time `t` \[s\] after the start (see [`Profile::at_time`]

@@ -43,6 +43,37 @@ pub(crate) fn minimum_duration<const N: usize>(input: &Input<N>) -> Result<f64, 
     }
 }
 
+impl<const N: usize> Input<N> {
+    /// Checks the input as [`Otg::calculate`](crate::Otg::calculate) does before it solves,
+    /// without solving: the same error for the same input, in the same order (the
+    /// minimum duration, then DOF by DOF). A current state beyond the limits is valid (the
+    /// X.001–X.009 tree brings it back). The cycle time, which the generator holds, is not
+    /// part of the input: see [`Otg::new`](crate::Otg::new).
+    ///
+    /// # Errors
+    /// The [`Error`] that `calculate` would report for an invalid input.
+    ///
+    /// ```
+    /// use otg::{Error, Input};
+    ///
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// assert_eq!(input.validate(), Ok(()));
+    /// input.target_velocity = [2.0];
+    /// assert!(matches!(input.validate(), Err(Error::TargetBeyondLimits { dof: 0, .. })));
+    /// ```
+    pub fn validate(&self) -> Result<(), Error> {
+        minimum_duration(self)?;
+        for i in 0..N {
+            if self.enabled.get(i).copied().unwrap_or(true) {
+                dof(self, i)?;
+            } else {
+                current_state(self, i)?;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Braking velocity: the velocity at which the acceleration reaches zero when it is driven
 /// there at full jerk `j`.
 #[must_use]

@@ -1,6 +1,7 @@
 //! A firmware image for a Cortex-M4F/M7F (`thumbv7em-none-eabihf`) that uses `otg` the way a
 //! controller does: one `Otg::step` per cycle for six DOFs, the output fed back, the limits
-//! changed at run time, and `Otg::calculate` plus `Trajectory::at_time` for a look ahead.
+//! changed at run time, and `Otg::calculate` plus `Trajectory::at_time` for a look ahead,
+//! with the trajectory's queries (extrema, first time at a position) and `Input::validate`.
 //!
 //! Its purpose is the proof that those calls cannot panic: the panic handler calls a
 //! function that exists nowhere, so the image links only if the optimizer has removed
@@ -39,6 +40,7 @@ fn main() -> ! {
     input.target_velocity = black_box([0.0, 0.1, 0.0, -0.2, 0.0, 0.3]);
     input.current_acceleration = black_box([0.0, 4.0, 0.0, 0.0, -1.0, 0.0]);
     input.synchronization = black_box(input.synchronization);
+    input.per_dof_synchronization = black_box(input.per_dof_synchronization);
     let mut cycle: u32 = 0;
     loop {
         // Limits change at run time.
@@ -60,6 +62,14 @@ fn main() -> ! {
         // A look ahead on the whole trajectory.
         if let Ok(traj) = otg.calculate(black_box(&input)) {
             black_box(traj.at_time(black_box(0.5) * traj.duration()));
+            let dof = black_box(2);
+            black_box(traj.position_extrema(dof));
+            black_box(traj.velocity_extrema(dof));
+            black_box(traj.acceleration_extrema(dof));
+            black_box(traj.first_time_at_position(dof, black_box(0.7)));
+        }
+        if black_box(&input).validate().is_err() {
+            black_box(cycle);
         }
         cycle = cycle.wrapping_add(1);
     }
