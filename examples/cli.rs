@@ -8,7 +8,7 @@
 //! a bad line.
 //!
 //! ```text
-//! cargo run --release --example cli -- [--sample K] [--timing R] < inputs.jsonl
+//! cargo run --release --example cli -- [--sample K] [--timing R] [--extrema] < inputs.jsonl
 //! ```
 //!
 //! Input (optional fields may be absent or `null`; `cycle_time` defaults to 0.001 s):
@@ -17,7 +17,9 @@
 //! {"dofs":N, "current_position":[..], "current_velocity":[..], "current_acceleration":[..],
 //!  "target_position":[..], "target_velocity":[..], "target_acceleration":[..],
 //!  "max_velocity":[..], "max_acceleration":[..], "max_jerk":[..],
-//!  "min_velocity":[..]?, "min_acceleration":[..]?, "synchronization":"time"|"phase"|"none"?,
+//!  "min_velocity":[..]?, "min_acceleration":[..]?,
+//!  "synchronization":"time"|"phase"|"none"|"time_if_necessary"?,
+//!  "per_dof_synchronization":["time"|"phase"|"none"|"time_if_necessary", ..]?,
 //!  "discretization":"continuous"|"discrete"?, "cycle_time":s?, "minimum_duration":s?,
 //!  "enabled":[bool..]?}
 //! ```
@@ -30,16 +32,21 @@
 //!  "profiles":[{"intermediate":[names], "main":"name"}, ..],
 //!  "new_position":[..], "new_velocity":[..], "new_acceleration":[..], "new_jerk":[..],
 //!  "samples":{"t":[..], "position":[[..]..], "velocity":.., "acceleration":.., "jerk":..}?,
-//!  "calc_ns":ns?}
+//!  "position_extrema":[{"min":x, "t_min":s, "max":x, "t_max":s}, ..]?,
+//!  "velocity_extrema":[..]?, "acceleration_extrema":[..]?, "calc_ns":ns?}
 //! ```
 //!
-//! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`.
+//! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`;
+//! `per_dof_synchronization`, where given, holds every DOF's mode in its place
+//! ([`otg::Input::per_dof_synchronization`]).
 //! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
 //! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory;
 //! `min_durations` from [`otg::Otg::min_durations`] (every DOF's).
 //! `--sample K` adds K+1 samples of [`otg::Trajectory::at_time`] evenly spaced from 0 to the
 //! duration (`position[i][k]` is DOF `i` at `t[k]`; the jerk is that of the segment starting
-//! at `t[k]`). `--timing R` adds `calc_ns`, the fastest of R full calculations
+//! at `t[k]`). `--extrema` adds each DOF's extrema of position, velocity and acceleration
+//! on the trajectory, with their first times ([`otg::Trajectory::position_extrema`] and
+//! its siblings). `--timing R` adds `calc_ns`, the fastest of R full calculations
 //! ([`otg::Otg::calculate`], no cache) in nanoseconds. `dofs` may be 1 to 16.
 //!
 //! Numbers are read correctly rounded and written in the shortest form that reads back to
@@ -51,7 +58,7 @@ use std::io::{self, BufRead, BufReader, BufWriter, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use otg::{DurationDiscretization, Input, Otg, Status, Synchronization, Trajectory};
+use otg::{DurationDiscretization, Extrema, Input, Otg, Status, Synchronization, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Control cycle when the input gives none, in seconds.
@@ -80,6 +87,7 @@ struct Request {
     min_velocity: Option<Vec<f64>>,
     min_acceleration: Option<Vec<f64>>,
     synchronization: Option<String>,
+    per_dof_synchronization: Option<Vec<String>>,
     discretization: Option<String>,
     cycle_time: Option<f64>,
     minimum_duration: Option<f64>,
@@ -123,7 +131,33 @@ struct Response {
     #[serde(skip_serializing_if = "Option::is_none")]
     samples: Option<Samples>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    position_extrema: Option<Vec<ExtremaOut>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity_extrema: Option<Vec<ExtremaOut>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    acceleration_extrema: Option<Vec<ExtremaOut>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     calc_ns: Option<u64>,
+}
+
+/// One DOF's extrema of one quantity.
+#[derive(Serialize)]
+struct ExtremaOut {
+    min: f64,
+    t_min: f64,
+    max: f64,
+    t_max: f64,
+}
+
+impl From<Extrema> for ExtremaOut {
+    fn from(e: Extrema) -> Self {
+        Self {
+            min: e.min,
+            t_min: e.t_min,
+            max: e.max,
+            t_max: e.t_max,
+        }
+    }
 }
 
 /// An output line for an input that could not be used.
@@ -140,9 +174,12 @@ struct Options {
     sample: Option<usize>,
     /// Repetitions of the timed calculation (`--timing R`).
     timing: Option<u32>,
+    /// Whether to add the extrema (`--extrema`).
+    extrema: bool,
 }
 
-const USAGE: &str = "usage: cli [--sample K] [--timing R] < inputs.jsonl > outputs.jsonl";
+const USAGE: &str =
+    "usage: cli [--sample K] [--timing R] [--extrema] < inputs.jsonl > outputs.jsonl";
 
 fn parse_args() -> Result<Options, String> {
     let mut opts = Options::default();
@@ -157,6 +194,7 @@ fn parse_args() -> Result<Options, String> {
         };
         match arg.as_str() {
             "--sample" => opts.sample = Some(count("--sample")?),
+            "--extrema" => opts.extrema = true,
             "--timing" => {
                 let r = count("--timing")?;
                 opts.timing =
@@ -179,8 +217,10 @@ fn synchronization(name: Option<&str>) -> Result<Synchronization, String> {
         None | Some("time") => Ok(Synchronization::Time),
         Some("phase") => Ok(Synchronization::Phase),
         Some("none") => Ok(Synchronization::None),
+        Some("time_if_necessary") => Ok(Synchronization::TimeIfNecessary),
         Some(other) => Err(format!(
-            "unknown synchronization {other:?} (expected \"time\", \"phase\" or \"none\")"
+            "unknown synchronization {other:?} (expected \"time\", \"phase\", \"none\" or \
+             \"time_if_necessary\")"
         )),
     }
 }
@@ -233,6 +273,18 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
     inp.minimum_duration = r.minimum_duration;
     inp.duration_discretization = discretization(r.discretization.as_deref())?;
     inp.synchronization = synchronization(r.synchronization.as_deref())?;
+    if let Some(modes) = &r.per_dof_synchronization {
+        let modes = modes
+            .iter()
+            .map(|m| synchronization(Some(m)))
+            .collect::<Result<Vec<_>, _>>()?;
+        inp.per_dof_synchronization = Some(modes.as_slice().try_into().map_err(|_| {
+            format!(
+                "per_dof_synchronization has length {}, expected dofs = {N}",
+                modes.len()
+            )
+        })?);
+    }
     Ok(inp)
 }
 
@@ -266,6 +318,16 @@ fn samples<const N: usize>(traj: &Trajectory<N>, k: usize) -> Samples {
     }
     s.t = t;
     s
+}
+
+/// Every DOF's extrema of one quantity, with `--extrema`.
+fn extrema(
+    opts: Options,
+    n: usize,
+    query: impl Fn(usize) -> Option<Extrema>,
+) -> Option<Vec<ExtremaOut>> {
+    opts.extrema
+        .then(|| (0..n).filter_map(&query).map(ExtremaOut::from).collect())
 }
 
 /// Fastest of `reps` full calculations, in nanoseconds: `Otg::calculate_into`, into a
@@ -319,6 +381,9 @@ fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
         new_acceleration: out.new_acceleration.to_vec(),
         new_jerk: out.new_jerk.to_vec(),
         samples: opts.sample.map(|k| samples(&traj, k)),
+        position_extrema: extrema(opts, N, |i| traj.position_extrema(i)),
+        velocity_extrema: extrema(opts, N, |i| traj.velocity_extrema(i)),
+        acceleration_extrema: extrema(opts, N, |i| traj.acceleration_extrema(i)),
         calc_ns,
     })
 }
