@@ -32,8 +32,53 @@ fn value<const N: usize>(traj: &Trajectory<N>, t: f64, i: usize, q: usize) -> f6
     [s.position[i], s.velocity[i], s.acceleration[i]][q]
 }
 
+/// How far DOF `i`'s last segment ends from its end state in quantity `q`: the end state
+/// is snapped onto the target, within the end tolerances (which allow for the drift of a
+/// long creep), and `at_time` approaches the one before the end and gives the other at it.
+fn end_gap<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize) -> f64 {
+    let prof = &traj.profiles()[i];
+    let Some(s) = prof.segments().last() else {
+        return 0.0;
+    };
+    let t = s.duration;
+    let end = [
+        s.position + t * (s.velocity + t * (0.5 * s.acceleration + t * s.jerk / 6.0)),
+        s.velocity + t * (s.acceleration + 0.5 * t * s.jerk),
+        s.acceleration + t * s.jerk,
+    ];
+    let e = prof.end_state();
+    (end[q] - [e.position, e.velocity, e.acceleration][q]).abs()
+}
+
+/// The rounding within which a value of DOF `i`'s quantity `q` with extrema `ext` is
+/// taken: 2e-9 of its range and 1e-12 of its magnitude (the end tolerances of a profile),
+/// the end gap ([`end_gap`]), and its rate times a few ulps of the times (a segment
+/// shorter than an ulp of its start time is never sampled inside: one of 5e-14 s at
+/// 1490 s, jerk 1000, moves the acceleration by 5e-11).
+fn rounding<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize, ext: &Extrema) -> f64 {
+    let rate = match q {
+        0 => traj
+            .velocity_extrema(i)
+            .map_or(0.0, |v| v.max.abs().max(v.min.abs())),
+        1 => traj
+            .acceleration_extrema(i)
+            .map_or(0.0, |a| a.max.abs().max(a.min.abs())),
+        _ => traj.profiles()[i]
+            .segments()
+            .iter()
+            .map(|s| s.jerk.abs())
+            .fold(0.0, f64::max),
+    };
+    2e-9 * (ext.max - ext.min)
+        + 1e-12 * ext.max.abs().max(ext.min.abs())
+        + end_gap(traj, i, q)
+        + 4.0 * f64::EPSILON * traj.duration() * rate
+        + 1e-300
+}
+
 /// The extrema of DOF `i`'s quantity `q` bound every sample, are taken where they say
-/// (`at_time` at their times gives them, within rounding) and lie in `[0, duration]`.
+/// (`at_time` at their times, or as the limit just before, gives them within rounding) and
+/// lie in `[0, duration]`.
 fn check_extrema<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize) -> Result<(), String> {
     let ext: Extrema = match q {
         0 => traj.position_extrema(i),
@@ -45,7 +90,7 @@ fn check_extrema<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize) -> Re
     // The rounding of the values: the end tolerances of a profile (1e-9 of its range in
     // position and velocity: the end state is snapped onto the target) and ulps of the
     // magnitude.
-    let tol = 2e-9 * (ext.max - ext.min) + 1e-12 * ext.max.abs().max(ext.min.abs()) + 1e-300;
+    let tol = rounding(traj, i, q, &ext);
     let name = ["position", "velocity", "acceleration"][q];
     if !ext.min.is_finite() || !ext.max.is_finite() || ext.min > ext.max {
         return Err(format!("dof {i} {name}: bad extrema {ext:?}"));
@@ -57,11 +102,19 @@ fn check_extrema<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize) -> Re
             ));
         }
     }
-    let at_min = value(traj, ext.t_min, i, q);
-    let at_max = value(traj, ext.t_max, i, q);
-    if (at_min - ext.min).abs() > tol || (at_max - ext.max).abs() > tol {
+    // At their times, or just before (a segment's end, which `at_time` reaches only as a
+    // limit: at the end itself it gives the next segment's start, or the end state snapped
+    // onto the target, both within the profile's rounding of it).
+    let taken = |t: f64, x: f64| {
+        [t, t.next_down()]
+            .iter()
+            .any(|&s| (value(traj, s.max(0.0), i, q) - x).abs() <= tol)
+    };
+    if !taken(ext.t_min, ext.min) || !taken(ext.t_max, ext.max) {
         return Err(format!(
-            "dof {i} {name}: at_time gives {at_min}, {at_max} at the extrema's times: {ext:?}"
+            "dof {i} {name}: at_time gives {}, {} at the extrema's times: {ext:?}",
+            value(traj, ext.t_min, i, q),
+            value(traj, ext.t_max, i, q)
         ));
     }
     for t in times(d) {
@@ -80,7 +133,7 @@ fn check_extrema<const N: usize>(traj: &Trajectory<N>, i: usize, q: usize) -> Re
 fn check_first_time<const N: usize>(traj: &Trajectory<N>, i: usize, x: f64) -> Result<(), String> {
     let d = traj.duration();
     let ext = traj.position_extrema(i).ok_or("no extrema")?;
-    let tol = 2e-9 * (ext.max - ext.min) + 1e-12 * ext.max.abs().max(ext.min.abs()) + 1e-300;
+    let tol = rounding(traj, i, 0, &ext);
     let pos = |t: f64| traj.at_time(t).position[i];
     let got = traj.first_time_at_position(i, x);
     let side = (pos(0.0) - x).signum();
@@ -219,6 +272,17 @@ proptest! {
         u in prop::array::uniform4(0.0..=1.0f64),
     ) {
         check_all(&input_of(&[beyond(d, k)]), u)?;
+    }
+
+    /// Limits over six decades and positions up to ±1e3, inside or beyond the limits.
+    #[test]
+    fn one_dof_wide(
+        d in dof(1e-3, 1e3, 1e3),
+        out in prop::bool::ANY,
+        k in 1.05..3.0f64,
+        u in prop::array::uniform4(0.0..=1.0f64),
+    ) {
+        check_all(&input_of(&[if out { beyond(d, k) } else { d }]), u)?;
     }
 
     /// Three DOFs, some beyond their limits, in every synchronization mode (stretched
