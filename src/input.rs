@@ -43,8 +43,8 @@ pub enum DurationDiscretization {
     Continuous,
     /// The synchronization time is rounded up to a whole number of control cycles (and on
     /// past any inoperative interval), so that the target is reached exactly at a cycle.
-    /// Every DOF then takes a profile of that duration. Ignored with
-    /// [`Synchronization::None`].
+    /// Every synchronized DOF then takes a profile of that duration. Ignored with
+    /// [`Synchronization::None`] and by the DOFs in it (`per_dof_synchronization`).
     Discrete,
 }
 
@@ -105,7 +105,8 @@ pub struct Input<const N: usize> {
     /// Whether the synchronization time is rounded up to whole control cycles.
     pub duration_discretization: DurationDiscretization,
     /// A lower bound on the synchronization time \[s\] (ignored with
-    /// [`Synchronization::None`]): the motion takes at least this long.
+    /// [`Synchronization::None`] and by the DOFs in it): the synchronized DOFs take at
+    /// least this long.
     pub minimum_duration: Option<f64>,
     /// Which DOFs are controlled. A disabled DOF is left out of the synchronization and
     /// keeps its current motion: it continues at its current acceleration (zero jerk), its

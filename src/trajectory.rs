@@ -64,7 +64,8 @@ impl<const N: usize> Trajectory<N> {
     }
 
     /// The DOF that set the synchronization time: the one with the longest minimum
-    /// duration, or the one whose inoperative interval the time had to skip. `None` when
+    /// duration, or the one whose inoperative interval the time had to skip (or a DOF left
+    /// unsynchronized by `per_dof_synchronization` that outlasts the others). `None` when
     /// `minimum_duration` or the rounding to whole cycles set it, or nothing moves.
     #[must_use]
     pub fn limiting_dof(&self) -> Option<usize> {
