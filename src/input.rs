@@ -1,5 +1,7 @@
 //! What the caller gives each cycle: the current state, the target state and the limits.
 
+use crate::output::Output;
+
 /// How the degrees of freedom are coordinated in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -23,6 +25,13 @@ pub enum Synchronization {
     /// Every DOF moves on its own minimum time; each reaches its target when its own
     /// profile ends.
     None,
+    /// Time synchronization only where it is needed (Ruckig's `TimeIfNecessary`): the
+    /// synchronization time is set as with [`Synchronization::Time`], from every DOF in
+    /// this mode, but a DOF whose target is at rest (target velocity and acceleration
+    /// exactly zero) moves on its own minimum-time profile and waits on its target; only
+    /// the DOFs with a moving target take profiles of the synchronization time, so that
+    /// they arrive together (and move on at their target velocities together).
+    TimeIfNecessary,
 }
 
 /// Whether the synchronization time may take any value or only whole control cycles.
@@ -36,8 +45,8 @@ pub enum DurationDiscretization {
     Continuous,
     /// The synchronization time is rounded up to a whole number of control cycles (and on
     /// past any inoperative interval), so that the target is reached exactly at a cycle.
-    /// Every DOF then takes a profile of that duration. Ignored with
-    /// [`Synchronization::None`].
+    /// Every synchronized DOF then takes a profile of that duration. Ignored with
+    /// [`Synchronization::None`] and by the DOFs in it (`per_dof_synchronization`).
     Discrete,
 }
 
@@ -85,10 +94,22 @@ pub struct Input<const N: usize> {
     pub min_acceleration: Option<[f64; N]>,
     /// How the DOFs are coordinated in time.
     pub synchronization: Synchronization,
+    /// Each DOF's own synchronization mode, in place of `synchronization` for every DOF
+    /// (`None`: `synchronization` for all; Ruckig's `per_dof_synchronization`). A DOF in
+    /// [`Synchronization::None`] moves on its own minimum-time profile and takes no part in
+    /// the synchronization time (nor in `minimum_duration` and whole cycles); the other
+    /// DOFs are synchronized among themselves, each as its mode says: phase
+    /// synchronization applies where every synchronized DOF is in
+    /// [`Synchronization::Phase`] (else those DOFs are time-synchronized, as Ruckig ends
+    /// up doing), and a DOF in [`Synchronization::TimeIfNecessary`] with a target at rest
+    /// keeps its own minimum-time profile. The trajectory lasts the longest of all.
+    #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
+    pub per_dof_synchronization: Option<[Synchronization; N]>,
     /// Whether the synchronization time is rounded up to whole control cycles.
     pub duration_discretization: DurationDiscretization,
     /// A lower bound on the synchronization time \[s\] (ignored with
-    /// [`Synchronization::None`]): the motion takes at least this long.
+    /// [`Synchronization::None`] and by the DOFs in it): the synchronized DOFs take at
+    /// least this long.
     pub minimum_duration: Option<f64>,
     /// Which DOFs are controlled. A disabled DOF is left out of the synchronization and
     /// keeps its current motion: it continues at its current acceleration (zero jerk), its
@@ -118,10 +139,47 @@ impl<const N: usize> Input<N> {
             min_velocity: None,
             min_acceleration: None,
             synchronization: Synchronization::Time,
+            per_dof_synchronization: None,
             duration_discretization: DurationDiscretization::Continuous,
             minimum_duration: None,
             enabled: [true; N],
         }
+    }
+
+    /// The synchronization mode of DOF `i`: its entry of `per_dof_synchronization`, or
+    /// `synchronization`.
+    #[must_use]
+    pub(crate) fn synchronization_of(&self, i: usize) -> Synchronization {
+        self.per_dof_synchronization
+            .as_ref()
+            .and_then(|m| m.get(i).copied())
+            .unwrap_or(self.synchronization)
+    }
+
+    /// Makes the output's new state (position, velocity, acceleration) the current state,
+    /// as a closed loop feeds each cycle's output back (Ruckig's `pass_to_input`): the next
+    /// [`Otg::step`](crate::Otg::step) on this input then continues the cached trajectory.
+    ///
+    /// ```
+    /// use otg::{Input, Otg, Status};
+    ///
+    /// let mut otg = Otg::<1>::new(0.01);
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// input.target_position = [1.0];
+    /// loop {
+    ///     let out = otg.step(&input)?;
+    ///     input.set_current_from(&out);
+    ///     if out.status == Status::Finished {
+    ///         break;
+    ///     }
+    /// }
+    /// assert_eq!(input.current_position, [1.0]);
+    /// # Ok::<(), otg::Error>(())
+    /// ```
+    pub fn set_current_from(&mut self, out: &Output<N>) {
+        self.current_position = out.new_position;
+        self.current_velocity = out.new_velocity;
+        self.current_acceleration = out.new_acceleration;
     }
 }
 
@@ -151,17 +209,17 @@ pub(crate) mod serde_arrays {
 mod serde_option_arrays {
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-    pub(super) fn serialize<S: Serializer, const N: usize>(
-        a: &Option<[f64; N]>,
+    pub(super) fn serialize<S: Serializer, T: Serialize, const N: usize>(
+        a: &Option<[T; N]>,
         s: S,
     ) -> Result<S::Ok, S::Error> {
         a.as_ref().map(|x| x.as_slice()).serialize(s)
     }
 
-    pub(super) fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+    pub(super) fn deserialize<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
         d: D,
-    ) -> Result<Option<[f64; N]>, D::Error> {
-        let v: Option<heapless::Vec<f64, N>> = Option::deserialize(d)?;
+    ) -> Result<Option<[T; N]>, D::Error> {
+        let v: Option<heapless::Vec<T, N>> = Option::deserialize(d)?;
         match v {
             None => Ok(None),
             Some(v) => v

@@ -110,30 +110,50 @@ fn unsolved_profiles<const N: usize>(
 }
 
 /// Sets the trajectory's duration (the longest profile, at least `t`) and makes every
-/// moving DOF end at that instant (their segment sums may differ in the last ulps, or by
-/// up to `NEAR_DURATION` where an extremal profile stood in). In whole cycles the duration
-/// is `t` itself where the longest lies within rounding of it, so that the last cycle
-/// (`n · cycle_time`, the same product) lands on the target exactly: a brake's segments
-/// summed a few ulps past it.
+/// moving synchronized DOF end at the same instant, the end of the longest of them (their
+/// segment sums may differ in the last ulps, or by up to `NEAR_DURATION` where an
+/// extremal profile stood in). In whole cycles (`discrete`) that end is `t` itself where
+/// the longest lies within rounding of it, so that the last cycle (`n · cycle_time`, the
+/// same product) lands on the target exactly: a brake's segments summed a few ulps past it.
+///
+/// With `apart` (see `Pass::apart`), a DOF on its own minimum (`Plan::own`,
+/// `Plan::early`) keeps its own end; one not synchronized (`Plan::own`) whose minimum
+/// outlasts the synchronized DOFs sets the duration, and is then the limiting DOF.
 pub(super) fn end_together<const N: usize>(
     plans: &[Option<Plan>; N],
     traj: &mut Trajectory<N>,
     t: f64,
     discrete: bool,
+    apart: bool,
 ) {
-    traj.duration = traj
+    let own = |plan: &Option<Plan>| apart && plan.as_ref().is_some_and(|p| p.own);
+    let mut end = traj
         .profiles
         .iter()
-        .map(Profile::duration)
+        .zip(plans.iter())
+        .filter(|(_, plan)| !own(plan))
+        .map(|(prof, _)| prof.duration())
         .fold(t, f64::max);
-    if discrete && same(traj.duration, t) {
-        traj.duration = t;
+    if discrete && same(end, t) {
+        end = t;
+    }
+    traj.duration = end;
+    if apart {
+        for (i, (prof, plan)) in traj.profiles.iter().zip(plans.iter()).enumerate() {
+            if own(plan) && prof.duration() > traj.duration {
+                traj.duration = prof.duration();
+                if !same(traj.duration, end) {
+                    traj.limiting_dof = Some(i);
+                }
+            }
+        }
     }
     for (prof, plan) in traj.profiles.iter_mut().zip(plans.iter()) {
         if let Some(plan) = plan
             && !plan.resting
+            && !(apart && (plan.own || plan.early))
         {
-            prof.end_at(traj.duration);
+            prof.end_at(end);
         }
     }
 }
