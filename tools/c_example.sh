@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The C ABI end to end (ffi/, include/otg.h, examples/c/firmware_loop.c):
+#  1. include/otg.h is what cbindgen generates from ffi/src/lib.rs (checked only where
+#     cbindgen is on PATH; `--regenerate` rewrites the header instead);
+#  2. the host: the ffi staticlib built in release, the C example compiled with cc
+#     against it and run; its output must be the Rust example's (`cargo run --example
+#     firmware_loop`) line for line, but for the error line, which each prints in its own
+#     words (the Rust test ffi/src/tests.rs checks the same run bit for bit);
+#  3. bare metal (skipped with `--host-only`): the staticlib built for
+#     thumbv7em-none-eabihf with the feature prove-no-panic, whose panic handler calls a
+#     symbol defined nowhere, and the C example linked against it with arm-none-eabi-gcc
+#     and newlib (nosys specs): the link succeeds only if no panic path is reachable from
+#     the exported functions.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+host_only=0
+regenerate=0
+for arg in "$@"; do
+    case "$arg" in
+        --host-only) host_only=1 ;;
+        --regenerate) regenerate=1 ;;
+        *) echo "usage: $0 [--host-only] [--regenerate]" >&2; exit 2 ;;
+    esac
+done
+out="$root/target/c"
+mkdir -p "$out"
+
+# 1. The header.
+if command -v cbindgen >/dev/null; then
+    cbindgen --quiet --config ffi/cbindgen.toml --crate otg-ffi --output "$out/otg.h" ffi
+    if ((regenerate)); then
+        cp "$out/otg.h" include/otg.h
+        echo "c_example: include/otg.h regenerated"
+    elif ! diff -u include/otg.h "$out/otg.h"; then
+        echo "c_example: include/otg.h is out of date: run bash tools/c_example.sh --regenerate"
+        exit 1
+    else
+        echo "c_example: include/otg.h is up to date"
+    fi
+else
+    ((regenerate)) && { echo "c_example: --regenerate needs cbindgen (cargo install cbindgen)"; exit 1; }
+    echo "c_example: cbindgen is not installed: the check that include/otg.h is up to date is SKIPPED"
+fi
+
+# 2. The host.
+log="$out/build-host.log"
+if ! cargo rustc --quiet -p otg-ffi --release --crate-type staticlib -- --print native-static-libs 2>"$log"; then
+    cat "$log"
+    exit 1
+fi
+# The system libraries std needs (printed by rustc when it links; a fresh build prints
+# nothing, then the usual set on Linux).
+libs="$(sed -n 's/.*native-static-libs: //p' "$log" | tail -n 1)"
+libs="${libs:--lgcc_s -lutil -lrt -lpthread -lm -ldl -lc}"
+# shellcheck disable=SC2086 # $libs is a list of flags
+cc -std=c99 -O2 -Wall -Wextra -Werror -pedantic -Iinclude examples/c/firmware_loop.c \
+    target/release/libotg_ffi.a $libs -o "$out/firmware_loop"
+"$out/firmware_loop" >"$out/c.txt"
+cargo run --quiet --example firmware_loop >"$out/rust.txt"
+if ! diff -u <(grep -v ' error: ' "$out/rust.txt") <(grep -v ' error: ' "$out/c.txt"); then
+    echo "c_example: the C example's trajectory differs from examples/firmware_loop.rs's"
+    exit 1
+fi
+echo "c_example: host run of the C example = the Rust example ($(wc -l <"$out/c.txt") lines):"
+tail -n 2 "$out/c.txt"
+
+# 3. Bare metal.
+if ((host_only)); then
+    echo "c_example: --host-only: the bare-metal link is SKIPPED"
+    exit 0
+fi
+target=thumbv7em-none-eabihf
+cargo rustc --quiet -p otg-ffi --release --target "$target" --features prove-no-panic \
+    --crate-type staticlib
+elf="$out/firmware_loop-$target.elf"
+if ! arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 \
+    -std=c99 -Wall -Wextra -Werror -Iinclude --specs=nosys.specs -Wl,--gc-sections -Wl,--no-warn-execstack \
+    examples/c/firmware_loop.c "target/$target/release/libotg_ffi.a" -lm -o "$elf"; then
+    echo "c_example: the bare-metal link failed; an undefined otg_ffi_panic_path_is_reachable"
+    echo "means a panic path is reachable from the C ABI (see ffi/src/lib.rs)"
+    exit 1
+fi
+arm-none-eabi-size "$elf"
+echo "c_example: the C example links bare-metal ($target, newlib nosys) without any panic path"
