@@ -52,10 +52,10 @@
 #define OTG_DISCRETIZATION_DISCRETE 1
 
 /**
- * What every function returns: [`OTG_OK`](OtgStatus::OTG_OK) (0; from [`otg_step`]
- * also spelled `OTG_WORKING`), [`OTG_FINISHED`](OtgStatus::OTG_FINISHED) (1), or a
- * negative `OTG_ERROR_*` code. Only returned, never taken: [`otg_error_message`] takes
- * an `int32_t`, so that any value a C caller passes is defined.
+ * What every function returns: [`OTG_OK`] (0; from [`otg_step`] also spelled
+ * `OTG_WORKING`), [`OTG_FINISHED`] (1), or a negative `OTG_ERROR_*` code. Only returned,
+ * never taken: [`otg_error_message`] takes an `int32_t`, so that any value a C caller
+ * passes is defined.
  */
 typedef enum OtgStatus {
   /**
@@ -360,10 +360,10 @@ enum OtgStatus otg_reset(struct OtgGenerator *generator);
 
 /**
  * Advances one control cycle (`otg::Otg::step`): writes the state one cycle after
- * `input`'s current state to `output`, and returns [`OTG_OK`], [`OTG_FINISHED`] or
- * an error code. On an error only `output->error_dof` and `output->error_field` are
- * written (where `output` is non-null), and the cached trajectory is kept: stepping on
- * with the last accepted input follows it.
+ * `input`'s current state to `output`, and returns [`OTG_OK`] (`OTG_WORKING`),
+ * [`OTG_FINISHED`] or an error code. On an error only `output->error_dof` and
+ * `output->error_field` are written, and the cached trajectory is kept: stepping on with
+ * the last accepted input follows it.
  *
  * # Safety
  * `generator` is null or valid for reads and writes of an [`OtgGenerator`]; `input` is

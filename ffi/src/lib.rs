@@ -17,13 +17,14 @@
 //!   the caller allocates them, typically as `static`. They hold plain data and may be
 //!   copied with `memcpy`. A zeroed one (a `static` before [`otg_init`] or
 //!   [`otg_calculate`]) is reported as [`OTG_ERROR_NOT_INITIALIZED`].
-//! * **Status codes.** Every function returns an [`OtgStatus`]: [`OTG_OK`] (0), for
-//!   [`otg_step`] [`OTG_OK`] (0) or [`OTG_FINISHED`] (1), or a negative error code:
+//! * **Status codes.** Every function returns an [`OtgStatus`], a C enum: [`OTG_OK`] (0;
+//!   from [`otg_step`]: working) or [`OTG_FINISHED`] (1), or a negative error code:
 //!   one per `otg::Error` variant, and the ABI's own (null pointer, `dofs` out of range,
 //!   not initialized, an option out of range). [`otg_error_message`] names each with a
 //!   static string. A null pointer, a `dofs` out of range or a value outside an option's
-//!   set is an error code, never undefined behaviour; C's `bool` and `enum` are not used
-//!   in the structs (every byte pattern a C caller writes is a valid value).
+//!   set is an error code, never undefined behaviour; no C `bool` or `enum` is read from
+//!   the caller (flags are `uint8_t`, options `uint32_t`: every byte pattern a C caller
+//!   writes is a valid value).
 //! * **No panic across the boundary.** On a bare-metal target (`target_os = "none"`,
 //!   e.g. `thumbv7em-none-eabihf`) the crate is `no_std` with its own panic handler;
 //!   with the feature `prove-no-panic` that handler calls a symbol defined nowhere, so a
@@ -73,10 +74,10 @@ pub const OTG_GENERATOR_WORDS: usize = 707;
 /// Words (`uint64_t`) of storage of an [`OtgTrajectory`].
 pub const OTG_TRAJECTORY_WORDS: usize = 606;
 
-/// What every function returns: [`OTG_OK`](OtgStatus::OTG_OK) (0; from [`otg_step`]
-/// also spelled `OTG_WORKING`), [`OTG_FINISHED`](OtgStatus::OTG_FINISHED) (1), or a
-/// negative `OTG_ERROR_*` code. Only returned, never taken: [`otg_error_message`] takes
-/// an `int32_t`, so that any value a C caller passes is defined.
+/// What every function returns: [`OTG_OK`] (0; from [`otg_step`] also spelled
+/// `OTG_WORKING`), [`OTG_FINISHED`] (1), or a negative `OTG_ERROR_*` code. Only returned,
+/// never taken: [`otg_error_message`] takes an `int32_t`, so that any value a C caller
+/// passes is defined.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[allow(non_camel_case_types)]
@@ -544,10 +545,10 @@ pub unsafe extern "C" fn otg_reset(generator: *mut OtgGenerator) -> OtgStatus {
 }
 
 /// Advances one control cycle (`otg::Otg::step`): writes the state one cycle after
-/// `input`'s current state to `output`, and returns [`OTG_OK`], [`OTG_FINISHED`] or
-/// an error code. On an error only `output->error_dof` and `output->error_field` are
-/// written (where `output` is non-null), and the cached trajectory is kept: stepping on
-/// with the last accepted input follows it.
+/// `input`'s current state to `output`, and returns [`OTG_OK`] (`OTG_WORKING`),
+/// [`OTG_FINISHED`] or an error code. On an error only `output->error_dof` and
+/// `output->error_field` are written, and the cached trajectory is kept: stepping on with
+/// the last accepted input follows it.
 ///
 /// # Safety
 /// `generator` is null or valid for reads and writes of an [`OtgGenerator`]; `input` is
