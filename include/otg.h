@@ -67,7 +67,7 @@ typedef enum OtgStatus {
    */
   OTG_FINISHED = 1,
   /**
-   * A pointer argument is null.
+   * A pointer argument is null (or not aligned for its type).
    */
   OTG_ERROR_NULL_POINTER = -1,
   /**

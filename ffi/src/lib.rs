@@ -36,9 +36,9 @@
 //!   workspace's profiles (shared with `otg`'s examples and benchmarks) nor a
 //!   per-package override may set it. `otg` itself stays `no_std` either way.
 //!
-//! Pointers passed in must be null or valid for the call (properly aligned, pointing to
-//! the type named, not overlapping each other); a generator or trajectory must not be
-//! used by two calls at once.
+//! Pointers passed in must be valid for the call (pointing to the type named, not
+//! overlapping each other; a null or misaligned one is [`OTG_ERROR_NULL_POINTER`]); a
+//! generator or trajectory must not be used by two calls at once.
 #![cfg_attr(target_os = "none", no_std)]
 #![cfg_attr(
     not(test),
@@ -86,7 +86,7 @@ pub enum OtgStatus {
     OTG_OK = 0,
     /// From [`otg_step`]: the trajectory has ended at or before the new state.
     OTG_FINISHED = 1,
-    /// A pointer argument is null.
+    /// A pointer argument is null (or not aligned for its type).
     OTG_ERROR_NULL_POINTER = -1,
     /// `dofs` is not between 1 and [`OTG_MAX_DOFS`], or an input's `dofs` differs from the
     /// generator's.
@@ -301,12 +301,18 @@ const GENERATOR_MAGIC: u64 = 0x6f74_675f_6765_6e00 ^ size_of::<Generator>() as u
 /// Marks a [`Calculated`] holding a calculation.
 const TRAJECTORY_MAGIC: u64 = 0x6f74_675f_7472_6a00 ^ size_of::<Calculated>() as u64;
 
+/// Whether the pointer `p` cannot be used: null, or not aligned for its type (which a
+/// C caller can produce by a cast; reading through it would be undefined).
+fn unusable<T>(p: *const T) -> bool {
+    p.is_null() || !p.is_aligned()
+}
+
 /// The generator in `generator`, if it is non-null and set up by [`otg_init`].
 ///
 /// # Safety
 /// `generator` is null or valid for reads and writes of an [`OtgGenerator`].
 unsafe fn generator_at(generator: *const OtgGenerator) -> Result<*mut Generator, OtgStatus> {
-    if generator.is_null() {
+    if unusable(generator) {
         return Err(OTG_ERROR_NULL_POINTER);
     }
     // SAFETY: non-null and valid for reads (caller); the storage's first word, `u64`
@@ -462,7 +468,7 @@ fn state_of(s: &State<OTG_MAX_DOFS>) -> OtgState {
 /// `input` is null or valid for writes of an [`OtgInput`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn otg_input_init(input: *mut OtgInput, dofs: u32) -> OtgStatus {
-    if input.is_null() {
+    if unusable(input) {
         return OTG_ERROR_NULL_POINTER;
     }
     if !(1..=OTG_MAX_DOFS as u32).contains(&dofs) {
@@ -509,7 +515,7 @@ pub unsafe extern "C" fn otg_init(
     dofs: u32,
     cycle_time: f64,
 ) -> OtgStatus {
-    if generator.is_null() {
+    if unusable(generator) {
         return OTG_ERROR_NULL_POINTER;
     }
     if !(1..=OTG_MAX_DOFS as u32).contains(&dofs) {
@@ -560,7 +566,7 @@ pub unsafe extern "C" fn otg_step(
     input: *const OtgInput,
     output: *mut OtgOutput,
 ) -> OtgStatus {
-    if input.is_null() || output.is_null() {
+    if unusable(input) || unusable(output) {
         return OTG_ERROR_NULL_POINTER;
     }
     // SAFETY: `generator` is null or valid (caller).
@@ -614,7 +620,7 @@ pub unsafe extern "C" fn otg_calculate(
     input: *const OtgInput,
     traj: *mut OtgTrajectory,
 ) -> OtgStatus {
-    if input.is_null() || traj.is_null() {
+    if unusable(input) || unusable(traj) {
         return OTG_ERROR_NULL_POINTER;
     }
     // SAFETY: `generator` is null or valid (caller).
@@ -672,7 +678,7 @@ pub unsafe extern "C" fn otg_at_time(
     t: f64,
     state: *mut OtgState,
 ) -> OtgStatus {
-    if traj.is_null() || state.is_null() {
+    if unusable(traj) || unusable(state) {
         return OTG_ERROR_NULL_POINTER;
     }
     // SAFETY: non-null and valid for reads (caller).
@@ -700,7 +706,7 @@ pub unsafe extern "C" fn otg_trajectory_duration(
     traj: *const OtgTrajectory,
     duration: *mut f64,
 ) -> OtgStatus {
-    if traj.is_null() || duration.is_null() {
+    if unusable(traj) || unusable(duration) {
         return OTG_ERROR_NULL_POINTER;
     }
     // SAFETY: non-null and valid for reads (caller).
@@ -725,7 +731,7 @@ pub extern "C" fn otg_error_message(code: i32) -> *const c_char {
     let message: &'static CStr = match status {
         OTG_OK => c"ok (otg_step: working)",
         OTG_FINISHED => c"finished: the trajectory has ended",
-        OTG_ERROR_NULL_POINTER => c"a pointer argument is null",
+        OTG_ERROR_NULL_POINTER => c"a pointer argument is null or misaligned",
         OTG_ERROR_INVALID_DOFS => {
             c"dofs must be 1 to OTG_MAX_DOFS and the input's dofs the generator's"
         }

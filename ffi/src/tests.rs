@@ -290,6 +290,29 @@ fn null_pointers_are_an_error_code() {
 }
 
 #[test]
+fn misaligned_pointers_are_an_error_code() {
+    let mut g = zeroed_generator();
+    let mut t = zeroed_trajectory();
+    let input = c_input(&Input::<2>::new([1.0; 2], [1.0; 2], [1.0; 2]));
+    let mut out = zeroed_output();
+    let mut bytes = vec![0u64; 2 * size_of::<OtgGenerator>() / 8];
+    let odd = bytes.as_mut_ptr().cast::<u8>().wrapping_add(4);
+    let bad = OTG_ERROR_NULL_POINTER;
+    unsafe {
+        assert_eq!(otg_init(odd.cast(), 2, 0.001), bad);
+        assert_eq!(otg_input_init(odd.cast(), 2), bad);
+        assert_eq!(otg_init(&mut *g, 2, 0.001), OTG_OK);
+        assert_eq!(otg_step(&mut *g, odd.cast(), &mut out), bad);
+        assert_eq!(otg_step(&mut *g, &input, odd.cast()), bad);
+        assert_eq!(otg_calculate(&*g, &input, odd.cast()), bad);
+        assert_eq!(otg_calculate(&*g, &input, &mut *t), OTG_OK);
+        assert_eq!(otg_at_time(&*t, 0.0, odd.cast()), bad);
+        assert_eq!(otg_trajectory_duration(&*t, odd.cast()), bad);
+        assert_eq!(otg_at_time(odd.cast(), 0.0, ptr::null_mut()), bad);
+    }
+}
+
+#[test]
 fn dofs_out_of_range_uninitialized_storage_and_bad_options() {
     let mut g = zeroed_generator();
     let mut t = zeroed_trajectory();
