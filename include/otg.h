@@ -376,7 +376,9 @@ enum OtgStatus otg_step(struct OtgGenerator *generator,
 
 /**
  * Calculates the whole trajectory of `input` into `traj` (`otg::Otg::calculate_into`),
- * without changing the generator. A rejected input leaves `traj` as it was; after
+ * without changing the generator. A rejected input leaves `traj` as it was (if it was
+ * last filled by a generator of the same solver: the same `dofs`, or any without the
+ * `dofs-N` features; otherwise it holds no calculation); after
  * [`OTG_ERROR_NO_PROFILE`] it holds no calculation.
  *
  * # Safety

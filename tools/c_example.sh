@@ -7,10 +7,10 @@
 #     firmware_loop`) line for line, but for the error line, which each prints in its own
 #     words (the Rust test ffi/src/tests.rs checks the same run bit for bit);
 #  3. bare metal (skipped with `--host-only`): the staticlib built for
-#     thumbv7em-none-eabihf with the feature prove-no-panic, whose panic handler calls a
-#     symbol defined nowhere, and the C example linked against it with arm-none-eabi-gcc
-#     and newlib (nosys specs): the link succeeds only if no panic path is reachable from
-#     the exported functions.
+#     thumbv7em-none-eabihf with the features prove-no-panic (its panic handler calls a
+#     symbol defined nowhere) and dofs-3, and the C example linked against it with
+#     arm-none-eabi-gcc and newlib (nosys specs): the link succeeds only if no panic path
+#     is reachable from the exported functions.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -72,7 +72,9 @@ if ((host_only)); then
     exit 0
 fi
 target=thumbv7em-none-eabihf
-cargo rustc --quiet -p otg-ffi --release --target "$target" --features prove-no-panic \
+# With dofs-3 (the example's DOF count) both solvers are in the image and in the proof:
+# Otg<3> for the example, Otg<8> with disabled DOFs for every other count.
+cargo rustc --quiet -p otg-ffi --release --target "$target" --features prove-no-panic,dofs-3 \
     --crate-type staticlib
 elf="$out/firmware_loop-$target.elf"
 if ! arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 \

@@ -12,6 +12,10 @@
 //!   DOFs from `dofs` on are disabled (a disabled DOF takes no part in the
 //!   synchronization), so the trajectory is the one `otg::Otg<dofs>` gives, bit for bit
 //!   (the tests check it). A set of entry points per N would link the solver once per N.
+//!   The disabled DOFs still cost their bookkeeping in every calculation and cycle; the
+//!   feature `dofs-N` (N from 1 to 7) puts `otg::Otg<N>` itself behind a generator of N
+//!   DOFs, for one more copy of the solver in flash. The ABI and the results stay the
+//!   same.
 //! * **Caller-owned storage, no heap.** [`OtgGenerator`] and [`OtgTrajectory`] are byte
 //!   arrays sized and aligned at compile time (checked by the `const` assertions below);
 //!   the caller allocates them, typically as `static`. They hold plain data and may be
@@ -278,15 +282,136 @@ pub struct OtgTrajectory {
 struct Generator {
     magic: u64,
     dofs: u32,
-    otg: Otg<OTG_MAX_DOFS>,
+    solver: Solver,
 }
 
 /// What an [`OtgTrajectory`] holds; `magic` first, as in [`Generator`].
 #[repr(C)]
 struct Calculated {
     magic: u64,
-    dofs: u32,
-    traj: Trajectory<OTG_MAX_DOFS>,
+    traj: Traj,
+}
+
+/// The solver for a DOF count (`Solver`) and its trajectory (`Traj`): `Otg<8>` with the
+/// DOFs from `dofs` on disabled, or `Otg<N>` itself where the feature `dofs-N` is on (one
+/// more copy of the solver linked, for the cost of `Otg<N>` without the disabled DOFs'
+/// bookkeeping in every calculation and cycle).
+macro_rules! per_dofs {
+    ($($feature:literal => $variant:ident($n:literal)),* $(,)?) => {
+        // The caller's storage is sized for the largest variant anyway.
+        #[allow(clippy::large_enum_variant)]
+        #[derive(Clone, Copy)]
+        enum Solver {
+            Padded(Otg<OTG_MAX_DOFS>),
+            $(#[cfg(feature = $feature)] $variant(Otg<$n>),)*
+        }
+
+        #[allow(clippy::large_enum_variant)]
+        #[derive(Clone, Copy)]
+        enum Traj {
+            Padded(Trajectory<OTG_MAX_DOFS>),
+            $(#[cfg(feature = $feature)] $variant(Trajectory<$n>),)*
+        }
+
+        impl Solver {
+            fn new(dofs: u32, cycle_time: f64) -> Self {
+                match dofs {
+                    $(#[cfg(feature = $feature)] $n => Self::$variant(Otg::new(cycle_time)),)*
+                    _ => Self::Padded(Otg::new(cycle_time)),
+                }
+            }
+
+            fn reset(&mut self) {
+                match self {
+                    Self::Padded(o) => o.reset(),
+                    $(#[cfg(feature = $feature)] Self::$variant(o) => o.reset(),)*
+                }
+            }
+
+            fn step(&mut self, c: &OtgInput, n: usize) -> Result<(OtgOutput, Status), Failure> {
+                match self {
+                    Self::Padded(o) => step_as(o, c, n),
+                    $(#[cfg(feature = $feature)] Self::$variant(o) => step_as(o, c, n),)*
+                }
+            }
+
+            /// An idle trajectory of this solver's kind.
+            fn idle(&self) -> Traj {
+                match self {
+                    Self::Padded(_) => Traj::Padded(Trajectory::idle()),
+                    $(#[cfg(feature = $feature)] Self::$variant(_) => Traj::$variant(Trajectory::idle()),)*
+                }
+            }
+
+            /// Calculates into `traj`; `None` where `traj` is of another kind.
+            fn calculate(&self, c: &OtgInput, n: usize, traj: &mut Traj) -> Option<Result<(), Failure>> {
+                match (self, traj) {
+                    (Self::Padded(o), Traj::Padded(t)) => Some(calculate_as(o, c, n, t)),
+                    $(#[cfg(feature = $feature)] (Self::$variant(o), Traj::$variant(t)) => Some(calculate_as(o, c, n, t)),)*
+                    #[allow(unreachable_patterns)]
+                    _ => None,
+                }
+            }
+        }
+
+        impl Traj {
+            fn at_time(&self, t: f64) -> OtgState {
+                match self {
+                    Self::Padded(traj) => state_of(&traj.at_time(t)),
+                    $(#[cfg(feature = $feature)] Self::$variant(traj) => state_of(&traj.at_time(t)),)*
+                }
+            }
+
+            fn duration(&self) -> f64 {
+                match self {
+                    Self::Padded(traj) => traj.duration(),
+                    $(#[cfg(feature = $feature)] Self::$variant(traj) => traj.duration(),)*
+                }
+            }
+        }
+    };
+}
+
+per_dofs!(
+    "dofs-1" => D1(1),
+    "dofs-2" => D2(2),
+    "dofs-3" => D3(3),
+    "dofs-4" => D4(4),
+    "dofs-5" => D5(5),
+    "dofs-6" => D6(6),
+    "dofs-7" => D7(7),
+);
+
+/// An error of a step or calculation: its code, and the DOF (or -1) and field (or null)
+/// it names.
+type Failure = (OtgStatus, i32, *const c_char);
+
+/// The failure of an `otg::Error`.
+fn failure(e: Error) -> Failure {
+    let (dof, field) = error_detail(e);
+    (error_code(e), dof, field)
+}
+
+/// One step of `otg` for the C input `c` of `n` DOFs.
+fn step_as<const M: usize>(
+    otg: &mut Otg<M>,
+    c: &OtgInput,
+    n: usize,
+) -> Result<(OtgOutput, Status), Failure> {
+    let input = input_of::<M>(c, n).map_err(|code| (code, -1, ptr::null()))?;
+    let out = otg.step(&input).map_err(failure)?;
+    Ok((output_of(&out), out.status))
+}
+
+/// The calculation of `otg` for the C input `c` of `n` DOFs, into `traj`.
+fn calculate_as<const M: usize>(
+    otg: &Otg<M>,
+    c: &OtgInput,
+    n: usize,
+    traj: &mut Trajectory<M>,
+) -> Result<(), Failure> {
+    let input = input_of::<M>(c, n).map_err(|code| (code, -1, ptr::null()))?;
+    otg.calculate_into(&input, traj).map_err(failure)
 }
 
 // The storage the header declares holds what it stands for.
@@ -385,14 +510,13 @@ fn field_name(field: &str) -> *const c_char {
     name.as_ptr()
 }
 
-/// The `otg::Input` of `c` for a generator of `dofs` DOFs: the first `dofs` entries, and
-/// every later DOF disabled, at rest at 0 with limits of 1 (unused).
-fn input_of(c: &OtgInput, dofs: u32) -> Result<Input<OTG_MAX_DOFS>, OtgStatus> {
-    if c.dofs != dofs {
+/// The `otg::Input<M>` of `c` for a generator of `n` ≤ `M` DOFs: the first `n` entries,
+/// and every later DOF disabled, at rest at 0 with limits of 1 (unused).
+fn input_of<const M: usize>(c: &OtgInput, n: usize) -> Result<Input<M>, OtgStatus> {
+    if c.dofs as usize != n {
         return Err(OTG_ERROR_INVALID_DOFS);
     }
-    let n = dofs as usize;
-    let take = |a: &[f64; OTG_MAX_DOFS], unused: f64| -> [f64; OTG_MAX_DOFS] {
+    let take = |a: &[f64; OTG_MAX_DOFS], unused: f64| -> [f64; M] {
         core::array::from_fn(|i| a.get(i).copied().filter(|_| i < n).unwrap_or(unused))
     };
     let mut input = Input::new(
@@ -424,19 +548,24 @@ fn input_of(c: &OtgInput, dofs: u32) -> Result<Input<OTG_MAX_DOFS>, OtgStatus> {
     Ok(input)
 }
 
+/// `a` in an array of [`OTG_MAX_DOFS`], the entries from `M` on `zero`.
+fn pad<T: Copy, const M: usize>(a: &[T; M], zero: T) -> [T; OTG_MAX_DOFS] {
+    core::array::from_fn(|i| a.get(i).copied().unwrap_or(zero))
+}
+
 /// The [`OtgOutput`] of `out`.
-fn output_of(out: &Output<OTG_MAX_DOFS>) -> OtgOutput {
+fn output_of<const M: usize>(out: &Output<M>) -> OtgOutput {
     let fallback = out.fallback;
     OtgOutput {
-        new_position: out.new_position,
-        new_velocity: out.new_velocity,
-        new_acceleration: out.new_acceleration,
-        new_jerk: out.new_jerk,
+        new_position: pad(&out.new_position, 0.0),
+        new_velocity: pad(&out.new_velocity, 0.0),
+        new_acceleration: pad(&out.new_acceleration, 0.0),
+        new_jerk: pad(&out.new_jerk, 0.0),
         duration: out.duration,
         time: out.time,
-        min_durations: out.min_durations.map(|t| t.unwrap_or(0.0)),
-        min_duration_known: out.min_durations.map(|t| u8::from(t.is_some())),
-        fallback_stopped: fallback.map_or([0; OTG_MAX_DOFS], |f| f.stopped.map(u8::from)),
+        min_durations: pad(&out.min_durations.map(|t| t.unwrap_or(0.0)), 0.0),
+        min_duration_known: pad(&out.min_durations.map(|t| u8::from(t.is_some())), 0),
+        fallback_stopped: fallback.map_or([0; OTG_MAX_DOFS], |f| pad(&f.stopped.map(u8::from), 0)),
         limiting_dof: out
             .limiting_dof
             .and_then(|d| i32::try_from(d).ok())
@@ -451,12 +580,12 @@ fn output_of(out: &Output<OTG_MAX_DOFS>) -> OtgOutput {
 }
 
 /// The [`OtgState`] of `s`.
-fn state_of(s: &State<OTG_MAX_DOFS>) -> OtgState {
+fn state_of<const M: usize>(s: &State<M>) -> OtgState {
     OtgState {
-        position: s.position,
-        velocity: s.velocity,
-        acceleration: s.acceleration,
-        jerk: s.jerk,
+        position: pad(&s.position, 0.0),
+        velocity: pad(&s.velocity, 0.0),
+        acceleration: pad(&s.acceleration, 0.0),
+        jerk: pad(&s.jerk, 0.0),
     }
 }
 
@@ -524,7 +653,7 @@ pub unsafe extern "C" fn otg_init(
     let value = Generator {
         magic: GENERATOR_MAGIC,
         dofs,
-        otg: Otg::new(cycle_time),
+        solver: Solver::new(dofs, cycle_time),
     };
     // SAFETY: non-null and valid for writes (caller); the storage is large and aligned
     // enough for a `Generator` (the const assertions); nothing in it needs dropping.
@@ -543,7 +672,7 @@ pub unsafe extern "C" fn otg_reset(generator: *mut OtgGenerator) -> OtgStatus {
         Ok(g) => {
             // SAFETY: `generator_at` found a `Generator` written by `otg_init`; the caller
             // gives exclusive access for the call.
-            unsafe { (*g).otg.reset() };
+            unsafe { (*g).solver.reset() };
             OTG_OK
         }
         Err(code) => code,
@@ -579,18 +708,11 @@ pub unsafe extern "C" fn otg_step(
     let g = unsafe { &mut *g };
     // SAFETY: non-null and valid for reads (caller); every byte pattern is an `OtgInput`.
     let c = unsafe { &*input };
-    let result = input_of(c, g.dofs).map_err(|code| (code, -1, ptr::null()));
-    let result = result.and_then(|input| {
-        g.otg.step(&input).map_err(|e| {
-            let (dof, field) = error_detail(e);
-            (error_code(e), dof, field)
-        })
-    });
-    match result {
-        Ok(out) => {
+    match g.solver.step(c, g.dofs as usize) {
+        Ok((out, status)) => {
             // SAFETY: non-null and valid for writes (caller).
-            unsafe { output.write(output_of(&out)) };
-            match out.status {
+            unsafe { output.write(out) };
+            match status {
                 Status::Finished => OTG_FINISHED,
                 Status::Working => OTG_OK,
             }
@@ -607,7 +729,9 @@ pub unsafe extern "C" fn otg_step(
 }
 
 /// Calculates the whole trajectory of `input` into `traj` (`otg::Otg::calculate_into`),
-/// without changing the generator. A rejected input leaves `traj` as it was; after
+/// without changing the generator. A rejected input leaves `traj` as it was (if it was
+/// last filled by a generator of the same solver: the same `dofs`, or any without the
+/// `dofs-N` features; otherwise it holds no calculation); after
 /// [`OTG_ERROR_NO_PROFILE`] it holds no calculation.
 ///
 /// # Safety
@@ -631,17 +755,14 @@ pub unsafe extern "C" fn otg_calculate(
     // SAFETY: `generator_at` found a `Generator` written by `otg_init`; only read.
     let g = unsafe { &*g };
     // SAFETY: non-null and valid for reads (caller); every byte pattern is an `OtgInput`.
-    let input = match input_of(unsafe { &*input }, g.dofs) {
-        Ok(input) => input,
-        Err(code) => return code,
-    };
+    let input = unsafe { &*input };
+    let n = g.dofs as usize;
     let slot = traj.cast::<Calculated>();
     // SAFETY: non-null and valid for reads (caller).
     if !unsafe { holds_calculation(traj) } {
         let empty = Calculated {
             magic: 0,
-            dofs: 0,
-            traj: Trajectory::idle(),
+            traj: g.solver.idle(),
         };
         // SAFETY: non-null and valid for writes (caller); large and aligned enough (the
         // const assertions); nothing in it needs dropping.
@@ -650,17 +771,31 @@ pub unsafe extern "C" fn otg_calculate(
     // SAFETY: `slot` holds a `Calculated` (checked or just written); the caller gives
     // exclusive access for the call.
     let c = unsafe { &mut *slot };
-    match g.otg.calculate_into(&input, &mut c.traj) {
+    let result = match g.solver.calculate(input, n, &mut c.traj) {
+        Some(result) => result,
+        // A trajectory of another DOF count's solver: replaced.
+        None => {
+            *c = Calculated {
+                magic: 0,
+                traj: g.solver.idle(),
+            };
+            g.solver.calculate(input, n, &mut c.traj).unwrap_or(Err((
+                OTG_ERROR_UNKNOWN,
+                -1,
+                ptr::null(),
+            )))
+        }
+    };
+    match result {
         Ok(()) => {
             c.magic = TRAJECTORY_MAGIC;
-            c.dofs = g.dofs;
             OTG_OK
         }
-        Err(e) => {
-            if matches!(e, Error::NoProfile { .. }) {
+        Err((code, _, _)) => {
+            if code == OTG_ERROR_NO_PROFILE {
                 c.magic = 0;
             }
-            error_code(e)
+            code
         }
     }
 }
@@ -690,7 +825,7 @@ pub unsafe extern "C" fn otg_at_time(
     }
     // SAFETY: the magic says `otg_calculate` wrote a `Calculated` here; only read.
     let c = unsafe { &*traj.cast::<Calculated>() };
-    let s = state_of(&c.traj.at_time(t));
+    let s = c.traj.at_time(t);
     // SAFETY: non-null and valid for writes (caller).
     unsafe { state.write(s) };
     OTG_OK

@@ -595,3 +595,41 @@ macro_rules! bit_for_bit {
 }
 
 bit_for_bit!(same_as_otg_1: 1, same_as_otg_2: 2, same_as_otg_3: 3, same_as_otg_6: 6, same_as_otg_7: 7, same_as_otg_8: 8);
+
+/// One trajectory object filled by generators of different DOF counts (with the `dofs-N`
+/// features, of different solvers): each calculation is that generator's, and after a
+/// rejected one the object holds the previous trajectory (same solver) or none.
+#[test]
+fn one_trajectory_object_for_generators_of_different_dofs() {
+    let (mut g2, mut g3) = (zeroed_generator(), zeroed_generator());
+    let mut t = zeroed_trajectory();
+    let mut i2 = Input::<2>::new([1.0; 2], [2.0; 2], [10.0; 2]);
+    i2.target_position = [0.7, -0.2];
+    let mut i3 = Input::<3>::new([1.0; 3], [2.0; 3], [10.0; 3]);
+    i3.target_position = [0.1, 0.4, 2.0];
+    let d2 = Otg::<2>::new(0.001).calculate(&i2).unwrap().duration();
+    let d3 = Otg::<3>::new(0.001).calculate(&i3).unwrap().duration();
+    let mut bad3 = c_input(&i3);
+    bad3.max_jerk[0] = 0.0;
+    let mut d = 0.0;
+    unsafe {
+        assert_eq!(otg_init(&mut *g2, 2, 0.001), OTG_OK);
+        assert_eq!(otg_init(&mut *g3, 3, 0.001), OTG_OK);
+        for _ in 0..2 {
+            assert_eq!(otg_calculate(&*g3, &c_input(&i3), &mut *t), OTG_OK);
+            assert_eq!(otg_trajectory_duration(&*t, &mut d), OTG_OK);
+            assert_eq!(d.to_bits(), d3.to_bits());
+            assert_eq!(otg_calculate(&*g2, &c_input(&i2), &mut *t), OTG_OK);
+            assert_eq!(otg_trajectory_duration(&*t, &mut d), OTG_OK);
+            assert_eq!(d.to_bits(), d2.to_bits());
+        }
+        assert_eq!(
+            otg_calculate(&*g3, &bad3, &mut *t),
+            OTG_ERROR_NON_POSITIVE_LIMIT
+        );
+        match otg_trajectory_duration(&*t, &mut d) {
+            OTG_OK => assert_eq!(d.to_bits(), d2.to_bits()),
+            code => assert_eq!(code, OTG_ERROR_NOT_INITIALIZED),
+        }
+    }
+}
