@@ -56,7 +56,7 @@
 )]
 
 use core::ffi::{CStr, c_char};
-use core::mem::{align_of, size_of};
+use core::mem::{align_of, offset_of, size_of};
 use core::ptr;
 
 use otg::{
@@ -314,10 +314,17 @@ macro_rules! per_dofs {
         }
 
         impl Solver {
-            fn new(dofs: u32, cycle_time: f64) -> Self {
+            /// Writes the solver for `dofs` DOFs to `slot`, variant by variant (so that
+            /// it is built in place, not on the stack and copied).
+            ///
+            /// # Safety
+            /// `slot` is valid for writes and aligned.
+            unsafe fn init(slot: *mut Self, dofs: u32, cycle_time: f64) {
                 match dofs {
-                    $(#[cfg(feature = $feature)] $n => Self::$variant(Otg::new(cycle_time)),)*
-                    _ => Self::Padded(Otg::new(cycle_time)),
+                    // SAFETY: valid for writes and aligned (caller).
+                    $(#[cfg(feature = $feature)] $n => unsafe { slot.write(Self::$variant(Otg::new(cycle_time))) },)*
+                    // SAFETY: as above.
+                    _ => unsafe { slot.write(Self::Padded(Otg::new(cycle_time))) },
                 }
             }
 
@@ -650,14 +657,27 @@ pub unsafe extern "C" fn otg_init(
     if !(1..=OTG_MAX_DOFS as u32).contains(&dofs) {
         return OTG_ERROR_INVALID_DOFS;
     }
-    let value = Generator {
-        magic: GENERATOR_MAGIC,
-        dofs,
-        solver: Solver::new(dofs, cycle_time),
-    };
+    // The fields are written in place, the magic last: a `Generator` built on the stack
+    // and copied would take some 4.5 KB of stack.
+    let field = |offset: usize| generator.cast::<u8>().wrapping_add(offset);
     // SAFETY: non-null and valid for writes (caller); the storage is large and aligned
-    // enough for a `Generator` (the const assertions); nothing in it needs dropping.
-    unsafe { generator.cast::<Generator>().write(value) };
+    // enough for a `Generator` (the const assertions), so each field's address is valid
+    // and aligned for it; nothing in it needs dropping.
+    unsafe { field(offset_of!(Generator, dofs)).cast::<u32>().write(dofs) };
+    // SAFETY: see above.
+    unsafe {
+        Solver::init(
+            field(offset_of!(Generator, solver)).cast(),
+            dofs,
+            cycle_time,
+        )
+    };
+    // SAFETY: see above.
+    unsafe {
+        field(offset_of!(Generator, magic))
+            .cast::<u64>()
+            .write(GENERATOR_MAGIC)
+    };
     OTG_OK
 }
 
