@@ -9,8 +9,9 @@
 #  3. bare metal (skipped with `--host-only`): the staticlib built for
 #     thumbv7em-none-eabihf with the features prove-no-panic (its panic handler calls a
 #     symbol defined nowhere) and dofs-3, and the C example linked against it with
-#     arm-none-eabi-gcc and newlib (nosys specs): the link succeeds only if no panic path
-#     is reachable from the exported functions.
+#     arm-none-eabi-gcc and newlib (nosys specs): the staticlib must not reference that
+#     symbol (no panic path from any exported function), and the link succeeds only if
+#     none is reachable from the functions the example calls.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -76,10 +77,17 @@ target=thumbv7em-none-eabihf
 # Otg<3> for the example, Otg<8> with disabled DOFs for every other count.
 cargo rustc --quiet -p otg-ffi --release --target "$target" --features prove-no-panic,dofs-3 \
     --crate-type staticlib
+lib="target/$target/release/libotg_ffi.a"
+# The link below keeps only the functions the example calls; the staticlib itself (one
+# LTO object whose roots are all exported functions) must not reference the symbol either.
+if arm-none-eabi-nm -u "$lib" 2>/dev/null | grep -q otg_ffi_panic_path_is_reachable; then
+    echo "c_example: a panic path is reachable from an exported function of the C ABI"
+    exit 1
+fi
 elf="$out/firmware_loop-$target.elf"
 if ! arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 \
     -std=c99 -Wall -Wextra -Werror -Iinclude --specs=nosys.specs -Wl,--gc-sections -Wl,--no-warn-execstack \
-    examples/c/firmware_loop.c "target/$target/release/libotg_ffi.a" -lm -o "$elf"; then
+    examples/c/firmware_loop.c "$lib" -lm -o "$elf"; then
     echo "c_example: the bare-metal link failed; an undefined otg_ffi_panic_path_is_reachable"
     echo "means a panic path is reachable from the C ABI (see ffi/src/lib.rs)"
     exit 1

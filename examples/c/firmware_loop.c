@@ -12,7 +12,10 @@
  * Host:       bash tools/c_example.sh   (builds the staticlib, compiles this with cc, runs it)
  * Bare metal: the same script links it for thumbv7em-none-eabihf with arm-none-eabi-gcc.
  *
- * No heap: the generator is a static object.
+ * Before the loop, a look ahead: the whole trajectory (otg_calculate), its duration and
+ * its state one cycle in (otg_at_time), which the first step must equal exactly.
+ *
+ * No heap: the generator and the trajectory are static objects.
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,6 +27,8 @@
 
 /* The generator's storage: static, zeroed until otg_init. */
 static OtgGenerator generator;
+/* A whole trajectory, for a look ahead (otg_calculate, otg_at_time). */
+static OtgTrajectory plan;
 
 /* The state the loop last commanded. */
 typedef struct {
@@ -89,6 +94,20 @@ int main(void) {
         commanded.velocity[i] = input.current_velocity[i];
         commanded.acceleration[i] = input.current_acceleration[i];
     }
+    /* A look ahead on the whole motion: the same trajectory the first step starts on. */
+    double planned = 0.0;
+    OtgState first;
+    status = otg_calculate(&generator, &input, &plan);
+    if (status == OTG_OK) {
+        status = otg_trajectory_duration(&plan, &planned);
+    }
+    if (status == OTG_OK) {
+        status = otg_at_time(&plan, CYCLE, &first);
+    }
+    if (status != OTG_OK) {
+        printf("look ahead failed: %s\n", otg_error_message(status));
+        return 1;
+    }
     int errors = 0;
     unsigned recalculations = 0;
     printf("cycle   time[s]   x[m]      y[m]      z[m]      vx[m/s]   event\n");
@@ -122,6 +141,14 @@ int main(void) {
             if (status < 0) {
                 printf("cycle %u: %s; quick stop\n", cycle, otg_error_message(status));
                 return 1;
+            }
+        }
+        if (cycle == 1) {
+            for (int i = 0; i < AXES; i++) {
+                if (out.duration != planned || out.new_position[i] != first.position[i]) {
+                    printf("the first step is not on the planned trajectory\n");
+                    return 1;
+                }
             }
         }
         recalculations += out.new_calculation ? 1u : 0u;
