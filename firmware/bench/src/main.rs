@@ -18,6 +18,7 @@
 #![no_main]
 
 use core::arch::asm;
+use core::fmt::Write as _;
 use core::hint::black_box;
 use core::panic::PanicInfo;
 
@@ -55,7 +56,9 @@ static INPUTS_7: &[u8] = include_bytes!(concat!(env!("OTG_BENCH_INPUTS"), "/inpu
 fn panic(_: &PanicInfo) -> ! {
     hprintln!("panic");
     debug::exit(debug::EXIT_FAILURE);
-    loop {}
+    loop {
+        cortex_m::asm::bkpt();
+    }
 }
 
 /// The SysTick's current value (it counts down from 2^24 - 1).
@@ -192,8 +195,9 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     let count = (bytes.len() / 8 / (2 + 9 * N)).min(MAX_INPUTS);
     let mut calc = [0_u32; MAX_INPUTS];
     let mut failed = 0;
+    let mut ok_each = [true; MAX_INPUTS];
     let mut traj = [Trajectory::<N>::default(); REPS];
-    for k in 0..count {
+    for (k, calc_k) in calc.iter_mut().enumerate().take(count) {
         let input = black_box(input::<N>(bytes, k));
         let otg = Otg::<N>::new(CYCLE);
         let t0 = now();
@@ -204,7 +208,16 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
         let t1 = now();
         black_box(&traj);
         failed += usize::from(!ok);
-        calc[k] = per_call(ticks(t0, t1), empty);
+        ok_each[k] = ok;
+        *calc_k = per_call(ticks(t0, t1), empty);
+    }
+    // Every count, 20 a line (a failed calculation negative), for the side-by-side table.
+    for (chunk, oks) in calc[..count].chunks(20).zip(ok_each[..count].chunks(20)) {
+        let mut text: heapless::String<256> = heapless::String::new();
+        for (c, ok) in chunk.iter().zip(oks) {
+            let _ = write!(text, " {}{c}", if *ok { "" } else { "-" });
+        }
+        hprintln!("each {}{}", N, text);
     }
     let (f_mean, _, f_max) = stats(&mut calc[..count.min(FIXED_INPUTS)]);
     let (c_mean, c_p99, c_max) = stats(&mut calc[..count]);
@@ -293,5 +306,7 @@ fn main() -> ! {
     run::<6>(INPUTS_6, empty);
     run::<7>(INPUTS_7, empty);
     debug::exit(debug::EXIT_SUCCESS);
-    loop {}
+    loop {
+        cortex_m::asm::bkpt();
+    }
 }
