@@ -42,7 +42,7 @@ fi
 build() { # NAME CPU-FLAGS...
     local name="$1"; shift
     local dir="$work/$name" flags=("$@" -mthumb -mfloat-abi=hard -O3 -ffunction-sections -fdata-sections)
-    local cxx=(-std=gnu++17 -fno-rtti -fno-threadsafe-statics -I"$src/include" -I"$inputs")
+    local cxx=(-Wno-psabi -std=gnu++17 -fno-rtti -fno-threadsafe-statics -I"$src/include" -I"$inputs")
     mkdir -p "$dir"
     local pids=()
     for f in "$src"/src/ruckig/brake.cpp "$src"/src/ruckig/position_*.cpp "$src"/src/ruckig/velocity_*.cpp; do
