@@ -698,7 +698,7 @@ impl Profile {
     /// [`tolerance::LANDING`]. Every built profile passed the end check, so only the
     /// allowance that check makes for drift can leave it off: where that allowance,
     /// bounded by the duration and the largest velocity of the profile, stays below the
-    /// allowance for the displacement, nothing is done. Otherwise the end is integrated,
+    /// allowance for the displacement (and the rounding of the positions), nothing is done. Otherwise the end is integrated,
     /// and a drift beyond the end tolerances is closed ([`Profile::close_drift`]).
     #[inline(always)]
     #[must_use]
@@ -713,8 +713,11 @@ impl Profile {
         let vm = if v0 > b.vmax { v0 } else { b.vmax };
         let vm = if vm > -b.vmin { vm } else { -b.vmin };
         let two_j = 2.0 * jmax;
+        let p0 = first.position;
+        let reach = crate::math::abs(pf - p0)
+            + tolerance::POSITION_FLOOR * crate::math::abs(p0).max(crate::math::abs(pf));
         tolerance::DRIFT_ULPS * f64::EPSILON * self.duration * (two_j * vm + a0 * a0)
-            <= tolerance::END_POSITION * two_j * crate::math::abs(pf - first.position)
+            <= tolerance::END_POSITION * two_j * reach
             || self.land_exactly(pf, vf, af, b)
     }
 
@@ -759,11 +762,12 @@ impl Profile {
         }
         // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
         const LEAST: f64 = f64::from_bits(1) / f64::EPSILON;
-        let floor = (tolerance::POSITION_FLOOR * pabs)
-            .min(tolerance::FLOOR_SHARE * travel)
-            .max(
-                tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION * pabs.max(LEAST),
-            );
+        // (The floor of the rounding a state carries, not capped by the travel as the
+        // candidates' is, which must not prefer a wrong candidate on it: the rest of a
+        // motion replanned from its last ramp ends as far off as its state carries.)
+        let floor = (tolerance::POSITION_FLOOR * pabs).max(
+            tolerance::POSITION_ULPS * f64::EPSILON / tolerance::END_POSITION * pabs.max(LEAST),
+        );
         let ep = crate::math::abs(p - pf) / (tolerance::END_POSITION * (travel + floor));
         let ev = crate::math::abs(v - vf)
             / (tolerance::END_VELOCITY * (b.vmax - b.vmin).max(crate::math::abs(vf)));

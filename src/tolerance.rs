@@ -49,12 +49,13 @@ pub(crate) const DRIFT_ULPS: f64 = 64.0;
 
 /// The promise every returned trajectory keeps, as a multiple of the end tolerances
 /// ([`END_POSITION`] …): its last segment ends on the target within what the candidates'
-/// end check accepts at its last resort ([`LAST_RESORT`]: 1e-8 of the distance covered,
-/// with the floors of [`POSITION_FLOOR`] and [`POSITION_ULPS`]) without their allowance
-/// for [`DRIFT_ULPS`], before the end state is snapped onto the target. A profile whose
-/// drift allowance could matter is integrated, a drift beyond the end tolerances closed
-/// where it can be (`Profile::land`), and what still breaks the promise refused
-/// ([`crate::Error::BeyondPrecision`]): never a hidden jump at the end.
+/// end check accepts at its last resort ([`LAST_RESORT`]: 1e-8 of the distance covered),
+/// plus the rounding a state carries ([`POSITION_FLOOR`] of the largest |position|, here
+/// not capped by [`FLOOR_SHARE`]: 1e-11·|p|, and [`POSITION_ULPS`]), without the
+/// candidates' allowance for [`DRIFT_ULPS`], before the end state is snapped onto the
+/// target. A profile whose drift allowance could matter is integrated, a drift beyond
+/// the end tolerances closed where it can be (`Profile::land`), and what still breaks the
+/// promise refused ([`crate::Error::BeyondPrecision`]): never a hidden jump at the end.
 pub(crate) const LANDING: f64 = LAST_RESORT;
 
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale

@@ -14,9 +14,8 @@ use otg::{DurationDiscretization, Error, Input, Otg, Trajectory};
 use proptest::prelude::*;
 
 /// The promise: DOF `i`'s last segment, integrated here, ends on its target within 1e-8
-/// of the distance the motion covers (plus the crate's floors: 1e-12 of the largest
-/// |position|, at most 1e-4 of the distance, and 80 ulp of it), and the velocity within
-/// 1e-8 of the velocity range.
+/// of the distance the motion covers plus 1e-11 of the largest |position| (the rounding a
+/// state carries) and 80 ulp of it, and the velocity within 1e-8 of the velocity range.
 fn lands<const N: usize>(input: &Input<N>, traj: &Trajectory<N>, i: usize) -> Result<(), String> {
     let prof = &traj.profiles()[i];
     let Some(last) = prof.segments().last() else {
@@ -35,8 +34,7 @@ fn lands<const N: usize>(input: &Input<N>, traj: &Trajectory<N>, i: usize) -> Re
             t * (s.velocity.abs() + t * (0.5 * s.acceleration.abs() + t * s.jerk.abs() / 6.0));
         pabs = pabs.max(s.position.abs());
     }
-    let ptol = 1e-8 * (travel + (1e-3 * pabs).min(1e-4 * travel))
-        + 80.0 * (f64::EPSILON * pabs).max(f64::from_bits(1));
+    let ptol = 1e-8 * travel + 1e-11 * pabs + 80.0 * (f64::EPSILON * pabs).max(f64::from_bits(1));
     let vmax = input.max_velocity[i];
     let vrange = (vmax - input.min_velocity.map_or(-vmax, |m| m[i])).max(vf.abs());
     if (p - pf).abs() <= ptol && (v - vf).abs() <= 1e-8 * vrange {
