@@ -244,19 +244,9 @@ impl Plan {
         {
             return Ok(());
         }
-        // (Where the quick stages found nothing at this very duration, the rest.)
-        #[allow(clippy::float_cmp)] // exact: the duration the quick stages were given
-        let stages = if self.quick_missed == t {
-            Stages::Rest
-        } else {
-            Stages::All
-        };
-        if self.fixed(t, stages, out) {
-            return Ok(());
-        }
         // Just above an extremal duration the step-2 equation has a near-double root that
-        // rounding can lift off zero; the extremal profile itself ends within
-        // [`tolerance::NEAR_DURATION`] of `t`.
+        // rounding can lift off zero, and that step 2 would search for at its full cost;
+        // the extremal profile itself ends within [`tolerance::NEAR_DURATION`] of `t`.
         let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
         if near(self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
@@ -267,6 +257,16 @@ impl Plan {
             .find(|&&d| near(self.t_brake + d))
             && extremal(out, d)
         {
+            return Ok(());
+        }
+        // (Where the quick stages found nothing at this very duration, the rest.)
+        #[allow(clippy::float_cmp)] // exact: the duration the quick stages were given
+        let stages = if self.quick_missed == t {
+            Stages::Rest
+        } else {
+            Stages::All
+        };
+        if self.fixed(t, stages, out) {
             return Ok(());
         }
         // A target at rest can be reached early and held: the last resort just above the
