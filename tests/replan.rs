@@ -98,6 +98,8 @@ fn minima_tied_to_rounding() {
 /// tolerances of the short rest from there. The exact optimum from that state is then a
 /// little longer than the rest (a lobe of the cube root of the miss: +0.07 %, +0.6 %),
 /// and a DOF onto a moving target synchronized with it cannot take that but by a loop.
+/// Case 25632 (the campaign at 30,000 cases, seed 1, phase-synchronized: a DOF on its
+/// acceleration limit, a rest of 0.038 s answered by 7 s) is not analysed yet.
 /// Step 1 is right for the state it is given; the cure is a trajectory whose last
 /// segments are consistent with its target to their own rounding (`profile.rs`).
 #[test]
@@ -3419,5 +3421,40 @@ const OPEN: &[Case] = &[
         min_velocity: None,
         min_acceleration: None,
         sync: Synchronization::Time,
+    },
+    Case {
+        id: 25632,
+        duration: 52.09558304809661,
+        rest: 0.03806112401014872,
+        state: [
+            &[-0.05660150329687301, 4.58134592017153, 8.391367521182191e-5],
+            &[
+                0.2536220246269105,
+                0.14807862602523197,
+                -7.528844786799938e-5,
+            ],
+            &[
+                0.31661870722201374,
+                0.07807632819068018,
+                0.0039561862570344775,
+            ],
+        ],
+        target: [
+            &[
+                -0.04671988265314113,
+                4.587037456467712,
+                8.295848756961463e-5,
+            ],
+            &[0.2649960558409358, 0.15096712295101916, 0.0],
+            &[-0.041246060127112946, 0.07370568040249328, 0.0],
+        ],
+        limits: [
+            &[1.0219020432492474, 0.44794079218742666, 3.878407478068048],
+            &[0.31661870722201374, 0.5278700217548534, 0.20459683759340283],
+            &[94.60772081536686, 0.11483233619220769, 0.1039429696290667],
+        ],
+        min_velocity: None,
+        min_acceleration: None,
+        sync: Synchronization::Phase,
     },
 ];
