@@ -3458,3 +3458,126 @@ const OPEN: &[Case] = &[
         sync: Synchronization::Phase,
     },
 ];
+
+/// A DOF beyond its velocity limit only by its braking velocity that runs onto its target
+/// unbraked in 1.21 s (braked first: 23.37 s), synchronized to a DOF of 21.67 s: without
+/// its brake it takes no duration from |a0|/J = 4.54 s on, so it is planned braked, and
+/// the motion lasts its braked 23.37 s (the `replan_slow` set's input 14 at 7 DOFs; the
+/// unbraked plan failed its pass at the cost of ten calculations). Alone, and in
+/// `min_durations`, it takes 1.21 s.
+#[test]
+fn unbraked_dof_stretched_beyond_its_horizon() {
+    let mut input = Input::<7>::new(
+        [
+            4.178604147190023,
+            3.2274009786487317,
+            1.96968887651605,
+            4.875843296744256,
+            0.5514392992718805,
+            0.16427847259549508,
+            0.6947365092146796,
+        ],
+        [
+            2.9230483939585072,
+            1.9015355183222447,
+            0.27231172401247405,
+            2.9048997451312792,
+            0.10897770100803476,
+            0.1472621099794026,
+            0.15323791411189777,
+        ],
+        [
+            6.936021601300142,
+            0.2125744028580247,
+            0.7346656725968513,
+            0.6379296322171959,
+            0.9575120549752885,
+            0.5663430257569727,
+            3.6482266132640495,
+        ],
+    );
+    input.current_position = [
+        -1.7703637428659582,
+        -2.1289246094743146,
+        1.9743070436627823,
+        -0.4614015676149208,
+        0.0019200185795657798,
+        -0.3826093649583693,
+        0.2565555892215082,
+    ];
+    input.current_velocity = [
+        1.6981050361238514,
+        1.1403343924667586,
+        -1.020482995987885,
+        4.636481799283107,
+        0.03966535374692677,
+        -0.12158512748132577,
+        -1.6962197114827486,
+    ];
+    input.current_acceleration = [
+        2.9230483939585072,
+        0.9652782855874997,
+        0.27231172401247405,
+        0.058644162367121666,
+        -0.10897770100803476,
+        0.1472621099794026,
+        0.10209101220899323,
+    ];
+    input.target_position = [
+        -0.7649759818467311,
+        0.026622521527939643,
+        0.06062788997885024,
+        -0.035009747758948696,
+        0.009197471033223662,
+        -0.43321684934396393,
+        -3.5062397847122173,
+    ];
+    input.target_velocity = [
+        2.625008436017509,
+        2.4571095353535,
+        0.0,
+        4.639177345630271,
+        0.0,
+        0.0,
+        0.4775669194842729,
+    ];
+    input.target_acceleration = [
+        0.6414089564430903,
+        1.129288713202992,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        -0.03693966261082978,
+    ];
+    let otg = Otg::<7>::new(0.001);
+    let traj = otg.calculate(&input).expect("a trajectory");
+    check_trajectory(&input, &traj).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        (traj.duration() - 23.372400134240724).abs() <= 1e-9 * 23.4,
+        "{}",
+        traj.duration()
+    );
+    let mins = otg.min_durations(&input).expect("minimum durations");
+    assert!((mins[1] - 1.2128824284190332).abs() <= 1e-9, "{mins:?}");
+    let mut alone = Input::<1>::new(
+        [input.max_velocity[1]],
+        [input.max_acceleration[1]],
+        [input.max_jerk[1]],
+    );
+    alone.current_position = [input.current_position[1]];
+    alone.current_velocity = [input.current_velocity[1]];
+    alone.current_acceleration = [input.current_acceleration[1]];
+    alone.target_position = [input.target_position[1]];
+    alone.target_velocity = [input.target_velocity[1]];
+    alone.target_acceleration = [input.target_acceleration[1]];
+    let one = Otg::<1>::new(0.001)
+        .calculate(&alone)
+        .expect("a trajectory");
+    check_trajectory(&alone, &one).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        (one.duration() - 1.2128824284190332).abs() <= 1e-9,
+        "{}",
+        one.duration()
+    );
+}

@@ -66,6 +66,9 @@ pub(super) fn fill_profiles<const N: usize>(
     if let Round::Again = unsolved_profiles(pass, plans, profiles, t)? {
         return Ok(Round::Again);
     }
+    if let Round::Again = braked_beyond_horizon(pass, plans, t)? {
+        return Ok(Round::Again);
+    }
     for (i, (prof, plan)) in profiles.iter_mut().zip(plans.iter()).enumerate() {
         if let Some(plan) = plan
             && plan.solved
@@ -75,6 +78,33 @@ pub(super) fn fill_profiles<const N: usize>(
         }
     }
     Ok(Round::Done)
+}
+
+/// A DOF that dropped its brake (`Plan::solve_unbraked`) takes no duration from its
+/// horizon on: where `t` lies there, it is planned again with the brake, and where that
+/// minimum or an inoperative interval moves the time, the round starts again.
+fn braked_beyond_horizon<const N: usize>(
+    pass: &Pass,
+    plans: &mut [Option<Plan>; N],
+    t: f64,
+) -> Result<Round, Fail> {
+    let mut round = Round::Done;
+    for (i, slot) in plans.iter_mut().enumerate() {
+        let Some(pr) = slot.as_ref().filter(|p| t >= p.horizon).map(|p| p.problem) else {
+            continue;
+        };
+        Plan::prepare(slot, &pr);
+        let Some(plan) = slot.as_mut() else {
+            continue;
+        };
+        if !plan.solve(pass.all, pass.verify, false) {
+            return Err(Fail::Error(Error::NoProfile { dof: i }));
+        }
+        if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
+            round = Round::Again;
+        }
+    }
+    Ok(round)
 }
 
 /// Step 2's quick profile of duration `t` for every DOF that step 1 has not solved, those
@@ -97,7 +127,7 @@ fn unsolved_profiles<const N: usize>(
                 && !plan.fixed(t, Stages::Quick, prof)
             {
                 plan.quick_missed = t;
-                if !plan.solve(pass.all, pass.verify) {
+                if !plan.solve(pass.all, pass.verify, !pass.verify) {
                     return Err(Fail::Error(Error::NoProfile { dof: i }));
                 }
                 if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {

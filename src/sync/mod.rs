@@ -156,7 +156,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
             let Some(plan) = slot.as_mut() else {
                 return Err(Error::NoProfile { dof: i });
             };
-            if !plan.solve(false, true) {
+            if !plan.solve(false, true, true) {
                 return Err(Error::NoProfile { dof: i });
             }
             *t = plan.t_min;
@@ -173,7 +173,7 @@ pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
     let mut slot = None;
     Plan::prepare(&mut slot, pr);
     let plan = slot.as_mut()?;
-    (plan.solve(false, true) && plan.min_profile(out)).then_some(plan.t_min)
+    (plan.solve(false, true, true) && plan.min_profile(out)).then_some(plan.t_min)
 }
 
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check
@@ -353,7 +353,7 @@ fn solve_leading<const N: usize>(pass: &Pass, plans: &mut [Option<Plan>; N]) -> 
             plan.estimate = plan.t_brake + step1::refine(&plan.inner, &plan.units, &b);
             continue;
         }
-        if !plan.solve(pass.all, pass.verify) {
+        if !plan.solve(pass.all, pass.verify, !pass.verify) {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
         longest = longest.max(plan.t_min);
@@ -372,7 +372,7 @@ fn solve_remaining<const N: usize>(
         if let Some(plan) = plan
             && !plan.solved
             && pick(plan)
-            && !plan.solve(all, verify)
+            && !plan.solve(all, verify, !verify)
         {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }

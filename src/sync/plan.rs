@@ -48,6 +48,9 @@ pub(super) struct Plan {
     /// The duration at which step 2's quick stages found no profile (NaN before), so that
     /// the profile of that duration runs only the rest.
     pub(super) quick_missed: f64,
+    /// Where the plan dropped its brake ([`Plan::solve_unbraked`]), the time |a0|/J from
+    /// which no profile without it exists (infinite otherwise): see [`runs_onto_target`].
+    pub(super) horizon: f64,
 }
 
 impl Plan {
@@ -99,6 +102,7 @@ impl Plan {
             estimate: f64::INFINITY,
             refine: None,
             quick_missed: f64::NAN,
+            horizon: f64::INFINITY,
         });
     }
 
@@ -117,14 +121,16 @@ impl Plan {
 
     /// Runs step 1: the minimum, and with `all` the extremal profiles; `false` if step 1
     /// finds no profile. Without `verify`, step 1 defers the check of the candidates that
-    /// are valid by construction to their build (`step1::min_time`).
+    /// are valid by construction to their build (`step1::min_time`). With `unbraked`, a
+    /// state that may run onto its target is solved without the brake first
+    /// ([`Plan::solve_unbraked`]).
     #[inline(never)]
-    pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
+    pub(super) fn solve(&mut self, all: bool, verify: bool, unbraked: bool) -> bool {
         // (A DOF on its own minimum needs no extremal: it takes no other duration.)
         let all = all && !self.own;
         // (A state beyond the limits that may run onto its target: the first pass tries
         // that before the brake.)
-        if !verify
+        if unbraked
             && self.brake.is_some()
             && runs_onto_target(&self.problem)
             && self.solve_unbraked(all)
@@ -178,6 +184,7 @@ impl Plan {
         self.min = min;
         self.t_min = min.duration();
         self.solved = true;
+        self.horizon = crate::math::abs(self.problem.a0) / self.problem.jmax;
         true
     }
 
@@ -226,6 +233,11 @@ impl Plan {
     pub(super) fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
         if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        // Without its brake the DOF takes no duration from `horizon` on; with it, it may:
+        // the calculation runs again braked (the verified pass).
+        if t >= self.horizon {
+            return Err(Fail::Unverified);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
         let extremal = |out: &mut Profile, d: f64| {
