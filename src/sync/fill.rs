@@ -66,11 +66,13 @@ pub(super) fn fill_profiles<const N: usize>(
     if let Round::Again = unsolved_profiles(pass, plans, profiles, t)? {
         return Ok(Round::Again);
     }
-    if let Round::Again = braked_beyond_horizon(pass, plans, t)? {
-        return Ok(Round::Again);
-    }
-    for (i, (prof, plan)) in profiles.iter_mut().zip(plans.iter()).enumerate() {
-        if let Some(plan) = plan
+    for (i, (prof, slot)) in profiles.iter_mut().zip(plans.iter_mut()).enumerate() {
+        if slot.as_ref().is_some_and(|p| t >= p.horizon)
+            && let Round::Again = braked_again(pass, slot, i, t)?
+        {
+            return Ok(Round::Again);
+        }
+        if let Some(plan) = slot
             && plan.solved
             && built != Some(i)
         {
@@ -81,30 +83,26 @@ pub(super) fn fill_profiles<const N: usize>(
 }
 
 /// A DOF that dropped its brake (`Plan::solve_unbraked`) takes no duration from its
-/// horizon on: where `t` lies there, it is planned again with the brake, and where that
-/// minimum or an inoperative interval moves the time, the round starts again.
-fn braked_beyond_horizon<const N: usize>(
-    pass: &Pass,
-    plans: &mut [Option<Plan>; N],
-    t: f64,
-) -> Result<Round, Fail> {
-    let mut round = Round::Done;
-    for (i, slot) in plans.iter_mut().enumerate() {
-        let Some(pr) = slot.as_ref().filter(|p| t >= p.horizon).map(|p| p.problem) else {
-            continue;
-        };
-        Plan::prepare(slot, &pr);
-        let Some(plan) = slot.as_mut() else {
-            continue;
-        };
-        if !plan.solve(pass.all, pass.verify, false) {
-            return Err(Fail::Error(Error::NoProfile { dof: i }));
-        }
-        if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
-            round = Round::Again;
-        }
+/// horizon on: where `t` lies there, DOF `i` is planned again with the brake in `slot`,
+/// and where that minimum or an inoperative interval moves the time, the round starts
+/// again.
+#[cold]
+#[inline(never)]
+fn braked_again(pass: &Pass, slot: &mut Option<Plan>, i: usize, t: f64) -> Result<Round, Fail> {
+    let Some(pr) = slot.as_ref().map(|p| p.problem) else {
+        return Ok(Round::Done);
+    };
+    Plan::prepare(slot, &pr);
+    let Some(plan) = slot.as_mut() else {
+        return Ok(Round::Done);
+    };
+    if !plan.solve(pass.all, pass.verify, false) {
+        return Err(Fail::Error(Error::NoProfile { dof: i }));
     }
-    Ok(round)
+    if (plan.t_min > t && !same(plan.t_min, t)) || plan.blocked_until(t).is_some() {
+        return Ok(Round::Again);
+    }
+    Ok(Round::Done)
 }
 
 /// Step 2's quick profile of duration `t` for every DOF that step 1 has not solved, those
