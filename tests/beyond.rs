@@ -9,12 +9,7 @@ use otg::{Input, Intermediate, Otg, ProfileKind};
 /// `PosTrapZeroNegTrap`.
 #[test]
 fn paper_example() {
-    let mut input = Input::<1>::new([300.0], [300.0], [900.0]);
-    input.current_position = [-100.0];
-    input.current_velocity = [-270.0];
-    input.current_acceleration = [-450.0];
-    input.target_position = [300.0];
-    input.target_velocity = [-100.0];
+    let mut input = common::paper_input();
     input.target_acceleration = [0.0];
     let traj = Otg::<1>::new(0.001)
         .calculate(&input)

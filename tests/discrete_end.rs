@@ -91,11 +91,6 @@ fn paper_example_lands_at_its_last_cycle() {
 }
 
 fn paper_example() {
-    let mut input = Input::<1>::new([300.0], [300.0], [900.0]);
-    input.current_position = [-100.0];
-    input.current_velocity = [-270.0];
-    input.current_acceleration = [-450.0];
-    input.target_position = [300.0];
-    input.target_velocity = [-100.0];
+    let input = common::paper_input();
     assert_eq!(land(input, 0.001).map_err(|e| e.to_string()), Ok(6487));
 }

@@ -342,12 +342,7 @@ fn rest_to_rest_closed_form() {
 /// root found by bisection on `at_time`.
 #[test]
 fn extrema_across_the_brake() {
-    let mut input = Input::<1>::new([300.0], [300.0], [900.0]);
-    input.current_position = [-100.0];
-    input.current_velocity = [-270.0];
-    input.current_acceleration = [-450.0];
-    input.target_position = [300.0];
-    input.target_velocity = [-100.0];
+    let input = common::paper_input();
     let traj = Otg::<1>::new(0.001).calculate(&input).unwrap();
     let p = traj.position_extrema(0).unwrap();
     let v = traj.velocity_extrema(0).unwrap();

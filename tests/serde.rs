@@ -82,12 +82,7 @@ fn check_steps<const N: usize>(input: &otg::Input<N>, cycles: usize) {
 /// The paper's example (Kröger 2012, eq. 13): a trajectory with intermediate pieces.
 #[test]
 fn trajectory_with_brake_replays() {
-    let mut input = Input::<1>::new([300.0], [300.0], [900.0]);
-    input.current_position = [-100.0];
-    input.current_velocity = [-270.0];
-    input.current_acceleration = [-450.0];
-    input.target_position = [300.0];
-    input.target_velocity = [-100.0];
+    let input = common::paper_input();
     let traj = Otg::<1>::new(0.001)
         .calculate(&input)
         .expect("a trajectory");

@@ -131,3 +131,15 @@ pub fn target_valid(v: f64, a: f64, l: &Limits) -> bool {
         && (l.amin..=l.amax).contains(&a)
         && (l.vmin..=l.vmax).contains(&b)
 }
+
+/// Kröger's example of a state beyond its limits (ICRA 2012, eq. 13; the paper's Fig. 3):
+/// one DOF in mm, from (−100, −270, −450) to (300, −100, 0), limits 300, 300, 900.
+pub fn paper_input() -> Input<1> {
+    let mut input = Input::<1>::new([300.0], [300.0], [900.0]);
+    input.current_position = [-100.0];
+    input.current_velocity = [-270.0];
+    input.current_acceleration = [-450.0];
+    input.target_position = [300.0];
+    input.target_velocity = [-100.0];
+    input
+}

@@ -10,7 +10,8 @@ mod reference;
 pub mod strategies;
 
 pub use inputs::{
-    Dof, Limits, arrival_velocity, braking_velocity, current_inside, input_of, input1, target_valid,
+    Dof, Limits, arrival_velocity, braking_velocity, current_inside, input_of, input1, paper_input,
+    target_valid,
 };
 pub use oracle::{check_trajectory, piece_len, rounding_sensitivity};
 pub use reference::{Case, MultiCase, read_reference, read_reference_multi, report};
