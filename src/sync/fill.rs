@@ -67,7 +67,7 @@ pub(super) fn fill_profiles<const N: usize>(
         return Ok(Round::Again);
     }
     for (i, (prof, slot)) in profiles.iter_mut().zip(plans.iter_mut()).enumerate() {
-        if slot.as_ref().is_some_and(|p| t >= p.horizon)
+        if slot.as_ref().is_some_and(|p| t > p.horizon)
             && let Round::Again = braked_again(pass, slot, i, t)?
         {
             return Ok(Round::Again);

@@ -48,8 +48,8 @@ pub(super) struct Plan {
     /// The duration at which step 2's quick stages found no profile (NaN before), so that
     /// the profile of that duration runs only the rest.
     pub(super) quick_missed: f64,
-    /// Where the plan dropped its brake ([`Plan::solve_unbraked`]), the time |a0|/J from
-    /// which no profile without it exists (infinite otherwise): see [`runs_onto_target`].
+    /// Where the plan dropped its brake ([`Plan::solve_unbraked`]), the time from which no
+    /// profile without it exists ([`unbraked_horizon`]; infinite otherwise).
     pub(super) horizon: f64,
 }
 
@@ -184,7 +184,9 @@ impl Plan {
         self.min = min;
         self.t_min = min.duration();
         self.solved = true;
-        self.horizon = crate::math::abs(self.problem.a0) / self.problem.jmax;
+        // (Its own minimum lies below the horizon but for rounding.)
+        self.horizon =
+            unbraked_horizon(&self.problem).max(self.t_min * (1.0 + tolerance::SAME_DURATION));
         true
     }
 
@@ -236,7 +238,7 @@ impl Plan {
         }
         // Without its brake the DOF takes no duration from `horizon` on; with it, it may:
         // the calculation runs again braked (the verified pass).
-        if t >= self.horizon {
+        if t > self.horizon {
             return Err(Fail::Unverified);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
@@ -326,6 +328,28 @@ pub(super) fn runs_onto_target(pr: &DofProblem) -> bool {
     let d = pr.pf - pr.p0;
     (pr.a0 > 0.0 && b0 > b.vmax && bf >= b0 - vt && d <= b.vmax * horizon)
         || (pr.a0 < 0.0 && b0 < b.vmin && bf <= b0 + vt && d >= b.vmin * horizon)
+}
+
+/// The time from which a state that [`runs_onto_target`] takes no profile without the
+/// brake (mirrored for a0 < 0): before a0/J, since a(t) ≥ a0 − J·t would otherwise bring
+/// the velocity to the braking velocity beyond the limit; and before the velocity gain
+/// over a_lo, since the braking velocity never falls below b0 while v stays at most vmax,
+/// so a(t)²/(2J) ≥ b0 − vmax throughout: a(t) ≥ a_lo = sqrt(2J·(b0 − vmax)).
+fn unbraked_horizon(pr: &DofProblem) -> f64 {
+    let b = &pr.limits;
+    let b0 = validate::braking_velocity(pr.v0, pr.a0, pr.jmax);
+    let (over, gain) = if pr.a0 > 0.0 {
+        (b0 - b.vmax, pr.vf - pr.v0)
+    } else {
+        (b.vmin - b0, pr.v0 - pr.vf)
+    };
+    let a_lo = crate::math::sqrt_pos(2.0 * pr.jmax * over);
+    let by_gain = if a_lo > 0.0 {
+        gain / a_lo
+    } else {
+        f64::INFINITY
+    };
+    (crate::math::abs(pr.a0) / pr.jmax).min(by_gain.max(0.0))
 }
 
 /// Writes to `out` the profile that `solve` finds from the state after the brake (if
