@@ -67,10 +67,19 @@ pub(super) fn fill_profiles<const N: usize>(
         return Ok(Round::Again);
     }
     for (i, (prof, slot)) in profiles.iter_mut().zip(plans.iter_mut()).enumerate() {
-        if slot.as_ref().is_some_and(|p| t > p.horizon)
-            && let Round::Again = braked_again(pass, slot, i, t)?
+        // A DOF that dropped its brake takes its minimum or what step 2's quick stages find
+        // (from a state beyond the limits, the rest of step 2 is no cheaper than braking
+        // again); otherwise it is planned braked again.
+        if let Some(p) = slot.as_ref()
+            && p.horizon.is_finite()
+            && built != Some(i)
         {
-            return Ok(Round::Again);
+            if t <= p.horizon && p.unbraked_profile(t, prof) {
+                continue;
+            }
+            if let Round::Again = braked_again(pass, slot, i, t)? {
+                return Ok(Round::Again);
+            }
         }
         if let Some(plan) = slot
             && plan.solved
@@ -83,9 +92,9 @@ pub(super) fn fill_profiles<const N: usize>(
 }
 
 /// A DOF that dropped its brake (`Plan::solve_unbraked`) takes no duration from its
-/// horizon on: where `t` lies there, DOF `i` is planned again with the brake in `slot`,
-/// and where that minimum or an inoperative interval moves the time, the round starts
-/// again.
+/// horizon on: where `t` lies there (or step 2's quick stages find no profile of it), DOF
+/// `i` is planned again with the brake in `slot`, and where that minimum or an inoperative
+/// interval moves the time, the round starts again.
 #[cold]
 #[inline(never)]
 fn braked_again(pass: &Pass, slot: &mut Option<Plan>, i: usize, t: f64) -> Result<Round, Fail> {

@@ -199,6 +199,17 @@ impl Plan {
         })
     }
 
+    /// The profile of duration `t` of a plan that dropped its brake, written to `out`: its
+    /// minimum (within [`tolerance::NEAR_DURATION`]), or step 2's quick stages'; `false`
+    /// where neither gives one.
+    #[must_use]
+    pub(super) fn unbraked_profile(&self, t: f64, out: &mut Profile) -> bool {
+        if t >= self.t_min && t - self.t_min <= tolerance::NEAR_DURATION * t {
+            return self.min_profile(out);
+        }
+        self.fixed(t, Stages::Quick, out)
+    }
+
     /// The end of the inoperative interval that holds duration `t`, if one does.
     #[inline(never)]
     pub(super) fn blocked_until(&self, t: f64) -> Option<f64> {
