@@ -71,7 +71,7 @@ pub(super) fn fill_profiles<const N: usize>(
         // (from a state beyond the limits, the rest of step 2 is no cheaper than braking
         // again); otherwise it is planned braked again.
         if let Some(p) = slot.as_ref()
-            && p.horizon.is_finite()
+            && p.horizon < f64::INFINITY
             && built != Some(i)
         {
             if t <= p.horizon && p.unbraked_profile(t, prof) {
