@@ -18,6 +18,7 @@
 //!  "target_position":[..], "target_velocity":[..], "target_acceleration":[..],
 //!  "max_velocity":[..], "max_acceleration":[..], "max_jerk":[..],
 //!  "min_velocity":[..]?, "min_acceleration":[..]?,
+//!  "min_position":[x|null, ..]?, "max_position":[x|null, ..]? (null: no limit on that DOF),
 //!  "synchronization":"time"|"phase"|"none"|"time_if_necessary"?,
 //!  "per_dof_synchronization":["time"|"phase"|"none"|"time_if_necessary", ..]?,
 //!  "discretization":"continuous"|"discrete"?, "cycle_time":s?, "minimum_duration":s?,
@@ -86,6 +87,8 @@ struct Request {
     max_jerk: Vec<f64>,
     min_velocity: Option<Vec<f64>>,
     min_acceleration: Option<Vec<f64>>,
+    min_position: Option<Vec<Option<f64>>>,
+    max_position: Option<Vec<Option<f64>>>,
     synchronization: Option<String>,
     per_dof_synchronization: Option<Vec<String>>,
     discretization: Option<String>,
@@ -263,6 +266,20 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
         .min_acceleration
         .as_deref()
         .map(|v| array("min_acceleration", v))
+        .transpose()?;
+    let bound = |field: &str, v: &[Option<f64>], none: f64| {
+        let v: Vec<f64> = v.iter().map(|x| x.unwrap_or(none)).collect();
+        array(field, &v)
+    };
+    inp.min_position = r
+        .min_position
+        .as_deref()
+        .map(|v| bound("min_position", v, f64::NEG_INFINITY))
+        .transpose()?;
+    inp.max_position = r
+        .max_position
+        .as_deref()
+        .map(|v| bound("max_position", v, f64::INFINITY))
         .transpose()?;
     if let Some(enabled) = &r.enabled {
         inp.enabled = enabled

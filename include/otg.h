@@ -19,7 +19,7 @@
 /**
  * Words (`uint64_t`) of storage of an [`OtgGenerator`].
  */
-#define OTG_GENERATOR_WORDS 708
+#define OTG_GENERATOR_WORDS 726
 
 /**
  * Words (`uint64_t`) of storage of an [`OtgTrajectory`].
@@ -130,6 +130,20 @@ typedef enum OtgStatus {
    * [`otg_step`] falls back instead).
    */
   OTG_ERROR_BEYOND_PRECISION = -19,
+  /**
+   * A current or target position lies outside the position limits
+   * (`otg::Error::PositionOutsideLimits`).
+   */
+  OTG_ERROR_POSITION_OUTSIDE_LIMITS = -20,
+  /**
+   * `min_position` is not below `max_position` (`otg::Error::InvalidPositionLimits`).
+   */
+  OTG_ERROR_INVALID_POSITION_LIMITS = -21,
+  /**
+   * No trajectory found that stays inside the position limits
+   * (`otg::Error::PositionLimits`).
+   */
+  OTG_ERROR_POSITION_LIMITS = -22,
   /**
    * An `otg::Error` variant newer than this ABI.
    */

@@ -101,6 +101,20 @@ pub(crate) const DRIFT_CLOSURES: usize = 3;
 /// Most intermediate segments: NegLin (X.002) + NegLin (X.003) + up to three (X.008).
 pub(crate) const MAX_BRAKE_SEGMENTS: usize = 5;
 
+/// Longer synchronization times tried, each `POSITION_GROWTH` times the last, where the
+/// time-optimal trajectory leaves its position limits (`limits.rs`): up to 1.25^64 ≈ 1.6e6
+/// times the optimum, beyond which a step-2 profile only creeps from a stop that a shorter
+/// one already had.
+pub(crate) const POSITION_GROWTHS: usize = 64;
+
+/// The factor between two synchronization times of the upward search (`limits.rs`): a
+/// window of feasible durations narrower than a quarter of its start can be missed.
+pub(crate) const POSITION_GROWTH: f64 = 1.25;
+
+/// Bisections between the last duration found outside the position limits and the first
+/// inside (`limits.rs`): 2^-40 of a step of 25 % is below `SAME_DURATION`.
+pub(crate) const POSITION_BISECTIONS: usize = 40;
+
 /// Rounds of synchronization per DOF (`sync::solve_with`): each round but the last solves
 /// one more DOF, so a calculation takes at most N + 1 rounds, at most two per DOF.
 pub(crate) const SYNC_ROUNDS_PER_DOF: usize = 2;

@@ -7,8 +7,9 @@ use core::fmt;
 /// [`crate::Input`]); [`Error::InvalidCycleTime`] and [`Error::InvalidMinimumDuration`]
 /// concern the whole motion and name no DOF.
 ///
-/// On a rejected input (every error but [`Error::NoProfile`]) the generator's state is
-/// untouched: the next valid input continues from the trajectory it had.
+/// On a rejected input (every error but [`Error::NoProfile`], [`Error::BeyondPrecision`]
+/// and [`Error::PositionLimits`]) the generator's state is untouched: the next valid input
+/// continues from the trajectory it had.
 /// [`Error::NoProfile`], a failure of the solver after validation, is returned by the
 /// calculations; [`crate::Otg::step`] never returns it but falls back to its safety layer
 /// (see [`crate::Fallback`]).
@@ -84,6 +85,27 @@ pub enum Error {
         /// Degree of freedom.
         dof: usize,
     },
+    /// A current or target position (`field`) lies outside `[min_position, max_position]`.
+    PositionOutsideLimits {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
+    },
+    /// `min_position` is not below `max_position`.
+    InvalidPositionLimits {
+        /// Degree of freedom.
+        dof: usize,
+    },
+    /// No trajectory the solver builds stays inside the position limits: the time-optimal
+    /// one leaves them on DOF `dof`, and so does every longer one searched (see
+    /// [`crate::Otg::calculate`]), for example where even the hardest stop from the current
+    /// velocity passes the limit.
+    PositionLimits {
+        /// Degree of freedom.
+        dof: usize,
+    },
     /// `minimum_duration` is not a finite number in [0, [`crate::MAX_MAGNITUDE`]].
     InvalidMinimumDuration,
     /// The motion lies outside what `f64` resolves at its scale: its segments would end
@@ -110,7 +132,7 @@ type FieldName = &'static str;
 
 /// Every input field an [`Error`] may name, as spelled in [`crate::Input`].
 #[cfg(feature = "serde")]
-const FIELDS: [&str; 11] = [
+const FIELDS: [&str; 13] = [
     "current_position",
     "current_velocity",
     "current_acceleration",
@@ -122,6 +144,8 @@ const FIELDS: [&str; 11] = [
     "max_jerk",
     "min_velocity",
     "min_acceleration",
+    "min_position",
+    "max_position",
 ];
 
 /// A field name read back as the `'static` name it spells (no allocation); an unknown name
@@ -173,6 +197,16 @@ impl fmt::Display for Error {
             Error::TargetUnreachable { dof } => write!(
                 f,
                 "dof {dof}: the target acceleration cannot be reached without crossing the velocity limit"
+            ),
+            Error::PositionOutsideLimits { dof, field } => {
+                write!(f, "dof {dof}: {field} lies outside the position limits")
+            }
+            Error::InvalidPositionLimits { dof } => {
+                write!(f, "dof {dof}: min_position must be below max_position")
+            }
+            Error::PositionLimits { dof } => write!(
+                f,
+                "dof {dof}: no trajectory found that stays inside the position limits"
             ),
             Error::InvalidMinimumDuration => write!(
                 f,

@@ -92,6 +92,20 @@ pub struct Input<const N: usize> {
     /// Minimum acceleration, negative \[unit/s²\]; `None` means `-max_acceleration`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
     pub min_acceleration: Option<[f64; N]>,
+    /// Lower position limit per DOF \[unit\]; `None`: none. See `max_position`.
+    #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays", default))]
+    pub min_position: Option<[f64; N]>,
+    /// Upper position limit per DOF \[unit\]; `None`: none (use `f64::INFINITY` entries
+    /// for DOFs without one when the others have one). Where either is set, every enabled
+    /// DOF's current and target positions must lie in `[min_position, max_position]`
+    /// (min < max), and the returned trajectory never leaves it on `[0, duration]`, a DOF
+    /// that ends early included (its target motion continued until the trajectory ends).
+    /// After the trajectory's end a moving target carries the motion on, unbounded: the
+    /// next input's concern. Where the time-optimal trajectory would leave the limits, the
+    /// calculation returns the fastest one it finds that stays inside, of a longer
+    /// duration, or [`crate::Error::PositionLimits`]: see [`crate::Otg::calculate`].
+    #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays", default))]
+    pub max_position: Option<[f64; N]>,
     /// How the DOFs are coordinated in time.
     pub synchronization: Synchronization,
     /// Each DOF's own synchronization mode, in place of `synchronization` for every DOF
@@ -138,6 +152,8 @@ impl<const N: usize> Input<N> {
             max_jerk,
             min_velocity: None,
             min_acceleration: None,
+            min_position: None,
+            max_position: None,
             synchronization: Synchronization::Time,
             per_dof_synchronization: None,
             duration_discretization: DurationDiscretization::Continuous,

@@ -16,6 +16,7 @@ mod brake;
 mod error;
 mod fallback;
 mod input;
+mod limits;
 mod math;
 mod otg;
 mod output;

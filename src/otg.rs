@@ -4,6 +4,7 @@
 use crate::error::Error;
 use crate::fallback;
 use crate::input::{DurationDiscretization, Input};
+use crate::limits;
 use crate::output::{Fallback, Output, Status};
 use crate::sync;
 use crate::tolerance::{MAX_CYCLE_TIME, MIN_CYCLE_TIME};
@@ -115,6 +116,19 @@ impl<const N: usize> Otg<N> {
     /// [`Error::InvalidCycleTime`], checked before the input; with
     /// [`DurationDiscretization::Continuous`] the cycle time is not used.
     /// [`Error::NoProfile`] is a numerical failure of the solver.
+    ///
+    /// # Position limits
+    /// With [`Input::min_position`] / [`Input::max_position`], the trajectory never leaves
+    /// them on `[0, duration]` (to 1e-13 of the magnitudes: rounding): where the
+    /// time-optimal one would, the calculation searches longer synchronization times (step
+    /// 2's profiles of them, the extremal profiles and the ends of inoperative intervals
+    /// included) and returns the shortest it finds inside, within 2^-40 of a 25 % growth
+    /// step of it; else [`Error::PositionLimits`] (e.g. where even the hardest stop passes
+    /// a limit). Step 2 gives one profile per duration, so a trajectory inside that it does
+    /// not build (stop short of the limit, then creep back) is not found: the error can
+    /// then come where such a trajectory exists. A current or target position outside the
+    /// limits is [`Error::PositionOutsideLimits`]. Without position limits nothing of
+    /// this runs.
     pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
         let mut traj = Trajectory::idle();
         self.calculate_into(input, &mut traj)?;
@@ -145,7 +159,7 @@ impl<const N: usize> Otg<N> {
             check_cycle_time(self.cycle_time)?;
         }
         let checked = sync::check(input)?;
-        sync::solve(input, &checked, self.cycle_time, out)
+        limits::solve(input, &checked, self.cycle_time, out)
     }
 
     /// Each enabled DOF's own minimum duration \[s\] from `input`'s current state to its
@@ -182,11 +196,20 @@ impl<const N: usize> Otg<N> {
     /// DOF on its own minimum-time profile or stopping, and says so in
     /// [`Output::fallback`] (see [`Fallback`]). The step after it calculates anew.
     ///
+    /// With position limits, where no trajectory inside them is found
+    /// ([`Error::PositionLimits`] from [`Otg::calculate`]), the safety layer runs too, as
+    /// what a firmware expects of a step: each DOF on its own minimum-time profile where
+    /// those stay inside the limits, else every DOF stops (a jerk-limited stop to rest,
+    /// after the brake where beyond the limits), reported in [`Output::fallback`] with
+    /// that error. Where even the stop leaves the limits, the step returns
+    /// [`Error::PositionLimits`] and holds no trajectory (the next step calculates anew).
+    ///
     /// # Errors
     /// The rejected inputs of [`Otg::calculate`] (never [`Error::NoProfile`]), and
     /// [`Error::InvalidCycleTime`] for a cycle time not between [`MIN_CYCLE_TIME`] and
     /// [`MAX_CYCLE_TIME`] whatever the discretization (checked first: a step advances by
-    /// the cycle time). A rejected input leaves the cached trajectory unchanged.
+    /// the cycle time). A rejected input leaves the cached trajectory unchanged (not so
+    /// [`Error::PositionLimits`], see above).
     pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
         self.advance(input, None)
     }
@@ -228,7 +251,7 @@ impl<const N: usize> Otg<N> {
             cache.expected = None;
             cache.fallback = None;
             let solved = match forced {
-                None => sync::solve(input, &checked, self.cycle_time, &mut cache.trajectory),
+                None => limits::solve(input, &checked, self.cycle_time, &mut cache.trajectory),
                 Some(_) => Err(Error::NoProfile { dof: 0 }),
             };
             if let Err(error) = solved {
@@ -239,6 +262,18 @@ impl<const N: usize> Otg<N> {
                     &stop,
                     &mut cache.trajectory,
                 ));
+                if limits::limited(input) && limits::outside(input, &cache.trajectory).is_some() {
+                    cache.fallback = Some(fallback::trajectory(
+                        input,
+                        error,
+                        &[true; N],
+                        &mut cache.trajectory,
+                    ));
+                    if let Some(dof) = limits::outside(input, &cache.trajectory) {
+                        cache.fallback = None;
+                        return Err(Error::PositionLimits { dof });
+                    }
+                }
             }
             cache.cycles = 0.0;
         }

@@ -99,6 +99,13 @@ pub(crate) const LIMIT: f64 = 1e-11;
 /// limit it runs along, and must not be reported as a state beyond the limits.
 pub(crate) const STATE_ON_LIMIT: f64 = 1e-11;
 
+/// How far a trajectory's position may pass a position limit and still count as inside,
+/// relative to the limit's magnitude plus the DOF's start and the span of its motion: the
+/// rounding of positions integrated over a few segments (a few ulp of those), never a
+/// motion a drive could notice. A profile ending on a target on the limit reaches it by
+/// such rounding.
+pub(crate) const POSITION_LIMIT: f64 = 1e-13;
+
 /// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
 /// an acceleration limit starts exactly there; relative to the magnitudes that produced
 /// that acceleration (|a| at the start of the ramp before plus |j·t|), so that a profile

@@ -132,6 +132,9 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
     if bf > vmax || bf < vmin {
         return Err(Error::TargetUnreachable { dof: i });
     }
+    if input.min_position.is_some() || input.max_position.is_some() {
+        check_positions(input, i, p0, pf)?;
+    }
     Ok(DofProblem {
         p0,
         v0,
@@ -147,6 +150,57 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
         },
         jmax,
     })
+}
+
+/// DOF `i`'s position limits `(min, max)`: ±∞ where not set.
+#[must_use]
+pub(crate) fn position_limits<const N: usize>(input: &Input<N>, i: usize) -> (f64, f64) {
+    let get = |a: &Option<[f64; N]>, none: f64| {
+        a.as_ref()
+            .map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
+    };
+    (
+        get(&input.min_position, f64::NEG_INFINITY),
+        get(&input.max_position, f64::INFINITY),
+    )
+}
+
+/// Checks DOF `i`'s position limits (each finite within `MAX_MAGNITUDE`, or infinite on
+/// its own side: −∞ for `min_position`, +∞ for `max_position`; min < max) and that the
+/// current position `p0` and the target `pf` lie between them.
+fn check_positions<const N: usize>(
+    input: &Input<N>,
+    i: usize,
+    p0: f64,
+    pf: f64,
+) -> Result<(), Error> {
+    let (lo, hi) = position_limits(input, i);
+    let lo = if lo.is_infinite() && lo < 0.0 {
+        lo
+    } else {
+        finite(i, "min_position", lo)?
+    };
+    let hi = if hi.is_infinite() && hi > 0.0 {
+        hi
+    } else {
+        finite(i, "max_position", hi)?
+    };
+    if !(lo < hi) {
+        return Err(Error::InvalidPositionLimits { dof: i });
+    }
+    if !(lo..=hi).contains(&p0) {
+        return Err(Error::PositionOutsideLimits {
+            dof: i,
+            field: "current_position",
+        });
+    }
+    if !(lo..=hi).contains(&pf) {
+        return Err(Error::PositionOutsideLimits {
+            dof: i,
+            field: "target_position",
+        });
+    }
+    Ok(())
 }
 
 /// Whether the current state is inside the limits (eqs. 10 and 11 of Kröger 2012): |v| and

@@ -125,6 +125,8 @@ fn errors_replay() {
         "max_jerk",
         "min_velocity",
         "min_acceleration",
+        "min_position",
+        "max_position",
     ];
     let mut errors = vec![
         Error::InvalidCycleTime,
@@ -132,6 +134,8 @@ fn errors_replay() {
         Error::TargetUnreachable { dof: 3 },
         Error::NoProfile { dof: 7 },
         Error::BeyondPrecision { dof: 2 },
+        Error::InvalidPositionLimits { dof: 4 },
+        Error::PositionLimits { dof: 5 },
     ];
     for (dof, field) in fields.into_iter().enumerate() {
         errors.extend([
@@ -140,6 +144,7 @@ fn errors_replay() {
             Error::NonNegativeMinLimit { dof, field },
             Error::MagnitudeOutOfRange { dof, field },
             Error::TargetBeyondLimits { dof, field },
+            Error::PositionOutsideLimits { dof, field },
         ]);
     }
     for e in errors {

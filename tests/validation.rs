@@ -45,7 +45,8 @@ fn rejects<const N: usize>(input: &Input<N>, expected: Error) {
         | Error::NonPositiveLimit { dof, field }
         | Error::NonNegativeMinLimit { dof, field }
         | Error::MagnitudeOutOfRange { dof, field }
-        | Error::TargetBeyondLimits { dof, field } => {
+        | Error::TargetBeyondLimits { dof, field }
+        | Error::PositionOutsideLimits { dof, field } => {
             assert!(text.contains(field), "{text:?} does not name {field}");
             assert!(
                 text.contains(&dof.to_string()),
@@ -54,7 +55,9 @@ fn rejects<const N: usize>(input: &Input<N>, expected: Error) {
         }
         Error::TargetUnreachable { dof }
         | Error::NoProfile { dof }
-        | Error::BeyondPrecision { dof } => {
+        | Error::BeyondPrecision { dof }
+        | Error::InvalidPositionLimits { dof }
+        | Error::PositionLimits { dof } => {
             assert!(
                 text.contains(&dof.to_string()),
                 "{text:?} does not name dof {dof}"
@@ -413,6 +416,25 @@ fn no_profile_display() {
     assert!(!text.is_empty() && text.contains('7'), "{text:?}");
     let text = Error::BeyondPrecision { dof: 5 }.to_string();
     assert!(text.contains("dof 5") && text.contains("1e-8"), "{text:?}");
+    let text = Error::PositionLimits { dof: 3 }.to_string();
+    assert!(
+        text.contains("dof 3") && text.contains("position limits"),
+        "{text:?}"
+    );
+    let text = Error::InvalidPositionLimits { dof: 2 }.to_string();
+    assert!(
+        text.contains("dof 2") && text.contains("min_position"),
+        "{text:?}"
+    );
+    let text = Error::PositionOutsideLimits {
+        dof: 1,
+        field: "target_position",
+    }
+    .to_string();
+    assert!(
+        text.contains("dof 1") && text.contains("target_position"),
+        "{text:?}"
+    );
 }
 
 /// The first invalid DOF is reported.

@@ -73,7 +73,7 @@ mod tests;
 pub const OTG_MAX_DOFS: usize = 8;
 
 /// Words (`uint64_t`) of storage of an [`OtgGenerator`].
-pub const OTG_GENERATOR_WORDS: usize = 708;
+pub const OTG_GENERATOR_WORDS: usize = 726;
 
 /// Words (`uint64_t`) of storage of an [`OtgTrajectory`].
 pub const OTG_TRAJECTORY_WORDS: usize = 606;
@@ -126,6 +126,14 @@ pub enum OtgStatus {
     /// the target (`otg::Error::BeyondPrecision`; only from [`otg_calculate`]:
     /// [`otg_step`] falls back instead).
     OTG_ERROR_BEYOND_PRECISION = -19,
+    /// A current or target position lies outside the position limits
+    /// (`otg::Error::PositionOutsideLimits`).
+    OTG_ERROR_POSITION_OUTSIDE_LIMITS = -20,
+    /// `min_position` is not below `max_position` (`otg::Error::InvalidPositionLimits`).
+    OTG_ERROR_INVALID_POSITION_LIMITS = -21,
+    /// No trajectory found that stays inside the position limits
+    /// (`otg::Error::PositionLimits`).
+    OTG_ERROR_POSITION_LIMITS = -22,
     /// An `otg::Error` variant newer than this ABI.
     OTG_ERROR_UNKNOWN = -99,
 }
@@ -133,7 +141,7 @@ pub enum OtgStatus {
 use OtgStatus::*;
 
 /// Every status, for [`otg_error_message`].
-const STATUSES: [OtgStatus; 17] = [
+const STATUSES: [OtgStatus; 20] = [
     OTG_OK,
     OTG_FINISHED,
     OTG_ERROR_NULL_POINTER,
@@ -150,6 +158,9 @@ const STATUSES: [OtgStatus; 17] = [
     OTG_ERROR_INVALID_MINIMUM_DURATION,
     OTG_ERROR_NO_PROFILE,
     OTG_ERROR_BEYOND_PRECISION,
+    OTG_ERROR_POSITION_OUTSIDE_LIMITS,
+    OTG_ERROR_INVALID_POSITION_LIMITS,
+    OTG_ERROR_POSITION_LIMITS,
     OTG_ERROR_UNKNOWN,
 ];
 
@@ -484,6 +495,9 @@ fn error_code(e: Error) -> OtgStatus {
         Error::InvalidMinimumDuration => OTG_ERROR_INVALID_MINIMUM_DURATION,
         Error::NoProfile { .. } => OTG_ERROR_NO_PROFILE,
         Error::BeyondPrecision { .. } => OTG_ERROR_BEYOND_PRECISION,
+        Error::PositionOutsideLimits { .. } => OTG_ERROR_POSITION_OUTSIDE_LIMITS,
+        Error::InvalidPositionLimits { .. } => OTG_ERROR_INVALID_POSITION_LIMITS,
+        Error::PositionLimits { .. } => OTG_ERROR_POSITION_LIMITS,
         _ => OTG_ERROR_UNKNOWN,
     }
 }
@@ -496,10 +510,13 @@ fn error_detail(e: Error) -> (i32, *const c_char) {
         | Error::NonPositiveLimit { dof, field }
         | Error::NonNegativeMinLimit { dof, field }
         | Error::MagnitudeOutOfRange { dof, field }
-        | Error::TargetBeyondLimits { dof, field } => (Some(dof), Some(field)),
+        | Error::TargetBeyondLimits { dof, field }
+        | Error::PositionOutsideLimits { dof, field } => (Some(dof), Some(field)),
         Error::TargetUnreachable { dof }
         | Error::NoProfile { dof }
-        | Error::BeyondPrecision { dof } => (Some(dof), None),
+        | Error::BeyondPrecision { dof }
+        | Error::InvalidPositionLimits { dof }
+        | Error::PositionLimits { dof } => (Some(dof), None),
         _ => (None, None),
     };
     let dof = dof.and_then(|d| i32::try_from(d).ok()).unwrap_or(-1);
@@ -520,6 +537,8 @@ fn field_name(field: &str) -> *const c_char {
         "max_jerk" => c"max_jerk",
         "min_velocity" => c"min_velocity",
         "min_acceleration" => c"min_acceleration",
+        "min_position" => c"min_position",
+        "max_position" => c"max_position",
         _ => c"(unknown field)",
     };
     name.as_ptr()
@@ -820,7 +839,10 @@ pub unsafe extern "C" fn otg_calculate(
             OTG_OK
         }
         Err((code, _, _)) => {
-            if code == OTG_ERROR_NO_PROFILE || code == OTG_ERROR_BEYOND_PRECISION {
+            if code == OTG_ERROR_NO_PROFILE
+                || code == OTG_ERROR_BEYOND_PRECISION
+                || code == OTG_ERROR_POSITION_LIMITS
+            {
                 c.magic = 0;
             }
             code
@@ -928,6 +950,11 @@ pub extern "C" fn otg_error_message(code: i32) -> *const c_char {
         OTG_ERROR_BEYOND_PRECISION => {
             c"the motion is too long for its scale: its segments would end off the target"
         }
+        OTG_ERROR_POSITION_OUTSIDE_LIMITS => {
+            c"a current or target position lies outside the position limits"
+        }
+        OTG_ERROR_INVALID_POSITION_LIMITS => c"min_position must be below max_position",
+        OTG_ERROR_POSITION_LIMITS => c"no trajectory found that stays inside the position limits",
         OTG_ERROR_UNKNOWN => c"an error newer than this version of the C ABI",
     };
     message.as_ptr()

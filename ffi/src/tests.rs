@@ -221,6 +221,12 @@ fn every_error_has_a_distinct_code_and_a_message() {
         Error::InvalidMinimumDuration,
         Error::NoProfile { dof: 1 },
         Error::BeyondPrecision { dof: 1 },
+        Error::PositionOutsideLimits {
+            dof: 1,
+            field: "target_position",
+        },
+        Error::InvalidPositionLimits { dof: 1 },
+        Error::PositionLimits { dof: 1 },
     ];
     let own = [
         OTG_ERROR_NULL_POINTER,

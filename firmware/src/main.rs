@@ -68,6 +68,13 @@ fn main() -> ! {
             black_box(traj.acceleration_extrema(dof));
             black_box(traj.first_time_at_position(dof, black_box(0.7)));
         }
+        // The same with position limits (the search for a trajectory inside them).
+        let mut limited = input;
+        limited.min_position = black_box(Some([-2.0; 6]));
+        limited.max_position = black_box(Some([2.5; 6]));
+        if let Ok(traj) = otg.calculate(black_box(&limited)) {
+            black_box(traj.duration());
+        }
         if black_box(&input).validate().is_err() {
             black_box(cycle);
         }

@@ -1,0 +1,188 @@
+//! Position limits: a trajectory that never leaves `[min_position, max_position]`.
+//!
+//! The synchronized calculation (`sync`) knows nothing of them. Where they are set, its
+//! time-optimal trajectory is checked on every enabled DOF with the exact position extrema
+//! (`queries::extrema`) over `[0, duration]`: a DOF whose profile ends early continues at
+//! its target velocity and acceleration until the trajectory's end, and is checked so.
+//! Where a DOF leaves its limits, no shorter trajectory exists among those the solver
+//! builds; the longer ones are step 2's profiles of a longer synchronization time (the
+//! extremal profiles where that time is one of their durations, and past every
+//! inoperative interval: `sync` does that for any time it is given). The search gives the
+//! calculation that time as its `minimum_duration` (so the synchronization runs again for
+//! every DOF in time synchronization, whole cycles included), grows it by
+//! `POSITION_GROWTH` up to `POSITION_GROWTHS` times until a trajectory stays inside, then
+//! bisects `POSITION_BISECTIONS` times between the last duration outside and the first
+//! inside, and returns the trajectory of the shortest duration found inside. A DOF that
+//! keeps its own minimum (`Synchronization::None`, or `TimeIfNecessary` with a target at
+//! rest) and leaves its limits is moved into time synchronization for the search (so the
+//! minimum duration applies to it): with the others where they are synchronized, alone
+//! where nothing else is.
+//!
+//! # How far from optimal
+//! Inside the limits, the result is the time-optimal trajectory itself. Otherwise its
+//! duration is within 2^-40 of a growth step of the shortest duration inside on the grid
+//! `t0·1.25^k` (t0 the unconstrained optimum), where feasibility holds from that duration
+//! up to the grid point; a window of feasible durations between two grid points, or a
+//! trajectory the solver does not build (step 2 gives one profile per duration, e.g. not
+//! "stop short, then creep"), is missed, so the result can be up to 25 % longer than the
+//! shortest the solver reaches, or an error where only such a trajectory fits. A DOF moved
+//! into time synchronization also takes the longer time of the DOFs it joins. Where even
+//! the hardest stop passes a limit (a velocity towards it too high, or a brake from beyond
+//! the limits that crosses it), no trajectory stays inside: [`Error::PositionLimits`].
+
+use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS};
+use crate::error::Error;
+use crate::input::{Input, Synchronization};
+use crate::math::abs;
+use crate::queries::{Quantity, extrema};
+use crate::sync;
+use crate::tolerance;
+use crate::trajectory::Trajectory;
+use crate::validate::position_limits;
+
+/// Whether `input` has position limits at all.
+#[inline]
+pub(crate) fn limited<const N: usize>(input: &Input<N>) -> bool {
+    input.min_position.is_some() || input.max_position.is_some()
+}
+
+/// [`sync::solve`], then, where `input` has position limits and its trajectory leaves
+/// them, the search of the module documentation. On an error `traj` is unspecified.
+#[inline]
+pub(crate) fn solve<const N: usize>(
+    input: &Input<N>,
+    c: &sync::Checked<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+) -> Result<(), Error> {
+    sync::solve(input, c, cycle_time, traj)?;
+    if limited(input) {
+        fit(input, cycle_time, traj)
+    } else {
+        Ok(())
+    }
+}
+
+/// The first enabled DOF of `traj` that leaves its position limits on `[0, duration]`
+/// (to [`tolerance::POSITION_LIMIT`]).
+pub(crate) fn outside<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> Option<usize> {
+    let total = traj.duration;
+    for (i, prof) in traj.profiles.iter().enumerate() {
+        if !input.enabled.get(i).copied().unwrap_or(true) {
+            continue;
+        }
+        let (lo, hi) = position_limits(input, i);
+        let e = extrema(prof, total, Quantity::Position);
+        let start = input.current_position.get(i).copied().unwrap_or(0.0);
+        let scale =
+            |lim: f64| tolerance::POSITION_LIMIT * (abs(lim) + abs(start) + (e.max - e.min));
+        if e.min < lo - scale(lo) || e.max > hi + scale(hi) || e.min.is_nan() || e.max.is_nan() {
+            return Some(i);
+        }
+    }
+    None
+}
+
+/// Whether DOF `i` keeps its own minimum whatever the synchronization time.
+fn own<const N: usize>(input: &Input<N>, i: usize) -> bool {
+    let at_rest = |a: &[f64; N]| a.get(i).copied() == Some(0.0);
+    match input.synchronization_of(i) {
+        Synchronization::None => true,
+        Synchronization::TimeIfNecessary => {
+            at_rest(&input.target_velocity) && at_rest(&input.target_acceleration)
+        }
+        _ => false,
+    }
+}
+
+/// Moves DOF `i` of `input` into time synchronization.
+fn synchronize<const N: usize>(input: &mut Input<N>, i: usize) {
+    let mut modes: [Synchronization; N] = core::array::from_fn(|j| input.synchronization_of(j));
+    if let Some(m) = modes.get_mut(i) {
+        *m = Synchronization::Time;
+    }
+    input.per_dof_synchronization = Some(modes);
+}
+
+/// The search of the module documentation, from the time-optimal `traj` of `input`.
+#[inline(never)]
+#[cold]
+fn fit<const N: usize>(
+    input: &Input<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+) -> Result<(), Error> {
+    let Some(mut dof) = outside(input, traj) else {
+        return Ok(());
+    };
+    let mut trial = *input;
+    let mut lo = traj.duration;
+    let mut hi = None;
+    let mut t = lo;
+    for _ in 0..POSITION_GROWTHS {
+        t *= POSITION_GROWTH;
+        if attempt(input, &mut trial, cycle_time, traj, t, &mut dof) {
+            hi = Some(t);
+            break;
+        }
+        lo = t;
+    }
+    let Some(mut hi) = hi else {
+        return Err(Error::PositionLimits { dof });
+    };
+    let mut last_inside = true;
+    for _ in 0..POSITION_BISECTIONS {
+        if hi - lo <= tolerance::SAME_DURATION * hi {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        last_inside = attempt(input, &mut trial, cycle_time, traj, mid, &mut dof);
+        if last_inside {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    // The trajectory of `hi` again where the last attempt was another duration (the same
+    // calculation: the same trajectory).
+    if last_inside || attempt(input, &mut trial, cycle_time, traj, hi, &mut dof) {
+        Ok(())
+    } else {
+        Err(Error::PositionLimits { dof })
+    }
+}
+
+/// Calculates `trial` (of `input`) with the synchronization time at least `t` into
+/// `traj`, and tells whether it stays inside the position limits; a DOF on its own minimum
+/// that leaves them is moved into time synchronization (for this and every later attempt)
+/// and the calculation runs again. `dof` is set to the last DOF found outside.
+fn attempt<const N: usize>(
+    input: &Input<N>,
+    trial: &mut Input<N>,
+    cycle_time: f64,
+    traj: &mut Trajectory<N>,
+    t: f64,
+    dof: &mut usize,
+) -> bool {
+    trial.minimum_duration = Some(t);
+    // (Each round but the last moves one more DOF into synchronization.)
+    for _ in 0..=N {
+        let Ok(c) = sync::check(trial) else {
+            return false;
+        };
+        if sync::solve(trial, &c, cycle_time, traj).is_err() {
+            return false;
+        }
+        match outside(input, traj) {
+            None => return true,
+            Some(i) => {
+                *dof = i;
+                if !own(trial, i) {
+                    return false;
+                }
+                synchronize(trial, i);
+            }
+        }
+    }
+    false
+}
