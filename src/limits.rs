@@ -34,11 +34,11 @@ use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS};
 use crate::error::Error;
 use crate::input::{Input, Synchronization};
 use crate::math::abs;
+use crate::profile::Profile;
 use crate::queries::{Quantity, extrema};
 use crate::sync;
 use crate::tolerance;
 use crate::trajectory::Trajectory;
-use crate::validate::position_limits;
 
 /// Whether `input` has position limits at all.
 #[inline]
@@ -57,7 +57,7 @@ pub(crate) fn solve<const N: usize>(
 ) -> Result<(), Error> {
     sync::solve(input, c, cycle_time, traj)?;
     if limited(input) {
-        fit(input, cycle_time, traj)
+        fit(input, c, cycle_time, traj)
     } else {
         Ok(())
     }
@@ -66,21 +66,46 @@ pub(crate) fn solve<const N: usize>(
 /// The first enabled DOF of `traj` that leaves its position limits on `[0, duration]`
 /// (to [`tolerance::POSITION_LIMIT`]).
 pub(crate) fn outside<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> Option<usize> {
-    let total = traj.duration;
-    for (i, prof) in traj.profiles.iter().enumerate() {
-        if !input.enabled.get(i).copied().unwrap_or(true) {
-            continue;
-        }
-        let (lo, hi) = position_limits(input, i);
-        let e = extrema(prof, total, Quantity::Position);
-        let start = input.current_position.get(i).copied().unwrap_or(0.0);
-        let scale =
-            |lim: f64| tolerance::POSITION_LIMIT * (abs(lim) + abs(start) + (e.max - e.min));
-        if e.min < lo - scale(lo) || e.max > hi + scale(hi) || e.min.is_nan() || e.max.is_nan() {
+    first_leaving(
+        &input.enabled,
+        &traj.profiles,
+        &input.current_position,
+        input.min_position.as_ref().map(|a| a.as_slice()),
+        input.max_position.as_ref().map(|a| a.as_slice()),
+        traj.duration,
+    )
+}
+
+/// [`outside`] on slices: one copy in the flash whatever `N`, its loop not unrolled.
+#[inline(never)]
+fn first_leaving(
+    enabled: &[bool],
+    profiles: &[Profile],
+    start: &[f64],
+    lo: Option<&[f64]>,
+    hi: Option<&[f64]>,
+    total: f64,
+) -> Option<usize> {
+    let at = |a: Option<&[f64]>, i: usize, none: f64| {
+        a.map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
+    };
+    let dofs = enabled.iter().zip(profiles).zip(start).enumerate();
+    for (i, ((&on, prof), &p0)) in dofs {
+        let limits = (at(lo, i, f64::NEG_INFINITY), at(hi, i, f64::INFINITY));
+        if on && leaves(prof, total, limits, p0) {
             return Some(i);
         }
     }
     None
+}
+
+/// Whether the DOF with profile `prof`, starting at `start`, leaves `[lo, hi]` on
+/// `[0, total]`. (Not inlined: the search over the DOFs would copy it N times.)
+#[inline(never)]
+fn leaves(prof: &Profile, total: f64, (lo, hi): (f64, f64), start: f64) -> bool {
+    let e = extrema(prof, total, Quantity::Position);
+    let slack = |lim: f64| tolerance::POSITION_LIMIT * (abs(lim) + abs(start) + (e.max - e.min));
+    !(e.min >= lo - slack(lo) && e.max <= hi + slack(hi))
 }
 
 /// Whether DOF `i` keeps its own minimum whatever the synchronization time.
@@ -109,6 +134,7 @@ fn synchronize<const N: usize>(input: &mut Input<N>, i: usize) {
 #[cold]
 fn fit<const N: usize>(
     input: &Input<N>,
+    c: &sync::Checked<N>,
     cycle_time: f64,
     traj: &mut Trajectory<N>,
 ) -> Result<(), Error> {
@@ -121,7 +147,7 @@ fn fit<const N: usize>(
     let mut t = lo;
     for _ in 0..POSITION_GROWTHS {
         t *= POSITION_GROWTH;
-        if attempt(input, &mut trial, cycle_time, traj, t, &mut dof) {
+        if attempt(input, c, &mut trial, cycle_time, traj, t, &mut dof) {
             hi = Some(t);
             break;
         }
@@ -136,7 +162,7 @@ fn fit<const N: usize>(
             break;
         }
         let mid = 0.5 * (lo + hi);
-        last_inside = attempt(input, &mut trial, cycle_time, traj, mid, &mut dof);
+        last_inside = attempt(input, c, &mut trial, cycle_time, traj, mid, &mut dof);
         if last_inside {
             hi = mid;
         } else {
@@ -145,31 +171,34 @@ fn fit<const N: usize>(
     }
     // The trajectory of `hi` again where the last attempt was another duration (the same
     // calculation: the same trajectory).
-    if last_inside || attempt(input, &mut trial, cycle_time, traj, hi, &mut dof) {
+    if last_inside || attempt(input, c, &mut trial, cycle_time, traj, hi, &mut dof) {
         Ok(())
     } else {
         Err(Error::PositionLimits { dof })
     }
 }
 
-/// Calculates `trial` (of `input`) with the synchronization time at least `t` into
-/// `traj`, and tells whether it stays inside the position limits; a DOF on its own minimum
+/// Calculates `trial` (of `input`, validated as `c`) with the synchronization time at
+/// least `t` into `traj`, and tells whether it stays inside the position limits; a DOF on its own minimum
 /// that leaves them is moved into time synchronization (for this and every later attempt)
 /// and the calculation runs again. `dof` is set to the last DOF found outside.
 fn attempt<const N: usize>(
     input: &Input<N>,
+    c: &sync::Checked<N>,
     trial: &mut Input<N>,
     cycle_time: f64,
     traj: &mut Trajectory<N>,
     t: f64,
     dof: &mut usize,
 ) -> bool {
+    if !(t <= tolerance::MAX_MAGNITUDE) {
+        return false;
+    }
     trial.minimum_duration = Some(t);
+    // (Only the minimum duration and the modes differ from `input`: its checks hold.)
+    let c = c.with_minimum_duration(t);
     // (Each round but the last moves one more DOF into synchronization.)
     for _ in 0..=N {
-        let Ok(c) = sync::check(trial) else {
-            return false;
-        };
         if sync::solve(trial, &c, cycle_time, traj).is_err() {
             return false;
         }

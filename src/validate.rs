@@ -46,7 +46,7 @@ pub(crate) fn minimum_duration<const N: usize>(input: &Input<N>) -> Result<f64, 
 impl<const N: usize> Input<N> {
     /// Checks the input as [`Otg::calculate`](crate::Otg::calculate) does before it solves,
     /// without solving: the same error for the same input, in the same order (the
-    /// minimum duration, then DOF by DOF). A current state beyond the limits is valid (the
+    /// minimum duration, then DOF by DOF, then the position limits DOF by DOF). A current state beyond the limits is valid (the
     /// X.001–X.009 tree brings it back). The cycle time, which the generator holds, is not
     /// part of the input: see [`Otg::new`](crate::Otg::new).
     ///
@@ -69,6 +69,9 @@ impl<const N: usize> Input<N> {
             } else {
                 current_state(self, i)?;
             }
+        }
+        if crate::limits::limited(self) {
+            positions(self)?;
         }
         Ok(())
     }
@@ -132,9 +135,6 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
     if bf > vmax || bf < vmin {
         return Err(Error::TargetUnreachable { dof: i });
     }
-    if input.min_position.is_some() || input.max_position.is_some() {
-        check_positions(input, i, p0, pf)?;
-    }
     Ok(DofProblem {
         p0,
         v0,
@@ -152,29 +152,48 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
     })
 }
 
-/// DOF `i`'s position limits `(min, max)`: ±∞ where not set.
-#[must_use]
-pub(crate) fn position_limits<const N: usize>(input: &Input<N>, i: usize) -> (f64, f64) {
-    let get = |a: &Option<[f64; N]>, none: f64| {
-        a.as_ref()
-            .map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
-    };
-    (
-        get(&input.min_position, f64::NEG_INFINITY),
-        get(&input.max_position, f64::INFINITY),
+/// Checks the position limits of every enabled DOF, after every other field of every DOF
+/// (a check apart, so that the inputs without position limits pay one test: inside
+/// [`dof`] it cost 1-DOF calculations 1 %): see [`check_positions`].
+#[inline(never)]
+#[cold]
+pub(crate) fn positions<const N: usize>(input: &Input<N>) -> Result<(), Error> {
+    positions_of(
+        &input.enabled,
+        &input.current_position,
+        &input.target_position,
+        input.min_position.as_ref().map(|a| a.as_slice()),
+        input.max_position.as_ref().map(|a| a.as_slice()),
     )
+}
+
+/// [`positions`] on slices: one copy in the flash whatever `N`, its loop not unrolled.
+#[inline(never)]
+fn positions_of(
+    enabled: &[bool],
+    p0: &[f64],
+    pf: &[f64],
+    lo: Option<&[f64]>,
+    hi: Option<&[f64]>,
+) -> Result<(), Error> {
+    let at = |a: Option<&[f64]>, i: usize, none: f64| {
+        a.map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
+    };
+    for (i, ((&on, &p0), &pf)) in enabled.iter().zip(p0).zip(pf).enumerate() {
+        if on {
+            let limits = (at(lo, i, f64::NEG_INFINITY), at(hi, i, f64::INFINITY));
+            check_positions(i, limits, p0, pf)?;
+        }
+    }
+    Ok(())
 }
 
 /// Checks DOF `i`'s position limits (each finite within `MAX_MAGNITUDE`, or infinite on
 /// its own side: −∞ for `min_position`, +∞ for `max_position`; min < max) and that the
-/// current position `p0` and the target `pf` lie between them.
-fn check_positions<const N: usize>(
-    input: &Input<N>,
-    i: usize,
-    p0: f64,
-    pf: f64,
-) -> Result<(), Error> {
-    let (lo, hi) = position_limits(input, i);
+/// current position `p0` and the target `pf` lie between them. (Not inlined: the loop
+/// over the DOFs would copy it N times into the flash.)
+#[inline(never)]
+fn check_positions(i: usize, (lo, hi): (f64, f64), p0: f64, pf: f64) -> Result<(), Error> {
     let lo = if lo.is_infinite() && lo < 0.0 {
         lo
     } else {

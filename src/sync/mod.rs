@@ -76,6 +76,17 @@ pub(crate) struct Checked<const N: usize> {
     min_duration: f64,
 }
 
+impl<const N: usize> Checked<N> {
+    /// The same input with the minimum duration `t` (validated: finite, not negative).
+    pub(crate) fn with_minimum_duration(&self, t: f64) -> Self {
+        Self {
+            problems: self.problems,
+            held: self.held,
+            min_duration: t,
+        }
+    }
+}
+
 /// Validates every DOF of the input (so that an error never depends on the solver).
 pub(crate) fn check<const N: usize>(input: &Input<N>) -> Result<Checked<N>, Error> {
     let min_duration = validate::minimum_duration(input)?;
@@ -91,11 +102,16 @@ pub(crate) fn check<const N: usize>(input: &Input<N>) -> Result<Checked<N>, Erro
             *held = validate::current_state(input, i)?;
         }
     }
+    if crate::limits::limited(input) {
+        validate::positions(input)?;
+    }
     Ok(c)
 }
 
 /// Calculates the trajectory of the validated input `c` (of `input`) into `traj`, in place
 /// (a trajectory is some 600 bytes per DOF). On an error `traj` is unspecified.
+/// (Inlined, as it was into its callers before the position-limit search called it too.)
+#[inline(always)]
 pub(crate) fn solve<const N: usize>(
     input: &Input<N>,
     c: &Checked<N>,
