@@ -4,8 +4,12 @@
 //! time-optimal trajectory is checked on every enabled DOF with the exact position extrema
 //! (`queries::extrema`) over `[0, duration]`: a DOF whose profile ends early continues at
 //! its target velocity and acceleration until the trajectory's end, and is checked so.
-//! Where a DOF leaves its limits, no shorter trajectory exists among those the solver
-//! builds; the longer ones are step 2's profiles of a longer synchronization time (the
+//! Where a DOF leaves its limits, it is first refused at once if no motion at all can
+//! stay inside: with a target velocity not away from the limit, the motion must come to
+//! rest towards it, and the hardest braking (the jerk at its limit down to the
+//! acceleration limit, held) bounds every motion's velocity from below, so its peak
+//! (`least_peak`, closed form) bounds every motion's excursion. Otherwise no shorter
+//! trajectory exists among those the solver builds; the longer ones are step 2's profiles of a longer synchronization time (the
 //! extremal profiles where that time is one of their durations, and past every
 //! inoperative interval: `sync` does that for any time it is given). The search gives the
 //! calculation that time as its `minimum_duration` (so the synchronization runs again for
@@ -33,8 +37,9 @@
 use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS};
 use crate::error::Error;
 use crate::input::{Input, Synchronization};
-use crate::math::abs;
-use crate::profile::Profile;
+use crate::math::{abs, sqrt_pos};
+use crate::problem::DofProblem;
+use crate::profile::{Profile, integrate};
 use crate::queries::{Quantity, extrema};
 use crate::sync;
 use crate::tolerance;
@@ -108,6 +113,75 @@ fn leaves(prof: &Profile, total: f64, (lo, hi): (f64, f64), start: f64) -> bool 
     !(e.min >= lo - slack(lo) && e.max <= hi + slack(hi))
 }
 
+/// The first DOF of `problems` (`None`: disabled) that no motion keeps inside its limits
+/// ([`beyond_reach`]); on slices, one copy in the flash whatever `N`.
+#[inline(never)]
+fn first_beyond_reach(
+    problems: &[Option<DofProblem>],
+    lo: Option<&[f64]>,
+    hi: Option<&[f64]>,
+) -> Option<usize> {
+    let at = |a: Option<&[f64]>, i: usize, none: f64| {
+        a.map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
+    };
+    problems.iter().enumerate().position(|(i, pr)| {
+        let limits = (at(lo, i, f64::NEG_INFINITY), at(hi, i, f64::INFINITY));
+        pr.as_ref().is_some_and(|pr| beyond_reach(pr, limits))
+    })
+}
+
+/// Whether every motion of the DOF `pr` to its target leaves its position limits
+/// `(lo, hi)`: the bound of [`least_peak`] passes one by more than
+/// [`tolerance::POSITION_BOUND`] of the excursion (rounding).
+fn beyond_reach(pr: &DofProblem, (lo, hi): (f64, f64)) -> bool {
+    let b = &pr.limits;
+    let over = |peak: Option<f64>, lim: f64, p0: f64| {
+        peak.is_some_and(|x| {
+            x - lim
+                > tolerance::POSITION_BOUND * abs(x - p0)
+                    + tolerance::POSITION_LIMIT * (abs(lim) + abs(p0))
+        })
+    };
+    // Upwards: where the target velocity is not positive the motion must come to v <= 0
+    // (downwards the same, mirrored).
+    (pr.vf <= 0.0 && over(least_peak(pr.p0, pr.v0, pr.a0, pr.jmax, b.amin), hi, pr.p0))
+        || (pr.vf >= 0.0
+            && over(
+                least_peak(-pr.p0, -pr.v0, -pr.a0, pr.jmax, -b.amax),
+                -lo,
+                -pr.p0,
+            ))
+}
+
+/// A lower bound on the highest position that every motion from (p, v, a) with jerk at
+/// least −j and acceleration at least `floor` (< 0) reaches before its velocity first
+/// turns non-positive, where that motion must pass the velocity's last zero under the
+/// hardest braking (the jerk −j down to `floor`, held there), which bounds every such
+/// motion's velocity from below: v ≥ 0 or a ≤ 0 (else the velocity may be negative
+/// first and the motion end there), and a ≥ `floor` (a state beyond the acceleration
+/// limit brakes otherwise). `None` where the bound does not apply.
+fn least_peak(p: f64, v: f64, a: f64, j: f64, floor: f64) -> Option<f64> {
+    if a < floor || (v < 0.0 && a > 0.0) {
+        return None;
+    }
+    let d = a * a + 2.0 * j * v;
+    if d < 0.0 {
+        return Some(p);
+    }
+    // The later zero of v + a·t − j·t²/2, and the end of the ramp to `floor`.
+    let tp = (a + sqrt_pos(d)) / j;
+    let t1 = (a - floor) / j;
+    if tp <= 0.0 {
+        return Some(p);
+    }
+    if tp <= t1 {
+        let (x, _, _) = integrate(p, v, a, -j, tp);
+        return Some(x.max(p));
+    }
+    let (x1, v1, _) = integrate(p, v, a, -j, t1);
+    Some((x1 + v1 * v1 / (-2.0 * floor)).max(p))
+}
+
 /// Whether DOF `i` keeps its own minimum whatever the synchronization time.
 fn own<const N: usize>(input: &Input<N>, i: usize) -> bool {
     let at_rest = |a: &[f64; N]| a.get(i).copied() == Some(0.0);
@@ -141,6 +215,14 @@ fn fit<const N: usize>(
     let Some(mut dof) = outside(input, traj) else {
         return Ok(());
     };
+    // Refused at once where no motion at all stays inside.
+    if let Some(i) = first_beyond_reach(
+        c.problems(),
+        input.min_position.as_ref().map(|a| a.as_slice()),
+        input.max_position.as_ref().map(|a| a.as_slice()),
+    ) {
+        return Err(Error::PositionLimits { dof: i });
+    }
     let mut trial = *input;
     let mut lo = traj.duration;
     let mut hi = None;

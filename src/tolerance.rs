@@ -106,6 +106,12 @@ pub(crate) const STATE_ON_LIMIT: f64 = 1e-11;
 /// such rounding.
 pub(crate) const POSITION_LIMIT: f64 = 1e-13;
 
+/// How far the least peak that every motion reaches (`limits::least_peak`) must pass a
+/// position limit, relative to the DOF's excursion to it, before an input is refused
+/// without a search: the bound is computed in closed form (a few ulp), but the profiles
+/// keep the acceleration limit only within `LIMIT` of its range; 1e-9 is far above both.
+pub(crate) const POSITION_BOUND: f64 = 1e-9;
+
 /// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
 /// an acceleration limit starts exactly there; relative to the magnitudes that produced
 /// that acceleration (|a| at the start of the ramp before plus |j·t|), so that a profile

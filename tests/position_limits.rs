@@ -372,6 +372,29 @@ fn overshoot_past_the_hardest_stop_is_refused() {
     inside(&input, &traj).unwrap();
 }
 
+/// Beyond the velocity limit towards a limit closer than the brake's stop: refused; the
+/// same downwards, mirrored; a target velocity towards the limit needs no stop before it.
+#[test]
+fn brake_past_the_limit_is_refused() {
+    let otg = Otg::<1>::new(0.001);
+    let mut input = one(0.0, 1.5, 0.2, 0.0);
+    input.max_position = Some([0.5]);
+    assert_eq!(
+        otg.calculate(&input).err(),
+        Some(Error::PositionLimits { dof: 0 })
+    );
+    let mut input = one(0.0, -1.5, -0.2, 0.0);
+    input.min_position = Some([-0.5]);
+    assert_eq!(
+        otg.calculate(&input).err(),
+        Some(Error::PositionLimits { dof: 0 })
+    );
+    let mut input = one(0.0, 0.9, 0.6, 0.9);
+    input.max_position = Some([0.6]);
+    let traj = otg.calculate(&input).unwrap();
+    inside(&input, &traj).unwrap();
+}
+
 /// Limits wide of the motion, or infinite, change nothing, bit for bit.
 #[test]
 fn limits_that_hold_change_nothing() {

@@ -13,11 +13,11 @@
 # synchronization stopped solving every DOF with step 1, which cut the 6-DOF cycle time by
 # a third and added 4.5 KB), and first 90,880 bytes plus 20 % (109,056), within which the
 # image had grown by 19 %.
-# Moved by 4,144 bytes to 178,298 (2026-12-21) for the position limits (their search,
-# validation and the step's stop inside them: 171,632 bytes before, 175,776 after), so that
-# the headroom the budget left for other work stays what it was.
+# Moved by 5,568 bytes to 179,722 (2026-12-21) for the position limits (their search, the
+# bound that refuses at once, validation and the step's stop inside them: 171,632 bytes
+# before, 177,200 after), so that the headroom the budget left for other work stays.
 set -euo pipefail
-FLASH_BUDGET=178298
+FLASH_BUDGET=179722
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"

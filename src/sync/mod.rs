@@ -77,6 +77,11 @@ pub(crate) struct Checked<const N: usize> {
 }
 
 impl<const N: usize> Checked<N> {
+    /// The validated problem of every DOF (`None`: disabled).
+    pub(crate) fn problems(&self) -> &[Option<DofProblem>; N] {
+        &self.problems
+    }
+
     /// The same input with the minimum duration `t` (validated: finite, not negative).
     pub(crate) fn with_minimum_duration(&self, t: f64) -> Self {
         Self {
