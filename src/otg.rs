@@ -123,8 +123,8 @@ impl<const N: usize> Otg<N> {
     /// time-optimal one would, the calculation searches longer synchronization times (step
     /// 2's profiles of them, the extremal profiles and the ends of inoperative intervals
     /// included) and returns the shortest it finds inside, within 2^-40 of a 25 % growth
-    /// step of it; else [`Error::PositionLimits`] (e.g. where even the hardest stop passes
-    /// a limit). Step 2 gives one profile per duration, so a trajectory inside that it does
+    /// step of it; else [`Error::PositionLimits`] (at once where even the hardest braking
+    /// passes a limit: no motion stays inside). Step 2 gives one profile per duration, so a trajectory inside that it does
     /// not build (stop short of the limit, then creep back) is not found: the error can
     /// then come where such a trajectory exists. A current or target position outside the
     /// limits is [`Error::PositionOutsideLimits`]. Without position limits nothing of
@@ -281,11 +281,15 @@ impl<const N: usize> Otg<N> {
         let time = cache.cycles * self.cycle_time;
         let trajectory = &cache.trajectory;
         let s = trajectory.at_time(time);
-        let mut expected = *input;
+        // (The cached input equals `input` but for the current state: only that is
+        // written on a cycle on the cache, not a copy of the whole input.)
+        let expected = match &mut cache.expected {
+            Some(e) if !new_calculation => e,
+            slot => slot.insert(*input),
+        };
         expected.current_position = s.position;
         expected.current_velocity = s.velocity;
         expected.current_acceleration = s.acceleration;
-        cache.expected = Some(expected);
         let duration = trajectory.duration();
         Ok(Output {
             new_position: s.position,
