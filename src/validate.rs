@@ -46,7 +46,7 @@ pub(crate) fn minimum_duration<const N: usize>(input: &Input<N>) -> Result<f64, 
 impl<const N: usize> Input<N> {
     /// Checks the input as [`Otg::calculate`](crate::Otg::calculate) does before it solves,
     /// without solving: the same error for the same input, in the same order (the
-    /// minimum duration, then DOF by DOF). A current state beyond the limits is valid (the
+    /// minimum duration, then DOF by DOF, then the position limits DOF by DOF). A current state beyond the limits is valid (the
     /// X.001–X.009 tree brings it back). The cycle time, which the generator holds, is not
     /// part of the input: see [`Otg::new`](crate::Otg::new).
     ///
@@ -69,6 +69,9 @@ impl<const N: usize> Input<N> {
             } else {
                 current_state(self, i)?;
             }
+        }
+        if crate::limits::limited(self) {
+            positions(self)?;
         }
         Ok(())
     }
@@ -147,6 +150,76 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
         },
         jmax,
     })
+}
+
+/// Checks the position limits of every enabled DOF, after every other field of every DOF
+/// (a check apart, so that the inputs without position limits pay one test: inside
+/// [`dof`] it cost 1-DOF calculations 1 %): see [`check_positions`].
+#[inline(never)]
+#[cold]
+pub(crate) fn positions<const N: usize>(input: &Input<N>) -> Result<(), Error> {
+    positions_of(
+        &input.enabled,
+        &input.current_position,
+        &input.target_position,
+        input.min_position.as_ref().map(|a| a.as_slice()),
+        input.max_position.as_ref().map(|a| a.as_slice()),
+    )
+}
+
+/// [`positions`] on slices: one copy in the flash whatever `N`, its loop not unrolled.
+#[inline(never)]
+fn positions_of(
+    enabled: &[bool],
+    p0: &[f64],
+    pf: &[f64],
+    lo: Option<&[f64]>,
+    hi: Option<&[f64]>,
+) -> Result<(), Error> {
+    let at = |a: Option<&[f64]>, i: usize, none: f64| {
+        a.map_or(none, |a| a.get(i).copied().unwrap_or(f64::NAN))
+    };
+    for (i, ((&on, &p0), &pf)) in enabled.iter().zip(p0).zip(pf).enumerate() {
+        if on {
+            let limits = (at(lo, i, f64::NEG_INFINITY), at(hi, i, f64::INFINITY));
+            check_positions(i, limits, p0, pf)?;
+        }
+    }
+    Ok(())
+}
+
+/// Checks DOF `i`'s position limits (each finite within `MAX_MAGNITUDE`, or infinite on
+/// its own side: −∞ for `min_position`, +∞ for `max_position`; min < max) and that the
+/// current position `p0` and the target `pf` lie between them. (Not inlined: the loop
+/// over the DOFs would copy it N times into the flash.)
+#[inline(never)]
+fn check_positions(i: usize, (lo, hi): (f64, f64), p0: f64, pf: f64) -> Result<(), Error> {
+    let lo = if lo.is_infinite() && lo < 0.0 {
+        lo
+    } else {
+        finite(i, "min_position", lo)?
+    };
+    let hi = if hi.is_infinite() && hi > 0.0 {
+        hi
+    } else {
+        finite(i, "max_position", hi)?
+    };
+    if !(lo < hi) {
+        return Err(Error::InvalidPositionLimits { dof: i });
+    }
+    if !(lo..=hi).contains(&p0) {
+        return Err(Error::PositionOutsideLimits {
+            dof: i,
+            field: "current_position",
+        });
+    }
+    if !(lo..=hi).contains(&pf) {
+        return Err(Error::PositionOutsideLimits {
+            dof: i,
+            field: "target_position",
+        });
+    }
+    Ok(())
 }
 
 /// Whether the current state is inside the limits (eqs. 10 and 11 of Kröger 2012): |v| and

@@ -120,6 +120,8 @@ fn errors_replay() {
         "max_jerk",
         "min_velocity",
         "min_acceleration",
+        "min_position",
+        "max_position",
     ];
     let mut errors = vec![
         Error::InvalidCycleTime,
@@ -127,6 +129,8 @@ fn errors_replay() {
         Error::TargetUnreachable { dof: 3 },
         Error::NoProfile { dof: 7 },
         Error::BeyondPrecision { dof: 2 },
+        Error::InvalidPositionLimits { dof: 4 },
+        Error::PositionLimits { dof: 5 },
     ];
     for (dof, field) in fields.into_iter().enumerate() {
         errors.extend([
@@ -135,6 +139,7 @@ fn errors_replay() {
             Error::NonNegativeMinLimit { dof, field },
             Error::MagnitudeOutOfRange { dof, field },
             Error::TargetBeyondLimits { dof, field },
+            Error::PositionOutsideLimits { dof, field },
         ]);
     }
     for e in errors {
