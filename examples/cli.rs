@@ -20,6 +20,7 @@
 //!  "min_velocity":[..]?, "min_acceleration":[..]?,
 //!  "synchronization":"time"|"phase"|"none"|"time_if_necessary"?,
 //!  "per_dof_synchronization":["time"|"phase"|"none"|"time_if_necessary", ..]?,
+//!  "control_interface":"position"|"velocity"|["position"|"velocity", ..]?,
 //!  "discretization":"continuous"|"discrete"?, "cycle_time":s?, "minimum_duration":s?,
 //!  "enabled":[bool..]?}
 //! ```
@@ -38,7 +39,10 @@
 //!
 //! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`;
 //! `per_dof_synchronization`, where given, holds every DOF's mode in its place
-//! ([`otg::Input::per_dof_synchronization`]).
+//! ([`otg::Input::per_dof_synchronization`]). `control_interface` defaults to
+//! `"position"`; one name sets [`otg::Input::control_interface`], an array of names
+//! [`otg::Input::per_dof_control_interface`]. A DOF under velocity control ignores its
+//! `target_position` (which may then be left out for every DOF: zeros).
 //! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
 //! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory;
 //! `min_durations` from [`otg::Otg::min_durations`] (every DOF's).
@@ -58,7 +62,10 @@ use std::io::{self, BufRead, BufReader, BufWriter, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use otg::{DurationDiscretization, Extrema, Input, Otg, Status, Synchronization, Trajectory};
+use otg::{
+    ControlInterface, DurationDiscretization, Extrema, Input, Otg, Status, Synchronization,
+    Trajectory,
+};
 use serde::{Deserialize, Serialize};
 
 /// Control cycle when the input gives none, in seconds.
@@ -78,6 +85,7 @@ struct Request {
     current_position: Vec<f64>,
     current_velocity: Vec<f64>,
     current_acceleration: Vec<f64>,
+    #[serde(default)]
     target_position: Vec<f64>,
     target_velocity: Vec<f64>,
     target_acceleration: Vec<f64>,
@@ -88,10 +96,30 @@ struct Request {
     min_acceleration: Option<Vec<f64>>,
     synchronization: Option<String>,
     per_dof_synchronization: Option<Vec<String>>,
+    control_interface: Option<ControlInterfaces>,
     discretization: Option<String>,
     cycle_time: Option<f64>,
     minimum_duration: Option<f64>,
     enabled: Option<Vec<bool>>,
+}
+
+/// The input's `control_interface`: one name for every DOF, or one per DOF.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum ControlInterfaces {
+    All(String),
+    PerDof(Vec<String>),
+}
+
+/// The input's control interface name (absent: position).
+fn control_interface(name: &str) -> Result<ControlInterface, String> {
+    match name {
+        "position" => Ok(ControlInterface::Position),
+        "velocity" => Ok(ControlInterface::Velocity),
+        other => Err(format!(
+            "unknown control_interface {other:?} (expected \"position\" or \"velocity\")"
+        )),
+    }
 }
 
 /// The request on one input line.
@@ -251,7 +279,9 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
     inp.current_position = array("current_position", &r.current_position)?;
     inp.current_velocity = array("current_velocity", &r.current_velocity)?;
     inp.current_acceleration = array("current_acceleration", &r.current_acceleration)?;
-    inp.target_position = array("target_position", &r.target_position)?;
+    if !r.target_position.is_empty() {
+        inp.target_position = array("target_position", &r.target_position)?;
+    }
     inp.target_velocity = array("target_velocity", &r.target_velocity)?;
     inp.target_acceleration = array("target_acceleration", &r.target_acceleration)?;
     inp.min_velocity = r
@@ -284,6 +314,22 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
                 modes.len()
             )
         })?);
+    }
+    match &r.control_interface {
+        None => {}
+        Some(ControlInterfaces::All(name)) => inp.control_interface = control_interface(name)?,
+        Some(ControlInterfaces::PerDof(names)) => {
+            let names = names
+                .iter()
+                .map(|m| control_interface(m))
+                .collect::<Result<Vec<_>, _>>()?;
+            inp.per_dof_control_interface = Some(names.as_slice().try_into().map_err(|_| {
+                format!(
+                    "control_interface has length {}, expected dofs = {N}",
+                    names.len()
+                )
+            })?);
+        }
     }
     Ok(inp)
 }

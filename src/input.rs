@@ -34,6 +34,24 @@ pub enum Synchronization {
     TimeIfNecessary,
 }
 
+/// What a DOF is driven to: its target position (with velocity and acceleration), or only
+/// its target velocity and acceleration (Ruckig's `ControlInterface`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum ControlInterface {
+    /// The DOF reaches its target position, velocity and acceleration.
+    #[default]
+    Position,
+    /// The DOF reaches its target velocity and acceleration, its position free (jogging,
+    /// teleoperation): jerk-limited and time-optimal within the acceleration limits. Its
+    /// target position and velocity limits are unused and unchecked (as in Ruckig: the
+    /// target velocity may lie anywhere); a current acceleration beyond its limit is first
+    /// brought back to it at full jerk.
+    Velocity,
+}
+
 /// Whether the synchronization time may take any value or only whole control cycles.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -105,6 +123,12 @@ pub struct Input<const N: usize> {
     /// keeps its own minimum-time profile. The trajectory lasts the longest of all.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
     pub per_dof_synchronization: Option<[Synchronization; N]>,
+    /// What every DOF is driven to (see [`ControlInterface`]).
+    pub control_interface: ControlInterface,
+    /// Each DOF's own control interface, in place of `control_interface` for every DOF
+    /// (`None`: `control_interface` for all; Ruckig's `per_dof_control_interface`).
+    #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
+    pub per_dof_control_interface: Option<[ControlInterface; N]>,
     /// Whether the synchronization time is rounded up to whole control cycles.
     pub duration_discretization: DurationDiscretization,
     /// A lower bound on the synchronization time \[s\] (ignored with
@@ -140,6 +164,8 @@ impl<const N: usize> Input<N> {
             min_acceleration: None,
             synchronization: Synchronization::Time,
             per_dof_synchronization: None,
+            control_interface: ControlInterface::Position,
+            per_dof_control_interface: None,
             duration_discretization: DurationDiscretization::Continuous,
             minimum_duration: None,
             enabled: [true; N],
@@ -154,6 +180,16 @@ impl<const N: usize> Input<N> {
             .as_ref()
             .and_then(|m| m.get(i).copied())
             .unwrap_or(self.synchronization)
+    }
+
+    /// The control interface of DOF `i`: its entry of `per_dof_control_interface`, or
+    /// `control_interface`.
+    #[must_use]
+    pub(crate) fn control_interface_of(&self, i: usize) -> ControlInterface {
+        self.per_dof_control_interface
+            .as_ref()
+            .and_then(|m| m.get(i).copied())
+            .unwrap_or(self.control_interface)
     }
 
     /// Makes the output's new state (position, velocity, acceleration) the current state,

@@ -34,9 +34,10 @@ mod sync;
 mod tolerance;
 mod trajectory;
 mod validate;
+mod velocity;
 
 pub use error::Error;
-pub use input::{DurationDiscretization, Input, Synchronization};
+pub use input::{ControlInterface, DurationDiscretization, Input, Synchronization};
 pub use otg::Otg;
 pub use output::{Fallback, Output, Status};
 pub use profile::{

@@ -30,6 +30,9 @@ pub(crate) struct DofProblem {
     pub af: f64,
     pub limits: Limits,
     pub jmax: f64,
+    /// Velocity control (`ControlInterface::Velocity`): `pf` unused, the velocity limits
+    /// infinite (unused), the problem solved by `velocity`, not steps 1 and 2.
+    pub velocity: bool,
 }
 
 /// The problem in normalized units and one orientation (J = 1).

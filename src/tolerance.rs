@@ -67,6 +67,18 @@ pub(crate) const END_VELOCITY: f64 = 1e-9;
 /// must reach, so this error is pure rounding; 1e-10 is generous.
 pub(crate) const END_ACCELERATION: f64 = 1e-10;
 
+/// Velocity control (`velocity`): accepted mismatch of the integrated end velocity,
+/// relative to the velocity scale of the motion (|v0|, |vf| and the largest acceleration
+/// times the duration). The profile is a closed form of three segments, so the mismatch is
+/// the rounding of one quadratic's root: 1e-9, as [`END_VELOCITY`], is generous.
+pub(crate) const VELOCITY_END: f64 = 1e-9;
+
+/// Velocity control: a discriminant of the fixed-duration quadratic this far below zero,
+/// relative to its terms, is rounding of a double root (a duration at an extremal one,
+/// where the plateau level touches the vertex) and counts as zero. The end check
+/// ([`VELOCITY_END`]) then says whether the profile reaches the target.
+pub(crate) const VELOCITY_DISCRIMINANT: f64 = 1e-12;
+
 /// End error, as a fraction of the end tolerances above, below which a candidate counts as
 /// exact (polished to rounding): 1e-12 of the travel in position and of the range in
 /// velocity; far above the rounding of the integration, far below a loosely converged

@@ -41,6 +41,9 @@ fn main() -> ! {
     input.current_acceleration = black_box([0.0, 4.0, 0.0, 0.0, -1.0, 0.0]);
     input.synchronization = black_box(input.synchronization);
     input.per_dof_synchronization = black_box(input.per_dof_synchronization);
+    // Velocity control, per DOF or for all, reachable from the step (the link check).
+    input.control_interface = black_box(input.control_interface);
+    input.per_dof_control_interface = black_box(input.per_dof_control_interface);
     let mut cycle: u32 = 0;
     loop {
         // Limits change at run time.

@@ -134,7 +134,9 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
         .zip(owns)
         .enumerate()
     {
-        if let Some(pr) = pr {
+        if let Some(pr) = pr
+            && !pr.velocity
+        {
             let minimal =
                 own.is_some_and(|t| prof.duration() <= t * (1.0 + tolerance::SAME_DURATION));
             if !minimal && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {

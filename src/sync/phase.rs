@@ -65,12 +65,22 @@ fn phase<const N: usize>(
 ) -> bool {
     let l = &lead.problem;
     let lead_vec = boundary(l);
-    // The factor from the leading DOF's largest component.
-    let (kmax, _) =
-        lead_vec.iter().enumerate().fold(
-            (0, 0.0),
-            |(k, m), (i, &x)| if abs(x) > m { (i, abs(x)) } else { (k, m) },
-        );
+    // The factor from the leading DOF's largest component; between a DOF under velocity
+    // control and another, positions are free and the displacement takes no part (from 1).
+    let largest = |from: usize| {
+        lead_vec
+            .iter()
+            .enumerate()
+            .skip(from)
+            .fold(
+                (from, 0.0),
+                |(k, m), (i, &x)| {
+                    if abs(x) > m { (i, abs(x)) } else { (k, m) }
+                },
+            )
+            .0
+    };
+    let (kmax, kmax_free) = (largest(0), largest(1));
     let lead_ref = lead_vec.get(kmax).copied().unwrap_or(0.0);
     if !(abs(lead_ref) > 0.0) {
         // The slowest DOF does not move at all, so none does: trivially on the line.
@@ -93,7 +103,14 @@ fn phase<const N: usize>(
         }
         let p = &plan.problem;
         let vec = boundary(p);
-        let lambda = vec.get(kmax).copied().unwrap_or(0.0) / lead_ref;
+        let free = p.velocity || l.velocity;
+        let k = if free { kmax_free } else { kmax };
+        let lead_k = lead_vec.get(k).copied().unwrap_or(0.0);
+        let lambda = if abs(lead_k) > 0.0 {
+            vec.get(k).copied().unwrap_or(0.0) / lead_k
+        } else {
+            0.0
+        };
         // The displacement carries the rounding of the positions it is the difference of.
         let rounding = [
             4.0 * f64::EPSILON * (abs(p.p0) + abs(p.pf) + abs(lambda) * (abs(l.p0) + abs(l.pf))),
@@ -106,8 +123,10 @@ fn phase<const N: usize>(
             .iter()
             .zip(lead_vec.iter())
             .zip(rounding)
-            .all(|((&x, &y), r)| {
-                abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
+            .enumerate()
+            .all(|(i, ((&x, &y), r))| {
+                (free && i == 0)
+                    || abs(x - lambda * y) <= tolerance::COLLINEAR * (abs(x) + abs(lambda * y)) + r
             });
         if !collinear || abs(lambda) * lead.problem.jmax > p.jmax * (1.0 + tolerance::LIMIT) {
             return false;
@@ -136,6 +155,12 @@ fn phase<const N: usize>(
             lead_profile.kind(),
             &p.limits,
         );
+        if p.velocity {
+            if !crate::velocity::end_ok(prof, p.vf, p.af, &p.limits, p.v0) {
+                return false;
+            }
+            continue;
+        }
         match prof.end_error(p.pf, p.vf, p.af, &p.limits) {
             Some(err) if err <= 1.0 => prof.snap_end(p.pf, p.vf, p.af),
             _ => return false,

@@ -11,6 +11,7 @@ use crate::step1::{self, Extremals, Minimum};
 use crate::step2::{self, Stages};
 use crate::tolerance;
 use crate::validate;
+use crate::velocity::Velocity;
 
 /// One enabled DOF, planned: its problem, the intermediate motion the X.001–X.009 tree
 /// placed first (if its state is beyond the limits), and step 1's results from there.
@@ -48,12 +49,19 @@ pub(super) struct Plan {
     /// The duration at which step 2's quick stages found no profile (NaN before), so that
     /// the profile of that duration runs only the rest.
     pub(super) quick_missed: f64,
+    /// A DOF under velocity control: its plan (`velocity`), which stands in for the brake,
+    /// step 1 and step 2 (solved from the start; `inner` and `units` unused).
+    pub(super) velocity: Option<Velocity>,
 }
 
 impl Plan {
     /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
     /// normalization; step 1 is left to [`Plan::solve`].
     pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+        if pr.velocity {
+            Self::prepare_velocity(slot, pr);
+            return;
+        }
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -99,6 +107,39 @@ impl Plan {
             estimate: f64::INFINITY,
             refine: None,
             quick_missed: f64::NAN,
+            velocity: None,
+        });
+    }
+
+    /// [`Plan::prepare`] of a DOF under velocity control.
+    #[cold]
+    #[inline(never)]
+    fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem) {
+        let v = Velocity::new(pr);
+        #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
+        let resting = pr.v0 == 0.0 && pr.a0 == 0.0 && pr.vf == 0.0 && pr.af == 0.0;
+        *slot = Some(Self {
+            problem: *pr,
+            inner: *pr,
+            units: Units {
+                a: 1.0,
+                t: 1.0,
+                v: 1.0,
+                p: 1.0,
+            },
+            brake: None,
+            t_brake: v.t_brake,
+            min: Minimum::IDLE,
+            t_min: v.t_min,
+            extremals: None,
+            resting,
+            own: false,
+            early: false,
+            solved: true,
+            estimate: v.t_min,
+            refine: None,
+            quick_missed: f64::NAN,
+            velocity: Some(v),
         });
     }
 
@@ -120,6 +161,9 @@ impl Plan {
     /// are valid by construction to their build (`step1::min_time`).
     #[inline(never)]
     pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
+        if self.velocity.is_some() {
+            return true;
+        }
         // (A DOF on its own minimum needs no extremal: it takes no other duration.)
         let all = all && !self.own;
         // (A state beyond the limits that may run onto its target: the first pass tries
@@ -185,6 +229,9 @@ impl Plan {
     /// its deferred check fails (see `step1::Minimum::profile`).
     #[must_use]
     pub(super) fn min_profile(&self, out: &mut Profile) -> bool {
+        if let Some(v) = &self.velocity {
+            return v.min_profile(out);
+        }
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             self.min.profile(&self.inner, m)
         })
@@ -193,6 +240,10 @@ impl Plan {
     /// The end of the inoperative interval that holds duration `t`, if one does.
     #[inline(never)]
     pub(super) fn blocked_until(&self, t: f64) -> Option<f64> {
+        if let Some(v) = &self.velocity {
+            let (l, r) = v.blocked?;
+            return (t > l && t < r && !same(t, l) && !same(t, r)).then_some(r);
+        }
         let ext = self.extremal_durations();
         let mut k = ext.len();
         while k >= 2 {
@@ -216,6 +267,9 @@ impl Plan {
     /// if step 2 finds none. `stages` picks step 2's stages (`step2::fixed_duration`).
     #[inline(never)]
     pub(super) fn fixed(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
+        if let Some(v) = &self.velocity {
+            return v.profile_of(t, out);
+        }
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, stages, m)
         })
@@ -226,6 +280,9 @@ impl Plan {
     pub(super) fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
         if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        if let Some(v) = &self.velocity {
+            return velocity_profile_of(v, t, dof, out);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
         let extremal = |out: &mut Profile, d: f64| {
@@ -281,6 +338,26 @@ impl Plan {
         }
         Err(Fail::Error(Error::NoProfile { dof }))
     }
+}
+
+/// [`Plan::profile_of`] of a DOF under velocity control: its fixed-duration profile, or
+/// just above its minimum or its inoperative interval (where the quadratic's double root
+/// can round off), the extremal profile, ending within [`tolerance::NEAR_DURATION`].
+fn velocity_profile_of(v: &Velocity, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+    if v.profile_of(t, out) {
+        return Ok(());
+    }
+    let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+    if near(v.t_min) && v.min_profile(out) {
+        return Ok(());
+    }
+    if let Some((_, r)) = v.blocked
+        && near(r)
+        && v.profile_of(r, out)
+    {
+        return Ok(());
+    }
+    Err(Fail::Error(Error::NoProfile { dof }))
 }
 
 /// Whether the state of `pr`, beyond the limits only by its braking velocity, may reach its
