@@ -97,20 +97,30 @@ pub(crate) fn current_state<const N: usize>(
 /// Checks one DOF and returns its problem (the current state not yet checked against the
 /// limits: see [`state_inside`]).
 pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProblem, Error> {
-    if input.control_interface_of(i) == ControlInterface::Velocity {
-        return velocity_dof(input, i);
-    }
+    // Under velocity control, as Ruckig: the target position and the velocity limits are
+    // neither used nor checked (the problem's velocity limits are infinite), the target
+    // velocity may be anything finite, the target acceleration within its limits.
+    let velocity = input.control_interface_of(i) == ControlInterface::Velocity;
     let get = |a: &[f64; N]| a.get(i).copied().unwrap_or(f64::NAN);
     let p0 = finite(i, "current_position", get(&input.current_position))?;
     let v0 = finite(i, "current_velocity", get(&input.current_velocity))?;
     let a0 = finite(i, "current_acceleration", get(&input.current_acceleration))?;
-    let pf = finite(i, "target_position", get(&input.target_position))?;
+    let pf = if velocity {
+        p0
+    } else {
+        finite(i, "target_position", get(&input.target_position))?
+    };
     let vf = finite(i, "target_velocity", get(&input.target_velocity))?;
     let af = finite(i, "target_acceleration", get(&input.target_acceleration))?;
-    let vmax = limit(i, "max_velocity", get(&input.max_velocity), 1.0)?;
+    let vmax = if velocity {
+        f64::INFINITY
+    } else {
+        limit(i, "max_velocity", get(&input.max_velocity), 1.0)?
+    };
     let amax = limit(i, "max_acceleration", get(&input.max_acceleration), 1.0)?;
     let jmax = limit(i, "max_jerk", get(&input.max_jerk), 1.0)?;
     let vmin = match &input.min_velocity {
+        _ if velocity => f64::NEG_INFINITY,
         Some(m) => limit(i, "min_velocity", get(m), -1.0)?,
         None => -vmax,
     };
@@ -149,48 +159,7 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
             amin,
         },
         jmax,
-        velocity: false,
-    })
-}
-
-/// [`dof`] of a DOF under velocity control: as Ruckig, the target position and the
-/// velocity limits are neither used nor checked (the velocity limits of the problem are
-/// infinite), the target velocity may be anything finite, the target acceleration lies
-/// within the acceleration limits.
-fn velocity_dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProblem, Error> {
-    let get = |a: &[f64; N]| a.get(i).copied().unwrap_or(f64::NAN);
-    let p0 = finite(i, "current_position", get(&input.current_position))?;
-    let v0 = finite(i, "current_velocity", get(&input.current_velocity))?;
-    let a0 = finite(i, "current_acceleration", get(&input.current_acceleration))?;
-    let vf = finite(i, "target_velocity", get(&input.target_velocity))?;
-    let af = finite(i, "target_acceleration", get(&input.target_acceleration))?;
-    let amax = limit(i, "max_acceleration", get(&input.max_acceleration), 1.0)?;
-    let jmax = limit(i, "max_jerk", get(&input.max_jerk), 1.0)?;
-    let amin = match &input.min_acceleration {
-        Some(m) => limit(i, "min_acceleration", get(m), -1.0)?,
-        None => -amax,
-    };
-    if af > amax || af < amin {
-        return Err(Error::TargetBeyondLimits {
-            dof: i,
-            field: "target_acceleration",
-        });
-    }
-    Ok(DofProblem {
-        p0,
-        v0,
-        a0,
-        pf: p0,
-        vf,
-        af,
-        limits: Limits {
-            vmax: f64::INFINITY,
-            vmin: f64::NEG_INFINITY,
-            amax,
-            amin,
-        },
-        jmax,
-        velocity: true,
+        velocity,
     })
 }
 

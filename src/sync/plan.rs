@@ -241,8 +241,7 @@ impl Plan {
     #[inline(never)]
     pub(super) fn blocked_until(&self, t: f64) -> Option<f64> {
         if let Some(v) = &self.velocity {
-            let (l, r) = v.blocked?;
-            return (t > l && t < r && !same(t, l) && !same(t, r)).then_some(r);
+            return velocity_blocked_until(v, t);
         }
         let ext = self.extremal_durations();
         let mut k = ext.len();
@@ -340,9 +339,19 @@ impl Plan {
     }
 }
 
+/// [`Plan::blocked_until`] of a DOF under velocity control: its one interval.
+#[cold]
+#[inline(never)]
+fn velocity_blocked_until(v: &Velocity, t: f64) -> Option<f64> {
+    let (l, r) = v.blocked?;
+    (t > l && t < r && !same(t, l) && !same(t, r)).then_some(r)
+}
+
 /// [`Plan::profile_of`] of a DOF under velocity control: its fixed-duration profile, or
 /// just above its minimum or its inoperative interval (where the quadratic's double root
 /// can round off), the extremal profile, ending within [`tolerance::NEAR_DURATION`].
+#[cold]
+#[inline(never)]
 fn velocity_profile_of(v: &Velocity, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
     if v.profile_of(t, out) {
         return Ok(());

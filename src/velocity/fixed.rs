@@ -51,7 +51,7 @@ pub(super) fn segments_of(
         if c > b.amax * (1.0 + tolerance::LIMIT) {
             return None;
         }
-        c.clamp(hi, b.amax.max(hi))
+        c.max(hi).min(b.amax.max(hi))
     } else if dv < direct + lo * span {
         // Below: c² + 2g·c + (q − J·dv) = 0 with g = (Jτ − s)/2, the larger root.
         let g = 0.5 * (j * tau - s);
@@ -65,9 +65,9 @@ pub(super) fn segments_of(
         if c < b.amin * (1.0 + tolerance::LIMIT) {
             return None;
         }
-        c.clamp(b.amin.min(lo), lo)
+        c.max(b.amin.min(lo)).min(lo)
     } else if span > 0.0 {
-        ((dv - direct) / span).clamp(lo, hi)
+        ((dv - direct) / span).max(lo).min(hi)
     } else {
         a1
     };

@@ -81,6 +81,7 @@ fn segments(a1: f64, c: f64, h: f64, af: f64, j: f64) -> [(f64, f64); 3] {
 }
 
 impl Velocity {
+    #[inline(never)]
     pub(crate) fn new(pr: &DofProblem) -> Self {
         let (b, j) = (pr.limits, pr.jmax);
         let (p0, v0, a0) = (pr.p0, pr.v0, pr.a0);
@@ -171,24 +172,33 @@ impl Velocity {
 
     /// Writes the profile of the segments after the brake (with the brake first) to
     /// `out`; `false` where it misses the target or leaves the acceleration limits.
+    #[inline(never)]
     fn build(&self, main: [(f64, f64); 3], out: &mut Profile) -> bool {
         let [r1, h, r2] = main;
         // Named as a position profile's first lobe: up where the level lies above a1 (or,
         // with no first ramp, above af), a trapezoid where it is held.
         let up = if r1.0 > 0.0 { r1.1 > 0.0 } else { r2.1 < 0.0 };
         let kind = ProfileKind::from_shape(up, h.0 > 0.0, false, false);
-        let n = usize::from(self.brake.0 > 0.0);
-        let all = [self.brake].into_iter().take(n).chain(main);
-        *out = Profile::from_segments(self.p0, self.v0, self.a0, all, kind, &self.limits);
+        // Seven segments, as steps 1 and 2 build them (one build for all); the unused
+        // ones last zero.
+        let z = (0.0, 0.0);
+        let segs = if self.brake.0 > 0.0 {
+            [self.brake, r1, h, r2, z, z, z]
+        } else {
+            [r1, h, r2, z, z, z, z]
+        };
+        out.set_seven(self.p0, self.v0, self.a0, &segs, kind, &self.limits);
         end_ok(out, self.vf, self.af, &self.limits, self.v0)
     }
 
     /// The minimum-time profile (with the brake first).
+    #[inline(never)]
     pub(crate) fn min_profile(&self, out: &mut Profile) -> bool {
         self.build(self.min_segments(), out)
     }
 
     /// The profile of duration `t` (with the brake first); `false` where there is none.
+    #[inline(never)]
     pub(crate) fn profile_of(&self, t: f64, out: &mut Profile) -> bool {
         let tau = t - self.t_brake;
         let Some(main) = fixed::segments_of(
@@ -209,6 +219,7 @@ impl Velocity {
 /// VELOCITY_END`] and [`tolerance::END_ACCELERATION`] and keeps the acceleration limits
 /// after its first segment's start (a brake may start beyond them); then its end state is
 /// snapped onto the target (its position where it arrives).
+#[inline(never)]
 pub(crate) fn end_ok(prof: &mut Profile, vf: f64, af: f64, b: &Limits, v0: f64) -> bool {
     let ascale = b.amax - b.amin;
     let atol = tolerance::LIMIT * ascale;
