@@ -42,7 +42,7 @@
 //! ([`otg::Input::per_dof_synchronization`]). `control_interface` defaults to
 //! `"position"`; one name sets [`otg::Input::control_interface`], an array of names
 //! [`otg::Input::per_dof_control_interface`]. A DOF under velocity control ignores its
-//! `target_position` (which may then be left out for every DOF: zeros).
+//! `target_position` (which may be left out where every DOF is under velocity control).
 //! `status` and `new_*` come from one [`otg::Otg::step`] on a fresh generator (the state one
 //! cycle later); `duration`, `dof_durations` and `profiles` from its trajectory;
 //! `min_durations` from [`otg::Otg::min_durations`] (every DOF's).
@@ -279,6 +279,7 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
     inp.current_position = array("current_position", &r.current_position)?;
     inp.current_velocity = array("current_velocity", &r.current_velocity)?;
     inp.current_acceleration = array("current_acceleration", &r.current_acceleration)?;
+    // (Left out, zeros: allowed where every DOF is under velocity control, checked below.)
     if !r.target_position.is_empty() {
         inp.target_position = array("target_position", &r.target_position)?;
     }
@@ -330,6 +331,14 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
                 )
             })?);
         }
+    }
+    let velocity = |i: usize| {
+        inp.per_dof_control_interface
+            .map_or(inp.control_interface, |c| c[i])
+            == ControlInterface::Velocity
+    };
+    if r.target_position.is_empty() && !(0..N).all(velocity) {
+        return Err("target_position is missing (needed by the position DOFs)".into());
     }
     Ok(inp)
 }

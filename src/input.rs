@@ -48,7 +48,10 @@ pub enum ControlInterface {
     /// teleoperation): jerk-limited and time-optimal within the acceleration limits. Its
     /// target position and velocity limits are unused and unchecked (as in Ruckig: the
     /// target velocity may lie anywhere); a current acceleration beyond its limit is first
-    /// brought back to it at full jerk.
+    /// brought back to it at full jerk. Synchronized, it takes the common duration like a
+    /// position DOF (with a target acceleration of the current one's sign, some durations
+    /// are out of its reach and skipped); under [`Synchronization::Phase`] its boundary
+    /// vector is (v0, a0, vf, af), its displacement taking no part.
     Velocity,
 }
 

@@ -343,3 +343,67 @@ fn validation() {
     input.target_acceleration = [1.5];
     assert!(input.validate().is_err());
 }
+
+proptest! {
+    #![proptest_config(common::proptest_config(128))]
+
+    /// In whole cycles, velocity DOFs (some with an inoperative interval) beside a position
+    /// DOF end on a whole number of cycles, on target.
+    #[test]
+    fn whole_cycles(
+        j in log_uniform(0.1, 10.0),
+        amax in log_uniform(0.1, 10.0),
+        u1 in 0.05f64..1.0,
+        uf in 0.05f64..1.0,
+        u in 0.0f64..0.95,
+        pf in -5.0f64..5.0,
+        vf in -3.0f64..3.0,
+    ) {
+        let (one, _, _) = blocked_case(j, amax, u1, uf, u, 1.0);
+        let mut input = Input::<3>::new([1.0, 1.0, 1.0], [1.0, amax, 2.0], [1.0, j, 3.0]);
+        input.per_dof_control_interface = Some([
+            ControlInterface::Position,
+            ControlInterface::Velocity,
+            ControlInterface::Velocity,
+        ]);
+        input.target_position = [pf, 0.0, 0.0];
+        input.current_velocity = [0.0, one.current_velocity[0], 0.5];
+        input.current_acceleration = [0.0, one.current_acceleration[0], -1.0];
+        input.target_velocity = [0.0, one.target_velocity[0], vf];
+        input.target_acceleration = [0.0, one.target_acceleration[0], 0.0];
+        input.duration_discretization = otg::DurationDiscretization::Discrete;
+        let otg = Otg::<3>::new(0.01);
+        let traj = otg.calculate(&input).unwrap();
+        let cycles = traj.duration() / 0.01;
+        prop_assert!((cycles - cycles.round()).abs() <= 1e-6 * cycles.max(1.0), "{cycles}");
+        check_all(&input, &traj).map_err(TestCaseError::fail)?;
+    }
+}
+
+/// In closed loop (`Otg::step`, the output fed back) a velocity DOF from beyond its
+/// acceleration limit, beside a position DOF, finishes on its target velocity and
+/// acceleration, every cycle's jerk within the limit.
+#[test]
+fn closed_loop() {
+    let mut input = Input::<2>::new([1.0, 1.0], [1.0, 2.0], [1.0, 5.0]);
+    input.per_dof_control_interface =
+        Some([ControlInterface::Position, ControlInterface::Velocity]);
+    input.target_position = [0.7, 0.0];
+    input.current_acceleration = [0.0, -3.0]; // beyond |a| <= 2
+    input.target_velocity = [0.0, 1.5];
+    // (At rest in acceleration: once finished the state is past the end, where a target
+    // acceleration would have moved the velocity on.)
+    let mut otg = Otg::<2>::new(0.001);
+    for _ in 0..100_000 {
+        let out = otg.step(&input).unwrap();
+        assert!(out.new_jerk[1].abs() <= 5.0 * (1.0 + 1e-12));
+        input.set_current_from(&out);
+        if out.status == otg::Status::Finished {
+            assert!((input.current_velocity[1] - 1.5).abs() < 1e-9);
+            assert!(input.current_acceleration[1].abs() < 1e-9);
+            assert!((input.current_position[0] - 0.7).abs() < 1e-9);
+            return;
+        }
+    }
+    panic!("not finished");
+}
