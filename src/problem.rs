@@ -30,9 +30,6 @@ pub(crate) struct DofProblem {
     pub af: f64,
     pub limits: Limits,
     pub jmax: f64,
-    /// Velocity control (`ControlInterface::Velocity`): `pf` unused, the velocity limits
-    /// infinite (unused), the problem solved by `velocity`, not steps 1 and 2.
-    pub velocity: bool,
 }
 
 /// The problem in normalized units and one orientation (J = 1).
@@ -62,6 +59,15 @@ pub(crate) struct Units {
 }
 
 impl DofProblem {
+    /// Whether the DOF is under velocity control (`ControlInterface::Velocity`, solved by
+    /// `velocity`, not steps 1 and 2): validation marks it by infinite velocity limits,
+    /// which it never lets a position DOF have (no field: the problem is copied often).
+    #[allow(clippy::float_cmp)] // exact: the mark
+    #[inline(always)]
+    pub(crate) fn velocity(&self) -> bool {
+        self.limits.vmax == f64::INFINITY
+    }
+
     /// The acceleration unit is the largest acceleration the motion can use: the limit,
     /// unless the velocity range caps it lower (a triangle that sweeps the whole range peaks
     /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the

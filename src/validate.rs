@@ -159,7 +159,6 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
             amin,
         },
         jmax,
-        velocity,
     })
 }
 

@@ -13,7 +13,7 @@
 # synchronization stopped solving every DOF with step 1, which cut the 6-DOF cycle time by
 # a third and added 4.5 KB), and first 90,880 bytes plus 20 % (109,056), within which the
 # image had grown by 19 %. Raised to 181,250 (2026-12-21) for velocity control (issue
-# 21 item 1, its closed forms in soft-float f64: 171,632 bytes before, 178,728 with it),
+# 21 item 1, its closed forms in soft-float f64: 171,632 bytes before, 178,840 with it),
 # keeping the 2.5 KB of headroom it had.
 set -euo pipefail
 FLASH_BUDGET=181250

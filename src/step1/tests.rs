@@ -105,7 +105,6 @@ fn minimum_profile_is_the_checked_candidate() {
     for _ in 0..5000 {
         let (vmax, amax, jmax) = (rng.log(0.1, 10.0), rng.log(0.1, 10.0), rng.log(0.1, 100.0));
         let pr = DofProblem {
-            velocity: false,
             p0: rng.sym() * 10.0,
             v0: rng.sym() * vmax * 0.7,
             a0: rng.sym() * amax * 0.5,
@@ -200,7 +199,6 @@ fn orientation_decision_is_exact() {
             vmin + (vmax - vmin) * rng.next()
         };
         let pr = DofProblem {
-            velocity: false,
             p0: rng.sym() * 10.0,
             v0,
             a0,
@@ -274,7 +272,6 @@ fn plateau_decision_is_exact() {
         let af = -s * draw(dn_a);
         let vf = s * draw(up_v);
         let pr = DofProblem {
-            velocity: false,
             p0: rng.sym() * 10.0,
             v0,
             a0,

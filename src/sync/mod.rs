@@ -134,12 +134,11 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
         .zip(owns)
         .enumerate()
     {
-        if let Some(pr) = pr
-            && !pr.velocity
-        {
+        if let Some(pr) = pr {
             let minimal =
                 own.is_some_and(|t| prof.duration() <= t * (1.0 + tolerance::SAME_DURATION));
-            if !minimal && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {
+            // (A DOF under velocity control has no position to land on.)
+            if !minimal && !pr.velocity() && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {
                 return Err(Error::BeyondPrecision { dof });
             }
         }
@@ -158,7 +157,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[f64; N], 
             let Some(plan) = slot.as_mut() else {
                 return Err(Error::NoProfile { dof: i });
             };
-            if !plan.solve(false, true) {
+            if !plan.solved && !plan.solve(false, true) {
                 return Err(Error::NoProfile { dof: i });
             }
             *t = plan.t_min;
@@ -175,7 +174,7 @@ pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<f64> {
     let mut slot = None;
     Plan::prepare(&mut slot, pr);
     let plan = slot.as_mut()?;
-    (plan.solve(false, true) && plan.min_profile(out)).then_some(plan.t_min)
+    ((plan.solved || plan.solve(false, true)) && plan.min_profile(out)).then_some(plan.t_min)
 }
 
 /// Why [`solve_with`] gave up: an error to report, or a profile whose deferred check

@@ -103,7 +103,7 @@ fn phase<const N: usize>(
         }
         let p = &plan.problem;
         let vec = boundary(p);
-        let free = p.velocity || l.velocity;
+        let free = p.velocity() || l.velocity();
         let k = if free { kmax_free } else { kmax };
         let lead_k = lead_vec.get(k).copied().unwrap_or(0.0);
         let lambda = if abs(lead_k) > 0.0 {
@@ -155,7 +155,7 @@ fn phase<const N: usize>(
             lead_profile.kind(),
             &p.limits,
         );
-        if p.velocity {
+        if p.velocity() {
             if !crate::velocity::end_ok(prof, p.vf, p.af, &p.limits, p.v0) {
                 return false;
             }

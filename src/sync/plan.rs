@@ -40,6 +40,8 @@ pub(super) struct Plan {
     /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
     /// are unset, and the DOF can take a duration only by step 2.
     pub(super) solved: bool,
+    /// Under velocity control (`DofProblem::velocity`, kept as a flag beside the others).
+    pub(super) velocity: bool,
     /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
     /// them (`step1::estimate`, after the brake); infinite where there is none.
     pub(super) estimate: f64,
@@ -49,16 +51,13 @@ pub(super) struct Plan {
     /// The duration at which step 2's quick stages found no profile (NaN before), so that
     /// the profile of that duration runs only the rest.
     pub(super) quick_missed: f64,
-    /// A DOF under velocity control: its plan (`velocity`), which stands in for the brake,
-    /// step 1 and step 2 (solved from the start; `inner` and `units` unused).
-    pub(super) velocity: Option<Velocity>,
 }
 
 impl Plan {
     /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
     /// normalization; step 1 is left to [`Plan::solve`].
     pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
-        if pr.velocity {
+        if pr.velocity() {
             Self::prepare_velocity(slot, pr);
             return;
         }
@@ -104,10 +103,10 @@ impl Plan {
             own: false,
             early: false,
             solved: false,
+            velocity: false,
             estimate: f64::INFINITY,
             refine: None,
             quick_missed: f64::NAN,
-            velocity: None,
         });
     }
 
@@ -116,6 +115,15 @@ impl Plan {
     #[inline(never)]
     fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem) {
         let v = Velocity::new(pr);
+        // Its inoperative interval, if any, as the ends of an extremal list (only their
+        // durations are read: `Plan::blocked_until`), after the brake as step 1's are. One
+        // narrower than `tolerance::PRECISE_WINDOW` would merge there, and is left out.
+        let extremals = v.blocked.and_then(|(l, r)| {
+            let mut e = Extremals::new();
+            e.insert(l - v.t_brake, true, [0.0; 7]);
+            e.insert(r - v.t_brake, true, [0.0; 7]);
+            (e.durations().len() == 2).then_some(e)
+        });
         #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
         let resting = pr.v0 == 0.0 && pr.a0 == 0.0 && pr.vf == 0.0 && pr.af == 0.0;
         *slot = Some(Self {
@@ -131,15 +139,15 @@ impl Plan {
             t_brake: v.t_brake,
             min: Minimum::IDLE,
             t_min: v.t_min,
-            extremals: None,
+            extremals,
             resting,
             own: false,
             early: false,
             solved: true,
+            velocity: true,
             estimate: v.t_min,
             refine: None,
             quick_missed: f64::NAN,
-            velocity: Some(v),
         });
     }
 
@@ -160,10 +168,9 @@ impl Plan {
     /// finds no profile. Without `verify`, step 1 defers the check of the candidates that
     /// are valid by construction to their build (`step1::min_time`).
     #[inline(never)]
+    /// (Not for a DOF under velocity control, solved from the start: the callers that may
+    /// meet one ask `solved` first.)
     pub(super) fn solve(&mut self, all: bool, verify: bool) -> bool {
-        if self.velocity.is_some() {
-            return true;
-        }
         // (A DOF on its own minimum needs no extremal: it takes no other duration.)
         let all = all && !self.own;
         // (A state beyond the limits that may run onto its target: the first pass tries
@@ -229,8 +236,8 @@ impl Plan {
     /// its deferred check fails (see `step1::Minimum::profile`).
     #[must_use]
     pub(super) fn min_profile(&self, out: &mut Profile) -> bool {
-        if let Some(v) = &self.velocity {
-            return v.min_profile(out);
+        if self.velocity {
+            return velocity_min_profile(&self.problem, out);
         }
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             self.min.profile(&self.inner, m)
@@ -240,9 +247,6 @@ impl Plan {
     /// The end of the inoperative interval that holds duration `t`, if one does.
     #[inline(never)]
     pub(super) fn blocked_until(&self, t: f64) -> Option<f64> {
-        if let Some(v) = &self.velocity {
-            return velocity_blocked_until(v, t);
-        }
         let ext = self.extremal_durations();
         let mut k = ext.len();
         while k >= 2 {
@@ -265,13 +269,20 @@ impl Plan {
     /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
     /// if step 2 finds none. `stages` picks step 2's stages (`step2::fixed_duration`).
     #[inline(never)]
+    /// (Not for a DOF under velocity control: see [`Plan::fixed_any`].)
     pub(super) fn fixed(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
-        if let Some(v) = &self.velocity {
-            return v.profile_of(t, out);
-        }
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, stages, m)
         })
+    }
+
+    /// [`Plan::fixed`] for any DOF, under velocity control too (the others call `fixed` on
+    /// unsolved DOFs or after the velocity branch of `profile_of`).
+    pub(super) fn fixed_any(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
+        if self.velocity {
+            return velocity_fixed(&self.problem, t, out);
+        }
+        self.fixed(t, stages, out)
     }
 
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
@@ -280,8 +291,8 @@ impl Plan {
         if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
-        if let Some(v) = &self.velocity {
-            return velocity_profile_of(v, t, dof, out);
+        if self.velocity {
+            return velocity_profile_of(&self.problem, t, dof, out);
         }
         let (pr, brake) = (&self.problem, self.brake.as_ref());
         let extremal = |out: &mut Profile, d: f64| {
@@ -339,20 +350,31 @@ impl Plan {
     }
 }
 
-/// [`Plan::blocked_until`] of a DOF under velocity control: its one interval.
+// A DOF under velocity control keeps no plan of its own in `Plan` (which every DOF's
+// calculation copies and initializes): its closed forms are recomputed from the problem
+// where they are asked for, a few square roots.
+
+/// [`Plan::min_profile`] of a DOF under velocity control.
 #[cold]
 #[inline(never)]
-fn velocity_blocked_until(v: &Velocity, t: f64) -> Option<f64> {
-    let (l, r) = v.blocked?;
-    (t > l && t < r && !same(t, l) && !same(t, r)).then_some(r)
+fn velocity_min_profile(pr: &DofProblem, out: &mut Profile) -> bool {
+    Velocity::new(pr).min_profile(out)
+}
+
+/// [`Plan::fixed`] of a DOF under velocity control.
+#[cold]
+#[inline(never)]
+fn velocity_fixed(pr: &DofProblem, t: f64, out: &mut Profile) -> bool {
+    Velocity::new(pr).profile_of(t, out)
 }
 
 /// [`Plan::profile_of`] of a DOF under velocity control: its fixed-duration profile, or
-/// just above its minimum or its inoperative interval (where the quadratic's double root
+/// just above its minimum or an end of its inoperative interval (where the quadratic's double root
 /// can round off), the extremal profile, ending within [`tolerance::NEAR_DURATION`].
 #[cold]
 #[inline(never)]
-fn velocity_profile_of(v: &Velocity, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+fn velocity_profile_of(pr: &DofProblem, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+    let v = Velocity::new(pr);
     if v.profile_of(t, out) {
         return Ok(());
     }
@@ -360,9 +382,10 @@ fn velocity_profile_of(v: &Velocity, t: f64, dof: usize, out: &mut Profile) -> R
     if near(v.t_min) && v.min_profile(out) {
         return Ok(());
     }
-    if let Some((_, r)) = v.blocked
-        && near(r)
-        && v.profile_of(r, out)
+    // (Just above either end of the interval, where `Plan::blocked_until` lets it be.)
+    if let Some((l, r)) = v.blocked
+        && let Some(d) = [l, r].into_iter().find(|&d| near(d))
+        && v.profile_of(d, out)
     {
         return Ok(());
     }

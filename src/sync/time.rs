@@ -91,7 +91,7 @@ pub(super) fn sync_time<const N: usize>(
         for (i, (plan, out)) in plans.iter().zip(scratch.iter_mut()).enumerate() {
             if let Some(p) = plan
                 && let Some(r) = p.blocked_until(t)
-                && !(ask && p.fixed(t, Stages::Quick, out))
+                && !(ask && p.fixed_any(t, Stages::Quick, out))
             {
                 t = if discrete { whole_cycles(r, dt) } else { r };
                 limiting = Some(i);

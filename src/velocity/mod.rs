@@ -215,10 +215,10 @@ impl Velocity {
     }
 }
 
-/// Whether `prof` ends on velocity `vf` and acceleration `af` within [`tolerance::
-/// VELOCITY_END`] and [`tolerance::END_ACCELERATION`] and keeps the acceleration limits
-/// after its first segment's start (a brake may start beyond them); then its end state is
-/// snapped onto the target (its position where it arrives).
+/// Whether `prof` ends on velocity `vf` and acceleration `af` (within
+/// [`tolerance::VELOCITY_END`] and [`tolerance::END_ACCELERATION`]) and keeps the
+/// acceleration limits after its first segment's start (a brake may start beyond them);
+/// then its end state is snapped onto the target (its position where it arrives).
 #[inline(never)]
 pub(crate) fn end_ok(prof: &mut Profile, vf: f64, af: f64, b: &Limits, v0: f64) -> bool {
     let ascale = b.amax - b.amin;
