@@ -19,7 +19,7 @@
 /**
  * Words (`uint64_t`) of storage of an [`OtgGenerator`].
  */
-#define OTG_GENERATOR_WORDS 708
+#define OTG_GENERATOR_WORDS 709
 
 /**
  * Words (`uint64_t`) of storage of an [`OtgTrajectory`].

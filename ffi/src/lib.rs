@@ -73,7 +73,7 @@ mod tests;
 pub const OTG_MAX_DOFS: usize = 8;
 
 /// Words (`uint64_t`) of storage of an [`OtgGenerator`].
-pub const OTG_GENERATOR_WORDS: usize = 708;
+pub const OTG_GENERATOR_WORDS: usize = 709;
 
 /// Words (`uint64_t`) of storage of an [`OtgTrajectory`].
 pub const OTG_TRAJECTORY_WORDS: usize = 606;
