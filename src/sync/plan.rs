@@ -11,6 +11,7 @@ use crate::step1::{self, Extremals, Minimum};
 use crate::step2::{self, Stages};
 use crate::tolerance;
 use crate::validate;
+use crate::velocity::Velocity;
 
 /// One enabled DOF, planned: its problem, the intermediate motion the X.001–X.009 tree
 /// placed first (if its state is beyond the limits), and step 1's results from there.
@@ -39,6 +40,8 @@ pub(super) struct Plan {
     /// Whether step 1 has run (`Plan::solve`); until then `min`, `t_min` and `extremals`
     /// are unset, and the DOF can take a duration only by step 2.
     pub(super) solved: bool,
+    /// Under velocity control (`DofProblem::velocity`, kept as a flag beside the others).
+    pub(super) velocity: bool,
     /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
     /// them (`step1::estimate`, after the brake); infinite where there is none.
     pub(super) estimate: f64,
@@ -57,6 +60,10 @@ impl Plan {
     /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
     /// normalization; step 1 is left to [`Plan::solve`].
     pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+        if pr.velocity() {
+            Self::prepare_velocity(slot, pr);
+            return;
+        }
         let (inner, brake) = if validate::state_inside(pr) {
             (*pr, None)
         } else {
@@ -99,7 +106,50 @@ impl Plan {
             own: false,
             early: false,
             solved: false,
+            velocity: false,
             estimate: f64::INFINITY,
+            refine: None,
+            quick_missed: f64::NAN,
+            horizon: f64::INFINITY,
+        });
+    }
+
+    /// [`Plan::prepare`] of a DOF under velocity control.
+    #[cold]
+    #[inline(never)]
+    fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem) {
+        let v = Velocity::new(pr);
+        // Its inoperative interval, if any, as the ends of an extremal list (only their
+        // durations are read: `Plan::blocked_until`), after the brake as step 1's are. One
+        // narrower than `tolerance::PRECISE_WINDOW` would merge there, and is left out.
+        let extremals = v.blocked.and_then(|(l, r)| {
+            let mut e = Extremals::new();
+            e.insert(l - v.t_brake, true, [0.0; 7]);
+            e.insert(r - v.t_brake, true, [0.0; 7]);
+            (e.durations().len() == 2).then_some(e)
+        });
+        #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
+        let resting = pr.v0 == 0.0 && pr.a0 == 0.0 && pr.vf == 0.0 && pr.af == 0.0;
+        *slot = Some(Self {
+            problem: *pr,
+            inner: *pr,
+            units: Units {
+                a: 1.0,
+                t: 1.0,
+                v: 1.0,
+                p: 1.0,
+            },
+            brake: None,
+            t_brake: v.t_brake,
+            min: Minimum::IDLE,
+            t_min: v.t_min,
+            extremals,
+            resting,
+            own: false,
+            early: false,
+            solved: true,
+            velocity: true,
+            estimate: v.t_min,
             refine: None,
             quick_missed: f64::NAN,
             horizon: f64::INFINITY,
@@ -125,6 +175,8 @@ impl Plan {
     /// state that may run onto its target is solved without the brake first
     /// ([`Plan::solve_unbraked`]).
     #[inline(never)]
+    /// (Not for a DOF under velocity control, solved from the start: the callers that may
+    /// meet one ask `solved` first.)
     pub(super) fn solve(&mut self, all: bool, verify: bool, unbraked: bool) -> bool {
         // (A DOF on its own minimum needs no extremal: it takes no other duration.)
         let all = all && !self.own;
@@ -194,6 +246,9 @@ impl Plan {
     /// its deferred check fails (see `step1::Minimum::profile`).
     #[must_use]
     pub(super) fn min_profile(&self, out: &mut Profile) -> bool {
+        if self.velocity {
+            return velocity_min_profile(&self.problem, out);
+        }
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             self.min.profile(&self.inner, m)
         })
@@ -235,10 +290,20 @@ impl Plan {
     /// Writes step 2's profile of duration `t` (after the brake, if any) to `out`; `false`
     /// if step 2 finds none. `stages` picks step 2's stages (`step2::fixed_duration`).
     #[inline(never)]
+    /// (Not for a DOF under velocity control: see [`Plan::fixed_any`].)
     pub(super) fn fixed(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
         after_brake(&self.problem, self.brake.as_ref(), out, |m| {
             step2::fixed_duration(&self.inner, &self.units, t - self.t_brake, stages, m)
         })
+    }
+
+    /// [`Plan::fixed`] for any DOF, under velocity control too (the others call `fixed` on
+    /// unsolved DOFs or after the velocity branch of `profile_of`).
+    pub(super) fn fixed_any(&self, t: f64, stages: Stages, out: &mut Profile) -> bool {
+        if self.velocity {
+            return velocity_fixed(&self.problem, t, out);
+        }
+        self.fixed(t, stages, out)
     }
 
     /// Writes the profile of duration `t` (at least the minimum, outside the inoperative
@@ -246,6 +311,9 @@ impl Plan {
     pub(super) fn profile_of(&self, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
         if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        if self.velocity {
+            return velocity_profile_of(&self.problem, t, dof, out);
         }
         // Without its brake the DOF takes no duration from `horizon` on; with it, it may:
         // the calculation runs again braked (the verified pass).
@@ -306,6 +374,48 @@ impl Plan {
         }
         Err(Fail::Error(Error::NoProfile { dof }))
     }
+}
+
+// A DOF under velocity control keeps no plan of its own in `Plan` (which every DOF's
+// calculation copies and initializes): its closed forms are recomputed from the problem
+// where they are asked for, a few square roots.
+
+/// [`Plan::min_profile`] of a DOF under velocity control.
+#[cold]
+#[inline(never)]
+fn velocity_min_profile(pr: &DofProblem, out: &mut Profile) -> bool {
+    Velocity::new(pr).min_profile(out)
+}
+
+/// [`Plan::fixed`] of a DOF under velocity control.
+#[cold]
+#[inline(never)]
+fn velocity_fixed(pr: &DofProblem, t: f64, out: &mut Profile) -> bool {
+    Velocity::new(pr).profile_of(t, out)
+}
+
+/// [`Plan::profile_of`] of a DOF under velocity control: its fixed-duration profile, or
+/// just above its minimum or an end of its inoperative interval (where the quadratic's double root
+/// can round off), the extremal profile, ending within [`tolerance::NEAR_DURATION`].
+#[cold]
+#[inline(never)]
+fn velocity_profile_of(pr: &DofProblem, t: f64, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+    let v = Velocity::new(pr);
+    if v.profile_of(t, out) {
+        return Ok(());
+    }
+    let near = |d: f64| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+    if near(v.t_min) && v.min_profile(out) {
+        return Ok(());
+    }
+    // (Just above either end of the interval, where `Plan::blocked_until` lets it be.)
+    if let Some((l, r)) = v.blocked
+        && let Some(d) = [l, r].into_iter().find(|&d| near(d))
+        && v.profile_of(d, out)
+    {
+        return Ok(());
+    }
+    Err(Fail::Error(Error::NoProfile { dof }))
 }
 
 /// Whether the state of `pr`, beyond the limits only by its braking velocity, may reach its
