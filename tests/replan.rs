@@ -98,8 +98,11 @@ fn minima_tied_to_rounding() {
 /// tolerances of the short rest from there. The exact optimum from that state is then a
 /// little longer than the rest (a lobe of the cube root of the miss: +0.07 %, +0.6 %),
 /// and a DOF onto a moving target synchronized with it cannot take that but by a loop.
-/// Case 25632 (the campaign at 30,000 cases, seed 1, phase-synchronized: a DOF on its
-/// acceleration limit, a rest of 0.038 s answered by 7 s) is not analysed yet.
+/// Case 25632 (the campaign at 30,000 cases, seed 1, phase-synchronized, a rest of
+/// 0.038 s answered by 7 s) is of the same kind: the third DOF's own minimum from the
+/// replanned state, a remainder of 1e-6 carrying the rounding of its original, lies 4e-6 s
+/// (1e-4) above the rest, and the two others, on their last ramps onto moving targets,
+/// cannot take those 4e-6 s but by a loop.
 /// Step 1 is right for the state it is given; the cure is a trajectory whose last
 /// segments are consistent with its target to their own rounding (`profile.rs`).
 #[test]
