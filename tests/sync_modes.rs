@@ -48,15 +48,7 @@ fn read<const N: usize>(file: &str) -> Vec<Case<N>> {
         assert_eq!(f.len(), 7 + 13 * N, "bad line {line}");
         let x = |k: usize| -> f64 { f[k].parse().unwrap_or_else(|_| panic!("bad {}", f[k])) };
         let col = |field: usize| -> [f64; N] { std::array::from_fn(|i| x(7 + 13 * i + field)) };
-        let mut input = Input::new(col(6), col(8), col(10));
-        input.current_position = col(0);
-        input.current_velocity = col(1);
-        input.current_acceleration = col(2);
-        input.target_position = col(3);
-        input.target_velocity = col(4);
-        input.target_acceleration = col(5);
-        input.min_velocity = Some(col(7));
-        input.min_acceleration = Some(col(9));
+        let mut input = common::input_of_columns(col);
         let modes: Vec<Synchronization> = f[2].chars().map(mode).collect();
         if modes.iter().all(|&m| m == Synchronization::TimeIfNecessary) {
             input.synchronization = Synchronization::TimeIfNecessary;

@@ -14,5 +14,7 @@ pub use inputs::{
     target_valid,
 };
 pub use oracle::{check_trajectory, piece_len, rounding_sensitivity};
-pub use reference::{Case, MultiCase, read_reference, read_reference_multi, report};
+pub use reference::{
+    Case, MultiCase, input_of_columns, read_reference, read_reference_multi, report,
+};
 pub use strategies::proptest_config;

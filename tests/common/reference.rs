@@ -96,15 +96,7 @@ pub fn read_reference_multi<const N: usize>(path: &str) -> Vec<MultiCase<N>> {
                 .unwrap_or_else(|_| panic!("bad float {}", f[k]))
         };
         let col = |field: usize| -> [f64; N] { std::array::from_fn(|i| x(4 + 11 * i + field)) };
-        let mut input = Input::new(col(6), col(8), col(10));
-        input.current_position = col(0);
-        input.current_velocity = col(1);
-        input.current_acceleration = col(2);
-        input.target_position = col(3);
-        input.target_velocity = col(4);
-        input.target_acceleration = col(5);
-        input.min_velocity = Some(col(7));
-        input.min_acceleration = Some(col(9));
+        let input = input_of_columns(col);
         let result: i64 = f[2].parse().unwrap_or(-1);
         let d = x(3);
         out.push(MultiCase {
@@ -116,4 +108,20 @@ pub fn read_reference_multi<const N: usize>(path: &str) -> Vec<MultiCase<N>> {
         });
     }
     out
+}
+
+/// The input of a reference line whose per-DOF columns `col(field)` are, in this order,
+/// p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax (the layout of every generator in
+/// `tools/`).
+pub fn input_of_columns<const N: usize>(col: impl Fn(usize) -> [f64; N]) -> Input<N> {
+    let mut input = Input::new(col(6), col(8), col(10));
+    input.current_position = col(0);
+    input.current_velocity = col(1);
+    input.current_acceleration = col(2);
+    input.target_position = col(3);
+    input.target_velocity = col(4);
+    input.target_acceleration = col(5);
+    input.min_velocity = Some(col(7));
+    input.min_acceleration = Some(col(9));
+    input
 }
