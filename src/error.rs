@@ -176,8 +176,8 @@ impl fmt::Display for Error {
             Error::InvalidCycleTime => write!(
                 f,
                 "cycle time must lie in [{:e}, {:e}] s",
-                crate::tolerance::MIN_CYCLE_TIME,
-                crate::tolerance::MAX_CYCLE_TIME
+                crate::MIN_CYCLE_TIME,
+                crate::MAX_CYCLE_TIME
             ),
             Error::NonPositiveLimit { dof, field } => {
                 write!(f, "dof {dof}: {field} must be positive")
@@ -188,8 +188,8 @@ impl fmt::Display for Error {
             Error::MagnitudeOutOfRange { dof, field } => write!(
                 f,
                 "dof {dof}: {field} is outside the supported range (|x| <= {:e}, limits >= {:e})",
-                crate::tolerance::MAX_MAGNITUDE,
-                crate::tolerance::MIN_LIMIT
+                crate::MAX_MAGNITUDE,
+                crate::MIN_LIMIT
             ),
             Error::TargetBeyondLimits { dof, field } => {
                 write!(f, "dof {dof}: {field} lies beyond its limit")
@@ -211,7 +211,7 @@ impl fmt::Display for Error {
             Error::InvalidMinimumDuration => write!(
                 f,
                 "minimum_duration must be finite, non-negative and at most {:e}",
-                crate::tolerance::MAX_MAGNITUDE
+                crate::MAX_MAGNITUDE
             ),
             Error::BeyondPrecision { dof } => write!(
                 f,

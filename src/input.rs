@@ -1,5 +1,7 @@
 //! What the caller gives each cycle: the current state, the target state and the limits.
 
+use crate::error::Error;
+use crate::float::Float;
 use crate::output::Output;
 
 /// How the degrees of freedom are coordinated in time.
@@ -78,45 +80,46 @@ pub enum DurationDiscretization {
 /// \[unit/s²\], jerks in \[unit/s³\], times in \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "F: crate::Float"))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Input<const N: usize> {
+pub struct Input<const N: usize, F = f64> {
     /// Current position \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub current_position: [f64; N],
+    pub current_position: [F; N],
     /// Current velocity \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub current_velocity: [f64; N],
+    pub current_velocity: [F; N],
     /// Current acceleration \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub current_acceleration: [f64; N],
+    pub current_acceleration: [F; N],
     /// Target position \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub target_position: [f64; N],
+    pub target_position: [F; N],
     /// Target velocity \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub target_velocity: [f64; N],
+    pub target_velocity: [F; N],
     /// Target acceleration \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub target_acceleration: [f64; N],
+    pub target_acceleration: [F; N],
     /// Maximum velocity, positive \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub max_velocity: [f64; N],
+    pub max_velocity: [F; N],
     /// Maximum acceleration, positive \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub max_acceleration: [f64; N],
+    pub max_acceleration: [F; N],
     /// Maximum jerk, positive \[unit/s³\]; the jerk is limited to ±`max_jerk`.
     #[cfg_attr(feature = "serde", serde(with = "serde_arrays"))]
-    pub max_jerk: [f64; N],
+    pub max_jerk: [F; N],
     /// Minimum velocity, negative \[unit/s\]; `None` means `-max_velocity`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
-    pub min_velocity: Option<[f64; N]>,
+    pub min_velocity: Option<[F; N]>,
     /// Minimum acceleration, negative \[unit/s²\]; `None` means `-max_acceleration`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays"))]
-    pub min_acceleration: Option<[f64; N]>,
+    pub min_acceleration: Option<[F; N]>,
     /// Lower position limit per DOF \[unit\]; `None`: none. See `max_position`.
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays", default))]
-    pub min_position: Option<[f64; N]>,
-    /// Upper position limit per DOF \[unit\]; `None`: none (use `f64::INFINITY` entries
+    pub min_position: Option<[F; N]>,
+    /// Upper position limit per DOF \[unit\]; `None`: none (use `F::INFINITY` entries
     /// for DOFs without one when the others have one). Where either is set, every enabled
     /// DOF's current and target positions must lie in `[min_position, max_position]`
     /// (min < max), and the returned trajectory never leaves it on `[0, duration]`, a DOF
@@ -126,7 +129,7 @@ pub struct Input<const N: usize> {
     /// calculation returns the fastest one it finds that stays inside, of a longer
     /// duration, or [`crate::Error::PositionLimits`]: see [`crate::Otg::calculate`].
     #[cfg_attr(feature = "serde", serde(with = "serde_option_arrays", default))]
-    pub max_position: Option<[f64; N]>,
+    pub max_position: Option<[F; N]>,
     /// How the DOFs are coordinated in time.
     pub synchronization: Synchronization,
     /// Each DOF's own synchronization mode, in place of `synchronization` for every DOF
@@ -151,7 +154,7 @@ pub struct Input<const N: usize> {
     /// A lower bound on the synchronization time \[s\] (ignored with
     /// [`Synchronization::None`] and by the DOFs in it): the synchronized DOFs take at
     /// least this long.
-    pub minimum_duration: Option<f64>,
+    pub minimum_duration: Option<F>,
     /// Which DOFs are controlled. A disabled DOF is left out of the synchronization and
     /// keeps its current motion: it continues at its current acceleration (zero jerk), its
     /// target and limits unused and unchecked.
@@ -159,21 +162,17 @@ pub struct Input<const N: usize> {
     pub enabled: [bool; N],
 }
 
-impl<const N: usize> Input<N> {
+impl<const N: usize, F: Float> Input<N, F> {
     /// An input at rest at position zero with target zero and the given symmetric limits.
     #[must_use]
-    pub const fn new(
-        max_velocity: [f64; N],
-        max_acceleration: [f64; N],
-        max_jerk: [f64; N],
-    ) -> Self {
+    pub const fn new(max_velocity: [F; N], max_acceleration: [F; N], max_jerk: [F; N]) -> Self {
         Self {
-            current_position: [0.0; N],
-            current_velocity: [0.0; N],
-            current_acceleration: [0.0; N],
-            target_position: [0.0; N],
-            target_velocity: [0.0; N],
-            target_acceleration: [0.0; N],
+            current_position: [F::ZERO; N],
+            current_velocity: [F::ZERO; N],
+            current_acceleration: [F::ZERO; N],
+            target_position: [F::ZERO; N],
+            target_velocity: [F::ZERO; N],
+            target_acceleration: [F::ZERO; N],
             max_velocity,
             max_acceleration,
             max_jerk,
@@ -211,6 +210,27 @@ impl<const N: usize> Input<N> {
             .unwrap_or(self.control_interface)
     }
 
+    /// Checks the input as [`Otg::calculate`](crate::Otg::calculate) does before it solves,
+    /// without solving: the same error for the same input, in the same order (the
+    /// minimum duration, then DOF by DOF, then the position limits DOF by DOF). A current state beyond the limits is valid (the
+    /// X.001–X.009 tree brings it back). The cycle time, which the generator holds, is not
+    /// part of the input: see [`Otg::new`](crate::Otg::new).
+    ///
+    /// # Errors
+    /// The [`Error`] that `calculate` would report for an invalid input.
+    ///
+    /// ```
+    /// use otg::{Error, Input};
+    ///
+    /// let mut input = Input::<1>::new([1.0], [1.0], [1.0]);
+    /// assert_eq!(input.validate(), Ok(()));
+    /// input.target_velocity = [2.0];
+    /// assert!(matches!(input.validate(), Err(Error::TargetBeyondLimits { dof: 0, .. })));
+    /// ```
+    pub fn validate(&self) -> Result<(), Error> {
+        F::validate(self)
+    }
+
     /// Makes the output's new state (position, velocity, acceleration) the current state,
     /// as a closed loop feeds each cycle's output back (Ruckig's `pass_to_input`): the next
     /// [`Otg::step`](crate::Otg::step) on this input then continues the cached trajectory.
@@ -231,7 +251,7 @@ impl<const N: usize> Input<N> {
     /// assert_eq!(input.current_position, [1.0]);
     /// # Ok::<(), otg::Error>(())
     /// ```
-    pub fn set_current_from(&mut self, out: &Output<N>) {
+    pub fn set_current_from(&mut self, out: &Output<N, F>) {
         self.current_position = out.new_position;
         self.current_velocity = out.new_velocity;
         self.current_acceleration = out.new_acceleration;

@@ -2,42 +2,28 @@
 //! `step` that caches the trajectory while the input stays consistent with it.
 
 use crate::error::Error;
-use crate::fallback;
-use crate::input::{DurationDiscretization, Input};
-use crate::limits;
-use crate::output::{Fallback, Output, Status};
-use crate::sync;
-use crate::tolerance::{MAX_CYCLE_TIME, MIN_CYCLE_TIME};
+use crate::float::Float;
+use crate::input::Input;
+use crate::output::{Fallback, Output};
 use crate::trajectory::Trajectory;
-
-/// Rejects a cycle time outside [`MIN_CYCLE_TIME`] to [`MAX_CYCLE_TIME`] (and NaN): the
-/// range in which rounding a duration to whole cycles, the state past the end of a motion
-/// and the time accumulated cycle by cycle stay finite.
-fn check_cycle_time(cycle_time: f64) -> Result<(), Error> {
-    if (MIN_CYCLE_TIME..=MAX_CYCLE_TIME).contains(&cycle_time) {
-        Ok(())
-    } else {
-        Err(Error::InvalidCycleTime)
-    }
-}
 
 /// The cached trajectory and what it was calculated for. The trajectory's storage is kept
 /// whether or not it holds a calculation, so that a new one is calculated into it in place
 /// (a fresh `Trajectory` built for it was a 2.2 KB temporary in the frame of `step`).
 #[derive(Clone, Copy, Debug)]
-struct Cache<const N: usize> {
+pub(crate) struct Cache<const N: usize, F> {
     /// The input of the calculation, with `current_*` replaced each cycle by the state the
     /// generator last returned: the input a caller in closed loop sends next; `None` while
     /// the trajectory holds no calculation.
-    expected: Option<Input<N>>,
-    trajectory: Trajectory<N>,
+    pub(crate) expected: Option<Input<N, F>>,
+    pub(crate) trajectory: Trajectory<N, F>,
     /// Cycles along the trajectory up to the last returned state, a whole number: its time
     /// is `cycles · cycle_time`, one rounding, so that it equals a duration of whole cycles
     /// (`n · cycle_time`) at its last cycle exactly (a time accumulated cycle by cycle fell
     /// short of it by rounding: the state one J·ε off the target, the status one cycle late).
-    cycles: f64,
+    pub(crate) cycles: F,
     /// Whether `trajectory` is the safety layer's (then the next step calculates anew).
-    fallback: Option<Fallback<N>>,
+    pub(crate) fallback: Option<Fallback<N>>,
 }
 
 /// On-line trajectory generator for `N` degrees of freedom.
@@ -47,18 +33,18 @@ struct Cache<const N: usize> {
 /// the input is exactly the previous one with the current state replaced by the previous
 /// output.
 #[derive(Clone, Copy, Debug)]
-pub struct Otg<const N: usize> {
-    cycle_time: f64,
-    cache: Cache<N>,
+pub struct Otg<const N: usize, F = f64> {
+    pub(crate) cycle_time: F,
+    pub(crate) cache: Cache<N, F>,
 }
 
-impl<const N: usize> Otg<N> {
+impl<const N: usize, F: Float> Otg<N, F> {
     /// A generator for the control cycle `cycle_time` \[s\], which must lie between
-    /// [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] (1e-12 and 1e12 s, both included). A
-    /// cycle time outside them (NaN included) is reported as [`Error::InvalidCycleTime`]
+    /// [`MIN_CYCLE_TIME`](crate::MIN_CYCLE_TIME) and [`MAX_CYCLE_TIME`](crate::MAX_CYCLE_TIME) (1e-12 and 1e12 s, both included). A
+    /// cycle time outside them (NaN included) is reported as [`Error::InvalidCycleTime`](crate::Error::InvalidCycleTime)
     /// by every call that uses it: every [`Otg::step`], and [`Otg::calculate`] /
-    /// [`Otg::calculate_into`] of an input with [`DurationDiscretization::Discrete`]. A
-    /// calculation with [`DurationDiscretization::Continuous`] and [`Otg::min_durations`]
+    /// [`Otg::calculate_into`] of an input with [`DurationDiscretization::Discrete`](crate::DurationDiscretization::Discrete). A
+    /// calculation with [`DurationDiscretization::Continuous`](crate::DurationDiscretization::Continuous) and [`Otg::min_durations`]
     /// do not use it, so a generator for offline calculations only may be given any.
     ///
     /// ```
@@ -73,13 +59,13 @@ impl<const N: usize> Otg<N> {
     /// assert_eq!(otg.calculate(&input).err(), Some(Error::InvalidCycleTime));
     /// ```
     #[must_use]
-    pub const fn new(cycle_time: f64) -> Self {
+    pub const fn new(cycle_time: F) -> Self {
         Self {
             cycle_time,
             cache: Cache {
                 expected: None,
                 trajectory: Trajectory::idle(),
-                cycles: 0.0,
+                cycles: F::ZERO,
                 fallback: None,
             },
         }
@@ -87,7 +73,7 @@ impl<const N: usize> Otg<N> {
 
     /// The control cycle time \[s\].
     #[must_use]
-    pub const fn cycle_time(&self) -> f64 {
+    pub const fn cycle_time(&self) -> F {
         self.cycle_time
     }
 
@@ -100,7 +86,7 @@ impl<const N: usize> Otg<N> {
     /// The cached trajectory, if any (after a step on the safety layer, its trajectory:
     /// see [`Fallback`]).
     #[must_use]
-    pub fn trajectory(&self) -> Option<&Trajectory<N>> {
+    pub fn trajectory(&self) -> Option<&Trajectory<N, F>> {
         self.cache.expected.as_ref().map(|_| &self.cache.trajectory)
     }
 
@@ -129,7 +115,7 @@ impl<const N: usize> Otg<N> {
     /// then come where such a trajectory exists. A current or target position outside the
     /// limits is [`Error::PositionOutsideLimits`]. Without position limits nothing of
     /// this runs.
-    pub fn calculate(&self, input: &Input<N>) -> Result<Trajectory<N>, Error> {
+    pub fn calculate(&self, input: &Input<N, F>) -> Result<Trajectory<N, F>, Error> {
         let mut traj = Trajectory::idle();
         self.calculate_into(input, &mut traj)?;
         Ok(traj)
@@ -154,12 +140,12 @@ impl<const N: usize> Otg<N> {
     /// assert_eq!(traj.duration(), otg.calculate(&input)?.duration());
     /// # Ok::<(), otg::Error>(())
     /// ```
-    pub fn calculate_into(&self, input: &Input<N>, out: &mut Trajectory<N>) -> Result<(), Error> {
-        if input.duration_discretization == DurationDiscretization::Discrete {
-            check_cycle_time(self.cycle_time)?;
-        }
-        let checked = sync::check(input)?;
-        limits::solve(input, &checked, self.cycle_time, out)
+    pub fn calculate_into(
+        &self,
+        input: &Input<N, F>,
+        out: &mut Trajectory<N, F>,
+    ) -> Result<(), Error> {
+        F::calculate_into(self, input, out)
     }
 
     /// Each enabled DOF's own minimum duration \[s\] from `input`'s current state to its
@@ -182,9 +168,8 @@ impl<const N: usize> Otg<N> {
     /// assert_eq!(otg.calculate(&input)?.duration(), t[0]);
     /// # Ok::<(), otg::Error>(())
     /// ```
-    pub fn min_durations(&self, input: &Input<N>) -> Result<[f64; N], Error> {
-        let checked = sync::check(input)?;
-        sync::min_durations(&checked)
+    pub fn min_durations(&self, input: &Input<N, F>) -> Result<[F; N], Error> {
+        F::min_durations(input)
     }
 
     /// Advances one control cycle: returns the state `cycle_time` after the input's current
@@ -194,7 +179,7 @@ impl<const N: usize> Otg<N> {
     /// the solver, which [`Otg::calculate`] reports as [`Error::NoProfile`]), the step does
     /// not fail: the safety layer gives a jerk-limited next state inside the limits, each
     /// DOF on its own minimum-time profile or stopping, and says so in
-    /// [`Output::fallback`] (see [`Fallback`]). The step after it calculates anew.
+    /// [`Output::fallback`] (see [`Fallback`](crate::Fallback)). The step after it calculates anew.
     ///
     /// With position limits, where no trajectory inside them is found
     /// ([`Error::PositionLimits`] from [`Otg::calculate`]), the safety layer runs too, as
@@ -210,8 +195,8 @@ impl<const N: usize> Otg<N> {
     /// [`MAX_CYCLE_TIME`] whatever the discretization (checked first: a step advances by
     /// the cycle time). A rejected input leaves the cached trajectory unchanged (not so
     /// [`Error::PositionLimits`], see above).
-    pub fn step(&mut self, input: &Input<N>) -> Result<Output<N>, Error> {
-        self.advance(input, None)
+    pub fn step(&mut self, input: &Input<N, F>) -> Result<Output<N, F>, Error> {
+        F::step(self, input, None)
     }
 
     /// Test hook, not part of the API: [`Otg::step`] with its synchronized calculation
@@ -224,90 +209,9 @@ impl<const N: usize> Otg<N> {
     #[doc(hidden)]
     pub fn step_with_failure(
         &mut self,
-        input: &Input<N>,
+        input: &Input<N, F>,
         stop: [bool; N],
-    ) -> Result<Output<N>, Error> {
-        self.advance(input, Some(&stop))
-    }
-
-    /// [`Otg::step`], with the failures `forced` forced where it is `Some` (see
-    /// [`Otg::step_with_failure`]).
-    #[inline]
-    fn advance(
-        &mut self,
-        input: &Input<N>,
-        forced: Option<&[bool; N]>,
-    ) -> Result<Output<N>, Error> {
-        check_cycle_time(self.cycle_time)?;
-        // The cached trajectory is advanced in place, and calculated in place (a trajectory
-        // is some 600 bytes per DOF; neither a cycle on the cache nor a new calculation
-        // copies it). An invalid input is rejected before anything is written, so the
-        // cache survives it. A fallback trajectory serves one cycle only.
-        let cache = &mut self.cache;
-        let new_calculation =
-            cache.fallback.is_some() || !matches!(&cache.expected, Some(e) if e == input);
-        if new_calculation {
-            let checked = sync::check(input)?;
-            cache.expected = None;
-            cache.fallback = None;
-            let solved = match forced {
-                None => limits::solve(input, &checked, self.cycle_time, &mut cache.trajectory),
-                Some(_) => Err(Error::NoProfile { dof: 0 }),
-            };
-            if let Err(error) = solved {
-                let stop = forced.copied().unwrap_or([false; N]);
-                cache.fallback = Some(fallback::trajectory(
-                    input,
-                    error,
-                    &stop,
-                    &mut cache.trajectory,
-                ));
-                if limits::limited(input) && limits::outside(input, &cache.trajectory).is_some() {
-                    cache.fallback = Some(fallback::trajectory(
-                        input,
-                        error,
-                        &[true; N],
-                        &mut cache.trajectory,
-                    ));
-                    if let Some(dof) = limits::outside(input, &cache.trajectory) {
-                        cache.fallback = None;
-                        return Err(Error::PositionLimits { dof });
-                    }
-                }
-            }
-            cache.cycles = 0.0;
-        }
-        cache.cycles += 1.0;
-        let time = cache.cycles * self.cycle_time;
-        let trajectory = &cache.trajectory;
-        let s = trajectory.at_time(time);
-        // (The cached input equals `input` but for the current state: only that is
-        // written on a cycle on the cache, not a copy of the whole input.)
-        let expected = match &mut cache.expected {
-            Some(e) if !new_calculation => e,
-            slot => slot.insert(*input),
-        };
-        expected.current_position = s.position;
-        expected.current_velocity = s.velocity;
-        expected.current_acceleration = s.acceleration;
-        let duration = trajectory.duration();
-        Ok(Output {
-            new_position: s.position,
-            new_velocity: s.velocity,
-            new_acceleration: s.acceleration,
-            new_jerk: s.jerk,
-            status: if time >= duration {
-                Status::Finished
-            } else {
-                Status::Working
-            },
-            new_calculation,
-            duration,
-            time,
-            limiting_dof: trajectory.limiting_dof(),
-            min_durations: *trajectory.min_durations(),
-            phase_synchronized: trajectory.phase_synchronized(),
-            fallback: cache.fallback,
-        })
+    ) -> Result<Output<N, F>, Error> {
+        F::step(self, input, Some(&stop))
     }
 }

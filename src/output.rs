@@ -44,35 +44,36 @@ pub struct Fallback<const N: usize> {
 /// The state for the next control cycle, and facts about the trajectory it lies on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "F: crate::Float"))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Output<const N: usize> {
+pub struct Output<const N: usize, F = f64> {
     /// Position one cycle later \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub new_position: [f64; N],
+    pub new_position: [F; N],
     /// Velocity one cycle later \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub new_velocity: [f64; N],
+    pub new_velocity: [F; N],
     /// Acceleration one cycle later \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub new_acceleration: [f64; N],
+    pub new_acceleration: [F; N],
     /// Jerk in force at the new state \[unit/s³\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub new_jerk: [f64; N],
+    pub new_jerk: [F; N],
     /// Whether the motion has ended.
     pub status: Status,
     /// Whether this call calculated a new trajectory (otherwise it advanced along the cached
     /// one).
     pub new_calculation: bool,
     /// Duration of the trajectory \[s\], from its start.
-    pub duration: f64,
+    pub duration: F,
     /// Time since the trajectory started, at the new state \[s\].
-    pub time: f64,
+    pub time: F,
     /// The DOF that set the synchronization time (see [`crate::Trajectory::limiting_dof`]).
     pub limiting_dof: Option<usize>,
     /// Each DOF's own minimum duration \[s\] (0 for a disabled DOF), where the calculation
     /// computed it (see [`crate::Trajectory::min_durations`]).
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub min_durations: [Option<f64>; N],
+    pub min_durations: [Option<F>; N],
     /// Whether the motion is phase-synchronized (see
     /// [`crate::Trajectory::phase_synchronized`]).
     pub phase_synchronized: bool,

@@ -1,55 +1,57 @@
 //! A calculated trajectory of all DOFs, and its evaluation at any time.
 
+use crate::float::Float;
 use crate::profile::{DofState, Profile};
-use crate::queries::{self, Extrema, Quantity};
 
 /// The state of every DOF at an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "F: crate::Float"))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct State<const N: usize> {
+pub struct State<const N: usize, F = f64> {
     /// Position of each DOF \[unit\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub position: [f64; N],
+    pub position: [F; N],
     /// Velocity of each DOF \[unit/s\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub velocity: [f64; N],
+    pub velocity: [F; N],
     /// Acceleration of each DOF \[unit/s²\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub acceleration: [f64; N],
+    pub acceleration: [F; N],
     /// Jerk in force at that instant \[unit/s³\].
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub jerk: [f64; N],
+    pub jerk: [F; N],
 }
 
 /// A trajectory for `N` DOFs: one [`Profile`] per DOF, all starting at time 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "F: crate::Float"))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Trajectory<const N: usize> {
+pub struct Trajectory<const N: usize, F = f64> {
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub(crate) profiles: [Profile; N],
-    pub(crate) duration: f64,
+    pub(crate) profiles: [Profile<F>; N],
+    pub(crate) duration: F,
     #[cfg_attr(feature = "serde", serde(with = "crate::input::serde_arrays"))]
-    pub(crate) min_durations: [Option<f64>; N],
+    pub(crate) min_durations: [Option<F>; N],
     pub(crate) limiting_dof: Option<usize>,
     pub(crate) phase_synchronized: bool,
 }
 
-impl<const N: usize> Default for Trajectory<N> {
+impl<const N: usize, F: Float> Default for Trajectory<N, F> {
     fn default() -> Self {
         Self::idle()
     }
 }
 
-impl<const N: usize> Trajectory<N> {
+impl<const N: usize, F: Float> Trajectory<N, F> {
     /// Every DOF idle at the origin, for zero time: the storage that
     /// [`Otg::calculate_into`](crate::Otg::calculate_into) fills in place.
     #[must_use]
     pub const fn idle() -> Self {
         Self {
-            profiles: [Profile::idle(0.0, 0.0, 0.0); N],
-            duration: 0.0,
+            profiles: [Profile::idle(F::ZERO, F::ZERO, F::ZERO); N],
+            duration: F::ZERO,
             min_durations: [None; N],
             limiting_dof: None,
             phase_synchronized: false,
@@ -58,7 +60,7 @@ impl<const N: usize> Trajectory<N> {
 
     /// Duration until every DOF has reached its target \[s\].
     #[must_use]
-    pub fn duration(&self) -> f64 {
+    pub fn duration(&self) -> F {
         self.duration
     }
 
@@ -69,7 +71,7 @@ impl<const N: usize> Trajectory<N> {
     /// DOF a profile of that duration, so the minimum is at most the duration) has `None`.
     /// [`Otg::min_durations`](crate::Otg::min_durations) computes them all.
     #[must_use]
-    pub fn min_durations(&self) -> &[Option<f64>; N] {
+    pub fn min_durations(&self) -> &[Option<F>; N] {
         &self.min_durations
     }
 
@@ -91,13 +93,13 @@ impl<const N: usize> Trajectory<N> {
 
     /// Duration of DOF `dof`'s own profile \[s\], `None` if `dof >= N`.
     #[must_use]
-    pub fn dof_duration(&self, dof: usize) -> Option<f64> {
+    pub fn dof_duration(&self, dof: usize) -> Option<F> {
         self.profiles.get(dof).map(Profile::duration)
     }
 
     /// The profile of every DOF.
     #[must_use]
-    pub fn profiles(&self) -> &[Profile; N] {
+    pub fn profiles(&self) -> &[Profile<F>; N] {
         &self.profiles
     }
 
@@ -120,7 +122,7 @@ impl<const N: usize> Trajectory<N> {
     /// # Ok::<(), otg::Error>(())
     /// ```
     #[must_use]
-    pub fn position_extrema(&self, dof: usize) -> Option<Extrema> {
+    pub fn position_extrema(&self, dof: usize) -> Option<Extrema<F>> {
         self.extrema(dof, Quantity::Position)
     }
 
@@ -128,7 +130,7 @@ impl<const N: usize> Trajectory<N> {
     /// times, as [`Trajectory::position_extrema`] (an extremum lies at a segment boundary
     /// or where the acceleration crosses zero inside a segment).
     #[must_use]
-    pub fn velocity_extrema(&self, dof: usize) -> Option<Extrema> {
+    pub fn velocity_extrema(&self, dof: usize) -> Option<Extrema<F>> {
         self.extrema(dof, Quantity::Velocity)
     }
 
@@ -136,13 +138,13 @@ impl<const N: usize> Trajectory<N> {
     /// first times, as [`Trajectory::position_extrema`] (the jerk is constant on each
     /// segment, so the extrema lie at segment boundaries).
     #[must_use]
-    pub fn acceleration_extrema(&self, dof: usize) -> Option<Extrema> {
+    pub fn acceleration_extrema(&self, dof: usize) -> Option<Extrema<F>> {
         self.extrema(dof, Quantity::Acceleration)
     }
 
-    fn extrema(&self, dof: usize, q: Quantity) -> Option<Extrema> {
+    fn extrema(&self, dof: usize, q: Quantity) -> Option<Extrema<F>> {
         let prof = self.profiles.get(dof)?;
-        Some(queries::extrema(prof, self.duration, q))
+        Some(F::extrema(prof, self.duration, q))
     }
 
     /// The first time in `[0, duration()]` at which DOF `dof` is at `position` \[s\], or
@@ -163,20 +165,20 @@ impl<const N: usize> Trajectory<N> {
     /// # Ok::<(), otg::Error>(())
     /// ```
     #[must_use]
-    pub fn first_time_at_position(&self, dof: usize, position: f64) -> Option<f64> {
+    pub fn first_time_at_position(&self, dof: usize, position: F) -> Option<F> {
         let prof = self.profiles.get(dof)?;
-        queries::first_time_at(prof, self.duration, position)
+        F::first_time_at(prof, self.duration, position)
     }
 
     /// The state of every DOF at time `t` \[s\] after the start (see [`Profile::at_time`]
     /// for times outside the profile).
     #[must_use]
-    pub fn at_time(&self, t: f64) -> State<N> {
+    pub fn at_time(&self, t: F) -> State<N, F> {
         let mut s = State {
-            position: [0.0; N],
-            velocity: [0.0; N],
-            acceleration: [0.0; N],
-            jerk: [0.0; N],
+            position: [F::ZERO; N],
+            velocity: [F::ZERO; N],
+            acceleration: [F::ZERO; N],
+            jerk: [F::ZERO; N],
         };
         for (i, prof) in self.profiles.iter().enumerate() {
             let DofState {
@@ -200,4 +202,55 @@ impl<const N: usize> Trajectory<N> {
         }
         s
     }
+}
+
+/// The smallest and the largest value of a quantity (position, velocity or acceleration)
+/// of one DOF over a trajectory, and the first times at which they are taken \[s\].
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "F: crate::Float"))]
+pub struct Extrema<F = f64> {
+    /// The smallest value.
+    pub min: F,
+    /// The first time at which it is taken \[s\].
+    pub t_min: F,
+    /// The largest value.
+    pub max: F,
+    /// The first time at which it is taken \[s\].
+    pub t_max: F,
+}
+
+impl<F: Float> Extrema<F> {
+    /// The extrema of one value `x` taken at `t`.
+    pub(crate) const fn at(x: F, t: F) -> Self {
+        Self {
+            min: x,
+            t_min: t,
+            max: x,
+            t_max: t,
+        }
+    }
+
+    /// Takes the value `x` at `t` into account (a later equal value keeps the first time).
+    pub(crate) fn add(&mut self, x: F, t: F) {
+        if x < self.min {
+            self.min = x;
+            self.t_min = t;
+        }
+        if x > self.max {
+            self.max = x;
+            self.t_max = t;
+        }
+    }
+}
+
+/// Which quantity an extrema query bounds (`pub` for the sealed `Solve`, unnameable outside).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Position.
+    Position,
+    /// Velocity.
+    Velocity,
+    /// Acceleration.
+    Acceleration,
 }

@@ -1,0 +1,230 @@
+//! Closed-form profiles on the edges of the families, which root searches lose to
+//! rounding: the corners (a first or last ramp of zero length), the coast (no jerk at all)
+//! and the loop back onto a moving target the state already lies on.
+
+use super::super::R;
+use super::super::math::{abs, sqrt_pos};
+use super::super::problem::Oriented;
+use super::super::tolerance;
+use super::select::{Best, may_reach};
+use super::shape::PATTERN;
+
+/// The corners of the plateau-free families, in closed form: the profiles whose first or
+/// last ramp has zero length, so that the acceleration reaches the target acceleration
+/// with the last ramp exactly. They are roots on an interval end of the families above;
+/// from a state evaluated on a trajectory (replanning near its end) rounding can move that
+/// root a hair outside, where the polynomial route loses it.
+///
+/// A corner that crosses zero acceleration (ending on the −J ramp into af ≤ 0, or
+/// starting on the −J ramp from a0 ≥ 0) is the crossing profile at vp = bf or vp = b0,
+/// which [`crossing`](super::crossing::crossing) samples and offers within rounding where it is the lower end of its
+/// velocity range, max(b0, bf). The others are offered here, and those two also where the
+/// other braking velocity lies above by no more than rounding (the corner then needs a
+/// ramp a rounding error below zero, which `Best::offer` clamps).
+pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
+    let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
+    let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
+    let rounding = tolerance::PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
+    // Most corners miss the displacement by far: they are not offered then.
+    let offer = |best: &mut Best<'_>, t: [R; 7]| {
+        if may_reach(o, &t) {
+            let _ = best.offer(o, t);
+        }
+    };
+    if af > 0.0 || (b0 >= bf && b0 - bf <= rounding) {
+        // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
+        // A square a rounding error below zero is a peak of zero (a state on the braking
+        // curve of its target, replanned from the last ramp of a trajectory).
+        let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
+        let slack = 8.0 * R::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
+        if a1_sq >= -slack {
+            let a1 = sqrt_pos(a1_sq);
+            offer(best, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+        }
+        // Up to the limit, hold, down to af.
+        let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
+        offer(
+            best,
+            on_position(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0], 1),
+        );
+    }
+    if a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding) {
+        // Down to the minimum, hold, up to af.
+        let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
+        offer(
+            best,
+            on_position(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am], 5),
+        );
+    }
+}
+
+/// The corner `t` with its hold `k` (at a limit, its duration from the velocity equation)
+/// refined by one Newton step on the end position, from states fast beyond
+/// [`tolerance::FAST_STATE`]: there the rounding of vf − v0 in the hold's duration, times
+/// |v|, puts the end off the target (see [`two_ramps`]). A step beyond the pre-check's slack
+/// is no rounding, and leaves `t` as it is.
+fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
+    let spread = 0.5 * (o.a0 * o.a0 + o.af * o.af);
+    if !(abs(o.v0).max(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+        return t;
+    }
+    // The end position, and its slope in the hold's duration: the velocity at the hold's
+    // end plus its acceleration times the time after it.
+    let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
+    let (mut slope, mut after) = (0.0, 0.0);
+    for (i, (&ti, &j)) in t.iter().zip(PATTERN.iter()).enumerate() {
+        let ti = ti.max(0.0);
+        (p, v, a) = super::super::profile::integrate(p, v, a, j, ti);
+        if i == k {
+            slope = v;
+        } else if i > k {
+            after += ti;
+        }
+    }
+    let hold_a = if k == 1 { o.amax } else { o.amin };
+    slope += hold_a * after;
+    let step = (p - o.d) / slope;
+    if let Some(h) = t.get_mut(k)
+        && abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(*h))
+    {
+        *h -= step;
+    }
+    t
+}
+
+/// The single ramp from a0 to af, where it meets the target velocity (the remainder of any
+/// profile on its last ramp, or a target one ramp away), and that ramp with a cruise at zero
+/// acceleration before it (from a0 = 0) or after it (onto af = 0), the cruise lasting what
+/// the displacement leaves. The ramp's duration comes from the accelerations alone: the
+/// corners take their levels from the velocity equation, whose square root amplifies the
+/// rounding of vf − v0 (a ramp of 1e-5 s at 44 m/s ended 2 tolerances off the target), and
+/// the families near a vanishing lobe lose it to the same rounding. Every orientation holds
+/// the ramp: +J in slot 0 or 6, −J in slot 2 or 4, the cruise in slot 3.
+pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
+    let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
+    let r = af - a0;
+    // The ramp's velocity gain, |r|·(a0 + af)/2 for either sign of the jerk.
+    let gain = 0.5 * abs(r) * (a0 + af);
+    // Relative to the velocities of the motion itself, not to the range: a state within
+    // the end tolerance of a target at rest is no ramp away (a ramp of 2e-20 s that leaves
+    // v0 = −1e-19 as it is would beat the exact profile).
+    let vs = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + abs(gain));
+    if !(abs(v0 + gain - vf) <= vs) {
+        return;
+    }
+    let (t, j) = (abs(r), if r >= 0.0 { 1.0 } else { -1.0 });
+    // The ramp after a cruise of `first`, or before one of `last`.
+    let ramp = |first: R, last: R| {
+        let mut t7 = [0.0, 0.0, 0.0, first + last, 0.0, 0.0, 0.0];
+        match (r >= 0.0, first > 0.0) {
+            (true, true) => t7[6] = t,
+            (true, false) => t7[0] = t,
+            (false, true) => t7[4] = t,
+            (false, false) => t7[2] = t,
+        }
+        t7
+    };
+    let (d_ramp, _, _) = super::super::profile::integrate(0.0, v0, a0, j, t);
+    if t > 0.0 {
+        let t7 = ramp(0.0, 0.0);
+        if may_reach(o, &t7) {
+            let _ = best.offer(o, t7);
+        }
+    }
+    // The cruise, where the acceleration at its level is zero to the pre-check's slack.
+    let az = tolerance::PLAUSIBLE * (o.amax - o.amin);
+    for (first, level, v) in [(true, a0, v0), (false, af, vf)] {
+        if abs(level) <= az && v != 0.0 {
+            let h = (o.d - d_ramp) / v;
+            if h > 0.0 {
+                let t7 = if first { ramp(h, 0.0) } else { ramp(0.0, h) };
+                if may_reach(o, &t7) {
+                    let _ = best.offer(o, t7);
+                }
+            }
+        }
+    }
+}
+
+/// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both
+/// roots of their level from the velocity equation (a1² = vf − v0 + (a0² + af²)/2, or
+/// a2² = (a0² + af²)/2 − (vf − v0)), each refined by one Newton step on the end position:
+/// the remainder of a profile on its last two ramps, or a target two ramps away. Offered only
+/// from states fast beyond [`tolerance::FAST_STATE`], where the level from the velocity
+/// alone misses the position (see there); the families and corners hold the others.
+pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
+    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    let spread = 0.5 * (a0 * a0 + af * af);
+    if !(abs(v0).max(abs(vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+        return;
+    }
+    let dv = vf - v0;
+    let slack = tolerance::ROOT_INTERVAL * (o.amax - o.amin);
+    // j = 1: peak, segments 0 and 2; j = −1: trough, segments 4 and 6. With the level
+    // x, the ramps last t1 = j(x − a0) and t2 = j(x − af), T = t1 + t2, and the end
+    // position is v0·T + a0·T²/2 + j(T³/6 − t2³/3), whose slope in x is
+    // j·(2v0 + 2a0·T + jT² − j·t2²).
+    for j in [1.0, -1.0] {
+        let sq = j * dv + spread;
+        if !(sq >= 0.0) {
+            continue;
+        }
+        let root = sqrt_pos(sq);
+        for mut x in [root, -root] {
+            // The level must lie beyond both ends' accelerations.
+            if !(j * x >= (j * a0).max(j * af) - slack) {
+                continue;
+            }
+            // One step: the level is off by the rounding of vf − v0, and the step leaves
+            // the square of that.
+            let (t1, t2) = (j * (x - a0), j * (x - af));
+            let tt = t1 + t2;
+            let p = v0 * tt + a0 * 0.5 * tt * tt + j * (tt * tt * tt / 6.0 - t2 * t2 * t2 / 3.0);
+            let slope = j * (2.0 * v0 + 2.0 * a0 * tt + j * tt * tt - j * t2 * t2);
+            // A step beyond the pre-check's slack is no rounding: another motion's level
+            // (it would trade the position's error for the velocity's).
+            let step = (p - d) / slope;
+            if !(abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(x))) {
+                continue;
+            }
+            x -= step;
+            let (t1, t2) = (j * (x - a0), j * (x - af));
+            let t7 = if j > 0.0 {
+                [t1, 0.0, t2, 0.0, 0.0, 0.0, 0.0]
+            } else {
+                [0.0, 0.0, 0.0, 0.0, t1, 0.0, t2]
+            };
+            if may_reach(o, &t7) {
+                let _ = best.offer(o, t7);
+            }
+        }
+    }
+}
+
+/// The coast: where the state moves at the target's velocity with the target's
+/// acceleration zero, and the target lies ahead, holding that velocity until it is reached
+/// (no jerk at all). It is the limit of the crossing family as its peak velocity falls to
+/// the state's, where that family's ramps shrink below rounding: a state a few ulps of
+/// position behind its moving target would otherwise be given a loop of seconds instead
+/// of a coast of picoseconds. Mostly far slower than a profile that speeds up, against
+/// which it competes as any candidate.
+pub(super) fn coast(o: &Oriented, best: &mut Best<'_>) {
+    #[allow(clippy::float_cmp)] // exact: only the very velocity of the target coasts onto it
+    let on_course = o.a0 == 0.0 && o.af == 0.0 && o.v0 == o.vf && o.v0 > 0.0;
+    if on_course && o.d > 0.0 {
+        let _ = best.offer(o, [0.0, 0.0, 0.0, o.d / o.v0, 0.0, 0.0, 0.0]);
+    }
+}
+
+/// The shortest loop that leaves a state lying exactly on a moving target and returns to
+/// it (asked for by synchronization: a later arrival). There the resultant of `free_lobes`
+/// vanishes identically (displacement 0, equal velocities and accelerations), so it is
+/// solved directly: the velocity equation gives the trough a2 = −a1, and the
+/// displacement 2a1³ + (4v0 − 2a0²)·a1 = 0 gives a1² = a0² − 2v0.
+pub(super) fn loop_back(o: &Oriented, best: &mut Best<'_>) {
+    let sq = o.a0 * o.a0 - 2.0 * o.v0;
+    if sq > 0.0 {
+        let a1 = sqrt_pos(sq);
+        let _ = best.offer(o, [a1 - o.a0, 0.0, a1, 0.0, a1, 0.0, a1 + o.a0]);
+    }
+}
