@@ -85,7 +85,8 @@ pub(crate) mod sealed {
     /// The elementary functions of one precision (routed to `libm`, so that the solver
     /// builds identically with and without `std`); not nameable outside the crate.
     pub trait Elementary: Serde + Defmt {
-        /// Square root (`libm`).
+        /// Square root (`libm`, or the FPU's instruction with the feature `vsqrt-f32` /
+        /// `vsqrt-f64`: the same bits).
         fn sqrt(self) -> Self;
         /// The real cube root: a first guess from the bits (the exponent divided by
         /// three), then four Newton steps y ← (2y + x/y²)/3, from a guess within a few per
@@ -102,7 +103,10 @@ pub(crate) mod sealed {
     impl Elementary for f64 {
         #[inline]
         fn sqrt(self) -> Self {
-            libm::sqrt(self)
+            #[cfg(feature = "vsqrt-f64")]
+            return otg_vsqrt::sqrt_f64(self);
+            #[cfg(not(feature = "vsqrt-f64"))]
+            return libm::sqrt(self);
         }
 
         fn acos(self) -> Self {
@@ -136,7 +140,10 @@ pub(crate) mod sealed {
     impl Elementary for f32 {
         #[inline]
         fn sqrt(self) -> Self {
-            libm::sqrtf(self)
+            #[cfg(feature = "vsqrt-f32")]
+            return otg_vsqrt::sqrt_f32(self);
+            #[cfg(not(feature = "vsqrt-f32"))]
+            return libm::sqrtf(self);
         }
 
         fn acos(self) -> Self {

@@ -32,8 +32,10 @@ export OTG_BENCH_INPUTS="$out/inputs"
 cd "$bench"
 # (firmware/.cargo/config.toml passes -Tlink.x; RUSTFLAGS replaces it, so it is repeated.)
 RUSTFLAGS="-C link-arg=-Tlink.x" CARGO_TARGET_DIR=target/m4 cargo build --quiet --release
+# The M7 image as a firmware for it is built: its double-precision FPU's square root
+# (feature vsqrt-f64; the same bits as the software one, which the digests check).
 RUSTFLAGS="-C link-arg=-Tlink.x -C target-cpu=cortex-m7" CARGO_TARGET_DIR=target/m7 \
-    cargo build --quiet --release
+    cargo build --quiet --release --features otg/vsqrt-f64
 
 run_board() { # BOARD IMAGE
     timeout 600 qemu-system-arm -M "mps2-$1" -nographic -monitor none -serial none \
@@ -53,7 +55,7 @@ budgets_path = os.path.join(root, "firmware", "budgets.txt")
 blob = sum(os.path.getsize(os.path.join(out, "inputs", f"inputs_{n}.bin")) for n in (1, 3, 6, 7))
 images = {"an386": "m4", "an500": "m7"}
 metrics = ["calc_mean", "calc_p99", "calc_max", "step_mean", "step_p99", "step_max", "stack"]
-measured, errors = {}, []
+measured, errors, digests = {}, [], {}
 for board, build in images.items():
     text = open(os.path.join(out, f"{board}.txt")).read()
     print(f"--- {board}"); print(text.rstrip())
@@ -68,9 +70,13 @@ for board, build in images.items():
             errors.append(f"{board} {kv['dofs']} DOFs: {kv['failed']} calculations failed")
         for m in metrics:
             measured[(board, kv["dofs"], m)] = int(kv[m])
+        digests.setdefault(kv["dofs"], set()).add(kv["digest"])
     elf = os.path.join(root, "firmware", "bench", "target", build, "thumbv7em-none-eabihf", "release", "otg-bench")
     measured[(board, "-", "flash")] = sizes(elf)[0] - blob
 
+for d, ds in sorted(digests.items()):
+    if len(ds) != 1:
+        errors.append(f"{d} DOFs: the boards' trajectories differ (digests {sorted(ds)})")
 print()
 print("instructions per calculation (mean / p99 / max) and per cached step (mean / max); stack of step [B]")
 for board in images:

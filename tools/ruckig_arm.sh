@@ -80,7 +80,7 @@ def parse(path):
         if w and w[0] == "each":
             each.setdefault(w[1], []).extend(int(x) for x in w[2:])
         elif w and w[0] == "dofs":
-            rows[w[1]] = {k: int(v) for k, v in zip(w[0::2], w[1::2])}
+            rows[w[1]] = {k: int(v) for k, v in zip(w[0::2], w[1::2]) if k != "digest"}
     return each, rows
 
 def stats(xs):

@@ -186,6 +186,26 @@ fn lowest_touched() -> usize {
     top
 }
 
+/// FNV-1a's offset basis: the start of [`fold`].
+const DIGEST_SEED: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// Folds every bit of a trajectory (durations and segments) into `h` (FNV-1a over 64-bit
+/// words), so that two builds can be shown to compute the same trajectories bit for bit
+/// (the M7 image with the FPU's square root against the M4F's software one).
+#[inline(never)]
+fn fold<const N: usize>(mut h: u64, t: &Trajectory<N>) -> u64 {
+    let mut eat = |x: f64| h = (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3);
+    eat(t.duration());
+    for p in t.profiles() {
+        for s in p.segments() {
+            for x in [s.duration, s.jerk, s.position, s.velocity, s.acceleration] {
+                eat(x);
+            }
+        }
+    }
+    h
+}
+
 #[inline(never)]
 fn full_step<const N: usize>(otg: &mut Otg<N>, input: &Input<N>) -> bool {
     black_box(otg.step(black_box(input))).is_ok()
@@ -197,6 +217,7 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     let mut failed = 0;
     let mut ok_each = [true; MAX_INPUTS];
     let mut traj = [Trajectory::<N>::default(); REPS];
+    let mut digest = DIGEST_SEED;
     for (k, calc_k) in calc.iter_mut().enumerate().take(count) {
         let input = black_box(input::<N>(bytes, k));
         let otg = Otg::<N>::new(CYCLE);
@@ -207,6 +228,9 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
         }
         let t1 = now();
         black_box(&traj);
+        if let Some(t) = traj.first() {
+            digest = fold(digest, t);
+        }
         failed += usize::from(!ok);
         ok_each[k] = ok;
         *calc_k = per_call(ticks(t0, t1), empty);
@@ -269,7 +293,7 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     }
 
     hprintln!(
-        "dofs {} inputs {} failed {} calc_mean {} calc_p99 {} calc_max {} fixed_mean {} fixed_max {} steps {} step_mean {} step_p99 {} step_max {} stack {}",
+        "dofs {} inputs {} failed {} calc_mean {} calc_p99 {} calc_max {} fixed_mean {} fixed_max {} steps {} step_mean {} step_p99 {} step_max {} stack {} digest {:016x}",
         N,
         count,
         failed,
@@ -282,7 +306,8 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
         s_mean,
         s_p99,
         s_max,
-        stack
+        stack,
+        digest
     );
 }
 
