@@ -42,6 +42,26 @@
 #define OTG_SYNCHRONIZATION_NONE 2
 
 /**
+ * [`OtgInput::synchronization`]: as [`OTG_SYNCHRONIZATION_TIME`], but a DOF whose target
+ * is at rest (target velocity and acceleration 0) moves on its own minimum time and waits
+ * on its target (Ruckig's `TimeIfNecessary`).
+ */
+#define OTG_SYNCHRONIZATION_TIME_IF_NECESSARY 3
+
+/**
+ * [`OtgInput::control_interface`]: the DOF reaches its target position, velocity and
+ * acceleration.
+ */
+#define OTG_CONTROL_POSITION 0
+
+/**
+ * [`OtgInput::control_interface`]: the DOF reaches its target velocity and acceleration,
+ * its position free (jogging); its `target_position`, `max_velocity` and `min_velocity`
+ * are unused and unchecked.
+ */
+#define OTG_CONTROL_VELOCITY 1
+
+/**
  * [`OtgInput::duration_discretization`]: any duration.
  */
 #define OTG_DISCRETIZATION_CONTINUOUS 0
@@ -80,7 +100,9 @@ typedef enum OtgStatus {
    */
   OTG_ERROR_NOT_INITIALIZED = -3,
   /**
-   * `synchronization` or `duration_discretization` is not one of its `OTG_*` values.
+   * `synchronization`, `control_interface`, `duration_discretization` or an entry of
+   * `per_dof_synchronization` or `per_dof_control_interface` (where used) is not one of
+   * its `OTG_*` values (`error_field` names the field, `error_dof` the entry or -1).
    */
   OTG_ERROR_INVALID_OPTION = -4,
   /**
@@ -153,7 +175,14 @@ typedef enum OtgStatus {
 /**
  * The input of one calculation, as `otg::Input` (see its fields' docs); the first `dofs`
  * entries of each array are used. [`otg_input_init`] fills the defaults. Flags are
- * `uint8_t`, non-zero meaning true.
+ * `uint8_t`, non-zero meaning true; an optional field is used only where its `has_*`
+ * flag is set (so a zeroed flag, as after `memset`, means "none").
+ *
+ * Position limits: with `has_min_position` (`has_max_position`), every enabled DOF's
+ * current and target positions must lie in `[min_position, max_position]`, and the
+ * trajectory never leaves it; a DOF without a lower (upper) limit while others have one
+ * takes `-INFINITY` (`INFINITY`) there. NaN, or an infinity of the wrong sign, is an
+ * error ([`OTG_ERROR_NON_FINITE`]).
  */
 typedef struct OtgInput {
   /**
@@ -170,6 +199,20 @@ typedef struct OtgInput {
    */
   uint32_t duration_discretization;
   /**
+   * What every DOF is driven to: an `OTG_CONTROL_*` value.
+   */
+  uint32_t control_interface;
+  /**
+   * Each DOF's own `OTG_SYNCHRONIZATION_*` value, in place of `synchronization`, where
+   * `has_per_dof_synchronization`.
+   */
+  uint32_t per_dof_synchronization[OTG_MAX_DOFS];
+  /**
+   * Each DOF's own `OTG_CONTROL_*` value, in place of `control_interface`, where
+   * `has_per_dof_control_interface`.
+   */
+  uint32_t per_dof_control_interface[OTG_MAX_DOFS];
+  /**
    * Non-zero: `minimum_duration` is a lower bound on the duration.
    */
   uint8_t has_minimum_duration;
@@ -181,6 +224,22 @@ typedef struct OtgInput {
    * Non-zero: `min_acceleration` is used (otherwise `-max_acceleration`).
    */
   uint8_t has_min_acceleration;
+  /**
+   * Non-zero: `min_position` is used (otherwise no lower position limit).
+   */
+  uint8_t has_min_position;
+  /**
+   * Non-zero: `max_position` is used (otherwise no upper position limit).
+   */
+  uint8_t has_max_position;
+  /**
+   * Non-zero: `per_dof_synchronization` is used.
+   */
+  uint8_t has_per_dof_synchronization;
+  /**
+   * Non-zero: `per_dof_control_interface` is used.
+   */
+  uint8_t has_per_dof_control_interface;
   /**
    * Non-zero: the DOF is controlled; zero: it keeps its current acceleration.
    */
@@ -233,6 +292,16 @@ typedef struct OtgInput {
    * Minimum acceleration, negative \[unit/s²\], where `has_min_acceleration`.
    */
   double min_acceleration[OTG_MAX_DOFS];
+  /**
+   * Lower position limit \[unit\] where `has_min_position` (`-INFINITY`: none for
+   * this DOF).
+   */
+  double min_position[OTG_MAX_DOFS];
+  /**
+   * Upper position limit \[unit\] where `has_max_position` (`INFINITY`: none for this
+   * DOF).
+   */
+  double max_position[OTG_MAX_DOFS];
 } OtgInput;
 
 /**
@@ -352,7 +421,10 @@ extern "C" {
 /**
  * Fills `input` with the defaults for `dofs` DOFs: every state, target and limit 0 (the
  * limits must be set: zero limits are rejected), every DOF enabled, time
- * synchronization, continuous duration, no minimum duration, symmetric limits.
+ * synchronization, position control, continuous duration, no minimum duration,
+ * symmetric limits, no position limits (the flags off, `min_position` at `-INFINITY`
+ * and `max_position` at `INFINITY`, so that setting a flag and one DOF's entry limits
+ * that DOF alone), and the per-DOF options (unused) at the global ones.
  *
  * # Safety
  * `input` is null or valid for writes of an [`OtgInput`].

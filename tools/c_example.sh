@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# The C ABI end to end (ffi/, include/otg.h, examples/c/firmware_loop.c):
+# The C ABI end to end (ffi/, include/otg.h, examples/c/firmware_loop.c, examples/c/jog.c):
 #  1. include/otg.h is what cbindgen generates from ffi/src/lib.rs (checked only where
 #     cbindgen is on PATH; `--regenerate` rewrites the header instead);
 #  2. the host: the ffi staticlib built in release, the C example compiled with cc
 #     against it and run; its output must be the Rust example's (`cargo run --example
 #     firmware_loop`) line for line, but for the error line, which each prints in its own
-#     words (the Rust test ffi/src/tests.rs checks the same run bit for bit);
+#     words (the Rust test ffi/src/tests.rs checks the same run bit for bit); and the jog
+#     example (velocity control per DOF, position limits) the same against
+#     `cargo run -p otg-ffi --example jog` (the Rust API), line for line;
 #  3. bare metal (skipped with `--host-only`): the staticlib built for
 #     thumbv7em-none-eabihf with the features prove-no-panic (its panic handler calls a
 #     symbol defined nowhere) and dofs-3, and the C example linked against it with
-#     arm-none-eabi-gcc and newlib (nosys specs): the staticlib must not reference that
-#     symbol (no panic path from any exported function), and the link succeeds only if
-#     none is reachable from the functions the example calls.
+#     arm-none-eabi-gcc and newlib (nosys specs), and the jog example so too: the
+#     staticlib must not reference that symbol (no panic path from any exported
+#     function), and the links succeed only if none is reachable from the functions the
+#     examples call.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -66,6 +69,17 @@ if ! diff -u <(grep -v ' error: ' "$out/rust.txt") <(grep -v ' error: ' "$out/c.
 fi
 echo "c_example: host run of the C example = the Rust example ($(wc -l <"$out/c.txt") lines):"
 tail -n 2 "$out/c.txt"
+# shellcheck disable=SC2086 # $libs is a list of flags
+cc -std=c99 -O2 -Wall -Wextra -Werror -pedantic -Iinclude examples/c/jog.c \
+    target/release/libotg_ffi.a $libs -o "$out/jog"
+"$out/jog" >"$out/jog-c.txt"
+cargo run --quiet -p otg-ffi --example jog >"$out/jog-rust.txt"
+if ! diff -u "$out/jog-rust.txt" "$out/jog-c.txt"; then
+    echo "c_example: the C jog example's trajectory differs from ffi/examples/jog.rs's"
+    exit 1
+fi
+echo "c_example: host run of the C jog example = the Rust API's ($(wc -l <"$out/jog-c.txt") lines):"
+tail -n 2 "$out/jog-c.txt"
 
 # 3. Bare metal.
 if ((host_only)); then
@@ -93,4 +107,12 @@ if ! arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d1
     exit 1
 fi
 arm-none-eabi-size "$elf"
-echo "c_example: the C example links bare-metal ($target, newlib nosys) without any panic path"
+jog_elf="$out/jog-$target.elf"
+if ! arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 \
+    -std=c99 -Wall -Wextra -Werror -Iinclude --specs=nosys.specs -Wl,--gc-sections -Wl,--no-warn-execstack \
+    examples/c/jog.c "$lib" -lm -o "$jog_elf"; then
+    echo "c_example: the bare-metal link of the jog example failed (see above)"
+    exit 1
+fi
+arm-none-eabi-size "$jog_elf"
+echo "c_example: the C examples link bare-metal ($target, newlib nosys) without any panic path"

@@ -60,7 +60,8 @@ use core::mem::{align_of, offset_of, size_of};
 use core::ptr;
 
 use otg::{
-    DurationDiscretization, Error, Input, Otg, Output, State, Status, Synchronization, Trajectory,
+    ControlInterface, DurationDiscretization, Error, Input, Otg, Output, State, Status,
+    Synchronization, Trajectory,
 };
 
 #[cfg(test)]
@@ -97,7 +98,9 @@ pub enum OtgStatus {
     OTG_ERROR_INVALID_DOFS = -2,
     /// The generator was not set up by [`otg_init`], or the trajectory holds no calculation.
     OTG_ERROR_NOT_INITIALIZED = -3,
-    /// `synchronization` or `duration_discretization` is not one of its `OTG_*` values.
+    /// `synchronization`, `control_interface`, `duration_discretization` or an entry of
+    /// `per_dof_synchronization` or `per_dof_control_interface` (where used) is not one of
+    /// its `OTG_*` values (`error_field` names the field, `error_dof` the entry or -1).
     OTG_ERROR_INVALID_OPTION = -4,
     /// A number is NaN or infinite (`otg::Error::NonFinite`; also a non-finite time given
     /// to [`otg_at_time`]).
@@ -170,6 +173,17 @@ pub const OTG_SYNCHRONIZATION_TIME: u32 = 0;
 pub const OTG_SYNCHRONIZATION_PHASE: u32 = 1;
 /// [`OtgInput::synchronization`]: every DOF on its own minimum time.
 pub const OTG_SYNCHRONIZATION_NONE: u32 = 2;
+/// [`OtgInput::synchronization`]: as [`OTG_SYNCHRONIZATION_TIME`], but a DOF whose target
+/// is at rest (target velocity and acceleration 0) moves on its own minimum time and waits
+/// on its target (Ruckig's `TimeIfNecessary`).
+pub const OTG_SYNCHRONIZATION_TIME_IF_NECESSARY: u32 = 3;
+/// [`OtgInput::control_interface`]: the DOF reaches its target position, velocity and
+/// acceleration.
+pub const OTG_CONTROL_POSITION: u32 = 0;
+/// [`OtgInput::control_interface`]: the DOF reaches its target velocity and acceleration,
+/// its position free (jogging); its `target_position`, `max_velocity` and `min_velocity`
+/// are unused and unchecked.
+pub const OTG_CONTROL_VELOCITY: u32 = 1;
 /// [`OtgInput::duration_discretization`]: any duration.
 pub const OTG_DISCRETIZATION_CONTINUOUS: u32 = 0;
 /// [`OtgInput::duration_discretization`]: the duration is a whole number of cycles.
@@ -177,7 +191,14 @@ pub const OTG_DISCRETIZATION_DISCRETE: u32 = 1;
 
 /// The input of one calculation, as `otg::Input` (see its fields' docs); the first `dofs`
 /// entries of each array are used. [`otg_input_init`] fills the defaults. Flags are
-/// `uint8_t`, non-zero meaning true.
+/// `uint8_t`, non-zero meaning true; an optional field is used only where its `has_*`
+/// flag is set (so a zeroed flag, as after `memset`, means "none").
+///
+/// Position limits: with `has_min_position` (`has_max_position`), every enabled DOF's
+/// current and target positions must lie in `[min_position, max_position]`, and the
+/// trajectory never leaves it; a DOF without a lower (upper) limit while others have one
+/// takes `-INFINITY` (`INFINITY`) there. NaN, or an infinity of the wrong sign, is an
+/// error ([`OTG_ERROR_NON_FINITE`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OtgInput {
@@ -188,12 +209,28 @@ pub struct OtgInput {
     /// Whether the duration is rounded up to whole cycles: an `OTG_DISCRETIZATION_*`
     /// value.
     pub duration_discretization: u32,
+    /// What every DOF is driven to: an `OTG_CONTROL_*` value.
+    pub control_interface: u32,
+    /// Each DOF's own `OTG_SYNCHRONIZATION_*` value, in place of `synchronization`, where
+    /// `has_per_dof_synchronization`.
+    pub per_dof_synchronization: [u32; OTG_MAX_DOFS],
+    /// Each DOF's own `OTG_CONTROL_*` value, in place of `control_interface`, where
+    /// `has_per_dof_control_interface`.
+    pub per_dof_control_interface: [u32; OTG_MAX_DOFS],
     /// Non-zero: `minimum_duration` is a lower bound on the duration.
     pub has_minimum_duration: u8,
     /// Non-zero: `min_velocity` is used (otherwise `-max_velocity`).
     pub has_min_velocity: u8,
     /// Non-zero: `min_acceleration` is used (otherwise `-max_acceleration`).
     pub has_min_acceleration: u8,
+    /// Non-zero: `min_position` is used (otherwise no lower position limit).
+    pub has_min_position: u8,
+    /// Non-zero: `max_position` is used (otherwise no upper position limit).
+    pub has_max_position: u8,
+    /// Non-zero: `per_dof_synchronization` is used.
+    pub has_per_dof_synchronization: u8,
+    /// Non-zero: `per_dof_control_interface` is used.
+    pub has_per_dof_control_interface: u8,
     /// Non-zero: the DOF is controlled; zero: it keeps its current acceleration.
     pub enabled: [u8; OTG_MAX_DOFS],
     /// Lower bound on the duration \[s\] where `has_minimum_duration`.
@@ -220,6 +257,12 @@ pub struct OtgInput {
     pub min_velocity: [f64; OTG_MAX_DOFS],
     /// Minimum acceleration, negative \[unit/s²\], where `has_min_acceleration`.
     pub min_acceleration: [f64; OTG_MAX_DOFS],
+    /// Lower position limit \[unit\] where `has_min_position` (`-INFINITY`: none for
+    /// this DOF).
+    pub min_position: [f64; OTG_MAX_DOFS],
+    /// Upper position limit \[unit\] where `has_max_position` (`INFINITY`: none for this
+    /// DOF).
+    pub max_position: [f64; OTG_MAX_DOFS],
 }
 
 /// What [`otg_step`] returns each cycle, as `otg::Output`; entries from `dofs` on are 0.
@@ -421,7 +464,7 @@ fn step_as<const M: usize>(
     c: &OtgInput,
     n: usize,
 ) -> Result<(OtgOutput, Status), Failure> {
-    let input = input_of::<M>(c, n).map_err(|code| (code, -1, ptr::null()))?;
+    let input = input_of::<M>(c, n)?;
     let out = otg.step(&input).map_err(failure)?;
     Ok((output_of(&out), out.status))
 }
@@ -433,7 +476,7 @@ fn calculate_as<const M: usize>(
     n: usize,
     traj: &mut Trajectory<M>,
 ) -> Result<(), Failure> {
-    let input = input_of::<M>(c, n).map_err(|code| (code, -1, ptr::null()))?;
+    let input = input_of::<M>(c, n)?;
     otg.calculate_into(&input, traj).map_err(failure)
 }
 
@@ -545,10 +588,11 @@ fn field_name(field: &str) -> *const c_char {
 }
 
 /// The `otg::Input<M>` of `c` for a generator of `n` ≤ `M` DOFs: the first `n` entries,
-/// and every later DOF disabled, at rest at 0 with limits of 1 (unused).
-fn input_of<const M: usize>(c: &OtgInput, n: usize) -> Result<Input<M>, OtgStatus> {
+/// and every later DOF disabled, at rest at 0 with limits of 1 and no position limits
+/// (unused), in the global modes.
+fn input_of<const M: usize>(c: &OtgInput, n: usize) -> Result<Input<M>, Failure> {
     if c.dofs as usize != n {
-        return Err(OTG_ERROR_INVALID_DOFS);
+        return Err((OTG_ERROR_INVALID_DOFS, -1, ptr::null()));
     }
     let take = |a: &[f64; OTG_MAX_DOFS], unused: f64| -> [f64; M] {
         core::array::from_fn(|i| a.get(i).copied().filter(|_| i < n).unwrap_or(unused))
@@ -566,20 +610,69 @@ fn input_of<const M: usize>(c: &OtgInput, n: usize) -> Result<Input<M>, OtgStatu
     input.target_acceleration = take(&c.target_acceleration, 0.0);
     input.min_velocity = (c.has_min_velocity != 0).then(|| take(&c.min_velocity, -1.0));
     input.min_acceleration = (c.has_min_acceleration != 0).then(|| take(&c.min_acceleration, -1.0));
+    input.min_position =
+        (c.has_min_position != 0).then(|| take(&c.min_position, f64::NEG_INFINITY));
+    input.max_position = (c.has_max_position != 0).then(|| take(&c.max_position, f64::INFINITY));
     input.enabled = core::array::from_fn(|i| i < n && c.enabled.get(i).is_some_and(|&e| e != 0));
-    input.synchronization = match c.synchronization {
-        OTG_SYNCHRONIZATION_TIME => Synchronization::Time,
-        OTG_SYNCHRONIZATION_PHASE => Synchronization::Phase,
-        OTG_SYNCHRONIZATION_NONE => Synchronization::None,
-        _ => return Err(OTG_ERROR_INVALID_OPTION),
+    let bad = |field: &'static CStr, dof: Option<usize>| {
+        let dof = dof.and_then(|d| i32::try_from(d).ok()).unwrap_or(-1);
+        (OTG_ERROR_INVALID_OPTION, dof, field.as_ptr())
     };
+    input.synchronization =
+        synchronization_of(c.synchronization).ok_or_else(|| bad(c"synchronization", None))?;
+    input.control_interface =
+        control_interface_of(c.control_interface).ok_or_else(|| bad(c"control_interface", None))?;
     input.duration_discretization = match c.duration_discretization {
         OTG_DISCRETIZATION_CONTINUOUS => DurationDiscretization::Continuous,
         OTG_DISCRETIZATION_DISCRETE => DurationDiscretization::Discrete,
-        _ => return Err(OTG_ERROR_INVALID_OPTION),
+        _ => return Err(bad(c"duration_discretization", None)),
     };
+    if c.has_per_dof_synchronization != 0 {
+        let mut modes = [input.synchronization; M];
+        for (i, (mode, &code)) in modes.iter_mut().zip(&c.per_dof_synchronization).enumerate() {
+            if i < n {
+                *mode = synchronization_of(code)
+                    .ok_or_else(|| bad(c"per_dof_synchronization", Some(i)))?;
+            }
+        }
+        input.per_dof_synchronization = Some(modes);
+    }
+    if c.has_per_dof_control_interface != 0 {
+        let mut modes = [ControlInterface::Position; M];
+        for (i, (mode, &code)) in modes
+            .iter_mut()
+            .zip(&c.per_dof_control_interface)
+            .enumerate()
+        {
+            if i < n {
+                *mode = control_interface_of(code)
+                    .ok_or_else(|| bad(c"per_dof_control_interface", Some(i)))?;
+            }
+        }
+        input.per_dof_control_interface = Some(modes);
+    }
     input.minimum_duration = (c.has_minimum_duration != 0).then_some(c.minimum_duration);
     Ok(input)
+}
+
+/// The `Synchronization` of an `OTG_SYNCHRONIZATION_*` code.
+fn synchronization_of(code: u32) -> Option<Synchronization> {
+    match code {
+        OTG_SYNCHRONIZATION_TIME => Some(Synchronization::Time),
+        OTG_SYNCHRONIZATION_PHASE => Some(Synchronization::Phase),
+        OTG_SYNCHRONIZATION_NONE => Some(Synchronization::None),
+        OTG_SYNCHRONIZATION_TIME_IF_NECESSARY => Some(Synchronization::TimeIfNecessary),
+        _ => None,
+    }
+}
+
+/// The `ControlInterface` of an `OTG_CONTROL_*` code.
+fn control_interface_of(code: u32) -> Option<ControlInterface> {
+    match code {
+        OTG_CONTROL_POSITION => Some(ControlInterface::Position),
+        OTG_CONTROL_VELOCITY => Some(ControlInterface::Velocity),
+        _ => None,
+    }
 }
 
 /// `a` in an array of [`OTG_MAX_DOFS`], the entries from `M` on `zero`.
@@ -625,7 +718,10 @@ fn state_of<const M: usize>(s: &State<M>) -> OtgState {
 
 /// Fills `input` with the defaults for `dofs` DOFs: every state, target and limit 0 (the
 /// limits must be set: zero limits are rejected), every DOF enabled, time
-/// synchronization, continuous duration, no minimum duration, symmetric limits.
+/// synchronization, position control, continuous duration, no minimum duration,
+/// symmetric limits, no position limits (the flags off, `min_position` at `-INFINITY`
+/// and `max_position` at `INFINITY`, so that setting a flag and one DOF's entry limits
+/// that DOF alone), and the per-DOF options (unused) at the global ones.
 ///
 /// # Safety
 /// `input` is null or valid for writes of an [`OtgInput`].
@@ -643,9 +739,16 @@ pub unsafe extern "C" fn otg_input_init(input: *mut OtgInput, dofs: u32) -> OtgS
         dofs,
         synchronization: OTG_SYNCHRONIZATION_TIME,
         duration_discretization: OTG_DISCRETIZATION_CONTINUOUS,
+        control_interface: OTG_CONTROL_POSITION,
+        per_dof_synchronization: [OTG_SYNCHRONIZATION_TIME; OTG_MAX_DOFS],
+        per_dof_control_interface: [OTG_CONTROL_POSITION; OTG_MAX_DOFS],
         has_minimum_duration: 0,
         has_min_velocity: 0,
         has_min_acceleration: 0,
+        has_min_position: 0,
+        has_max_position: 0,
+        has_per_dof_synchronization: 0,
+        has_per_dof_control_interface: 0,
         enabled: core::array::from_fn(|i| u8::from(i < n)),
         minimum_duration: 0.0,
         current_position: zero,
@@ -659,6 +762,8 @@ pub unsafe extern "C" fn otg_input_init(input: *mut OtgInput, dofs: u32) -> OtgS
         max_jerk: zero,
         min_velocity: zero,
         min_acceleration: zero,
+        min_position: [f64::NEG_INFINITY; OTG_MAX_DOFS],
+        max_position: [f64::INFINITY; OTG_MAX_DOFS],
     };
     // SAFETY: non-null and valid for writes (caller); a plain `repr(C)` value.
     unsafe { input.write(value) };
@@ -924,7 +1029,7 @@ pub extern "C" fn otg_error_message(code: i32) -> *const c_char {
             c"the generator is not set up by otg_init, or the trajectory holds no calculation"
         }
         OTG_ERROR_INVALID_OPTION => {
-            c"synchronization or duration_discretization is not one of its OTG_* values"
+            c"an option is not one of its OTG_* values (see error_field, error_dof)"
         }
         OTG_ERROR_NON_FINITE => c"a number is not finite (see error_dof, error_field)",
         OTG_ERROR_INVALID_CYCLE_TIME => c"the cycle time must lie in [1e-12, 1e12] s",

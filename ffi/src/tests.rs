@@ -14,29 +14,28 @@ use otg::Fallback;
 use proptest::prelude::*;
 use std::collections::HashSet;
 
+/// The C code of a synchronization mode.
+fn sync_code(s: Synchronization) -> u32 {
+    match s {
+        Synchronization::Time => OTG_SYNCHRONIZATION_TIME,
+        Synchronization::Phase => OTG_SYNCHRONIZATION_PHASE,
+        Synchronization::None => OTG_SYNCHRONIZATION_NONE,
+        _ => OTG_SYNCHRONIZATION_TIME_IF_NECESSARY,
+    }
+}
+
+/// The C code of a control interface.
+fn control_code(c: ControlInterface) -> u32 {
+    match c {
+        ControlInterface::Position => OTG_CONTROL_POSITION,
+        _ => OTG_CONTROL_VELOCITY,
+    }
+}
+
 /// The C input of `input` (an `otg::Input<M>`, M ≤ 8).
 fn c_input<const M: usize>(input: &Input<M>) -> OtgInput {
-    let mut c = OtgInput {
-        dofs: 0,
-        synchronization: 0,
-        duration_discretization: 0,
-        has_minimum_duration: 0,
-        has_min_velocity: 0,
-        has_min_acceleration: 0,
-        enabled: [0; OTG_MAX_DOFS],
-        minimum_duration: 0.0,
-        current_position: [0.0; OTG_MAX_DOFS],
-        current_velocity: [0.0; OTG_MAX_DOFS],
-        current_acceleration: [0.0; OTG_MAX_DOFS],
-        target_position: [0.0; OTG_MAX_DOFS],
-        target_velocity: [0.0; OTG_MAX_DOFS],
-        target_acceleration: [0.0; OTG_MAX_DOFS],
-        max_velocity: [0.0; OTG_MAX_DOFS],
-        max_acceleration: [0.0; OTG_MAX_DOFS],
-        max_jerk: [0.0; OTG_MAX_DOFS],
-        min_velocity: [0.0; OTG_MAX_DOFS],
-        min_acceleration: [0.0; OTG_MAX_DOFS],
-    };
+    // SAFETY: plain numbers, flags and a few `u32`s: all zero is an `OtgInput`.
+    let mut c: OtgInput = unsafe { core::mem::zeroed() };
     assert_eq!(unsafe { otg_input_init(&mut c, M as u32) }, OTG_OK);
     // Garbage in the unused entries must not matter.
     for a in [
@@ -44,9 +43,13 @@ fn c_input<const M: usize>(input: &Input<M>) -> OtgInput {
         &mut c.current_velocity,
         &mut c.max_jerk,
         &mut c.min_velocity,
+        &mut c.min_position,
+        &mut c.max_position,
     ] {
         a.fill(f64::NAN);
     }
+    c.per_dof_synchronization.fill(77);
+    c.per_dof_control_interface.fill(u32::MAX);
     c.enabled.fill(1);
     c.current_position[..M].copy_from_slice(&input.current_position);
     c.current_velocity[..M].copy_from_slice(&input.current_velocity);
@@ -65,14 +68,31 @@ fn c_input<const M: usize>(input: &Input<M>) -> OtgInput {
         c.has_min_acceleration = 1;
         c.min_acceleration[..M].copy_from_slice(&m);
     }
+    if let Some(m) = input.min_position {
+        c.has_min_position = 1;
+        c.min_position[..M].copy_from_slice(&m);
+    }
+    if let Some(m) = input.max_position {
+        c.has_max_position = 1;
+        c.max_position[..M].copy_from_slice(&m);
+    }
     for (e, &on) in c.enabled.iter_mut().zip(&input.enabled) {
         *e = u8::from(on);
     }
-    c.synchronization = match input.synchronization {
-        Synchronization::Time => OTG_SYNCHRONIZATION_TIME,
-        Synchronization::Phase => OTG_SYNCHRONIZATION_PHASE,
-        _ => OTG_SYNCHRONIZATION_NONE,
-    };
+    c.synchronization = sync_code(input.synchronization);
+    c.control_interface = control_code(input.control_interface);
+    if let Some(m) = input.per_dof_synchronization {
+        c.has_per_dof_synchronization = 1;
+        for (c, &s) in c.per_dof_synchronization.iter_mut().zip(&m) {
+            *c = sync_code(s);
+        }
+    }
+    if let Some(m) = input.per_dof_control_interface {
+        c.has_per_dof_control_interface = 1;
+        for (c, &s) in c.per_dof_control_interface.iter_mut().zip(&m) {
+            *c = control_code(s);
+        }
+    }
     c.duration_discretization = match input.duration_discretization {
         DurationDiscretization::Continuous => OTG_DISCRETIZATION_CONTINUOUS,
         _ => OTG_DISCRETIZATION_DISCRETE,
@@ -359,14 +379,57 @@ fn dofs_out_of_range_uninitialized_storage_and_bad_options() {
             assert_eq!(otg_step(&mut *g, &other, &mut out), OTG_ERROR_INVALID_DOFS);
             assert_eq!(otg_calculate(&*g, &other, &mut *t), OTG_ERROR_INVALID_DOFS);
         }
-        for (sync, disc) in [(3, 0), (u32::MAX, 0), (0, 2), (0, u32::MAX)] {
+        for (sync, disc, control) in [
+            (4, 0, 0),
+            (u32::MAX, 0, 0),
+            (0, 2, 0),
+            (0, u32::MAX, 0),
+            (0, 0, 2),
+            (0, 0, u32::MAX),
+        ] {
             let mut other = input;
             other.synchronization = sync;
             other.duration_discretization = disc;
+            other.control_interface = control;
             assert_eq!(
                 otg_step(&mut *g, &other, &mut out),
                 OTG_ERROR_INVALID_OPTION
             );
+            assert_eq!(out.error_dof, -1);
+            let field = CStr::from_ptr(out.error_field).to_str().unwrap();
+            let expected = if sync != 0 {
+                "synchronization"
+            } else if control != 0 {
+                "control_interface"
+            } else {
+                "duration_discretization"
+            };
+            assert_eq!(field, expected);
+            assert_eq!(
+                otg_calculate(&*g, &other, &mut *t),
+                OTG_ERROR_INVALID_OPTION
+            );
+        }
+        // A per-DOF entry is checked where its array is used, for the first `dofs` DOFs.
+        let mut other = input;
+        other.per_dof_synchronization = [0, 3, 4, 9, 9, 9, 9, 9];
+        other.per_dof_control_interface = [1, 0, 2, 9, 9, 9, 9, 9];
+        assert!(otg_step(&mut *g, &other, &mut out) as i32 >= 0);
+        otg_reset(&mut *g);
+        for (sync, control, field) in [
+            (1, 0, "per_dof_synchronization"),
+            (0, 1, "per_dof_control_interface"),
+        ] {
+            let mut bad = other;
+            bad.has_per_dof_synchronization = sync;
+            bad.has_per_dof_control_interface = control;
+            assert_eq!(otg_step(&mut *g, &bad, &mut out), OTG_ERROR_INVALID_OPTION);
+            assert_eq!(out.error_dof, 2);
+            assert_eq!(CStr::from_ptr(out.error_field).to_str(), Ok(field));
+            bad.per_dof_synchronization[2] = 2;
+            bad.per_dof_control_interface[2] = 1;
+            assert!(otg_step(&mut *g, &bad, &mut out) as i32 >= 0, "{field}");
+            otg_reset(&mut *g);
         }
         assert_eq!(otg_at_time(&*t, 0.0, &mut state), OTG_ERROR_NOT_INITIALIZED);
         // An error of otg names the DOF and field, and a rejected calculation leaves the
@@ -478,6 +541,196 @@ fn firmware_loop_run_matches_otg_bit_for_bit() {
     assert_eq!(input.current_position, input.target_position);
 }
 
+#[path = "../examples/common/jog.rs"]
+mod jog_scenario;
+
+/// The jog of `examples/c/jog.c` (x by velocity on its own time, y and z by position
+/// inside position limits, then x home by position) through the C ABI and through
+/// `otg::Otg<3>`: every cycle's output and status the same, bit for bit.
+#[test]
+fn jog_run_matches_otg_bit_for_bit() {
+    use jog_scenario::{CYCLE, CYCLES, HOME, command, setup};
+    let mut reference = Otg::<3>::new(CYCLE);
+    let mut g = zeroed_generator();
+    assert_eq!(unsafe { otg_init(&mut *g, 3, CYCLE) }, OTG_OK);
+    let mut input = setup();
+    let mut out = zeroed_output();
+    let mut home = None;
+    for cycle in 1..=CYCLES {
+        command(cycle, &mut input);
+        let code = unsafe { otg_step(&mut *g, &c_input(&input), &mut out) };
+        let r = reference.step(&input).unwrap();
+        same_output(&out, &r).unwrap_or_else(|e| panic!("cycle {cycle}: {e}"));
+        let finished = r.status == Status::Finished;
+        assert_eq!(code, if finished { OTG_FINISHED } else { OTG_OK });
+        input.set_current_from(&r);
+        if cycle >= HOME && finished {
+            home = Some(cycle);
+            break;
+        }
+    }
+    assert!(home.is_some());
+    assert_eq!(input.current_position, input.target_position);
+}
+
+/// Position limits through the C ABI: the flags, ±INFINITY for a DOF without one, and
+/// each error with its code, DOF and field, as `otg` reports it.
+#[test]
+fn position_limits_and_their_errors() {
+    let mut g = zeroed_generator();
+    let mut t = zeroed_trajectory();
+    let mut out = zeroed_output();
+    let mut input = Input::<2>::new([1.0; 2], [1.0; 2], [1.0; 2]);
+    input.current_velocity = [0.8, 0.0];
+    input.target_position = [0.1, 1.0];
+    let free = Otg::<2>::new(0.001).calculate(&input).unwrap();
+    let peak = free.position_extrema(0).unwrap().max;
+    assert!(peak > 0.3, "{peak}");
+    let mut c = c_input(&input);
+    unsafe { assert_eq!(otg_init(&mut *g, 2, 0.001), OTG_OK) };
+    // Set by otg_input_init, unused without the flags.
+    c.min_position = [f64::NEG_INFINITY; OTG_MAX_DOFS];
+    c.max_position = [f64::INFINITY; OTG_MAX_DOFS];
+    let run = |c: &OtgInput, out: &mut OtgOutput, t: &mut OtgTrajectory| {
+        let mut g = zeroed_generator();
+        unsafe {
+            otg_init(&mut *g, 2, 0.001);
+            let code = otg_calculate(&*g, c, t);
+            assert_eq!(otg_step(&mut *g, c, out), code);
+            code
+        }
+    };
+    let field = |out: &OtgOutput| {
+        (!out.error_field.is_null())
+            .then(|| unsafe { CStr::from_ptr(out.error_field) }.to_str().unwrap())
+    };
+    // The limits of one DOF only: the other's entries infinite.
+    for (lo, hi, expected) in [
+        (f64::NEG_INFINITY, f64::INFINITY, OTG_OK),
+        (f64::NEG_INFINITY, peak + 0.01, OTG_OK),
+        (-0.5, f64::INFINITY, OTG_OK),
+        (f64::NEG_INFINITY, 0.2, OTG_ERROR_POSITION_LIMITS),
+    ] {
+        let mut limited = c;
+        (limited.has_min_position, limited.has_max_position) = (1, 1);
+        limited.min_position[0] = lo;
+        limited.max_position[0] = hi;
+        let mut reference = input;
+        reference.min_position = Some([lo, f64::NEG_INFINITY]);
+        reference.max_position = Some([hi, f64::INFINITY]);
+        let r = Otg::<2>::new(0.001).calculate(&reference);
+        assert_eq!(run(&limited, &mut out, &mut t), expected, "{lo} {hi}");
+        match r {
+            Ok(r) => {
+                let mut d = 0.0;
+                unsafe { otg_trajectory_duration(&*t, &mut d) };
+                assert_eq!(d.to_bits(), r.duration().to_bits());
+            }
+            Err(e) => {
+                assert_eq!(error_code(e), expected);
+                assert_eq!((out.error_dof, field(&out)), (0, None));
+            }
+        }
+    }
+    // One flag alone.
+    let mut upper = c;
+    upper.has_max_position = 1;
+    upper.max_position[0] = peak + 0.01;
+    assert_eq!(run(&upper, &mut out, &mut t), OTG_OK);
+    // Input errors: NaN or an infinity of the wrong sign, min not below max, a position
+    // outside.
+    type Case = (usize, f64, f64, OtgStatus, i32, Option<&'static str>);
+    let cases: [Case; 6] = [
+        (
+            0,
+            f64::NAN,
+            1.0,
+            OTG_ERROR_NON_FINITE,
+            0,
+            Some("min_position"),
+        ),
+        (
+            1,
+            -1.0,
+            f64::NAN,
+            OTG_ERROR_NON_FINITE,
+            1,
+            Some("max_position"),
+        ),
+        (
+            1,
+            f64::INFINITY,
+            2.0,
+            OTG_ERROR_NON_FINITE,
+            1,
+            Some("min_position"),
+        ),
+        (
+            0,
+            -1.0,
+            f64::NEG_INFINITY,
+            OTG_ERROR_NON_FINITE,
+            0,
+            Some("max_position"),
+        ),
+        (1, 0.5, 0.5, OTG_ERROR_INVALID_POSITION_LIMITS, 1, None),
+        (
+            1,
+            0.5,
+            2.0,
+            OTG_ERROR_POSITION_OUTSIDE_LIMITS,
+            1,
+            Some("current_position"),
+        ),
+    ];
+    for (dof, lo, hi, code, error_dof, error_field) in cases {
+        let mut bad = c;
+        (bad.has_min_position, bad.has_max_position) = (1, 1);
+        bad.min_position[dof] = lo;
+        bad.max_position[dof] = hi;
+        assert_eq!(run(&bad, &mut out, &mut t), code, "{dof} {lo} {hi}");
+        assert_eq!((out.error_dof, field(&out)), (error_dof, error_field));
+    }
+    let mut bad = c;
+    bad.has_max_position = 1;
+    bad.max_position[1] = 0.5;
+    assert_eq!(
+        run(&bad, &mut out, &mut t),
+        OTG_ERROR_POSITION_OUTSIDE_LIMITS
+    );
+    assert_eq!((out.error_dof, field(&out)), (1, Some("target_position")));
+}
+
+/// `otg_input_init`'s defaults are `otg::Input::new`'s: with the limits set, the same
+/// `otg::Input` (and a zeroed struct with the limits set is too, flags off).
+#[test]
+fn input_init_is_input_new() {
+    for n in 1..=OTG_MAX_DOFS {
+        let mut c: OtgInput = unsafe { core::mem::zeroed() };
+        let zeroed = c;
+        assert_eq!(unsafe { otg_input_init(&mut c, n as u32) }, OTG_OK);
+        for mut c in [c, zeroed] {
+            c.dofs = n as u32;
+            c.enabled = core::array::from_fn(|i| u8::from(i < n));
+            c.max_velocity = [1.0; OTG_MAX_DOFS];
+            c.max_acceleration = [2.0; OTG_MAX_DOFS];
+            c.max_jerk = [3.0; OTG_MAX_DOFS];
+            let mut expected = Input::<OTG_MAX_DOFS>::new(
+                [1.0; OTG_MAX_DOFS],
+                [2.0; OTG_MAX_DOFS],
+                [3.0; OTG_MAX_DOFS],
+            );
+            for i in n..OTG_MAX_DOFS {
+                expected.enabled[i] = false;
+                expected.max_velocity[i] = 1.0;
+                expected.max_acceleration[i] = 1.0;
+                expected.max_jerk[i] = 1.0;
+            }
+            assert_eq!(input_of::<OTG_MAX_DOFS>(&c, n).ok(), Some(expected));
+        }
+    }
+}
+
 /// One valid DOF, beyond the limits a quarter of the time (the same draw as the
 /// synchronization tests: the generator's own strategy, brought beyond a limit).
 fn any_dof() -> impl Strategy<Value = Dof> {
@@ -500,39 +753,160 @@ fn any_dof() -> impl Strategy<Value = Dof> {
         })
 }
 
-/// Options of a calculation: synchronization, discretization, minimum duration, and
-/// which DOFs are disabled.
-fn options() -> impl Strategy<Value = (u8, bool, Option<f64>, u8)> {
+/// Options of a calculation, as drawn.
+#[derive(Clone, Copy, Debug)]
+struct Options {
+    /// Synchronization mode (0 to 3, as `sync_mode`).
+    sync: u8,
+    /// Per-DOF modes, where drawn.
+    per_dof_sync: Option<[u8; OTG_MAX_DOFS]>,
+    /// Every DOF under velocity control.
+    velocity: bool,
+    /// Per-DOF control interfaces (bit i: DOF i by velocity), where drawn.
+    per_dof_velocity: Option<u8>,
+    discrete: bool,
+    min_duration: Option<f64>,
+    /// Below 32: that DOF (mod M) disabled.
+    disabled: u8,
+    /// Position limits placed on the free trajectory (see `place_limits`), where drawn.
+    limits: Option<(u8, [(f64, f64); OTG_MAX_DOFS])>,
+}
+
+fn sync_mode(k: u8) -> Synchronization {
+    match k % 4 {
+        0 => Synchronization::Time,
+        1 => Synchronization::Phase,
+        2 => Synchronization::None,
+        _ => Synchronization::TimeIfNecessary,
+    }
+}
+
+/// Options of a calculation: every synchronization mode, globally and per DOF, the
+/// velocity interface, globally and per DOF, discretization, minimum duration, a disabled
+/// DOF, and position limits (crossed by the free trajectory or not).
+fn options() -> impl Strategy<Value = Options> {
+    let limit = prop_oneof![4 => -0.2f64..1.3, 1 => Just(f64::INFINITY)];
     (
-        0u8..3,
-        prop::bool::weighted(0.3),
-        prop::option::weighted(0.2, 0.0f64..20.0),
-        any::<u8>(),
+        (
+            0u8..4,
+            prop::option::weighted(0.2, prop::array::uniform8(0u8..4)),
+            prop::bool::weighted(0.15),
+            prop::option::weighted(0.2, any::<u8>()),
+        ),
+        (
+            prop::bool::weighted(0.3),
+            prop::option::weighted(0.2, 0.0f64..20.0),
+            any::<u8>(),
+            prop::option::weighted(0.4, (0u8..3, prop::array::uniform8((limit.clone(), limit)))),
+        ),
     )
+        .prop_map(
+            |(
+                (sync, per_dof_sync, velocity, per_dof_velocity),
+                (discrete, min_duration, disabled, limits),
+            )| {
+                Options {
+                    sync,
+                    per_dof_sync,
+                    velocity,
+                    per_dof_velocity,
+                    discrete,
+                    min_duration,
+                    disabled,
+                    limits,
+                }
+            },
+        )
+}
+
+/// Position limits on `input` from its trajectory without them, `free`: per DOF, each side
+/// at fraction `u` of the way from the farther of start and target to the extremum on that
+/// side (u < 1: crossed by the free trajectory, so the search runs or refuses; u > 1:
+/// beyond it; u < 0: inside the way, an input error), or none (u infinite). `kind` 0:
+/// every side beyond the extremum (the limits hold); 1: so but for one side of one DOF,
+/// crossed; 2: as drawn.
+fn place_limits<const M: usize>(
+    input: &mut Input<M>,
+    free: &Trajectory<M>,
+    (kind, u): &(u8, [(f64, f64); OTG_MAX_DOFS]),
+) {
+    let beyond = |u: f64| 1.0 + u.abs();
+    let mut u = *u;
+    if *kind < 2 {
+        let crossed = usize::from(u[0].0.to_bits() as u8) % M;
+        for (i, (lo, hi)) in u.iter_mut().enumerate() {
+            let keep = *kind == 1 && i == crossed;
+            *lo = beyond(*lo);
+            *hi = if keep {
+                hi.clamp(0.0, 1.0)
+            } else {
+                beyond(*hi)
+            };
+        }
+    }
+    let mut lo = [f64::NEG_INFINITY; M];
+    let mut hi = [f64::INFINITY; M];
+    for i in 0..M {
+        let Some(e) = free.position_extrema(i) else {
+            continue;
+        };
+        let (p0, pf) = (input.current_position[i], input.target_position[i]);
+        let (a, b) = (p0.min(pf), p0.max(pf));
+        let (ulo, uhi) = u[i];
+        if ulo.is_finite() {
+            lo[i] = a + ulo * (e.min - a);
+        }
+        if uhi.is_finite() {
+            hi[i] = b + uhi * (e.max - b);
+        }
+    }
+    input.min_position = Some(lo);
+    input.max_position = Some(hi);
 }
 
 /// The calculation, the samples along it and a short closed-loop run through the C ABI
-/// are `otg::Otg<M>`'s, bit for bit.
-fn same_as_otg<const M: usize>(
-    dofs: &[Dof],
-    (sync, discrete, min_duration, disabled): (u8, bool, Option<f64>, u8),
-) -> Result<(), TestCaseError> {
+/// are `otg::Otg<M>`'s, bit for bit (on a thread with a large stack: the position limits'
+/// search in an unoptimized build needs more than a test thread's 2 MiB).
+fn same_as_otg<const M: usize>(dofs: &[Dof], opts: Options) -> Result<(), TestCaseError> {
     let dofs: [Dof; M] = core::array::from_fn(|i| dofs[i]);
-    let mut input = input_of_dofs(&dofs);
-    input.synchronization = match sync {
-        0 => Synchronization::Time,
-        1 => Synchronization::Phase,
-        _ => Synchronization::None,
-    };
-    if discrete {
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(move || same_as_otg_on(&dofs, opts))
+        .expect("a thread")
+        .join()
+        .unwrap_or_else(|e| std::panic::resume_unwind(e))
+}
+
+fn same_as_otg_on<const M: usize>(dofs: &[Dof; M], opts: Options) -> Result<(), TestCaseError> {
+    let mut input = input_of_dofs(dofs);
+    input.synchronization = sync_mode(opts.sync);
+    input.per_dof_synchronization = opts
+        .per_dof_sync
+        .map(|m| core::array::from_fn(|i| sync_mode(m[i])));
+    if opts.velocity {
+        input.control_interface = ControlInterface::Velocity;
+    }
+    input.per_dof_control_interface = opts.per_dof_velocity.map(|bits| {
+        core::array::from_fn(|i| {
+            if bits >> i & 1 == 1 {
+                ControlInterface::Velocity
+            } else {
+                ControlInterface::Position
+            }
+        })
+    });
+    if opts.discrete {
         input.duration_discretization = DurationDiscretization::Discrete;
     }
-    input.minimum_duration = min_duration;
+    input.minimum_duration = opts.min_duration;
     // Mostly all enabled; sometimes one DOF disabled.
-    if disabled < 32 {
-        input.enabled[usize::from(disabled) % M] = false;
+    if opts.disabled < 32 {
+        input.enabled[usize::from(opts.disabled) % M] = false;
     }
     let reference = Otg::<M>::new(0.001);
+    if let (Some(u), Ok(free)) = (opts.limits, reference.calculate(&input)) {
+        place_limits(&mut input, &free, &u);
+    }
     let mut g = zeroed_generator();
     let mut t = zeroed_trajectory();
     let c = c_input(&input);
@@ -572,14 +946,15 @@ fn same_as_otg<const M: usize>(
         match reference.step(&input) {
             Err(e) => {
                 prop_assert_eq!(code, error_code(e));
+                let (dof, field) = error_detail(e);
+                prop_assert_eq!(out.error_dof, dof);
+                prop_assert_eq!(out.error_field, field);
                 break;
             }
             Ok(r) => {
                 same_output(&out, &r)
                     .map_err(|e| TestCaseError::fail(format!("cycle {cycle}: {e}")))?;
-                input.current_position = r.new_position;
-                input.current_velocity = r.new_velocity;
-                input.current_acceleration = r.new_acceleration;
+                input.set_current_from(&r);
             }
         }
     }
