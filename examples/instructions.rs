@@ -13,11 +13,13 @@
 //! with `--all`, every input from 0 to `K` is calculated (a profile of the whole set), and
 //! with `--indices K1,K2,…` in place of `--index`, the listed ones (a profile of a chosen
 //! set, such as the slowest that `worst_case --top` names); `--seed S` takes the set of
-//! `worst_case --seed S`, `--set NAME` the manifold set of `worst_case --set NAME`
-//! (`examples/common/manifolds.rs`). Built
+//! `worst_case --seed S`, `--set NAME` the manifold or feature set of `worst_case --set
+//! NAME` (`examples/common/manifolds.rs`, `examples/common/features.rs`). Built
 //! with `--features stats`, it also prints the mean and largest iteration counts of the
 //! solver's bounded loops.
 
+#[path = "common/features.rs"]
+mod features;
 #[path = "common/inputs.rs"]
 mod inputs;
 #[path = "common/manifolds.rs"]
@@ -42,7 +44,7 @@ fn measured_calculation<const N: usize>(
 
 fn run<const N: usize>(index: usize, all: bool, list: &[usize], seed: u64, name: &str) {
     let last = list.iter().copied().max().unwrap_or(index);
-    let set = manifolds::manifold_set::<N>(name, last + 1, seed).unwrap_or_default();
+    let set = input_set::<N>(name, last + 1, seed).unwrap_or_default();
     let otg = Otg::<N>::new(0.001);
     let mut traj = Trajectory::idle();
     // How many of `inputs` solve.
@@ -92,8 +94,30 @@ usage: instructions [--dofs N] [--index K [--all] | --indices K1,K2,...] [--seed
   --all            calculate every input from 0 to K
   --indices K1,..  calculate the listed inputs
   --seed S         take the set of `worst_case --seed S`
-  --set NAME       take the manifold set NAME of `worst_case --set NAME` (default fixed)
+  --set NAME       take the manifold or feature set NAME of `worst_case --set NAME`
+                   (default fixed)
   -h, --help       print this text";
+
+/// The set `name` (a manifold set or a feature set) of `count` inputs from `seed`.
+fn input_set<const N: usize>(name: &str, count: usize, seed: u64) -> Option<Vec<Input<N>>> {
+    manifolds::manifold_set::<N>(name, count, seed)
+        .or_else(|| features::feature_set::<N>(name, count, seed))
+}
+
+/// Whether `--set` knows `name`.
+fn known_set(name: &str) -> bool {
+    manifolds::SETS.contains(&name) || features::SETS.contains(&name)
+}
+
+/// Every name `--set` accepts.
+fn set_names() -> String {
+    let names: Vec<&str> = manifolds::SETS
+        .iter()
+        .chain(&features::SETS)
+        .copied()
+        .collect();
+    names.join(", ")
+}
 
 /// The command line.
 struct Options {
@@ -137,8 +161,8 @@ fn parse_args() -> Result<Option<Options>, String> {
             }
             "--index" => opts.index = value.parse().map_err(|_| bad("an integer"))?,
             "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
-            "--set" if manifolds::SETS.contains(&value.as_str()) => opts.set = value,
-            "--set" => return Err(bad(&manifolds::SETS.join(", "))),
+            "--set" if known_set(&value) => opts.set = value,
+            "--set" => return Err(bad(&set_names())),
             _ => {
                 opts.list = value
                     .split(',')

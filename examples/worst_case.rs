@@ -23,7 +23,10 @@
 //! fixed one (`fixed`, the default): states at the extremes of the accepted range or exactly
 //! on a limit, targets one or two segments away, states late on the solver's own
 //! trajectories replanned alone or synchronized with a slower DOF, and such states
-//! stretched by a minimum duration or whole cycles. An input that fails counts with the
+//! stretched by a minimum duration or whole cycles. A feature set of
+//! `examples/common/features.rs` likewise: velocity control (`velocity`, `velocity_mixed`)
+//! and position limits (`position_limits`, crossed by the time-optimal trajectory so that
+//! the search runs; `position_held`, not crossed). An input that fails counts with the
 //! cost of its failure.
 //!
 //! `--top K` lists the K slowest inputs per DOF count on standard error
@@ -38,11 +41,13 @@ use std::io::Write;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use otg::{Input, Otg, Status, Trajectory};
+use otg::{ControlInterface, Input, Otg, Status, Trajectory};
 
 /// Control cycle [s].
 const CYCLE: f64 = 0.001;
 
+#[path = "common/features.rs"]
+mod features;
 #[path = "common/inputs.rs"]
 mod inputs;
 #[path = "common/manifolds.rs"]
@@ -113,7 +118,7 @@ fn run<const N: usize>(
     dump: &mut Option<std::fs::File>,
     top: Option<usize>,
 ) {
-    let set = manifolds::manifold_set::<N>(set_name, count, seed).unwrap_or_default();
+    let set = input_set::<N>(set_name, count, seed).unwrap_or_default();
     if let Some(f) = dump.as_mut() {
         for input in &set {
             let _ = writeln!(f, "{}", json(input));
@@ -155,16 +160,47 @@ fn run<const N: usize>(
     );
 }
 
-/// One input as a JSON line of the CLI.
+/// One input as a JSON line of the CLI (with the control interfaces and position limits
+/// where set: an infinite limit as `null`).
 fn json<const N: usize>(i: &Input<N>) -> String {
     let arr = |a: &[f64; N]| {
-        let items: Vec<String> = a.iter().map(|x| format!("{x:?}")).collect();
+        let items: Vec<String> = a
+            .iter()
+            .map(|x| {
+                if x.is_finite() {
+                    format!("{x:?}")
+                } else {
+                    "null".to_string()
+                }
+            })
+            .collect();
         format!("[{}]", items.join(","))
     };
+    let mode = |c: ControlInterface| {
+        if c == ControlInterface::Velocity {
+            "\"velocity\""
+        } else {
+            "\"position\""
+        }
+    };
+    let mut extra = String::new();
+    if i.control_interface != ControlInterface::Position {
+        extra += &format!(",\"control_interface\":{}", mode(i.control_interface));
+    }
+    if let Some(m) = i.per_dof_control_interface {
+        let items: Vec<&str> = m.iter().map(|&c| mode(c)).collect();
+        extra += &format!(",\"control_interface\":[{}]", items.join(","));
+    }
+    if let Some(m) = i.min_position {
+        extra += &format!(",\"min_position\":{}", arr(&m));
+    }
+    if let Some(m) = i.max_position {
+        extra += &format!(",\"max_position\":{}", arr(&m));
+    }
     format!(
         "{{\"dofs\":{N},\"current_position\":{},\"current_velocity\":{},\"current_acceleration\":{},\
          \"target_position\":{},\"target_velocity\":{},\"target_acceleration\":{},\
-         \"max_velocity\":{},\"max_acceleration\":{},\"max_jerk\":{}}}",
+         \"max_velocity\":{},\"max_acceleration\":{},\"max_jerk\":{}{extra}}}",
         arr(&i.current_position),
         arr(&i.current_velocity),
         arr(&i.current_acceleration),
@@ -185,8 +221,30 @@ usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S] [--s
   --top K      list the K slowest inputs per DOF count on standard error
   --seed S     draw the set from seed S instead of the fixed one
   --set NAME   time a manifold set: fixed (default), extreme, on_limit, ramp, replan,
-               replan_slow, stretch
+               replan_slow, stretch; or a feature set: velocity, velocity_mixed,
+               position_limits, position_held
   -h, --help   print this text";
+
+/// The set `name` (a manifold set or a feature set) of `count` inputs from `seed`.
+fn input_set<const N: usize>(name: &str, count: usize, seed: u64) -> Option<Vec<Input<N>>> {
+    manifolds::manifold_set::<N>(name, count, seed)
+        .or_else(|| features::feature_set::<N>(name, count, seed))
+}
+
+/// Whether `--set` knows `name`.
+fn known_set(name: &str) -> bool {
+    manifolds::SETS.contains(&name) || features::SETS.contains(&name)
+}
+
+/// Every name `--set` accepts.
+fn set_names() -> String {
+    let names: Vec<&str> = manifolds::SETS
+        .iter()
+        .chain(&features::SETS)
+        .copied()
+        .collect();
+    names.join(", ")
+}
 
 /// The command line.
 struct Options {
@@ -230,8 +288,8 @@ fn parse_args() -> Result<Option<Options>, String> {
             }
             "--top" => opts.top = Some(value.parse().map_err(|_| bad("an integer"))?),
             "--seed" => opts.seed = value.parse().map_err(|_| bad("an integer"))?,
-            "--set" if manifolds::SETS.contains(&value.as_str()) => opts.set = value,
-            "--set" => return Err(bad(&manifolds::SETS.join(", "))),
+            "--set" if known_set(&value) => opts.set = value,
+            "--set" => return Err(bad(&set_names())),
             _ => {
                 let file = std::fs::File::create(&value).map_err(|e| format!("{value}: {e}"))?;
                 opts.dump = Some(file);

@@ -13,6 +13,12 @@
 #                                    # re-select the manifold rows: per set and DOF count,
 #                                    # the 5 slowest of 10,000 (by time), counted, the
 #                                    # highest recorded (the fixed set's rows kept)
+#   tools/instructions.sh --select-features
+#                                    # (re-)select the feature sets' rows
+#                                    # (examples/common/features.rs: velocity control,
+#                                    # position limits): per set and DOF count, the
+#                                    # highest count of the 10 slowest of 10,000 (by
+#                                    # time), appended (the other rows kept)
 #
 # A row is "dofs index instructions [set]"; without a set it is the fixed set's.
 #
@@ -61,8 +67,27 @@ if [[ "${1:-}" == --select ]]; then
     exit 0
 fi
 
+if [[ "${1:-}" == --select-features ]]; then
+    features="velocity velocity_mixed position_limits position_held"
+    rows="$(for set in $features; do
+        target/release/examples/worst_case --set "$set" --count 10000 --reps 5 --top 10 2>&1 >/dev/null \
+            | awk '$1 == "slowest" {print $2, $3}' \
+            | while read -r dofs index; do
+                echo "$dofs $index $(count "$dofs" "$index" "$set") $set"
+            done | sort -k1,1n -k3,3nr | awk '!seen[$1]++'
+    done)"
+    {
+        grep -vE " (${features// /|})$" "$data"
+        echo "$rows"
+    } >"$data.new"
+    mv "$data.new" "$data"
+    cat "$data"
+    exit 0
+fi
+
 if [[ "${1:-}" == --select-manifolds ]]; then
-    rows="$(for set in extreme on_limit ramp replan replan_slow stretch; do
+    manifolds="extreme on_limit ramp replan replan_slow stretch"
+    rows="$(for set in $manifolds; do
         target/release/examples/worst_case --set "$set" --count 10000 --reps 5 --top 5 2>&1 >/dev/null \
             | awk '$1 == "slowest" {print $2, $3}' \
             | while read -r dofs index; do
@@ -70,7 +95,7 @@ if [[ "${1:-}" == --select-manifolds ]]; then
             done | sort -k1,1n -k3,3nr | awk '!seen[$1]++'
     done)"
     {
-        grep -vE '^[0-9]+ [0-9]+ [0-9]+ [a-z_]+$' "$data"
+        grep -vE " (${manifolds// /|})$" "$data"
         echo "$rows"
     } >"$data.new"
     mv "$data.new" "$data"
