@@ -10,12 +10,18 @@
 # Fails above the budget, re-picked on 2026-12-14 on the exact measurement: 13,896 bytes,
 # plus 20 % headroom. (The Cortex-M build differs in detail: 32-bit pointers, soft calls
 # for f64.)
+# Then the same for otg_step of the C ABI (ffi/examples/otg_step_stack: Otg<8> with two
+# DOFs disabled, on 2000 inputs of the 6-DOF set and 500 of each feature set of
+# examples/common/features.rs, velocity control and position limits among them):
+# 13,800 bytes on 2026-12-21 (11,528 on the fixed set alone), budget plus 20 %.
 set -euo pipefail
 STACK_BUDGET=16675
+FFI_STACK_BUDGET=16560
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 cargo build --quiet --release --example stack_usage
+cargo build --quiet --release -p otg-ffi --example otg_step_stack
 bin=target/release/examples/stack_usage
 peak() {
     local out
@@ -31,5 +37,15 @@ used=$((full - base))
 echo "stack of Otg::<6>::step: $used bytes (peak $full, baseline $base); budget $STACK_BUDGET"
 if ((used > STACK_BUDGET)); then
     echo "stack usage $used exceeds the budget of $STACK_BUDGET bytes"
+    exit 1
+fi
+bin=target/release/examples/otg_step_stack
+base="$(peak 0)"
+full="$(peak 2000)"
+used=$((full - base))
+"$bin" --count 2000
+echo "stack of otg_step (C ABI, 6 of 8 DOFs): $used bytes (peak $full, baseline $base); budget $FFI_STACK_BUDGET"
+if ((used > FFI_STACK_BUDGET)); then
+    echo "stack usage of otg_step $used exceeds the budget of $FFI_STACK_BUDGET bytes"
     exit 1
 fi
