@@ -163,7 +163,9 @@ typedef enum OtgStatus {
   OTG_ERROR_INVALID_POSITION_LIMITS = -21,
   /**
    * No trajectory found that stays inside the position limits
-   * (`otg::Error::PositionLimits`).
+   * (`otg::Error::PositionLimits`). From [`otg_step`] only where even a stop to rest
+   * leaves them (otherwise its safety layer answers, see [`OtgOutput::fallback`]); the
+   * generator then holds no trajectory.
    */
   OTG_ERROR_POSITION_LIMITS = -22,
   /**
@@ -454,8 +456,8 @@ enum OtgStatus otg_reset(struct OtgGenerator *generator);
  * Advances one control cycle (`otg::Otg::step`): writes the state one cycle after
  * `input`'s current state to `output`, and returns [`OTG_OK`] (`OTG_WORKING`),
  * [`OTG_FINISHED`] or an error code. On an error only `output->error_dof` and
- * `output->error_field` are written, and the cached trajectory is kept: stepping on with
- * the last accepted input follows it.
+ * `output->error_field` are written, and the cached trajectory is kept (but after
+ * [`OTG_ERROR_POSITION_LIMITS`]): stepping on with the last accepted input follows it.
  *
  * # Safety
  * `generator` is null or valid for reads and writes of an [`OtgGenerator`]; `input` is

@@ -135,7 +135,9 @@ pub enum OtgStatus {
     /// `min_position` is not below `max_position` (`otg::Error::InvalidPositionLimits`).
     OTG_ERROR_INVALID_POSITION_LIMITS = -21,
     /// No trajectory found that stays inside the position limits
-    /// (`otg::Error::PositionLimits`).
+    /// (`otg::Error::PositionLimits`). From [`otg_step`] only where even a stop to rest
+    /// leaves them (otherwise its safety layer answers, see [`OtgOutput::fallback`]); the
+    /// generator then holds no trajectory.
     OTG_ERROR_POSITION_LIMITS = -22,
     /// An `otg::Error` variant newer than this ABI.
     OTG_ERROR_UNKNOWN = -99,
@@ -834,8 +836,8 @@ pub unsafe extern "C" fn otg_reset(generator: *mut OtgGenerator) -> OtgStatus {
 /// Advances one control cycle (`otg::Otg::step`): writes the state one cycle after
 /// `input`'s current state to `output`, and returns [`OTG_OK`] (`OTG_WORKING`),
 /// [`OTG_FINISHED`] or an error code. On an error only `output->error_dof` and
-/// `output->error_field` are written, and the cached trajectory is kept: stepping on with
-/// the last accepted input follows it.
+/// `output->error_field` are written, and the cached trajectory is kept (but after
+/// [`OTG_ERROR_POSITION_LIMITS`]): stepping on with the last accepted input follows it.
 ///
 /// # Safety
 /// `generator` is null or valid for reads and writes of an [`OtgGenerator`]; `input` is
