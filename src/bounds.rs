@@ -107,6 +107,14 @@ pub(crate) const MAX_BRAKE_SEGMENTS: usize = 5;
 /// one already had.
 pub(crate) const POSITION_GROWTHS: usize = 64;
 
+/// Growths of the upward search (`limits.rs`) in a row after which it gives up where the
+/// excess past the limits has stopped shrinking (by `tolerance::POSITION_PROGRESS` per
+/// growth): four growths make the time 2.4 times longer, and a step-2 profile that long
+/// keeps the shape it settled into (its stop, then a creep ever slower), so that its
+/// excursion does not change any more. A refused search costs some six calculations, not
+/// 64.
+pub(crate) const POSITION_STALLS: usize = 4;
+
 /// The factor between two synchronization times of the upward search (`limits.rs`): a
 /// window of feasible durations narrower than a quarter of its start can be missed.
 pub(crate) const POSITION_GROWTH: f64 = 1.25;

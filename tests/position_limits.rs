@@ -562,3 +562,26 @@ fn step_stops_inside_or_fails() {
     assert_eq!(input.current_velocity, [0.0]);
     assert!(input.current_position[0] > 0.1);
 }
+
+/// A velocity-controlled DOF's target position is unused (`ControlInterface::Velocity`), so
+/// position limits do not check it: only its current position must lie inside them.
+#[test]
+fn velocity_dof_target_position_is_not_checked() {
+    let mut input = Input::<1>::new([1.0], [1.0], [10.0]);
+    input.control_interface = otg::ControlInterface::Velocity;
+    input.target_position = [5.0];
+    input.target_velocity = [0.2];
+    input.min_position = Some([-1.0]);
+    input.max_position = Some([2.0]);
+    assert_eq!(input.validate(), Ok(()));
+    let traj = Otg::<1>::new(0.001).calculate(&input).unwrap();
+    inside(&input, &traj).unwrap();
+    input.current_position = [3.0];
+    assert_eq!(
+        input.validate(),
+        Err(Error::PositionOutsideLimits {
+            dof: 0,
+            field: "current_position"
+        })
+    );
+}

@@ -14,7 +14,9 @@
 //! inoperative interval: `sync` does that for any time it is given). The search gives the
 //! calculation that time as its `minimum_duration` (so the synchronization runs again for
 //! every DOF in time synchronization, whole cycles included), grows it by
-//! `POSITION_GROWTH` up to `POSITION_GROWTHS` times until a trajectory stays inside, then
+//! `POSITION_GROWTH` up to `POSITION_GROWTHS` times until a trajectory stays inside (and
+//! gives up after `POSITION_STALLS` growths in a row that bring the motion no nearer
+//! inside: the excursion of a long step-2 profile settles as its duration grows), then
 //! bisects `POSITION_BISECTIONS` times between the last duration outside and the first
 //! inside, and returns the trajectory of the shortest duration found inside. A DOF that
 //! keeps its own minimum (`Synchronization::None`, or `TimeIfNecessary` with a target at
@@ -29,7 +31,9 @@
 //! up to the grid point; a window of feasible durations between two grid points, or a
 //! trajectory the solver does not build (step 2 gives one profile per duration, e.g. not
 //! "stop short, then creep"), is missed, so the result can be up to 25 % longer than the
-//! shortest the solver reaches, or an error where only such a trajectory fits. A DOF moved
+//! shortest the solver reaches, or an error where only such a trajectory fits (or where
+//! only a time past a stall of `POSITION_STALLS` growths would; on the property tests'
+//! inputs the refusals hold on a fine grid of durations up to 5 times the optimum). A DOF moved
 //! into time synchronization also takes the longer time of the DOFs it joins. Where even
 //! the hardest stop passes a limit (a velocity towards it too high, or a brake from beyond
 //! the limits that crosses it), no trajectory stays inside: [`Error::PositionLimits`].
@@ -44,7 +48,7 @@ use super::profile::integrate;
 use super::queries::extrema;
 use super::sync;
 use super::tolerance;
-use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS};
+use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS, POSITION_STALLS};
 use crate::error::Error;
 use crate::input::Synchronization;
 use crate::trajectory::Quantity;
@@ -106,6 +110,53 @@ fn first_leaving(
         }
     }
     None
+}
+
+/// How far the enabled DOFs of `traj` pass their position limits at most, each relative to
+/// its scale (the limit's magnitude, the start's and the span of its motion); 0 inside,
+/// +∞ where the calculation failed (a trajectory not finite).
+fn excess<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> R {
+    excess_of(
+        &input.enabled,
+        &traj.profiles,
+        &input.current_position,
+        input.min_position.as_ref().map(|a| a.as_slice()),
+        input.max_position.as_ref().map(|a| a.as_slice()),
+        traj.duration,
+    )
+}
+
+/// [`excess`] on slices: one copy in the flash whatever `N`.
+#[inline(never)]
+fn excess_of(
+    enabled: &[bool],
+    profiles: &[Profile],
+    start: &[R],
+    lo: Option<&[R]>,
+    hi: Option<&[R]>,
+    total: R,
+) -> R {
+    let at = |a: Option<&[R]>, i: usize, none: R| {
+        a.map_or(none, |a| a.get(i).copied().unwrap_or(R::NAN))
+    };
+    let mut most: R = 0.0;
+    let dofs = enabled.iter().zip(profiles).zip(start).enumerate();
+    for (i, ((&on, prof), &p0)) in dofs {
+        if !on {
+            continue;
+        }
+        let (lo, hi) = (at(lo, i, R::NEG_INFINITY), at(hi, i, R::INFINITY));
+        let e = extrema(prof, total, Quantity::Position);
+        let scale = |lim: R| abs(lim) + abs(p0) + (e.max - e.min);
+        let below = if lo > R::NEG_INFINITY { (lo - e.min) / scale(lo) } else { 0.0 };
+        let above = if hi < R::INFINITY { (e.max - hi) / scale(hi) } else { 0.0 };
+        let worst = below.max(above);
+        if worst.is_nan() {
+            return R::INFINITY;
+        }
+        most = most.max(worst);
+    }
+    most
 }
 
 /// Whether the DOF with profile `prof`, starting at `start`, leaves `[lo, hi]` on
@@ -231,6 +282,8 @@ fn fit<const N: usize>(
     let mut lo = traj.duration;
     let mut hi = None;
     let mut t = lo;
+    // The least excess past the limits so far, and the growths since it last shrank.
+    let (mut least, mut stalled) = (excess(input, traj), 0);
     for _ in 0..POSITION_GROWTHS {
         t *= POSITION_GROWTH as R;
         if attempt(input, c, &mut trial, cycle_time, traj, t, &mut dof) {
@@ -238,6 +291,17 @@ fn fit<const N: usize>(
             break;
         }
         lo = t;
+        // A longer time that brings the motion no nearer inside: the excursion has
+        // settled (a long step-2 profile's shape no longer changes with its duration).
+        let e = excess(input, traj);
+        if e < least * (1.0 - tolerance::POSITION_PROGRESS) {
+            (least, stalled) = (e, 0);
+        } else {
+            stalled += 1;
+            if stalled >= POSITION_STALLS {
+                break;
+            }
+        }
     }
     let Some(mut hi) = hi else {
         return Err(Error::PositionLimits { dof });

@@ -127,6 +127,12 @@ pub(crate) const POSITION_LIMIT: R = 1e-13;
 /// keep the acceleration limit only within `LIMIT` of its range; 1e-9 is far above both.
 pub(crate) const POSITION_BOUND: R = 1e-9;
 
+/// The least relative shrinking of the excess past the position limits per growth of the
+/// search's time that counts as progress (`bounds::POSITION_STALLS`): an excursion that
+/// settles shrinks by less, one that is still moving (a cruise velocity falling with the
+/// duration) by far more.
+pub(crate) const POSITION_PROGRESS: R = 0.01;
+
 /// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
 /// an acceleration limit starts exactly there; relative to the magnitudes that produced
 /// that acceleration (|a| at the start of the ramp before plus |j·t|), so that a profile

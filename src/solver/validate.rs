@@ -155,10 +155,20 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
 #[inline(never)]
 #[cold]
 pub(crate) fn positions<const N: usize>(input: &Input<N>) -> Result<(), Error> {
+    // A velocity-controlled DOF's target position is unused: its current one stands in.
+    let targets: [R; N] = core::array::from_fn(|i| {
+        let velocity = input.control_interface_of(i) == ControlInterface::Velocity;
+        let at = |a: &[R; N]| a.get(i).copied().unwrap_or(R::NAN);
+        at(if velocity {
+            &input.current_position
+        } else {
+            &input.target_position
+        })
+    });
     positions_of(
         &input.enabled,
         &input.current_position,
-        &input.target_position,
+        &targets,
         input.min_position.as_ref().map(|a| a.as_slice()),
         input.max_position.as_ref().map(|a| a.as_slice()),
     )
