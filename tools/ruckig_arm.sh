@@ -16,28 +16,15 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="$root/target/ruckig"
 inputs="$root/firmware/bench/target/qemu/inputs"
 ours="$root/firmware/bench/target/qemu"
-src="$work/ruckig-0.19.4"
 [[ -f "$inputs/inputs.h" && -f "$ours/an500.txt" ]] || { echo "run tools/qemu_bench.sh first"; exit 1; }
 
 apt_install() { (apt-get install -y "$@" || sudo apt-get install -y "$@") >/dev/null; }
 command -v qemu-system-arm >/dev/null || apt_install qemu-system-arm
 command -v arm-none-eabi-g++ >/dev/null ||
     apt_install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
-mkdir -p "$work"
-
-# The sdist (pip downloads it by building its metadata: scikit-build-core and cmake in a
-# venv of target/ruckig). SHA-256 of ruckig-0.19.4.tar.gz from PyPI, checked.
-SDIST_SHA256=71d003bf0ff9aa0031d4520b0290a5ffa6458149f5afce8be3ed6d6fba49ea64
-if [[ ! -d "$src" ]]; then
-    if [[ ! -f "$work/ruckig-0.19.4.tar.gz" ]]; then
-        [[ -x "$work/venv/bin/pip" ]] || python3 -m venv "$work/venv"
-        "$work/venv/bin/pip" install --quiet scikit-build-core cmake
-        PATH="$work/venv/bin:$PATH" "$work/venv/bin/pip" download --quiet ruckig==0.19.4 \
-            --no-binary :all: --no-deps --no-build-isolation -d "$work"
-    fi
-    echo "$SDIST_SHA256  $work/ruckig-0.19.4.tar.gz" | sha256sum -c --quiet
-    tar -xzf "$work/ruckig-0.19.4.tar.gz" -C "$work"
-fi
+ruckig_work="$work"
+source "$root/tools/ruckig_sdist.sh"
+src="$ruckig_src"
 
 build() { # NAME CPU-FLAGS...
     local name="$1"; shift
