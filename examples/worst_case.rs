@@ -24,7 +24,8 @@
 //! on a limit, targets one or two segments away, states late on the solver's own
 //! trajectories replanned alone or synchronized with a slower DOF, and such states
 //! stretched by a minimum duration or whole cycles. An input that fails counts with the
-//! cost of its failure.
+//! cost of its failure. `--set ruckig` times the input distribution of Ruckig's own
+//! benchmark (`examples/common/benchmark_target.rs`) instead.
 //!
 //! `--top K` lists the K slowest inputs per DOF count on standard error
 //! (`slowest <dofs> <index> <ns>`), for `tools/instructions.sh`.
@@ -185,7 +186,7 @@ usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S] [--s
   --top K      list the K slowest inputs per DOF count on standard error
   --seed S     draw the set from seed S instead of the fixed one
   --set NAME   time a manifold set: fixed (default), extreme, on_limit, ramp, replan,
-               replan_slow, stretch
+               replan_slow, stretch; or ruckig, the distribution of Ruckig's benchmark
   -h, --help   print this text";
 
 /// The command line.

@@ -19,6 +19,9 @@
 //! * `stretch`: `replan`, `on_limit` and `ramp` inputs stretched by a `minimum_duration`
 //!   1 to 10⁴ times their minimum, half of them with `Discrete` durations (cycle 1 ms).
 //!
+//! * `ruckig`: not a manifold but the input distribution of Ruckig's own benchmark
+//!   (`benchmark_target.rs`), for timing against Ruckig on its own ground.
+//!
 //! The sets that take states from the solver's trajectories are defined by the
 //! time-optimal trajectory, which is unique: they change with the solver only where it
 //! was wrong.
@@ -28,8 +31,12 @@ use otg::{DurationDiscretization, Input, Otg};
 
 use super::inputs::{Rng, inputs_seeded, random_dof, set_dof};
 
+#[path = "benchmark_target.rs"]
+mod benchmark_target;
+use benchmark_target::ruckig_set;
+
 /// The names `--set` accepts, the fixed set first.
-pub const SETS: [&str; 7] = [
+pub const SETS: [&str; 8] = [
     "fixed",
     "extreme",
     "on_limit",
@@ -37,12 +44,16 @@ pub const SETS: [&str; 7] = [
     "replan",
     "replan_slow",
     "stretch",
+    "ruckig",
 ];
 
 /// The set `name` of `count` inputs of `N` DOFs from `seed`; `None` for an unknown name.
 pub fn manifold_set<const N: usize>(name: &str, count: usize, seed: u64) -> Option<Vec<Input<N>>> {
     if name == "fixed" {
         return Some(inputs_seeded::<N>(count, seed));
+    }
+    if name == "ruckig" {
+        return Some(ruckig_set::<N>(count, seed));
     }
     let salt = SETS.iter().position(|&s| s == name)? as u64;
     let mut rng = Rng((seed ^ (N as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
