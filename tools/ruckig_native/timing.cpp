@@ -22,6 +22,15 @@ constexpr double CYCLE = 0.001;
 constexpr size_t FIELDS = 9;
 constexpr size_t MAX_DOFS = 7;
 
+// One calculation, not inlined, so that callgrind can count it alone
+// (--toggle-collect='*measured_calculation*').
+template<size_t N>
+__attribute__((noinline)) ruckig::Result measured_calculation(ruckig::Ruckig<N>& otg,
+                                                              const ruckig::InputParameter<N>& in,
+                                                              ruckig::Trajectory<N>& traj) {
+    return otg.calculate(in, traj);
+}
+
 template<size_t N>
 void run(const double* f, unsigned reps) {
     static ruckig::Ruckig<N> otg(CYCLE);
@@ -42,7 +51,7 @@ void run(const double* f, unsigned reps) {
     ruckig::Result res = ruckig::Result::Working;
     for (unsigned r = 0; r < reps; ++r) {
         const auto start = std::chrono::steady_clock::now();
-        res = otg.calculate(in, traj);
+        res = measured_calculation(otg, in, traj);
         const auto stop = std::chrono::steady_clock::now();
         best = std::min(best, std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start));
     }
