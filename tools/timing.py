@@ -106,6 +106,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="alternating passes over that tail")
     ap.add_argument("--seed", type=int, default=None,
                     help="draw the inputs from this seed (worst_case --seed): an unseen set")
+    ap.add_argument("--dump-native", metavar="FILE", default=None,
+                    help="only write the inputs in the native driver's format to FILE "
+                         "(e.g. for callgrind on target/ruckig/native/timing)")
     args = ap.parse_args(argv)
 
     sets = [s for s in args.sets.split(",") if s]
@@ -121,6 +124,10 @@ def main(argv: list[str] | None = None) -> int:
             got = [json.loads(line) for line in f if line.strip()]
         inputs += got
         set_of += [name] * len(got)
+    if args.dump_native is not None:
+        with open(args.dump_native, "w") as f:
+            f.writelines(native_line(inp) + "\n" for inp in inputs)
+        return 0
     outs: list[dict] = [{} for _ in inputs]
     rk: list[float | None] = [math.inf for _ in inputs]
     nat: list[float | None] = [math.inf for _ in inputs]
