@@ -27,7 +27,8 @@
 //! `examples/common/features.rs` likewise: velocity control (`velocity`, `velocity_mixed`)
 //! and position limits (`position_limits`, crossed by the time-optimal trajectory so that
 //! the search runs; `position_held`, not crossed). An input that fails counts with the
-//! cost of its failure.
+//! cost of its failure. `--set ruckig` times the input distribution of Ruckig's own
+//! benchmark (`examples/common/benchmark_target.rs`) instead.
 //!
 //! `--top K` lists the K slowest inputs per DOF count on standard error
 //! (`slowest <dofs> <index> <ns>`), for `tools/instructions.sh`.
@@ -221,8 +222,8 @@ usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S] [--s
   --top K      list the K slowest inputs per DOF count on standard error
   --seed S     draw the set from seed S instead of the fixed one
   --set NAME   time a manifold set: fixed (default), extreme, on_limit, ramp, replan,
-               replan_slow, stretch; or a feature set: velocity, velocity_mixed,
-               position_limits, position_held
+               replan_slow, stretch; ruckig, the distribution of Ruckig's benchmark; or
+               a feature set: velocity, velocity_mixed, position_limits, position_held
   -h, --help   print this text";
 
 /// The set `name` (a manifold set or a feature set) of `count` inputs from `seed`.
