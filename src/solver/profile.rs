@@ -19,6 +19,10 @@ pub(crate) fn integrate(p: R, v: R, a: R, j: R, t: R) -> (R, R, R) {
     )
 }
 
+/// The last segments of a profile that [`Profile::anchor_tail`] integrates backwards from
+/// the target: the last ramp, the hold before it and the ramp before that.
+const TAIL: usize = 3;
+
 /// The integration of a profile under construction, segment by segment (shared by
 /// [`Profile::from_segments`] and [`check_segments`], so that a candidate checked without
 /// being stored is exactly the profile that would be built).
@@ -557,6 +561,44 @@ impl Profile {
             acceleration: af,
             jerk: 0.0,
         };
+    }
+
+    /// Writes the start states of the profile's last [`TAIL`] segments anew, integrated
+    /// backwards from its end state (the target), where that moves the first of them by no
+    /// more than [`tolerance::ANCHOR`] (rounding): so that a state on its last segments is
+    /// consistent with the target to the rounding of those, not of the whole walk, and a
+    /// replan from there finds the rest exactly. The walk's rounding moves from the end to
+    /// that segment's start.
+    pub(crate) fn anchor_tail(&mut self, b: &Limits) {
+        let e = self.end;
+        let mut first = self.len.saturating_sub(TAIL).max(1);
+        // (Never a segment that starts at time 0: `at_time(0)` is the start, exactly.)
+        let head: R = self.segments.iter().take(first).map(|s| s.duration).sum();
+        if !(head > 0.0) {
+            return;
+        }
+        let mut back = [(0.0, 0.0, 0.0); TAIL];
+        let (mut p, mut v, mut a) = (e.position, e.velocity, e.acceleration);
+        let tail = self.segments.iter().take(self.len).skip(first).rev();
+        for (slot, s) in back.iter_mut().zip(tail) {
+            (p, v, a) = integrate(p, v, a, s.jerk, -s.duration);
+            *slot = (p, v, a);
+        }
+        first = first.min(self.len);
+        let Some(f) = self.segments.get(first) else {
+            return;
+        };
+        let near = |x: R, y: R, scale: R| super::math::abs(x - y) <= tolerance::ANCHOR * scale;
+        let pscale = super::math::abs(f.position).max(super::math::abs(e.position));
+        if near(p, f.position, pscale)
+            && near(v, f.velocity, b.vmax - b.vmin + super::math::abs(v))
+            && near(a, f.acceleration, b.amax - b.amin + super::math::abs(a))
+        {
+            let tail = self.segments.iter_mut().take(self.len).skip(first).rev();
+            for (s, &(p, v, a)) in tail.zip(&back) {
+                (s.position, s.velocity, s.acceleration) = (p, v, a);
+            }
+        }
     }
 
     /// Appends a rest of `t` \[s\] on the end state (a zero-jerk segment; for an end state

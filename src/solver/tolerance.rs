@@ -220,6 +220,13 @@ pub(crate) const SAME_DURATION: R = 1e-12;
 /// the precision to which durations are promised.
 pub(crate) const NEAR_DURATION: R = 1e-9;
 
+/// How far (relative to the position's magnitude and the rest's travel, the velocity and
+/// acceleration ranges) the start of a profile's late segments may move when they are
+/// integrated anew backwards from the target (`Profile::anchor_tail`): a few hundred ulps,
+/// the rounding of an ordinary walk; a long creep's drift, which can reach the landing
+/// allowance, stays where it is (at the end).
+pub(crate) const ANCHOR: R = 5e-13;
+
 /// Where step 2 finds no profile of a duration this close above (relative) a DOF's minimum
 /// and the target is at rest, the DOF takes its minimum-time profile and rests on the
 /// target for the difference. Seen only when replanning from the last milliseconds of a

@@ -164,6 +164,7 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
             if !minimal && !pr.velocity() && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {
                 return Err(Error::BeyondPrecision { dof });
             }
+            prof.anchor_tail(&pr.limits);
         }
     }
     Ok(())
