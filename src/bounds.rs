@@ -98,6 +98,12 @@ pub(crate) const DRIFT_CLOSURES: usize = 3;
 
 // The brake (`brake.rs`) and synchronization (`sync/`).
 
+/// The last segments of a profile whose start states `Profile::anchor_tail` integrates
+/// anew backwards from the target: the last ramp, the hold before it and the ramp before
+/// that (a state on any of them replans onto the rest; fewer left 33 of 53 replan
+/// failures of a campaign, these three 10).
+pub(crate) const ANCHOR_SEGMENTS: usize = 3;
+
 /// Most intermediate segments: NegLin (X.002) + NegLin (X.003) + up to three (X.008).
 pub(crate) const MAX_BRAKE_SEGMENTS: usize = 5;
 

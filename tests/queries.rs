@@ -327,8 +327,10 @@ fn rest_to_rest_closed_form() {
     let half = traj.first_time_at_position(0, 0.5).unwrap();
     assert!(close(half, 2.0 * t), "{half}");
     assert_eq!(traj.first_time_at_position(0, 0.0), Some(0.0));
+    // (1 is touched at the end with a triple root: p = 1 − (4T − t)³/6 is within an ulp
+    // of 1 from (6·2⁻⁵²)^(1/3) ≈ 1.1e-5 before the end on.)
     let end = traj.first_time_at_position(0, 1.0).unwrap();
-    assert!(close(end, 4.0 * t), "{end}");
+    assert!(end <= 4.0 * t && end >= 4.0 * t - 1.2e-5, "{end}");
     assert_eq!(traj.first_time_at_position(0, 1.0 + 1e-9), None);
     assert_eq!(traj.first_time_at_position(0, -1e-9), None);
     assert_eq!(traj.position_extrema(1), None);

@@ -6,6 +6,7 @@ use super::R;
 use super::problem::Limits;
 use super::tolerance;
 use super::{DofState, Profile, Segment};
+use crate::bounds::ANCHOR_SEGMENTS;
 use crate::profile::{Intermediate, MAX_SEGMENTS, ProfileKind};
 
 /// Advances the state (p, v, a) by `t` under constant jerk `j`.
@@ -18,10 +19,6 @@ pub(crate) fn integrate(p: R, v: R, a: R, j: R, t: R) -> (R, R, R) {
         a + t * j,
     )
 }
-
-/// The last segments of a profile that [`Profile::anchor_tail`] integrates backwards from
-/// the target: the last ramp, the hold before it and the ramp before that.
-const TAIL: usize = 3;
 
 /// The integration of a profile under construction, segment by segment (shared by
 /// [`Profile::from_segments`] and [`check_segments`], so that a candidate checked without
@@ -563,7 +560,7 @@ impl Profile {
         };
     }
 
-    /// Writes the start states of the profile's last [`TAIL`] segments anew, integrated
+    /// Writes the start states of the profile's last [`ANCHOR_SEGMENTS`] segments anew, integrated
     /// backwards from its end state (the target), where that moves the first of them by no
     /// more than [`tolerance::ANCHOR`] (rounding): so that a state on its last segments is
     /// consistent with the target to the rounding of those, not of the whole walk, and a
@@ -571,31 +568,31 @@ impl Profile {
     /// that segment's start.
     pub(crate) fn anchor_tail(&mut self, b: &Limits) {
         let e = self.end;
-        let mut first = self.len.saturating_sub(TAIL).max(1);
-        // (Never a segment that starts at time 0: `at_time(0)` is the start, exactly.)
-        let head: R = self.segments.iter().take(first).map(|s| s.duration).sum();
-        if !(head > 0.0) {
+        let n = self.len;
+        let first = n.saturating_sub(ANCHOR_SEGMENTS).max(1);
+        let Some((head, rest)) = self.segments.split_at_mut_checked(first) else {
             return;
-        }
-        let mut back = [(0.0, 0.0, 0.0); TAIL];
+        };
+        let Some(tail) = rest.get_mut(..n.saturating_sub(first)) else {
+            return;
+        };
+        // (Never a segment that starts at time 0: `at_time(0)` is the start, exactly.)
+        let (Some(f), true) = (tail.first(), head.iter().any(|s| s.duration > 0.0)) else {
+            return;
+        };
+        let mut back = [(0.0, 0.0, 0.0); ANCHOR_SEGMENTS];
         let (mut p, mut v, mut a) = (e.position, e.velocity, e.acceleration);
-        let tail = self.segments.iter().take(self.len).skip(first).rev();
-        for (slot, s) in back.iter_mut().zip(tail) {
+        for (slot, s) in back.iter_mut().zip(tail.iter()).rev() {
             (p, v, a) = integrate(p, v, a, s.jerk, -s.duration);
             *slot = (p, v, a);
         }
-        first = first.min(self.len);
-        let Some(f) = self.segments.get(first) else {
-            return;
-        };
         let near = |x: R, y: R, scale: R| super::math::abs(x - y) <= tolerance::ANCHOR * scale;
         let pscale = super::math::abs(f.position).max(super::math::abs(e.position));
         if near(p, f.position, pscale)
             && near(v, f.velocity, b.vmax - b.vmin + super::math::abs(v))
             && near(a, f.acceleration, b.amax - b.amin + super::math::abs(a))
         {
-            let tail = self.segments.iter_mut().take(self.len).skip(first).rev();
-            for (s, &(p, v, a)) in tail.zip(&back) {
+            for (s, &(p, v, a)) in tail.iter_mut().zip(&back) {
                 (s.position, s.velocity, s.acceleration) = (p, v, a);
             }
         }
