@@ -40,6 +40,20 @@ pub enum Error {
         #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
         field: FieldName,
     },
+    /// A limit is infinite where it may not be. `max_jerk` may be infinite (the second
+    /// order: acceleration-limited), and with it `max_acceleration` (the first order:
+    /// velocity-limited; `min_acceleration` then absent or −∞); `field` names the limit
+    /// infinite without the one it needs (`max_acceleration` with a finite `max_jerk`,
+    /// `min_acceleration` with a finite `max_acceleration` and an infinite `max_jerk`), or
+    /// `max_acceleration` where it is infinite and `min_acceleration` finite. (With a
+    /// finite `max_jerk`, an infinite `min_acceleration` is [`Error::NonFinite`].)
+    InfiniteLimit {
+        /// Degree of freedom.
+        dof: usize,
+        /// Input field.
+        #[cfg_attr(feature = "serde", serde(deserialize_with = "field_name"))]
+        field: FieldName,
+    },
     /// The control cycle time is not between [`crate::MIN_CYCLE_TIME`] and
     /// [`crate::MAX_CYCLE_TIME`] (1e-12 and 1e12 s), or is NaN; reported by the calls that
     /// use it (see [`crate::Otg::new`]).
@@ -173,6 +187,11 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Error::NonFinite { dof, field } => write!(f, "dof {dof}: {field} is not finite"),
+            Error::InfiniteLimit { dof, field } => write!(
+                f,
+                "dof {dof}: {field} is infinite without its pair (max_jerk may be infinite, \
+                 and with it both acceleration limits)"
+            ),
             Error::InvalidCycleTime => write!(
                 f,
                 "cycle time must lie in [{:e}, {:e}] s",

@@ -42,6 +42,7 @@ fn rejects<const N: usize>(input: &Input<N>, expected: Error) {
     assert!(!text.is_empty());
     match expected {
         Error::NonFinite { dof, field }
+        | Error::InfiniteLimit { dof, field }
         | Error::NonPositiveLimit { dof, field }
         | Error::NonNegativeMinLimit { dof, field }
         | Error::MagnitudeOutOfRange { dof, field }
@@ -103,7 +104,15 @@ fn non_finite_values() {
             for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 let mut input = base();
                 get(&mut input)[dof] = x;
-                rejects(&input, Error::NonFinite { dof, field });
+                // The lower orders: an infinite jerk limit is the second order (accepted:
+                // tests/lower_orders.rs), an infinite acceleration limit needs it.
+                match (*field, x) {
+                    ("max_jerk", f64::INFINITY) => continue,
+                    ("max_acceleration", f64::INFINITY) => {
+                        rejects(&input, Error::InfiniteLimit { dof, field });
+                    }
+                    _ => rejects(&input, Error::NonFinite { dof, field }),
+                }
             }
         }
     }

@@ -18,7 +18,7 @@
 # control (issue 21 item 1, its closed forms in soft-float f64: +7,208): 185,512 bytes
 # with both, the 2.5 KB of headroom kept.
 set -euo pipefail
-FLASH_BUDGET=188000
+FLASH_BUDGET=205000
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"

@@ -95,6 +95,10 @@ fn stop_profile<const N: usize>(input: &Input<N>, i: usize, out: &mut Profile) {
         *out = Profile::idle(p, v, a);
         return;
     };
+    if pr.lower() {
+        super::lower::stop(&pr, out);
+        return;
+    }
     if validate::state_inside(&pr) {
         *out = stop_from(pr.p0, pr.v0, pr.a0, &pr);
         return;

@@ -7,6 +7,7 @@ pub(crate) use super::R;
 pub(crate) mod brake;
 pub(crate) mod fallback;
 pub(crate) mod limits;
+pub(crate) mod lower;
 pub(crate) mod math;
 pub(crate) mod otg;
 pub(crate) mod problem;

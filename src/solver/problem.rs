@@ -69,6 +69,14 @@ impl DofProblem {
         self.limits.vmax == R::INFINITY
     }
 
+    /// Whether the DOF is of a lower order (`max_jerk = ∞`, solved by `lower`, not steps 1
+    /// and 2): the jerk limit is its mark.
+    #[allow(clippy::float_cmp)] // exact: the mark
+    #[inline(always)]
+    pub(crate) fn lower(&self) -> bool {
+        self.jmax == R::INFINITY
+    }
+
     /// The acceleration unit is the largest acceleration the motion can use: the limit,
     /// unless the velocity range caps it lower (a triangle that sweeps the whole range peaks
     /// at sqrt(J·(vmax − vmin))), but no lower than the accelerations of the state and the

@@ -82,6 +82,19 @@ pub(crate) const VELOCITY_END: R = 1e-9;
 /// ([`VELOCITY_END`]) then says whether the profile reaches the target.
 pub(crate) const VELOCITY_DISCRIMINANT: R = 1e-12;
 
+/// Lower orders (`lower`): accepted mismatch of the integrated end position (relative to
+/// the travel plus [`POSITION_FLOOR`] of |p|) and end velocity (relative to the largest
+/// |v|). The profile is a closed form of at most four pieces, so the mismatch is the
+/// rounding of one quadratic's root and of integrating the pieces: 1e-9, as
+/// [`END_POSITION`], is generous, and stays within the 1e-8 the crate promises.
+pub(crate) const LOWER_END: R = 1e-9;
+
+/// Lower orders: a discriminant of the fixed-duration quadratic this far below zero,
+/// relative to its terms, is rounding of a double root (a duration at an extremal one)
+/// and counts as zero, as [`VELOCITY_DISCRIMINANT`]; the end check ([`LOWER_END`]) then
+/// says whether the profile reaches the target.
+pub(crate) const LOWER_DISCRIMINANT: R = 1e-12;
+
 /// End error, as a fraction of the end tolerances above, below which a candidate counts as
 /// exact (polished to rounding): 1e-12 of the travel in position and of the range in
 /// velocity; far above the rounding of the integration, far below a loosely converged

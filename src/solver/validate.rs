@@ -104,16 +104,28 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
     } else {
         limit(i, "max_velocity", get(&input.max_velocity), 1.0)?
     };
-    let amax = limit(i, "max_acceleration", get(&input.max_acceleration), 1.0)?;
-    let jmax = limit(i, "max_jerk", get(&input.max_jerk), 1.0)?;
+    // The lower orders: an infinite jerk limit (second order), and with it infinite
+    // acceleration limits (first order), both sides together; met where a limit fails its
+    // check (the ordinary path pays one match for them).
+    let (amax, jmax, lower) = match (
+        limit(i, "max_acceleration", get(&input.max_acceleration), 1.0),
+        limit(i, "max_jerk", get(&input.max_jerk), 1.0),
+    ) {
+        (Ok(amax), Ok(jmax)) => (amax, jmax, None),
+        (a, j) => {
+            let (jmax, amax, amin) = lower_limits(input, i, a.and(j))?;
+            (amax, jmax, Some(amin))
+        }
+    };
     let vmin = match &input.min_velocity {
         _ if velocity => R::NEG_INFINITY,
         Some(m) => limit(i, "min_velocity", get(m), -1.0)?,
         None => -vmax,
     };
-    let amin = match &input.min_acceleration {
-        Some(m) => limit(i, "min_acceleration", get(m), -1.0)?,
-        None => -amax,
+    let amin = match (lower, &input.min_acceleration) {
+        (Some(amin), _) => amin,
+        (None, Some(m)) => limit(i, "min_acceleration", get(m), -1.0)?,
+        (None, None) => -amax,
     };
     if vf > vmax || vf < vmin {
         return Err(Error::TargetBeyondLimits {
@@ -147,6 +159,52 @@ pub(crate) fn dof<const N: usize>(input: &Input<N>, i: usize) -> Result<DofProbl
         },
         jmax,
     })
+}
+
+/// DOF `i`'s jerk and acceleration limits (jmax, amax, amin) where the ordinary check of
+/// `max_acceleration` or `max_jerk` failed with `first` (its first error): `max_jerk` = +∞
+/// is the second order, with `max_acceleration` = +∞ (and `min_acceleration` absent or
+/// −∞) the first, the finite limits beside them checked as [`limit`] does; an infinite
+/// `max_acceleration` beside a finite `max_jerk`, or an infinite `min_acceleration`
+/// beside an infinite `max_jerk` and a finite `max_acceleration`, is
+/// [`Error::InfiniteLimit`]; anything else is `first`, as without the lower orders.
+#[cold]
+#[inline(never)]
+fn lower_limits<const N: usize>(
+    input: &Input<N>,
+    i: usize,
+    first: Result<R, Error>,
+) -> Result<(R, R, R), Error> {
+    let get = |a: &[R; N]| a.get(i).copied().unwrap_or(R::NAN);
+    let (j, a) = (get(&input.max_jerk), get(&input.max_acceleration));
+    let m = input.min_acceleration.as_ref().map(get);
+    let infinite = |field| Err(Error::InfiniteLimit { dof: i, field });
+    #[allow(clippy::float_cmp)] // exact: the infinities themselves
+    let (j_inf, a_inf) = (j == R::INFINITY, a == R::INFINITY);
+    if !j_inf {
+        // (`first` is an error: the one of a finite jerk limit, or of an infinite
+        // acceleration limit beside a valid one.)
+        return match first {
+            Err(e) if !(a_inf && limit(i, "max_jerk", j, 1.0).is_ok()) => Err(e),
+            _ => infinite("max_acceleration"),
+        };
+    }
+    if !a_inf {
+        let amax = limit(i, "max_acceleration", a, 1.0)?;
+        let amin = match m {
+            #[allow(clippy::float_cmp)] // exact: −∞
+            Some(m) if m == R::NEG_INFINITY => return infinite("min_acceleration"),
+            Some(m) => limit(i, "min_acceleration", m, -1.0)?,
+            None => -amax,
+        };
+        return Ok((j, amax, amin));
+    }
+    #[allow(clippy::float_cmp)] // exact: −∞
+    match m {
+        None => Ok((j, a, -a)),
+        Some(m) if m == R::NEG_INFINITY => Ok((j, a, m)),
+        Some(_) => infinite("max_acceleration"),
+    }
 }
 
 /// Checks the position limits of every enabled DOF, after every other field of every DOF

@@ -160,8 +160,13 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
         if let Some(pr) = pr {
             let minimal =
                 own.is_some_and(|t| prof.duration() <= t * (1.0 + tolerance::SAME_DURATION));
-            // (A DOF under velocity control has no position to land on.)
-            if !minimal && !pr.velocity() && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax) {
+            // (A DOF under velocity control has no position to land on; one of a lower
+            // order was checked onto it by its closed form, `lower`.)
+            if !minimal
+                && !pr.velocity()
+                && !pr.lower()
+                && !prof.land(pr.pf, pr.vf, pr.af, &pr.limits, pr.jmax)
+            {
                 return Err(Error::BeyondPrecision { dof });
             }
         }
@@ -341,7 +346,8 @@ fn solve_with<const N: usize>(
 /// checked, or no synchronization), on every DOF.
 fn solve_leading<const N: usize>(pass: &Pass, plans: &mut [Option<Plan>; N]) -> Result<(), Fail> {
     if pass.speculate {
-        for plan in plans.iter_mut().flatten() {
+        // (A DOF solved in closed form, of velocity control or a lower order, needs none.)
+        for plan in plans.iter_mut().flatten().filter(|p| !p.solved) {
             if let Some(e) = step1::estimate(&plan.inner, &plan.units) {
                 plan.estimate = plan.t_brake + e.value;
                 plan.refine = e.refine;

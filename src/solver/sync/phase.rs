@@ -145,6 +145,13 @@ fn phase<const N: usize>(
             }
             continue;
         }
+        if lead.lower {
+            // (Its pieces carry the jumps in their start states: scaled as values.)
+            if !super::super::lower::scaled(lead_profile, l, lambda, p, prof) {
+                return false;
+            }
+            continue;
+        }
         *prof = Profile::from_segments(
             p.p0,
             p.v0,

@@ -5,6 +5,7 @@
 use super::super::Profile;
 use super::super::R;
 use super::super::brake::{self, Brake};
+use super::super::lower::{self, Lower};
 use super::super::problem::{DofProblem, Units};
 use super::super::step1::{self, Extremals, Minimum};
 use super::super::step2::{self, Stages};
@@ -43,6 +44,8 @@ pub(super) struct Plan {
     pub(super) solved: bool,
     /// Under velocity control (`DofProblem::velocity`, kept as a flag beside the others).
     pub(super) velocity: bool,
+    /// Of a lower order (`DofProblem::lower`, solved by `lower`, under either interface).
+    pub(super) lower: bool,
     /// The estimate of `t_min` that synchronization ranks the DOFs by before it solves
     /// them (`step1::estimate`, after the brake); infinite where there is none.
     pub(super) estimate: R,
@@ -61,6 +64,10 @@ impl Plan {
     /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
     /// normalization; step 1 is left to [`Plan::solve`].
     pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+        if pr.lower() {
+            Self::prepare_lower(slot, pr);
+            return;
+        }
         if pr.velocity() {
             Self::prepare_velocity(slot, pr);
             return;
@@ -108,6 +115,7 @@ impl Plan {
             early: false,
             solved: false,
             velocity: false,
+            lower: false,
             estimate: R::INFINITY,
             refine: None,
             quick_missed: R::NAN,
@@ -150,7 +158,55 @@ impl Plan {
             early: false,
             solved: true,
             velocity: true,
+            lower: false,
             estimate: v.t_min,
+            refine: None,
+            quick_missed: R::NAN,
+            horizon: R::INFINITY,
+        });
+    }
+
+    /// [`Plan::prepare`] of a DOF of a lower order: solved in closed form at once (its
+    /// inoperative interval, if any, as the ends of an extremal list, as a velocity DOF's).
+    #[cold]
+    #[inline(never)]
+    fn prepare_lower(slot: &mut Option<Self>, pr: &DofProblem) {
+        let l = Lower::new(pr);
+        let extremals = l.blocked.and_then(|(lo, hi)| {
+            let mut e = Extremals::new();
+            e.insert(lo - l.t_brake, true, [0.0; 7]);
+            e.insert(hi - l.t_brake, true, [0.0; 7]);
+            (e.durations().len() == 2).then_some(e)
+        });
+        // At rest on a target at rest: no motion whatever the duration (a current
+        // acceleration, or in the first order velocity, is replaced: the end state is the
+        // target's).
+        #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
+        let resting = pr.vf == 0.0
+            && pr.af == 0.0
+            && (pr.velocity() || pr.p0 == pr.pf)
+            && (pr.v0 == 0.0 || pr.limits.amax == R::INFINITY);
+        *slot = Some(Self {
+            problem: *pr,
+            inner: *pr,
+            units: Units {
+                a: 1.0,
+                t: 1.0,
+                v: 1.0,
+                p: 1.0,
+            },
+            brake: None,
+            t_brake: l.t_brake,
+            min: Minimum::IDLE,
+            t_min: l.t_min,
+            extremals,
+            resting,
+            own: false,
+            early: false,
+            solved: true,
+            velocity: pr.velocity(),
+            lower: true,
+            estimate: l.t_min,
             refine: None,
             quick_missed: R::NAN,
             horizon: R::INFINITY,
@@ -247,6 +303,9 @@ impl Plan {
     /// its deferred check fails (see `step1::Minimum::profile`).
     #[must_use]
     pub(super) fn min_profile(&self, out: &mut Profile) -> bool {
+        if self.lower {
+            return lower::min_profile(&self.problem, out);
+        }
         if self.velocity {
             return velocity_min_profile(&self.problem, out);
         }
@@ -301,6 +360,9 @@ impl Plan {
     /// [`Plan::fixed`] for any DOF, under velocity control too (the others call `fixed` on
     /// unsolved DOFs or after the velocity branch of `profile_of`).
     pub(super) fn fixed_any(&self, t: R, stages: Stages, out: &mut Profile) -> bool {
+        if self.lower {
+            return lower::profile_of(&self.problem, t, out);
+        }
         if self.velocity {
             return velocity_fixed(&self.problem, t, out);
         }
@@ -312,6 +374,11 @@ impl Plan {
     pub(super) fn profile_of(&self, t: R, dof: usize, out: &mut Profile) -> Result<(), Fail> {
         if self.resting || self.own || self.early || same(t, self.t_min) {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
+        }
+        if self.lower {
+            return lower::profile_of(&self.problem, t, out)
+                .then_some(())
+                .ok_or(Fail::Error(Error::NoProfile { dof }));
         }
         if self.velocity {
             return velocity_profile_of(&self.problem, t, dof, out);
