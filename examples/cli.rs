@@ -16,8 +16,8 @@
 //! ```text
 //! {"dofs":N, "current_position":[..], "current_velocity":[..], "current_acceleration":[..],
 //!  "target_position":[..], "target_velocity":[..], "target_acceleration":[..],
-//!  "max_velocity":[..], "max_acceleration":[..], "max_jerk":[..],
-//!  "min_velocity":[..]?, "min_acceleration":[..]?,
+//!  "max_velocity":[..], "max_acceleration":[x|"inf", ..], "max_jerk":[x|"inf", ..],
+//!  "min_velocity":[..]?, "min_acceleration":[x|"-inf", ..]?,
 //!  "min_position":[x|null, ..]?, "max_position":[x|null, ..]? (null: no limit on that DOF),
 //!  "synchronization":"time"|"phase"|"none"|"time_if_necessary"?,
 //!  "per_dof_synchronization":["time"|"phase"|"none"|"time_if_necessary", ..]?,
@@ -38,6 +38,10 @@
 //!  "velocity_extrema":[..]?, "acceleration_extrema":[..]?, "calc_ns":ns?}
 //! ```
 //!
+//! `max_jerk` `"inf"` asks for the second order (acceleration-limited), with
+//! `max_acceleration` `"inf"` too for the first (velocity-limited); JSON has no infinity
+//! and serde_json rejects `1e999` as out of range, so the infinite limits are the strings
+//! `"inf"` (and `"-inf"` for `min_acceleration`).
 //! `synchronization` defaults to `"time"`, `discretization` to `"continuous"`;
 //! `per_dof_synchronization`, where given, holds every DOF's mode in its place
 //! ([`otg::Input::per_dof_synchronization`]). `control_interface` defaults to
@@ -91,9 +95,12 @@ struct Request {
     target_velocity: Vec<f64>,
     target_acceleration: Vec<f64>,
     max_velocity: Vec<f64>,
+    #[serde(deserialize_with = "limits")]
     max_acceleration: Vec<f64>,
+    #[serde(deserialize_with = "limits")]
     max_jerk: Vec<f64>,
     min_velocity: Option<Vec<f64>>,
+    #[serde(default, deserialize_with = "optional_limits")]
     min_acceleration: Option<Vec<f64>>,
     min_position: Option<Vec<Option<f64>>>,
     max_position: Option<Vec<Option<f64>>>,
@@ -104,6 +111,47 @@ struct Request {
     cycle_time: Option<f64>,
     minimum_duration: Option<f64>,
     enabled: Option<Vec<bool>>,
+}
+
+/// A limit: a number, or the string `"inf"` or `"-inf"` (JSON has no infinity, and
+/// serde_json rejects `1e999` as out of range).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Limit {
+    Number(f64),
+    Name(String),
+}
+
+impl Limit {
+    fn value(self) -> Result<f64, String> {
+        match self {
+            Limit::Number(x) => Ok(x),
+            Limit::Name(s) => match s.as_str() {
+                "inf" | "+inf" | "infinity" => Ok(f64::INFINITY),
+                "-inf" | "-infinity" => Ok(f64::NEG_INFINITY),
+                other => Err(format!(
+                    "unknown limit {other:?} (expected a number, \"inf\" or \"-inf\")"
+                )),
+            },
+        }
+    }
+}
+
+/// An array of [`Limit`]s (`max_acceleration`, `max_jerk`).
+fn limits<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    Vec::<Limit>::deserialize(d)?
+        .into_iter()
+        .map(Limit::value)
+        .collect::<Result<_, _>>()
+        .map_err(serde::de::Error::custom)
+}
+
+/// An optional array of [`Limit`]s (`min_acceleration`).
+fn optional_limits<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<f64>>, D::Error> {
+    Option::<Vec<Limit>>::deserialize(d)?
+        .map(|v| v.into_iter().map(Limit::value).collect::<Result<_, _>>())
+        .transpose()
+        .map_err(serde::de::Error::custom)
 }
 
 /// The input's `control_interface`: one name for every DOF, or one per DOF.
