@@ -97,23 +97,23 @@ impl<const N: usize, F: Float> Otg<N, F> {
     /// Any [`Error`] describing an invalid input: non-finite or out-of-range numbers,
     /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
     /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
-    /// With [`DurationDiscretization::Discrete`] (whatever the synchronization), a cycle
-    /// time not between [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] is
-    /// [`Error::InvalidCycleTime`], checked before the input; with
-    /// [`DurationDiscretization::Continuous`] the cycle time is not used.
-    /// [`Error::NoProfile`] is a numerical failure of the solver.
+    /// With [`DurationDiscretization::Discrete`](crate::DurationDiscretization::Discrete) (whatever the synchronization), a cycle
+    /// time not between [`MIN_CYCLE_TIME`](crate::MIN_CYCLE_TIME) and [`MAX_CYCLE_TIME`](crate::MAX_CYCLE_TIME) is
+    /// [`Error::InvalidCycleTime`](crate::Error::InvalidCycleTime), checked before the input; with
+    /// [`DurationDiscretization::Continuous`](crate::DurationDiscretization::Continuous) the cycle time is not used.
+    /// [`Error::NoProfile`](crate::Error::NoProfile) is a numerical failure of the solver.
     ///
     /// # Position limits
-    /// With [`Input::min_position`] / [`Input::max_position`], the trajectory never leaves
+    /// With [`Input::min_position`](crate::Input::min_position) / [`Input::max_position`](crate::Input::max_position), the trajectory never leaves
     /// them on `[0, duration]` (to 1e-13 of the magnitudes: rounding): where the
     /// time-optimal one would, the calculation searches longer synchronization times (step
     /// 2's profiles of them, the extremal profiles and the ends of inoperative intervals
     /// included) and returns the shortest it finds inside, within 2^-40 of a 25 % growth
-    /// step of it; else [`Error::PositionLimits`] (at once where even the hardest braking
+    /// step of it; else [`Error::PositionLimits`](crate::Error::PositionLimits) (at once where even the hardest braking
     /// passes a limit: no motion stays inside). Step 2 gives one profile per duration, so a trajectory inside that it does
     /// not build (stop short of the limit, then creep back) is not found: the error can
     /// then come where such a trajectory exists. A current or target position outside the
-    /// limits is [`Error::PositionOutsideLimits`]. Without position limits nothing of
+    /// limits is [`Error::PositionOutsideLimits`](crate::Error::PositionOutsideLimits). Without position limits nothing of
     /// this runs.
     pub fn calculate(&self, input: &Input<N, F>) -> Result<Trajectory<N, F>, Error> {
         let mut traj = Trajectory::idle();
@@ -127,7 +127,7 @@ impl<const N: usize, F: Float> Otg<N, F> {
     ///
     /// # Errors
     /// As [`Otg::calculate`]. A rejected input leaves `out` unchanged; after a solver
-    /// failure ([`Error::NoProfile`]) its contents are unspecified (partly written).
+    /// failure ([`Error::NoProfile`](crate::Error::NoProfile)) its contents are unspecified (partly written).
     ///
     /// ```
     /// use otg::{Input, Otg, Trajectory};
@@ -155,7 +155,7 @@ impl<const N: usize, F: Float> Otg<N, F> {
     ///
     /// # Errors
     /// As [`Otg::calculate`], but the cycle time is not used (so never
-    /// [`Error::InvalidCycleTime`]).
+    /// [`Error::InvalidCycleTime`](crate::Error::InvalidCycleTime)).
     ///
     /// ```
     /// use otg::{Input, Otg};
@@ -176,25 +176,25 @@ impl<const N: usize, F: Float> Otg<N, F> {
     /// state on the time-optimal trajectory to the target.
     ///
     /// Where the synchronized calculation of a valid input fails (a numerical failure of
-    /// the solver, which [`Otg::calculate`] reports as [`Error::NoProfile`]), the step does
+    /// the solver, which [`Otg::calculate`] reports as [`Error::NoProfile`](crate::Error::NoProfile)), the step does
     /// not fail: the safety layer gives a jerk-limited next state inside the limits, each
     /// DOF on its own minimum-time profile or stopping, and says so in
     /// [`Output::fallback`] (see [`Fallback`](crate::Fallback)). The step after it calculates anew.
     ///
     /// With position limits, where no trajectory inside them is found
-    /// ([`Error::PositionLimits`] from [`Otg::calculate`]), the safety layer runs too, as
+    /// ([`Error::PositionLimits`](crate::Error::PositionLimits) from [`Otg::calculate`]), the safety layer runs too, as
     /// what a firmware expects of a step: each DOF on its own minimum-time profile where
     /// those stay inside the limits, else every DOF stops (a jerk-limited stop to rest,
     /// after the brake where beyond the limits), reported in [`Output::fallback`] with
     /// that error. Where even the stop leaves the limits, the step returns
-    /// [`Error::PositionLimits`] and holds no trajectory (the next step calculates anew).
+    /// [`Error::PositionLimits`](crate::Error::PositionLimits) and holds no trajectory (the next step calculates anew).
     ///
     /// # Errors
-    /// The rejected inputs of [`Otg::calculate`] (never [`Error::NoProfile`]), and
-    /// [`Error::InvalidCycleTime`] for a cycle time not between [`MIN_CYCLE_TIME`] and
-    /// [`MAX_CYCLE_TIME`] whatever the discretization (checked first: a step advances by
+    /// The rejected inputs of [`Otg::calculate`] (never [`Error::NoProfile`](crate::Error::NoProfile)), and
+    /// [`Error::InvalidCycleTime`](crate::Error::InvalidCycleTime) for a cycle time not between [`MIN_CYCLE_TIME`](crate::MIN_CYCLE_TIME) and
+    /// [`MAX_CYCLE_TIME`](crate::MAX_CYCLE_TIME) whatever the discretization (checked first: a step advances by
     /// the cycle time). A rejected input leaves the cached trajectory unchanged (not so
-    /// [`Error::PositionLimits`], see above).
+    /// [`Error::PositionLimits`](crate::Error::PositionLimits), see above).
     pub fn step(&mut self, input: &Input<N, F>) -> Result<Output<N, F>, Error> {
         F::step(self, input, None)
     }
