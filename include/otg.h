@@ -169,6 +169,12 @@ typedef enum OtgStatus {
    */
   OTG_ERROR_POSITION_LIMITS = -22,
   /**
+   * A limit is infinite where that is not allowed: `max_jerk` may be `INFINITY` (a DOF
+   * of second order), and with it both acceleration limits (first order); any other
+   * infinite limit is this error (`otg::Error::InfiniteLimit`; see error_dof, error_field).
+   */
+  OTG_ERROR_INFINITE_LIMIT = -23,
+  /**
    * An `otg::Error` variant newer than this ABI.
    */
   OTG_ERROR_UNKNOWN = -99,

@@ -139,6 +139,10 @@ pub enum OtgStatus {
     /// leaves them (otherwise its safety layer answers, see [`OtgOutput::fallback`]); the
     /// generator then holds no trajectory.
     OTG_ERROR_POSITION_LIMITS = -22,
+    /// A limit is infinite where that is not allowed: `max_jerk` may be `INFINITY` (a DOF
+    /// of second order), and with it both acceleration limits (first order); any other
+    /// infinite limit is this error (`otg::Error::InfiniteLimit`; see error_dof, error_field).
+    OTG_ERROR_INFINITE_LIMIT = -23,
     /// An `otg::Error` variant newer than this ABI.
     OTG_ERROR_UNKNOWN = -99,
 }
@@ -146,7 +150,7 @@ pub enum OtgStatus {
 use OtgStatus::*;
 
 /// Every status, for [`otg_error_message`].
-const STATUSES: [OtgStatus; 20] = [
+const STATUSES: [OtgStatus; 21] = [
     OTG_OK,
     OTG_FINISHED,
     OTG_ERROR_NULL_POINTER,
@@ -166,6 +170,7 @@ const STATUSES: [OtgStatus; 20] = [
     OTG_ERROR_POSITION_OUTSIDE_LIMITS,
     OTG_ERROR_INVALID_POSITION_LIMITS,
     OTG_ERROR_POSITION_LIMITS,
+    OTG_ERROR_INFINITE_LIMIT,
     OTG_ERROR_UNKNOWN,
 ];
 
@@ -543,6 +548,7 @@ fn error_code(e: Error) -> OtgStatus {
         Error::PositionOutsideLimits { .. } => OTG_ERROR_POSITION_OUTSIDE_LIMITS,
         Error::InvalidPositionLimits { .. } => OTG_ERROR_INVALID_POSITION_LIMITS,
         Error::PositionLimits { .. } => OTG_ERROR_POSITION_LIMITS,
+        Error::InfiniteLimit { .. } => OTG_ERROR_INFINITE_LIMIT,
         _ => OTG_ERROR_UNKNOWN,
     }
 }
@@ -556,7 +562,8 @@ fn error_detail(e: Error) -> (i32, *const c_char) {
         | Error::NonNegativeMinLimit { dof, field }
         | Error::MagnitudeOutOfRange { dof, field }
         | Error::TargetBeyondLimits { dof, field }
-        | Error::PositionOutsideLimits { dof, field } => (Some(dof), Some(field)),
+        | Error::PositionOutsideLimits { dof, field }
+        | Error::InfiniteLimit { dof, field } => (Some(dof), Some(field)),
         Error::TargetUnreachable { dof }
         | Error::NoProfile { dof }
         | Error::BeyondPrecision { dof }
@@ -1062,6 +1069,9 @@ pub extern "C" fn otg_error_message(code: i32) -> *const c_char {
         }
         OTG_ERROR_INVALID_POSITION_LIMITS => c"min_position must be below max_position",
         OTG_ERROR_POSITION_LIMITS => c"no trajectory found that stays inside the position limits",
+        OTG_ERROR_INFINITE_LIMIT => {
+            c"a limit is infinite without its pair: only max_jerk, and with it both acceleration limits (see error_dof, error_field)"
+        }
         OTG_ERROR_UNKNOWN => c"an error newer than this version of the C ABI",
     };
     message.as_ptr()

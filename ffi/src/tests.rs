@@ -247,6 +247,10 @@ fn every_error_has_a_distinct_code_and_a_message() {
         },
         Error::InvalidPositionLimits { dof: 1 },
         Error::PositionLimits { dof: 1 },
+        Error::InfiniteLimit {
+            dof: 1,
+            field: "max_velocity",
+        },
     ];
     let own = [
         OTG_ERROR_NULL_POINTER,

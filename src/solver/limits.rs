@@ -148,8 +148,16 @@ fn excess_of(
         let (lo, hi) = (at(lo, i, R::NEG_INFINITY), at(hi, i, R::INFINITY));
         let e = extrema(prof, total, Quantity::Position);
         let scale = |lim: R| abs(lim) + abs(p0) + (e.max - e.min);
-        let below = if lo > R::NEG_INFINITY { (lo - e.min) / scale(lo) } else { 0.0 };
-        let above = if hi < R::INFINITY { (e.max - hi) / scale(hi) } else { 0.0 };
+        let below = if lo > R::NEG_INFINITY {
+            (lo - e.min) / scale(lo)
+        } else {
+            0.0
+        };
+        let above = if hi < R::INFINITY {
+            (e.max - hi) / scale(hi)
+        } else {
+            0.0
+        };
         let worst = below.max(above);
         if worst.is_nan() {
             return R::INFINITY;
