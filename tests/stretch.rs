@@ -303,3 +303,23 @@ proptest! {
         }
     }
 }
+
+/// A state 1 ulp beyond its acceleration limit, stretched: step 2's first segment came out
+/// -9.7e-19 s long, and integrated, it moved the hold after it an ulp off the start, so
+/// that `at_time(0)` was not the current state. Durations a rounding below zero are none.
+#[test]
+fn negative_rounding_duration_is_none() {
+    let mut input = Input::<1>::new([0.01], [0.010983499672338278], [1.2591999490004584]);
+    input.current_position = [0.7001285553257462];
+    input.current_velocity = [0.0007619647128453127];
+    input.current_acceleration = [-0.01098349967233828];
+    input.target_position = [0.700155020255834];
+    input.minimum_duration = Some(0.14746976532234177);
+    let traj = Otg::<1>::new(0.001).calculate(&input).unwrap();
+    assert!(traj.profiles()[0].segments().iter().all(|s| s.duration >= 0.0));
+    let s = traj.at_time(0.0);
+    assert_eq!(s.acceleration, input.current_acceleration);
+    assert_eq!(s.velocity, input.current_velocity);
+    assert_eq!(s.position, input.current_position);
+    check_trajectory(&input, &traj).unwrap();
+}

@@ -51,6 +51,12 @@ impl Walk {
     /// advances to its end.
     #[inline(always)]
     fn step(&mut self, mut t: R, j: R, next_is_plateau: bool, bounds: &Limits) -> Segment {
+        // A duration a rounding below zero (a root of a step-2 equation at a vanishing
+        // segment) is none: integrated, it moved the state back by an ulp, and the
+        // profile's start was no longer exactly the caller's state.
+        if t < 0.0 {
+            t = 0.0;
+        }
         let mut a = self.a;
         if j != 0.0 && next_is_plateau {
             // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
