@@ -6,6 +6,7 @@ use super::R;
 use super::problem::Limits;
 use super::tolerance;
 use super::{DofState, Profile, Segment};
+use crate::bounds::ANCHOR_SEGMENTS;
 use crate::profile::{Intermediate, MAX_SEGMENTS, ProfileKind};
 
 /// Advances the state (p, v, a) by `t` under constant jerk `j`.
@@ -563,6 +564,44 @@ impl Profile {
             acceleration: af,
             jerk: 0.0,
         };
+    }
+
+    /// Writes the start states of the profile's last [`ANCHOR_SEGMENTS`] segments anew, integrated
+    /// backwards from its end state (the target), where that moves the first of them by no
+    /// more than [`tolerance::ANCHOR`] (rounding): so that a state on its last segments is
+    /// consistent with the target to the rounding of those, not of the whole walk, and a
+    /// replan from there finds the rest exactly. The walk's rounding moves from the end to
+    /// that segment's start.
+    pub(crate) fn anchor_tail(&mut self, b: &Limits) {
+        let e = self.end;
+        let n = self.len;
+        let first = n.saturating_sub(ANCHOR_SEGMENTS).max(1);
+        let Some((head, rest)) = self.segments.split_at_mut_checked(first) else {
+            return;
+        };
+        let Some(tail) = rest.get_mut(..n.saturating_sub(first)) else {
+            return;
+        };
+        // (Never a segment that starts at time 0: `at_time(0)` is the start, exactly.)
+        let (Some(f), true) = (tail.first(), head.iter().any(|s| s.duration > 0.0)) else {
+            return;
+        };
+        let mut back = [(0.0, 0.0, 0.0); ANCHOR_SEGMENTS];
+        let (mut p, mut v, mut a) = (e.position, e.velocity, e.acceleration);
+        for (slot, s) in back.iter_mut().zip(tail.iter()).rev() {
+            (p, v, a) = integrate(p, v, a, s.jerk, -s.duration);
+            *slot = (p, v, a);
+        }
+        let near = |x: R, y: R, scale: R| super::math::abs(x - y) <= tolerance::ANCHOR * scale;
+        let pscale = super::math::abs(f.position).max(super::math::abs(e.position));
+        if near(p, f.position, pscale)
+            && near(v, f.velocity, b.vmax - b.vmin + super::math::abs(v))
+            && near(a, f.acceleration, b.amax - b.amin + super::math::abs(a))
+        {
+            for (s, &(p, v, a)) in tail.iter_mut().zip(&back) {
+                (s.position, s.velocity, s.acceleration) = (p, v, a);
+            }
+        }
     }
 
     /// Appends a rest of `t` \[s\] on the end state (a zero-jerk segment; for an end state

@@ -169,6 +169,7 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
             {
                 return Err(Error::BeyondPrecision { dof });
             }
+            prof.anchor_tail(&pr.limits);
         }
     }
     Ok(())
