@@ -779,3 +779,36 @@ proptest! {
         }
     }
 }
+
+/// Position limits on a second-order DOF: where even the hardest braking (the acceleration
+/// at its limit at once) passes a limit, the refusal is immediate; otherwise the
+/// trajectory stays inside.
+#[test]
+fn position_limits() {
+    let otg = Otg::<1>::new(0.001);
+    let limited = |v0: f64, lo: f64, hi: f64| {
+        let mut input = one([0.0, v0, 0.0, 0.2, 0.0, 0.0], 1.0, 1.0, f64::INFINITY);
+        input.min_position = Some([lo]);
+        input.max_position = Some([hi]);
+        input
+    };
+    // Braking from 0.8 at 1 takes 0.32 past the start: beyond 0.3, inside 0.33.
+    for (v0, lo, hi, inside) in [
+        (0.8, -1.0, 0.3, false),
+        (0.8, -1.0, 0.33, true),
+        (-0.9, -0.2, 2.0, false),
+        (-0.9, -0.41, 2.0, true),
+        (0.5, -0.05, 1.0, true),
+    ] {
+        let input = limited(v0, lo, hi);
+        match otg.calculate(&input) {
+            Ok(traj) => {
+                assert!(inside, "{v0} {lo} {hi}: found {}", traj.duration());
+                let e = traj.position_extrema(0).unwrap();
+                assert!(e.min >= lo - 1e-12 && e.max <= hi + 1e-12, "{e:?}");
+            }
+            Err(Error::PositionLimits { dof: 0 }) => assert!(!inside, "{v0} {lo} {hi}"),
+            Err(e) => panic!("{v0} {lo} {hi}: {e}"),
+        }
+    }
+}
