@@ -316,7 +316,12 @@ fn negative_rounding_duration_is_none() {
     input.target_position = [0.700155020255834];
     input.minimum_duration = Some(0.14746976532234177);
     let traj = Otg::<1>::new(0.001).calculate(&input).unwrap();
-    assert!(traj.profiles()[0].segments().iter().all(|s| s.duration >= 0.0));
+    assert!(
+        traj.profiles()[0]
+            .segments()
+            .iter()
+            .all(|s| s.duration >= 0.0)
+    );
     let s = traj.at_time(0.0);
     assert_eq!(s.acceleration, input.current_acceleration);
     assert_eq!(s.velocity, input.current_velocity);

@@ -3,7 +3,8 @@
 //! control, a fifth of the inputs with accelerations beyond their limits, the rest
 //! inside; `velocity_mixed` both interfaces from 2 DOFs on; `position_limits` limits that
 //! the time-optimal trajectory crosses, and every answer a trajectory inside them or
-//! `Error::PositionLimits`; `position_held` the time-optimal trajectory unchanged; every
+//! `Error::PositionLimits`; `position_held` the time-optimal trajectory unchanged;
+//! `lower_orders` DOFs of all three orders, every input solved onto its target; every
 //! set the same from the same seed. `OTG_CASES` sets the inputs per set and DOF count
 //! (default 24).
 
@@ -128,4 +129,33 @@ fn position_sets_are_as_claimed() {
         position_sets::<6>();
         position_sets::<7>();
     });
+}
+
+fn lower_sets<const N: usize>() {
+    let otg = Otg::<N>::new(0.001);
+    let mut seen = [false; 4];
+    for input in set::<N>("lower_orders") {
+        for i in 0..N {
+            seen[usize::from(features::order(&input, i))] = true;
+        }
+        let traj = otg.calculate(&input).unwrap();
+        let end = traj.at_time(traj.duration());
+        for i in 0..N {
+            let scale = 1.0 + input.target_position[i].abs() + input.current_position[i].abs();
+            assert!(
+                (end.position[i] - input.target_position[i]).abs() <= 1e-9 * scale,
+                "{input:?}"
+            );
+            assert_eq!(end.velocity[i], input.target_velocity[i], "{input:?}");
+        }
+    }
+    assert!(N < 3 || (seen[1] && seen[2] && seen[3]), "{seen:?}");
+}
+
+#[test]
+fn lower_order_sets_are_as_claimed() {
+    lower_sets::<1>();
+    lower_sets::<3>();
+    lower_sets::<6>();
+    lower_sets::<7>();
 }

@@ -19,6 +19,9 @@
 //!   to a tenth of the span) or none.
 //! * `position_held`: the same inputs with every limit beyond the extremum: the check runs
 //!   and passes, the time-optimal trajectory is the answer.
+//! * `lower_orders`: the fixed set's inputs with each DOF of third order (as drawn), second
+//!   (`max_jerk` infinite) or first order (`max_acceleration` infinite too), a third each,
+//!   time-synchronized; states beyond the limits as in the fixed set.
 #![allow(dead_code)]
 
 use otg::{ControlInterface, Input, Otg};
@@ -26,11 +29,12 @@ use otg::{ControlInterface, Input, Otg};
 use super::inputs::{Rng, random_dof};
 
 /// The names `--set` accepts from this file.
-pub const SETS: [&str; 4] = [
+pub const SETS: [&str; 5] = [
     "velocity",
     "velocity_mixed",
     "position_limits",
     "position_held",
+    "lower_orders",
 ];
 
 /// The set `name` of `count` inputs of `N` DOFs from `seed`; `None` for an unknown name.
@@ -43,6 +47,7 @@ pub fn feature_set<const N: usize>(name: &str, count: usize, seed: u64) -> Optio
         "velocity" => velocity,
         "velocity_mixed" => velocity_mixed,
         "position_limits" => |rng, k| position_limited(rng, k, true),
+        "lower_orders" => lower_orders,
         _ => |rng, k| position_limited(rng, k, false),
     };
     Some((0..count).map(|k| make(&mut rng, k)).collect())
@@ -99,6 +104,35 @@ fn velocity_mixed<const N: usize>(rng: &mut Rng, k: usize) -> Input<N> {
         }
     }
     input.per_dof_control_interface = Some(modes);
+    input
+}
+
+/// The order each DOF of a `lower_orders` input has: 3, 2 or 1.
+pub fn order<const N: usize>(input: &Input<N>, i: usize) -> u8 {
+    match (
+        input.max_jerk[i].is_finite(),
+        input.max_acceleration[i].is_finite(),
+    ) {
+        (true, _) => 3,
+        (false, true) => 2,
+        (false, false) => 1,
+    }
+}
+
+fn lower_orders<const N: usize>(rng: &mut Rng, k: usize) -> Input<N> {
+    let mut input = base::<N>(rng, k);
+    for i in 0..N {
+        let u = rng.unit();
+        if u < 2.0 / 3.0 {
+            input.max_jerk[i] = f64::INFINITY;
+        }
+        if u < 1.0 / 3.0 {
+            input.max_acceleration[i] = f64::INFINITY;
+            if let Some(m) = input.min_acceleration.as_mut() {
+                m[i] = f64::NEG_INFINITY;
+            }
+        }
+    }
     input
 }
 

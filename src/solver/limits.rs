@@ -227,7 +227,11 @@ fn least_peak(p: R, v: R, a: R, j: R, floor: R) -> Option<R> {
     // A DOF of lower order (`lower/`): the acceleration jumps to `floor` at once (the
     // current one is replaced), and with an infinite `floor` the velocity too.
     if j == R::INFINITY {
-        return Some(if v > 0.0 { p + v * v / (-2.0 * floor) } else { p });
+        return Some(if v > 0.0 {
+            p + v * v / (-2.0 * floor)
+        } else {
+            p
+        });
     }
     if a < floor || (v < 0.0 && a > 0.0) {
         return None;
