@@ -41,7 +41,8 @@ pub enum Error {
         field: FieldName,
     },
     /// The control cycle time is not between [`crate::MIN_CYCLE_TIME`] and
-    /// [`crate::MAX_CYCLE_TIME`] (1e-12 and 1e12 s), or is NaN; reported by the calls that
+    /// [`crate::MAX_CYCLE_TIME`] (1e-12 and 1e12 s; in f32 1e-6 and 1e3 s, see
+    /// [`crate::Float::MIN_CYCLE_TIME`]), or is NaN; reported by the calls that
     /// use it (see [`crate::Otg::new`]).
     InvalidCycleTime,
     /// A maximum limit (`max_velocity`, `max_acceleration`, `max_jerk`) is not positive.
@@ -61,7 +62,8 @@ pub enum Error {
         field: FieldName,
     },
     /// A value lies outside the numerically supported range: magnitudes above
-    /// [`crate::MAX_MAGNITUDE`] anywhere, or a limit below [`crate::MIN_LIMIT`]. Beyond it the
+    /// [`crate::MAX_MAGNITUDE`] anywhere, or a limit below [`crate::MIN_LIMIT`] (1e12 and
+    /// 1e-12; in f32 1e3 and 1e-3, see [`crate::Float::MAX_MAGNITUDE`]). Beyond it the
     /// solver's polynomial coefficients could overflow or lose the accuracy it guarantees.
     MagnitudeOutOfRange {
         /// Degree of freedom.
@@ -108,8 +110,8 @@ pub enum Error {
     },
     /// `minimum_duration` is not a finite number in [0, [`crate::MAX_MAGNITUDE`]].
     InvalidMinimumDuration,
-    /// The motion lies outside what `f64` resolves at its scale: its segments would end
-    /// more than 1e-8 of the distance it covers off the target (a DOF stretched, by a slower DOF or
+    /// The motion lies outside what its precision resolves at its scale: its segments would end
+    /// more than 1e-8 (in f32 2e-5) of the distance it covers off the target (a DOF stretched, by a slower DOF or
     /// `minimum_duration`, over some 1e8 of its own time unit carries the rounding of its
     /// velocity over that time). Returned by the calculations; [`crate::Otg::step`] falls
     /// back instead, as for [`Error::NoProfile`].
@@ -169,15 +171,17 @@ fn field_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<&'static str, D:
     d.deserialize_str(Name)
 }
 
+/// The accepted ranges of both precisions (an error does not know which precision raised it).
+use crate::double::solver::tolerance::{CYCLE_RANGE as CYCLES, RANGE};
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Error::NonFinite { dof, field } => write!(f, "dof {dof}: {field} is not finite"),
             Error::InvalidCycleTime => write!(
                 f,
-                "cycle time must lie in [{:e}, {:e}] s",
-                crate::MIN_CYCLE_TIME,
-                crate::MAX_CYCLE_TIME
+                "cycle time must lie in [{:e}, {:e}] s (f64), [{:e}, {:e}] s (f32)",
+                CYCLES.0, CYCLES.1, CYCLES.2, CYCLES.3
             ),
             Error::NonPositiveLimit { dof, field } => {
                 write!(f, "dof {dof}: {field} must be positive")
@@ -187,9 +191,8 @@ impl fmt::Display for Error {
             }
             Error::MagnitudeOutOfRange { dof, field } => write!(
                 f,
-                "dof {dof}: {field} is outside the supported range (|x| <= {:e}, limits >= {:e})",
-                crate::MAX_MAGNITUDE,
-                crate::MIN_LIMIT
+                "dof {dof}: {field} is outside the supported range (|x| <= {:e}, limits >= {:e} in f64; |x| <= {:e}, limits >= {:e} in f32)",
+                RANGE.0, RANGE.1, RANGE.2, RANGE.3
             ),
             Error::TargetBeyondLimits { dof, field } => {
                 write!(f, "dof {dof}: {field} lies beyond its limit")
@@ -210,12 +213,12 @@ impl fmt::Display for Error {
             ),
             Error::InvalidMinimumDuration => write!(
                 f,
-                "minimum_duration must be finite, non-negative and at most {:e}",
-                crate::MAX_MAGNITUDE
+                "minimum_duration must be finite, non-negative and at most {:e} (f64), {:e} (f32)",
+                RANGE.0, RANGE.2
             ),
             Error::BeyondPrecision { dof } => write!(
                 f,
-                "dof {dof}: the motion is too long for its scale: its segments would end more than 1e-8 of its travel off the target"
+                "dof {dof}: the motion is too long for its scale: its segments would end more than 1e-8 (f64) or 2e-5 (f32) of its travel off the target"
             ),
             Error::NoProfile { dof } => {
                 write!(f, "dof {dof}: no profile found (numerical failure)")

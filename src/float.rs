@@ -22,15 +22,32 @@ pub trait Float:
     /// Zero.
     #[doc(hidden)]
     const ZERO: Self;
+    /// Largest magnitude accepted in any input field (f64: [`crate::MAX_MAGNITUDE`],
+    /// 1e12; f32: 1e3).
+    const MAX_MAGNITUDE: Self;
+    /// Smallest limit accepted (f64: [`crate::MIN_LIMIT`], 1e-12; f32: 1e-3).
+    const MIN_LIMIT: Self;
+    /// Smallest cycle time accepted \[s\] (f64: [`crate::MIN_CYCLE_TIME`], 1e-12; f32: 1e-6).
+    const MIN_CYCLE_TIME: Self;
+    /// Largest cycle time accepted \[s\] (f64: [`crate::MAX_CYCLE_TIME`], 1e12; f32: 1e3).
+    const MAX_CYCLE_TIME: Self;
 }
 
 impl Float for f64 {
     const ZERO: Self = 0.0;
+    const MAX_MAGNITUDE: Self = crate::double::solver::tolerance::MAX_MAGNITUDE;
+    const MIN_LIMIT: Self = crate::double::solver::tolerance::MIN_LIMIT;
+    const MIN_CYCLE_TIME: Self = crate::double::solver::tolerance::MIN_CYCLE_TIME;
+    const MAX_CYCLE_TIME: Self = crate::double::solver::tolerance::MAX_CYCLE_TIME;
 }
 
 #[cfg(not(test))]
 impl Float for f32 {
     const ZERO: Self = 0.0;
+    const MAX_MAGNITUDE: Self = crate::single::solver::tolerance::MAX_MAGNITUDE;
+    const MIN_LIMIT: Self = crate::single::solver::tolerance::MIN_LIMIT;
+    const MIN_CYCLE_TIME: Self = crate::single::solver::tolerance::MIN_CYCLE_TIME;
+    const MAX_CYCLE_TIME: Self = crate::single::solver::tolerance::MAX_CYCLE_TIME;
 }
 
 pub(crate) mod sealed {

@@ -6,6 +6,19 @@
 
 use super::R;
 
+/// A tolerance's value in each precision: `double` where `R` is `f64` (exactly the value
+/// written, so that the f64 solver computes bit for bit as before), `single` where `R` is
+/// `f32` (relative to its epsilon, 1.19e-7, in place of f64's 2.2e-16; each reason below
+/// says why). Chosen by the type, never by a feature.
+#[allow(clippy::unnecessary_cast)]
+pub(crate) const fn by_precision(double: f64, single: f64) -> R {
+    if R::MANTISSA_DIGITS == f64::MANTISSA_DIGITS {
+        double as R
+    } else {
+        single as R
+    }
+}
+
 /// Accepted mismatch between the integrated end position of a candidate profile and the
 /// target, relative to the position scale of the motion: the distance it covers, plus
 /// [`POSITION_FLOOR`] of the largest |position|. Polished candidates land some 1e-13 off;
@@ -13,7 +26,10 @@ use super::R;
 /// 1e-8 of the motion's extent that the crate promises (the travel counts both ways of a
 /// motion that turns back, so it can be twice the extent). Candidates that end more
 /// exactly win within [`PRECISE_WINDOW`].
-pub(crate) const END_POSITION: R = 1e-9;
+///
+/// In f32: 2e-6, some 17 ulps: a polished f32 candidate lands a few ulps of its travel off,
+/// and the quartic's conditioning costs a few more.
+pub(crate) const END_POSITION: R = by_precision(1e-9, 2e-6);
 
 /// Share of the largest |position| added to the position scale (but see
 /// [`FLOOR_SHARE`]). Positions carry the rounding of their own magnitude, and a state
@@ -21,13 +37,19 @@ pub(crate) const END_POSITION: R = 1e-9;
 /// excursion: replanned from the last 0.2 ms of a 1.9e4 s motion at p = 918, the remaining
 /// ramp ends 1.5e-10 off the target, 1300 ulp of p. With [`END_POSITION`] this floor
 /// accepts 1e-12·|p|.
-pub(crate) const POSITION_FLOOR: R = 1e-3;
+///
+/// In f32: 4: with END_POSITION 8e-6·|p|, some 67 ulps of |p|, the rounding an f32 state
+/// carries from its trajectory.
+pub(crate) const POSITION_FLOOR: R = by_precision(1e-3, 4.0);
 
 /// The floor of [`POSITION_FLOOR`] never admits an error above this share of the distance
 /// the motion covers: the rounding of |p| cannot stand for a motion it swamps. A motion of
 /// 3.7e-12 at p = 10 must not take a candidate that ends 4.3e-12 off (and lasts a third
 /// of the optimum), nor a stop 8e-16 short of a target 8e-16 away for the motion there.
-pub(crate) const FLOOR_SHARE: R = 1e-4;
+///
+/// In f32: 1e-3: the floor then admits at most 2e-9 of the distance, as f64's 1e-13 stays
+/// far below the promise.
+pub(crate) const FLOOR_SHARE: R = by_precision(1e-4, 1e-3);
 
 /// Whatever the travel, an end position this many ulp of |p| off the target is accepted:
 /// the integration of a few segments rounds that much, and no profile can do better. The
@@ -63,30 +85,41 @@ pub(crate) const LANDING: R = LAST_RESORT;
 /// Accepted mismatch of the integrated end velocity, relative to the velocity scale
 /// (the width of the velocity range, or |v| where larger). Polished candidates land at
 /// 1e-15; 1e-9 accepts roots that the quartic's conditioning leaves less exact.
-pub(crate) const END_VELOCITY: R = 1e-9;
+///
+/// In f32: 2e-6, some 17 ulps of the velocity range, as END_POSITION.
+pub(crate) const END_VELOCITY: R = by_precision(1e-9, 2e-6);
 
 /// Accepted mismatch of the integrated end acceleration, relative to the width of the
 /// acceleration range. The last segment's duration is computed from the acceleration it
 /// must reach, so this error is pure rounding; 1e-10 is generous.
-pub(crate) const END_ACCELERATION: R = 1e-10;
+///
+/// In f32: 1e-6, some 8 ulps: the same pure rounding.
+pub(crate) const END_ACCELERATION: R = by_precision(1e-10, 1e-6);
 
 /// Velocity control (`velocity`): accepted mismatch of the integrated end velocity,
 /// relative to the velocity scale of the motion (|v0|, |vf| and the largest acceleration
 /// times the duration). The profile is a closed form of three segments, so the mismatch is
 /// the rounding of one quadratic's root: 1e-9, as [`END_VELOCITY`], is generous.
-pub(crate) const VELOCITY_END: R = 1e-9;
+///
+/// In f32: 2e-6, as END_VELOCITY.
+pub(crate) const VELOCITY_END: R = by_precision(1e-9, 2e-6);
 
 /// Velocity control: a discriminant of the fixed-duration quadratic this far below zero,
 /// relative to its terms, is rounding of a double root (a duration at an extremal one,
 /// where the plateau level touches the vertex) and counts as zero. The end check
 /// ([`VELOCITY_END`]) then says whether the profile reaches the target.
-pub(crate) const VELOCITY_DISCRIMINANT: R = 1e-12;
+///
+/// In f32: 1e-5, some 80 ulps of the terms.
+pub(crate) const VELOCITY_DISCRIMINANT: R = by_precision(1e-12, 1e-5);
 
 /// End error, as a fraction of the end tolerances above, below which a candidate counts as
 /// exact (polished to rounding): 1e-12 of the travel in position and of the range in
 /// velocity; far above the rounding of the integration, far below a loosely converged
 /// root.
-pub(crate) const PRECISE_END: R = 1e-3;
+///
+/// In f32: 0.25: 5e-7 of the travel, 4 ulps; f32 has no room for f64's factor of a thousand
+/// between rounding and the tolerance.
+pub(crate) const PRECISE_END: R = by_precision(1e-3, 0.25);
 
 /// End error, as a multiple of the end tolerances, up to which the candidate nearest to
 /// the target is accepted when no candidate meets the tolerances themselves: at 10 the
@@ -101,31 +134,44 @@ pub(crate) const LAST_RESORT: R = 10.0;
 /// relative; a tolerable candidate shorter by more than 1e-8 is a genuine solution (seen:
 /// 4.3 s against a precise 20.6 s from a state on the acceleration limit, and 1e-7 shorter
 /// on the continuation of a replanned trajectory).
-pub(crate) const PRECISE_WINDOW: R = 1e-8;
+///
+/// In f32: 3e-5: near-tangency roots are off by about the square root of epsilon times a
+/// small factor, and a window below the 1e-4 to which f32 durations are compared with
+/// f64's.
+pub(crate) const PRECISE_WINDOW: R = by_precision(1e-8, 3e-5);
 
 /// How far a candidate profile may exceed a velocity or acceleration limit, relative to
 /// the limit range, and still count as inside it. Profiles that run along a limit compute
 /// it by integration, which rounds a few ulp either way; 1e-11 is far above that rounding
 /// (about 1e-15) and far below anything a drive could notice.
-pub(crate) const LIMIT: R = 1e-11;
+///
+/// In f32: 4e-6, some 34 ulps of the range: integration along a limit rounds a few ulps.
+pub(crate) const LIMIT: R = by_precision(1e-11, 4e-6);
 
 /// A current state this close to a limit (relative to the limit range) counts as inside.
 /// A controller feeds our own output back; that output may sit a rounding error beyond a
 /// limit it runs along, and must not be reported as a state beyond the limits.
-pub(crate) const STATE_ON_LIMIT: R = 1e-11;
+///
+/// In f32: 4e-6, as LIMIT: an f32 output fed back sits within that of a limit it runs
+/// along.
+pub(crate) const STATE_ON_LIMIT: R = by_precision(1e-11, 4e-6);
 
 /// How far a trajectory's position may pass a position limit and still count as inside,
 /// relative to the limit's magnitude plus the DOF's start and the span of its motion: the
 /// rounding of positions integrated over a few segments (a few ulp of those), never a
 /// motion a drive could notice. A profile ending on a target on the limit reaches it by
 /// such rounding.
-pub(crate) const POSITION_LIMIT: R = 1e-13;
+///
+/// In f32: 2e-6, some 17 ulps.
+pub(crate) const POSITION_LIMIT: R = by_precision(1e-13, 2e-6);
 
 /// How far the least peak that every motion reaches (`limits::least_peak`) must pass a
 /// position limit, relative to the DOF's excursion to it, before an input is refused
 /// without a search: the bound is computed in closed form (a few ulp), but the profiles
 /// keep the acceleration limit only within `LIMIT` of its range; 1e-9 is far above both.
-pub(crate) const POSITION_BOUND: R = 1e-9;
+///
+/// In f32: 1e-4, far above LIMIT and the closed form's rounding.
+pub(crate) const POSITION_BOUND: R = by_precision(1e-9, 1e-4);
 
 /// A zero-jerk segment (a plateau) whose start acceleration lies this close to zero or to
 /// an acceleration limit starts exactly there; relative to the magnitudes that produced
@@ -134,7 +180,9 @@ pub(crate) const POSITION_BOUND: R = 1e-9;
 /// acceleration at the end of a jerk ramp carries rounding of about 1e-16 of those
 /// magnitudes; a plateau is meant to be exact, and over a plateau of 1e5 s a residual of
 /// 1e-19 integrates to position errors of 1e-9.
-pub(crate) const SNAP_ACCELERATION: R = 1e-12;
+///
+/// In f32: 1e-6, some 8 ulps of the magnitudes.
+pub(crate) const SNAP_ACCELERATION: R = by_precision(1e-12, 1e-6);
 
 /// Segment durations computed this much below zero (relative to one time unit plus the
 /// total duration of the candidate, in normalized units) are clamped to zero, and the
@@ -143,7 +191,10 @@ pub(crate) const SNAP_ACCELERATION: R = 1e-12;
 /// boundary, where the exact solution can need a segment of -1e-7 (seen: the last ramp of
 /// a trajectory, replanned). 1e-6 covers those; the end check rejects a clamped profile
 /// that no longer meets the target.
-pub(crate) const NEGATIVE_DURATION: R = 1e-6;
+///
+/// In f32: 1e-3: the segment a state within rounding of a boundary needs grows as the
+/// square root of that rounding (3.5e-4 from one ulp).
+pub(crate) const NEGATIVE_DURATION: R = by_precision(1e-6, 1e-3);
 
 /// Relative distance (to the displacements and the travel of the fastest motion to the
 /// target velocity and acceleration) within which the displacement counts as that
@@ -151,7 +202,9 @@ pub(crate) const NEGATIVE_DURATION: R = 1e-6;
 /// the optimum is that motion's corner, which both orientations hold, and the end
 /// tolerances ([`END_POSITION`], with [`LAST_RESORT`]) accept candidates of either; 1e-6
 /// lies a hundred times above them.
-pub(crate) const ORIENTATION_BAND: R = 1e-6;
+///
+/// In f32: 2e-3, a hundred times the end tolerances of f32 with LAST_RESORT.
+pub(crate) const ORIENTATION_BAND: R = by_precision(1e-6, 2e-3);
 
 /// Normalized velocity (in units of the lobes' own, A²/J, plus the levels' squares) beyond
 /// which step 1 also offers the two-ramp profiles with their level refined on the end
@@ -159,36 +212,57 @@ pub(crate) const ORIENTATION_BAND: R = 1e-6;
 /// level taken from the velocity equation by as much, and the duration error it makes,
 /// times |v|, reaches the end tolerance (1e-9 of the travel) near |v| ~ 1e7. 1e4 leaves a
 /// thousandfold margin, and spares the refinement on ordinary inputs.
-pub(crate) const FAST_STATE: R = 1e4;
+///
+/// In f32: 1: with END_POSITION of 17 ulps the refinement is needed from |v| ~ 20 on, so
+/// f32 offers it wherever the level's velocity is above one unit.
+pub(crate) const FAST_STATE: R = by_precision(1e4, 1.0);
 
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
 /// are common (a segment of zero length) and must not be lost to rounding.
-pub(crate) const ROOT_INTERVAL: R = 1e-6;
+///
+/// In f32: 1e-4, some 800 ulps.
+pub(crate) const ROOT_INTERVAL: R = by_precision(1e-6, 1e-4);
 
 /// Slack of the normalized pre-check of a candidate (`step1::plausible`), relative to the scale
 /// of each quantity: a thousand times the end tolerances and the limit slack, so that the
 /// pre-check never rejects what the exact check in real units would accept; it only
 /// spares building the profiles of candidates that are far off.
-pub(crate) const PLAUSIBLE: R = 1e-6;
+///
+/// In f32: 2e-3, a thousand times f32's end tolerances.
+pub(crate) const PLAUSIBLE: R = by_precision(1e-6, 2e-3);
 
 /// Relative margin on the best duration within which a family is still searched: the
 /// pruning by duration must never drop a candidate that the tiers of `step1::Best` would keep
 /// (a precise one within [`PRECISE_WINDOW`] of a loose best), nor one that the
 /// snapping of ramps into plateaus makes a little shorter when built.
-pub(crate) const PRUNE_MARGIN: R = 1e-6;
+///
+/// In f32: 3e-3, a hundred times f32's PRECISE_WINDOW.
+pub(crate) const PRUNE_MARGIN: R = by_precision(1e-6, 3e-3);
+
+/// Relative margin above the best precise candidate's duration beyond which a candidate is
+/// clearly longer and not checked (`step1::Best`): the snapping of ramps into plateaus may
+/// still shorten a candidate when built, by rounding. 1e-9 in f64; 1e-5 in f32, some 80
+/// ulps of a duration.
+pub(crate) const CLEARLY_LONGER: R = by_precision(1e-9, 1e-5);
 
 /// How far (relative to the candidate's total duration) the polish can move a segment
 /// duration of a root pair of the quartic families (`held_lobe`, `free_lobes`): the pair
 /// comes from the quartic root, accurate to far better than this except at a tangency,
 /// where (in `free_lobes`) both signs of the trough meet, and both stay in.
-pub(crate) const POLISH_REACH: R = 1e-3;
+///
+/// In f32: 1e-2: an f32 quartic root near a tangency is off by about the square root of
+/// epsilon.
+pub(crate) const POLISH_REACH: R = by_precision(1e-3, 1e-2);
 
 /// How much steeper than the chord a `step1::crossing` bracket's lower end must be to count as
 /// a square-root corner (see `step1::corner_root`). There D′ grows as 1/√(vp − lo), and where
 /// the ramp vanishes exactly at lo its rounding leaves D′ finite but near 1e8 (a chord ratio
 /// of 1e7); at a smooth end the ratio is of the order of one.
-pub(crate) const CORNER_STEEP: R = 1e3;
+///
+/// In f32: 30: the rounding of a vanishing ramp leaves D′ near 1/√ε ≈ 3e3 times the chord's
+/// slope in f32.
+pub(crate) const CORNER_STEEP: R = by_precision(1e3, 30.0);
 
 /// A polynomial value at a critical point this small relative to the magnitude of its
 /// terms counts as a double root (a tangency) and is reported as a candidate. The rounding
@@ -197,7 +271,10 @@ pub(crate) const CORNER_STEEP: R = 1e3;
 /// that rounding lifts off zero by far more (seen: a hold at the acceleration limit, whose
 /// exact solution vanished). 1e-7 reports those; a false candidate costs one polish and is
 /// rejected by the end-state check.
-pub(crate) const DOUBLE_ROOT: R = 1e-7;
+///
+/// In f32: 3e-3: the state's rounding lifts a tangency by about √ε ≈ 3.5e-4 of the terms in
+/// f32.
+pub(crate) const DOUBLE_ROOT: R = by_precision(1e-7, 3e-3);
 
 /// Two durations this close, relative to the larger, are the same instant for
 /// synchronization: a DOF whose extremal profile lasts within this of the synchronization
@@ -205,14 +282,19 @@ pub(crate) const DOUBLE_ROOT: R = 1e-7;
 /// step-2 equation has a double root), and an inoperative interval is not entered within
 /// this of its ends. 1e-12 is a few thousand ulp: above the rounding of summed segment
 /// durations, far below the 1e-9 to which durations are compared with the oracle.
-pub(crate) const SAME_DURATION: R = 1e-12;
+///
+/// In f32: 1e-5, some 80 ulps: above the rounding of summed f32 segment durations, below
+/// the 1e-4 of the comparison.
+pub(crate) const SAME_DURATION: R = by_precision(1e-12, 1e-5);
 
 /// When step 2 finds no profile of a duration this close above (relative) one of the
 /// DOF's extremal durations, the extremal profile is used and the DOF arrives that much
 /// early. There the step-2 equation has a near-double root that rounding can lift off zero
 /// (seen: a 5.2e10 s motion rounded up to whole cycles of 0.05 s, 1e-12 longer). 1e-9 is
 /// the precision to which durations are promised.
-pub(crate) const NEAR_DURATION: R = 1e-9;
+///
+/// In f32: 3e-5, above f32's SAME_DURATION and below the 1e-4 of the comparison.
+pub(crate) const NEAR_DURATION: R = by_precision(1e-9, 3e-5);
 
 /// Where step 2 finds no profile of a duration this close above (relative) a DOF's minimum
 /// and the target is at rest, the DOF takes its minimum-time profile and rests on the
@@ -221,23 +303,42 @@ pub(crate) const NEAR_DURATION: R = 1e-9;
 /// there have lobes of the square root of that rounding (1e-17 → 3e-9 of the duration),
 /// so the minimum time itself is only known to ~1e-8, and a duration 1e-8 above it falls
 /// between the solutions the families can resolve.
-pub(crate) const REST_PAD: R = 1e-6;
+///
+/// In f32: 1e-3: the lobes of the square root of f32's rounding reach some 3e-4 of the
+/// duration.
+pub(crate) const REST_PAD: R = by_precision(1e-6, 1e-3);
 
 /// Relative mismatch within which a DOF's boundary vector (displacement, velocities and
 /// accelerations) counts as a multiple of the leading DOF's for phase synchronization.
 /// Inputs a controller computes as multiples of one direction carry rounding of a few ulp;
 /// 1e-12 accepts those, and a scaled copy then deviates from the exact line by that share
 /// of its length, far inside the 1e-9 promised.
-pub(crate) const COLLINEAR: R = 1e-12;
+///
+/// In f32: 1e-5, some 80 ulps of the vector's length.
+pub(crate) const COLLINEAR: R = by_precision(1e-12, 1e-5);
 
 /// Largest magnitude accepted in any input field. Beyond it the sixth powers that the
 /// quartic coefficients contain approach the range of `R` in the normalized units
 /// (1e12 in a value, 1e-12 in a limit: 1e72 for a normalized displacement, squared 1e144),
 /// and the relative accuracy of the result can no longer be guaranteed.
-pub const MAX_MAGNITUDE: R = 1e12;
+///
+/// In f32: 1e3: the sixth powers then reach 1e36 (1e3 in a value, 1e-3 in a limit: 1e18 for
+/// a normalized displacement, squared), below f32's 3.4e38; and a position of 1e3 still
+/// resolves 6e-5 in f32.
+pub const MAX_MAGNITUDE: R = by_precision(RANGE.0, RANGE.2);
+
+/// The accepted input range of both precisions, in f64 (for the error messages, which
+/// name both): (f64's [`MAX_MAGNITUDE`], f64's [`MIN_LIMIT`], f32's, f32's).
+pub(crate) const RANGE: (f64, f64, f64, f64) = (1e12, 1e-12, 1e3, 1e-3);
+
+/// The accepted cycle times of both precisions, in f64 (for the error messages): (f64's
+/// [`MIN_CYCLE_TIME`], f64's [`MAX_CYCLE_TIME`], f32's, f32's).
+pub(crate) const CYCLE_RANGE: (f64, f64, f64, f64) = (RANGE.1, RANGE.0, 1e-6, RANGE.2);
 
 /// Smallest limit accepted (see [`MAX_MAGNITUDE`]).
-pub const MIN_LIMIT: R = 1e-12;
+///
+/// In f32: 1e-3, see MAX_MAGNITUDE.
+pub const MIN_LIMIT: R = by_precision(RANGE.1, RANGE.3);
 
 /// A motion whose own acceleration scale (`DofProblem::units`: the largest of
 /// cbrt(J²·|d|), sqrt(J·|v|) at both ends and |a| at both ends) lies this far below the
@@ -246,7 +347,10 @@ pub const MIN_LIMIT: R = 1e-12;
 /// underflow (every displacement, velocity or acceleration alone below 1e-103, 1e-68.5
 /// or 1e-34 with limits 1, 2, 10 failed); above 1e-18 the limits' units stay, so that
 /// every ordinary input is computed bit for bit as before.
-pub(crate) const TINY_MOTION: R = 1e12;
+///
+/// In f32: 1e4: f32's cubes underflow near 1e-38, so its normalized extents must stay above
+/// some 1e-6.
+pub(crate) const TINY_MOTION: R = by_precision(1e12, 1e4);
 
 /// The limits of a motion far smaller than them ([`TINY_MOTION`]) are lowered to this
 /// multiple of the motion's own scale (`DofProblem::capped_to_motion`): every boundary
@@ -256,7 +360,9 @@ pub(crate) const TINY_MOTION: R = 1e12;
 /// take a few time units at jerk 1; a longer duration only slows it down). A million is
 /// far beyond that, so the lowered limits change no answer, and the units they set keep
 /// the motion's normalized extent near 1e-10 rather than 1e-102.
-pub(crate) const TINY_MOTION_CAP: R = 1e6;
+///
+/// In f32: 100: keeps an f32 motion's normalized extent near 1e-3.
+pub(crate) const TINY_MOTION_CAP: R = by_precision(1e6, 100.0);
 
 /// The smallest displacement \[unit\] from which `DofProblem::capped_to_motion` takes a
 /// tiny motion's scale: a displacement below it (down to the least subnormal, 5e-324)
@@ -264,7 +370,9 @@ pub(crate) const TINY_MOTION_CAP: R = 1e6;
 /// set stay normal numbers (from 5e-324 itself the position unit would be subnormal, its
 /// inverse infinite). Normalized, such a displacement is then at least 1e-54, far above
 /// where the equations underflow.
-pub(crate) const TINY_MOTION_FLOOR: R = 1e-280;
+///
+/// In f32: 1e-30, so that f32's units stay normal (its least normal is 1.2e-38).
+pub(crate) const TINY_MOTION_FLOOR: R = by_precision(1e-280, 1e-30);
 
 /// Relative size of a Newton step (of the iterate) below which the step is the last one
 /// (`roots::converged`, which also asks that the step before was a thousand times longer:
@@ -276,7 +384,10 @@ pub(crate) const TINY_MOTION_FLOOR: R = 1e-280;
 /// be of the order of the step, and 1e-10 keeps the duration of a crossing profile (which
 /// moves with its velocity at the crossing) well within the 1e-9 at which durations are
 /// compared with Ruckig's (1e-7 would not).
-pub(crate) const FINAL_NEWTON_STEP: R = 1e-10;
+///
+/// In f32: 1e-5: the error after the step is 1e-10, below f32's rounding, and a linear
+/// error of that size stays below the 1e-4 of the comparison.
+pub(crate) const FINAL_NEWTON_STEP: R = by_precision(1e-10, 1e-5);
 
 /// [`FINAL_NEWTON_STEP`] for the crossing equation (`step1::crossing`), whose search takes
 /// Halley's steps: the error after one of relative size δ is of the order of δ³ (times
@@ -284,7 +395,14 @@ pub(crate) const FINAL_NEWTON_STEP: R = 1e-10;
 /// crossing), so 1e-7 leaves 1e-21 where those are of order one and 1e-11 of the
 /// duration where they are 1e-5 (a ramp a hair above a corner), below the 1e-9 at which
 /// durations are compared with Ruckig's.
-pub(crate) const FINAL_HALLEY_STEP: R = 1e-7;
+///
+/// In f32: 1e-3: δ³ is 1e-9, below f32's rounding.
+pub(crate) const FINAL_HALLEY_STEP: R = by_precision(1e-7, 1e-3);
+
+/// Cap of the relative step at which the square-root corner's search (`step1::corner_root`,
+/// in the variable z² = vp − lo) stops: 1e-6 in f64, whatever the corner's own scale says;
+/// in f32 1e-4, some 800 ulps (the cap must stay above the rounding of the steps).
+pub(crate) const CORNER_WITHIN: R = by_precision(1e-6, 1e-4);
 
 /// The rounding of a Newton step of the bracketed root search
 /// (`roots::monotone_root_from`), in ulps of the iterate and the step: a step this small
@@ -305,7 +423,9 @@ pub(crate) const NEWTON_ROUNDING_ULPS: R = 8.0;
 /// go on). On a smooth piece the error after such a step is of the order of its square,
 /// 1e-12 of the iterate, within the 1e-9 end tolerance, and it spares a residual evaluation in
 /// most solves.
-pub(crate) const FIXED_NEWTON_STEP: R = 1e-6;
+///
+/// In f32: 1e-4: its square, 1e-8, lies within f32's END_POSITION.
+pub(crate) const FIXED_NEWTON_STEP: R = by_precision(1e-6, 1e-4);
 
 /// A crossing root's displacement residual (normalized, relative to the displacement's
 /// scale) up to which its profile counts as on the target by construction, and its check
@@ -313,7 +433,10 @@ pub(crate) const FIXED_NEWTON_STEP: R = 1e-6;
 /// [`END_POSITION`], so that the check of the build passes unless rounding in real units
 /// adds far more, which that check then reports (and the calculation is redone with every
 /// candidate checked). A converged Newton root lies at rounding level, 1e-16.
-pub(crate) const DEFER_RESIDUAL: R = 1e-12;
+///
+/// In f32: 5e-7, a quarter of f32's END_POSITION (a thousandth would lie below its
+/// rounding).
+pub(crate) const DEFER_RESIDUAL: R = by_precision(1e-12, 5e-7);
 
 /// The relative Newton step of the crossing velocity below which `step1::estimate` keeps
 /// the quadratic fit's root as it is: a thousandth, far below [`ESTIMATE_MARGIN`] (an
@@ -344,7 +467,9 @@ pub(crate) const EDGE_AIM: R = 8.0 * R::EPSILON;
 /// converges quadratically here, so the point is then within far less than the step of
 /// the edge; and a root that close to the edge is a profile whose cruise lasts next to
 /// nothing, in reach of the end check from the edge itself.
-pub(crate) const EDGE_STEP: R = 1e-12;
+///
+/// In f32: 1e-5, some 80 ulps.
+pub(crate) const EDGE_STEP: R = by_precision(1e-12, 1e-5);
 
 /// The residual, relative to the larger of its values at a bracket's ends, at which step
 /// 2's Illinois search of the dip family takes a point for the root
@@ -355,7 +480,9 @@ pub(crate) const EDGE_STEP: R = 1e-12;
 /// bracket for up to 50 steps. The point is offered to the end check once: where the
 /// ends' residuals are far larger than the motion and its profile misses the target, the
 /// search goes on to the bracket's end.
-pub(crate) const BRACKET_RESIDUAL: R = 1e-12;
+///
+/// In f32: 4e-7, a fifth of f32's END_POSITION (a thousandth would lie below its rounding).
+pub(crate) const BRACKET_RESIDUAL: R = by_precision(1e-12, 4e-7);
 
 /// End miss of a root pair of the `free_lobes` family (relative to its scale, see
 /// `step1::end_miss`) up to which the pair is polished whatever the other sign of its
@@ -363,7 +490,10 @@ pub(crate) const BRACKET_RESIDUAL: R = 1e-12;
 /// the worst-case sets (fixed and `--seed 20261214`, 1/3/6/7 DOFs) the pairs that
 /// polished onto themselves missed by at most 2.9e-15, the spurious ones (the other
 /// sign's root) by at least 3.9e-7.
-pub(crate) const SIGN_DOUBT: R = 1e-10;
+///
+/// In f32: 1e-4: true f32 pairs miss by some 13 ulps, 1.5e-6; a spurious pair polished
+/// costs one polish, then the end check.
+pub(crate) const SIGN_DOUBT: R = by_precision(1e-10, 1e-4);
 
 /// Factor by which a root pair of the `free_lobes` family must miss the target worse than the
 /// pair of the other sign of its trough (same peak) to count as that sign's root and not
@@ -377,7 +507,10 @@ pub(crate) const SIGN_SEPARATION: R = 1e3;
 /// to the search over monotone pieces: the closed form separates roots only where they are
 /// well apart (a pair of roots δ apart has a discriminant of δ², so 1e-5 means roots
 /// closer than about 3e-3 of the scale); rounding in the closed form is far below it.
-pub(crate) const QUARTIC_DEGENERATE: R = 1e-5;
+///
+/// In f32: 1e-3: f32's closed form loses ε/δ on roots δ apart, so pairs closer than 3e-2 go
+/// to the search.
+pub(crate) const QUARTIC_DEGENERATE: R = by_precision(1e-5, 1e-3);
 
 /// Margin of `roots::quartic_in` on the near-double test of the search over monotone
 /// pieces ([`DOUBLE_ROOT`] of the terms' magnitude, applied there at a critical point, here
@@ -401,7 +534,9 @@ pub(crate) const QUARTIC_CRITICAL_NEAR: R = 2.0;
 /// steps of ±5.7e-15 on x ≈ 0.45 with three roots within 0.09); 1e-12 lies far above that
 /// and far below what the end-state checks can tell (the roots are polished again in the
 /// family's own equations).
-pub(crate) const QUARTIC_SETTLE: R = 1e-12;
+///
+/// In f32: 3e-5, tens of f32 ulps above the steps' noise.
+pub(crate) const QUARTIC_SETTLE: R = by_precision(1e-12, 3e-5);
 
 /// Smallest control cycle time accepted \[s\], by every call that uses the cycle time
 /// (`Otg::step`, and `Otg::calculate` with whole cycles). Rounding a duration up to whole
@@ -413,7 +548,10 @@ pub(crate) const QUARTIC_SETTLE: R = 1e-12;
 /// calculates it), so cycles of 1e-12 s number at most 1e108, far inside the range of
 /// `R` (a cycle time of 5e-324 made the quotient of a 1 s motion infinite). The value
 /// mirrors [`MIN_LIMIT`]: no drive has a cycle below a picosecond.
-pub const MIN_CYCLE_TIME: R = MIN_LIMIT;
+///
+/// In f32: 1e-6 s: f32 controllers run at 1e-3 to 1e-5 s, and the longest f32 motion (some
+/// 1e23 s) is 1e29 such cycles, finite.
+pub const MIN_CYCLE_TIME: R = by_precision(CYCLE_RANGE.0, CYCLE_RANGE.2);
 
 /// Largest control cycle time accepted \[s\] (see [`MIN_CYCLE_TIME`]): a time is an input
 /// magnitude like any other, bounded by [`MAX_MAGNITUDE`] as `minimum_duration` is. Past
@@ -423,4 +561,4 @@ pub const MIN_CYCLE_TIME: R = MIN_LIMIT;
 /// the 1e148 s at which a·t² overflows only after 1e136 cycles (a cycle time of 1e308
 /// overflowed in the first). A whole number of such cycles is a duration of at most
 /// 1e96 + 1e12 s.
-pub const MAX_CYCLE_TIME: R = MAX_MAGNITUDE;
+pub const MAX_CYCLE_TIME: R = by_precision(CYCLE_RANGE.1, CYCLE_RANGE.3);

@@ -296,7 +296,8 @@ pub(super) fn corner_root(o: &Oriented, lo: R, r_lo: R, top: &Sample, guess: R) 
     let z = sqrt_pos(guess - lo);
     let z = if z > 0.0 && z < width { z } else { 0.5 * width };
     let scale = abs(lo).max(abs(top.vp));
-    let within = (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(1e-6);
+    let within =
+        (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(tolerance::CORNER_WITHIN);
     let z = roots::monotone_root_from(0.0, r_lo, width, z, within, &in_z);
     lo + z * z
 }

@@ -163,7 +163,7 @@ impl Best<'_> {
             && self
                 .precise
                 .as_ref()
-                .is_some_and(|b| scale * ts > b.duration * (1.0 + 1e-9))
+                .is_some_and(|b| scale * ts > b.duration * (1.0 + tolerance::CLEARLY_LONGER))
         {
             return false;
         }

@@ -183,8 +183,9 @@ fn dip_corners(f: &Frame, variant: Dip, out: &mut [R; MAX_CORNERS]) -> usize {
 }
 
 /// Relative nudge (of the interval's width) of the points placed on both sides of each
-/// corner, so that a domain narrower than the sampling still gets a point inside.
-const CORNER_NUDGE: R = 1e-9;
+/// corner, so that a domain narrower than the sampling still gets a point inside (in f32
+/// 1e-5, some 80 ulps: 1e-9 would round onto the corner itself).
+const CORNER_NUDGE: R = super::super::tolerance::by_precision(1e-9, 1e-5);
 
 /// Corner `c` and its two neighbours nudged by [`CORNER_NUDGE`] of the width `w`, within
 /// [lo, hi].
