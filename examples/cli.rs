@@ -8,8 +8,14 @@
 //! a bad line.
 //!
 //! ```text
-//! cargo run --release --example cli -- [--sample K] [--timing R] [--extrema] < inputs.jsonl
+//! cargo run --release --example cli -- [--sample K] [--timing R] [--extrema] \
+//!     [--precision f64|f32] < inputs.jsonl
 //! ```
+//!
+//! `--precision f32` solves with the single-precision generator (`Otg<N, f32>`): every
+//! number of the input is read as f64 and rounded to the nearest f32, and every number of
+//! the output is printed in the shortest form that reads back to the same f32 (its range:
+//! `otg::Float::MAX_MAGNITUDE` and its siblings for f32). The default is f64.
 //!
 //! Input (optional fields may be absent or `null`; `cycle_time` defaults to 0.001 s):
 //!
@@ -137,51 +143,51 @@ struct ProfileOut {
 }
 
 #[derive(Serialize)]
-struct Samples {
-    t: Vec<f64>,
-    position: Vec<Vec<f64>>,
-    velocity: Vec<Vec<f64>>,
-    acceleration: Vec<Vec<f64>>,
-    jerk: Vec<Vec<f64>>,
+struct Samples<F> {
+    t: Vec<F>,
+    position: Vec<Vec<F>>,
+    velocity: Vec<Vec<F>>,
+    acceleration: Vec<Vec<F>>,
+    jerk: Vec<Vec<F>>,
 }
 
 /// One successful output line.
 #[derive(Serialize)]
-struct Response {
+struct Response<F> {
     status: &'static str,
-    duration: f64,
-    dof_durations: Vec<f64>,
-    min_durations: Vec<f64>,
+    duration: F,
+    dof_durations: Vec<F>,
+    min_durations: Vec<F>,
     limiting_dof: Option<usize>,
     phase_synchronized: bool,
     profiles: Vec<ProfileOut>,
-    new_position: Vec<f64>,
-    new_velocity: Vec<f64>,
-    new_acceleration: Vec<f64>,
-    new_jerk: Vec<f64>,
+    new_position: Vec<F>,
+    new_velocity: Vec<F>,
+    new_acceleration: Vec<F>,
+    new_jerk: Vec<F>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    samples: Option<Samples>,
+    samples: Option<Samples<F>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    position_extrema: Option<Vec<ExtremaOut>>,
+    position_extrema: Option<Vec<ExtremaOut<F>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    velocity_extrema: Option<Vec<ExtremaOut>>,
+    velocity_extrema: Option<Vec<ExtremaOut<F>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    acceleration_extrema: Option<Vec<ExtremaOut>>,
+    acceleration_extrema: Option<Vec<ExtremaOut<F>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     calc_ns: Option<u64>,
 }
 
 /// One DOF's extrema of one quantity.
 #[derive(Serialize)]
-struct ExtremaOut {
-    min: f64,
-    t_min: f64,
-    max: f64,
-    t_max: f64,
+struct ExtremaOut<F> {
+    min: F,
+    t_min: F,
+    max: F,
+    t_max: F,
 }
 
-impl From<Extrema> for ExtremaOut {
-    fn from(e: Extrema) -> Self {
+impl<F: Real> From<Extrema<F>> for ExtremaOut<F> {
+    fn from(e: Extrema<F>) -> Self {
         Self {
             min: e.min,
             t_min: e.t_min,
@@ -207,10 +213,36 @@ struct Options {
     timing: Option<u32>,
     /// Whether to add the extrema (`--extrema`).
     extrema: bool,
+    /// Whether to solve in single precision (`--precision f32`).
+    single: bool,
 }
 
-const USAGE: &str =
-    "usage: cli [--sample K] [--timing R] [--extrema] < inputs.jsonl > outputs.jsonl";
+/// The precision the generator computes in: `f64`, or `f32` with `--precision f32` (the
+/// input's numbers, read as f64, rounded to f32; the output printed in f32's shortest form).
+trait Real:
+    otg::Float + Serialize + std::ops::Mul<Output = Self> + std::ops::Div<Output = Self>
+{
+    /// The nearest value.
+    fn of(x: f64) -> Self;
+    /// Negative and positive infinity.
+    const INFINITIES: (Self, Self);
+}
+
+impl Real for f64 {
+    fn of(x: f64) -> Self {
+        x
+    }
+    const INFINITIES: (Self, Self) = (f64::NEG_INFINITY, f64::INFINITY);
+}
+
+impl Real for f32 {
+    fn of(x: f64) -> Self {
+        x as f32
+    }
+    const INFINITIES: (Self, Self) = (f32::NEG_INFINITY, f32::INFINITY);
+}
+
+const USAGE: &str = "usage: cli [--sample K] [--timing R] [--extrema] [--precision f64|f32] < inputs.jsonl > outputs.jsonl";
 
 fn parse_args() -> Result<Options, String> {
     let mut opts = Options::default();
@@ -226,6 +258,11 @@ fn parse_args() -> Result<Options, String> {
         match arg.as_str() {
             "--sample" => opts.sample = Some(count("--sample")?),
             "--extrema" => opts.extrema = true,
+            "--precision" => match args.next().as_deref() {
+                Some("f64") => opts.single = false,
+                Some("f32") => opts.single = true,
+                v => return Err(format!("--precision: expected f64 or f32, got {v:?}")),
+            },
             "--timing" => {
                 let r = count("--timing")?;
                 opts.timing =
@@ -267,14 +304,16 @@ fn discretization(name: Option<&str>) -> Result<DurationDiscretization, String> 
     }
 }
 
-fn array<const N: usize>(field: &str, v: &[f64]) -> Result<[f64; N], String> {
-    v.try_into()
-        .map_err(|_| format!("{field} has length {}, expected dofs = {N}", v.len()))
+fn array<const N: usize, F: Real>(field: &str, v: &[f64]) -> Result<[F; N], String> {
+    let v: [f64; N] = v
+        .try_into()
+        .map_err(|_| format!("{field} has length {}, expected dofs = {N}", v.len()))?;
+    Ok(v.map(F::of))
 }
 
 /// The library input for `N` DOFs.
-fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
-    let mut inp = Input::<N>::new(
+fn input<const N: usize, F: Real>(r: &Request) -> Result<Input<N, F>, String> {
+    let mut inp = Input::<N, F>::new(
         array("max_velocity", &r.max_velocity)?,
         array("max_acceleration", &r.max_acceleration)?,
         array("max_jerk", &r.max_jerk)?,
@@ -298,19 +337,20 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
         .as_deref()
         .map(|v| array("min_acceleration", v))
         .transpose()?;
-    let bound = |field: &str, v: &[Option<f64>], none: f64| {
-        let v: Vec<f64> = v.iter().map(|x| x.unwrap_or(none)).collect();
-        array(field, &v)
+    let bound = |field: &str, v: &[Option<f64>], none: F| -> Result<[F; N], String> {
+        let v: Vec<F> = v.iter().map(|x| x.map_or(none, F::of)).collect();
+        v.try_into()
+            .map_err(|v: Vec<F>| format!("{field} has length {}, expected dofs = {N}", v.len()))
     };
     inp.min_position = r
         .min_position
         .as_deref()
-        .map(|v| bound("min_position", v, f64::NEG_INFINITY))
+        .map(|v| bound("min_position", v, F::INFINITIES.0))
         .transpose()?;
     inp.max_position = r
         .max_position
         .as_deref()
-        .map(|v| bound("max_position", v, f64::INFINITY))
+        .map(|v| bound("max_position", v, F::INFINITIES.1))
         .transpose()?;
     if let Some(enabled) = &r.enabled {
         inp.enabled = enabled
@@ -318,7 +358,7 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
             .try_into()
             .map_err(|_| format!("enabled has length {}, expected dofs = {N}", enabled.len()))?;
     }
-    inp.minimum_duration = r.minimum_duration;
+    inp.minimum_duration = r.minimum_duration.map(F::of);
     inp.duration_discretization = discretization(r.discretization.as_deref())?;
     inp.synchronization = synchronization(r.synchronization.as_deref())?;
     if let Some(modes) = &r.per_dof_synchronization {
@@ -360,14 +400,14 @@ fn input<const N: usize>(r: &Request) -> Result<Input<N>, String> {
     Ok(inp)
 }
 
-fn samples<const N: usize>(traj: &Trajectory<N>, k: usize) -> Samples {
+fn samples<const N: usize, F: Real>(traj: &Trajectory<N, F>, k: usize) -> Samples<F> {
     let d = traj.duration();
-    let t: Vec<f64> = (0..=k)
+    let t: Vec<F> = (0..=k)
         .map(|i| {
             if i == k {
                 d
             } else {
-                d * (i as f64) / (k as f64)
+                d * F::of(i as f64) / F::of(k as f64)
             }
         })
         .collect();
@@ -393,11 +433,11 @@ fn samples<const N: usize>(traj: &Trajectory<N>, k: usize) -> Samples {
 }
 
 /// Every DOF's extrema of one quantity, with `--extrema`.
-fn extrema(
+fn extrema<F: Real>(
     opts: Options,
     n: usize,
-    query: impl Fn(usize) -> Option<Extrema>,
-) -> Option<Vec<ExtremaOut>> {
+    query: impl Fn(usize) -> Option<Extrema<F>>,
+) -> Option<Vec<ExtremaOut<F>>> {
     opts.extrema
         .then(|| (0..n).filter_map(&query).map(ExtremaOut::from).collect())
 }
@@ -405,7 +445,7 @@ fn extrema(
 /// Fastest of `reps` full calculations, in nanoseconds: `Otg::calculate_into`, into a
 /// trajectory kept across the repetitions (as Ruckig's `calculate` fills the trajectory it
 /// is given).
-fn time_calculation<const N: usize>(otg: &Otg<N>, inp: &Input<N>, reps: u32) -> u64 {
+fn time_calculation<const N: usize, F: Real>(otg: &Otg<N, F>, inp: &Input<N, F>, reps: u32) -> u64 {
     let mut best = u128::MAX;
     let mut traj = Trajectory::idle();
     for _ in 0..reps {
@@ -418,9 +458,9 @@ fn time_calculation<const N: usize>(otg: &Otg<N>, inp: &Input<N>, reps: u32) -> 
     u64::try_from(best).unwrap_or(u64::MAX)
 }
 
-fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
-    let inp = input::<N>(r)?;
-    let mut otg = Otg::<N>::new(r.cycle_time.unwrap_or(DEFAULT_CYCLE_TIME));
+fn run<const N: usize, F: Real>(r: &Request, opts: Options) -> Result<Response<F>, String> {
+    let inp = input::<N, F>(r)?;
+    let mut otg = Otg::<N, F>::new(F::of(r.cycle_time.unwrap_or(DEFAULT_CYCLE_TIME)));
     let out = otg.step(&inp).map_err(|e| e.to_string())?;
     // A solver failure is reported as such, not hidden by the safety layer of `step`.
     if let Some(f) = out.fallback {
@@ -460,11 +500,11 @@ fn run<const N: usize>(r: &Request, opts: Options) -> Result<Response, String> {
     })
 }
 
-/// Calls `run::<N>` for the request's `dofs`, N in 1..=16.
+/// Calls `run::<N, F>` for the request's `dofs`, N in 1..=16, and serializes its response.
 macro_rules! dispatch {
-    ($r:expr, $opts:expr; $($n:literal)*) => {
+    ($r:expr, $opts:expr, $f:ty; $($n:literal)*) => {
         match $r.dofs {
-            $($n => run::<$n>($r, $opts),)*
+            $($n => run::<$n, $f>($r, $opts).map(|resp| serde_json::to_vec(&resp)),)*
             d => Err(format!("dofs must be 1 to {MAX_DOFS}, got {d}")),
         }
     };
@@ -474,9 +514,15 @@ macro_rules! dispatch {
 fn handle(line: &[u8], opts: Options) -> Vec<u8> {
     let result = request(line)
         .map_err(|e| format!("bad input: {e}"))
-        .and_then(|r| dispatch!(&r, opts; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16));
+        .and_then(|r| {
+            if opts.single {
+                dispatch!(&r, opts, f32; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+            } else {
+                dispatch!(&r, opts, f64; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+            }
+        });
     let json = match result {
-        Ok(resp) => serde_json::to_vec(&resp),
+        Ok(json) => json,
         Err(e) => serde_json::to_vec(&ErrorResponse {
             status: "error",
             error: &e,
