@@ -34,6 +34,7 @@ mod single;
 pub mod stats;
 mod trajectory;
 
+// The f64 range (each precision's: `Float::MAX_MAGNITUDE` and its siblings).
 pub use double::solver::tolerance::{MAX_CYCLE_TIME, MAX_MAGNITUDE, MIN_CYCLE_TIME, MIN_LIMIT};
 pub use error::Error;
 pub use float::Float;
