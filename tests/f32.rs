@@ -269,7 +269,12 @@ fn campaign<S: Strategy>(
         let v = tree.current();
         if let Err(e) = check(&v) {
             failures += 1;
-            if failures <= 5 {
+            if failures
+                <= std::env::var("OTG_SHOW")
+                    .ok()
+                    .and_then(|s| s.parse().ok())
+                    .unwrap_or(5)
+            {
                 eprintln!("{name}: {e}\n  for {v:?}");
             }
         }
@@ -286,11 +291,64 @@ fn valid_and_close<const N: usize>(input: &Input<N, f32>) -> Result<(), String> 
         .calculate(&to64(input))
         .map_err(|e| format!("f64: {e}"))?;
     let (a, b) = (f64::from(t32.duration()), t64.duration());
-    if resolvable(&t64) && (a - b).abs() > DURATION_TOL * b.max(1e-30) {
+    if resolvable(&t64) && (a - b).abs() > DURATION_TOL * b.max(1e-30) && !ill_posed(input, a) {
         return Err(format!("duration {a} against f64's {b}: {:e}", (a - b) / b));
     }
     Ok(())
 }
+
+/// Whether the f64 minimum time of `input` jumps, within f32's end tolerances, across the
+/// f32 duration `d`: some boundary value moved by `NUDGE` of its scale (the velocity range,
+/// the acceleration range, the position scale) gives the f64 solver a duration within
+/// `DURATION_TOL` of `d`, or durations on both sides of it. There the f64 optimum hinges on
+/// a feature of the input below what f32 resolves (a dip of a velocity on its limit smaller
+/// than an ulp of it, a target a few ulps off a short profile's end), and the f32 answer is
+/// right to f32 accuracy.
+fn ill_posed<const N: usize>(input: &Input<N, f32>, d: f64) -> bool {
+    let base = to64(input);
+    let otg = Otg::<N>::new(0.001);
+    let (mut below, mut above) = (false, false);
+    for i in 0..N {
+        let l = Limits::of(&base, i);
+        let ps = base.current_position[i]
+            .abs()
+            .max(base.target_position[i].abs())
+            .max((base.target_position[i] - base.current_position[i]).abs());
+        let nudges = [
+            (l.vmax - l.vmin) * NUDGE,
+            (l.amax - l.amin) * NUDGE,
+            ps * NUDGE,
+        ];
+        for field in 0..5 {
+            for sign in [-1.0, 1.0] {
+                let mut w = base;
+                match field {
+                    0 => w.current_velocity[i] += sign * nudges[0],
+                    1 => w.current_acceleration[i] += sign * nudges[1],
+                    2 => w.target_position[i] += sign * nudges[2],
+                    3 => w.target_velocity[i] += sign * nudges[0],
+                    _ => w.target_acceleration[i] += sign * nudges[1],
+                }
+                if w.validate().is_err() {
+                    continue;
+                }
+                if let Ok(t) = otg.calculate(&w) {
+                    let e = t.duration();
+                    if (e - d).abs() <= DURATION_TOL * d.max(e) {
+                        return true;
+                    }
+                    below |= e < d;
+                    above |= e > d;
+                }
+            }
+        }
+    }
+    below && above
+}
+
+/// See [`ill_posed`]: 4e-6 of the scale, twice f32's end tolerances of velocity and position
+/// (2e-6), some 34 ulps.
+const NUDGE: f64 = 4e-6;
 
 /// Whether f32 resolves every DOF's motion: its extent (the span of the positions the f64
 /// trajectory passes through) at least `RESOLVED` of its largest |position|. Below that the
@@ -576,5 +634,37 @@ fn corners_of_the_range() {
         assert!(Otg::<1, f32>::new(1e-6).min_durations(&i).is_ok());
         let mut otg = Otg::<1, f32>::new(0.9e-6);
         assert_eq!(otg.step(&i).err(), Some(otg::Error::InvalidCycleTime));
+    });
+}
+
+/// Regression: phase synchronization of a DOF beyond its limits (a scaled copy of the
+/// leading DOF, also beyond): f32 takes the rounded boundary vectors as collinear, and the
+/// copy of the leading brake carries its brake pieces (it had none, so the part beyond the
+/// limits was taken for a motion inside them).
+#[test]
+fn phase_copy_of_a_brake() {
+    on_a_big_stack(|| {
+        let mut i = Input::<3, f32>::new(
+            [0.87736887, 2.7952945, 0.3662508],
+            [1.7038116, 5.4283385, 0.16035476],
+            [0.50862586, 1.6204804, 1.9219747],
+        );
+        i.current_position = [-0.008252878, -0.017529095, -10.986234];
+        i.current_velocity = [26.321066, 55.905888, 0.0];
+        i.current_acceleration = [-0.4912012, -1.0433103, 0.0];
+        i.target_position = [-8.794468e-5, -0.00018679432, -10.986234];
+        i.min_velocity = Some([-0.87736887, -2.7952945, -0.052921545]);
+        i.min_acceleration = Some([-1.7038116, -5.4283385, -0.07212355]);
+        i.synchronization = Synchronization::Phase;
+        let t = solve32(&i).expect("valid");
+        assert!(t.phase_synchronized());
+        assert_eq!(
+            t.profiles()[1].intermediate(),
+            t.profiles()[0].intermediate()
+        );
+        assert_eq!(
+            t.profiles()[1].intermediate(),
+            &[otg::Intermediate::PosLinHldNegLin]
+        );
     });
 }

@@ -156,6 +156,11 @@ fn phase<const N: usize>(
             lead_profile.kind(),
             &p.limits,
         );
+        // A copy of the leading DOF's brake is this DOF's brake (its state lies beyond its
+        // limits by the same factor): the pieces go with it, so that the profile says where
+        // the motion inside the limits begins.
+        prof.intermediate = lead_profile.intermediate;
+        prof.n_intermediate = lead_profile.n_intermediate;
         if p.velocity() {
             if !super::super::velocity::end_ok(prof, p.vf, p.af, &p.limits, p.v0) {
                 return false;
