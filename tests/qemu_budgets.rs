@@ -5,7 +5,8 @@
 
 use std::collections::BTreeMap;
 
-const BOARDS: [&str; 2] = ["an386", "an500"];
+// (an386-f32: the M4F running Otg<N, f32>.)
+const BOARDS: [&str; 3] = ["an386", "an500", "an386-f32"];
 const DOFS: [&str; 4] = ["1", "3", "6", "7"];
 const METRICS: [&str; 7] = [
     "calc_mean",
@@ -82,6 +83,10 @@ fn budgets_are_consistent() {
         );
         assert!(
             get("an500", d, "calc_max") < get("an386", d, "calc_max"),
+            "{d} DOFs"
+        );
+        assert!(
+            get("an386-f32", d, "calc_max") < get("an386", d, "calc_max"),
             "{d} DOFs"
         );
     }

@@ -19,6 +19,8 @@
 # with both, the 2.5 KB of headroom kept.
 set -euo pipefail
 FLASH_BUDGET=188000
+# f32's image (Otg<6, f32>, the same calls): 116,632 bytes at its introduction, plus 10 %.
+FLASH_BUDGET_F32=128300
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"
@@ -29,3 +31,10 @@ if ! cargo build --release; then
 fi
 python3 "$root/tools/elf_size.py" target/thumbv7em-none-eabihf/release/otg-firmware "$FLASH_BUDGET"
 echo "firmware: links without any panic path; flash budget $FLASH_BUDGET bytes"
+# The same calls on Otg<6, f32>, in their own image (its own flash budget).
+if ! CARGO_TARGET_DIR=target/f32 cargo build --release --features f32; then
+    echo "firmware (f32): the build or link failed; a panic path is reachable from the f32 solver"
+    exit 1
+fi
+python3 "$root/tools/elf_size.py" target/f32/thumbv7em-none-eabihf/release/otg-firmware "$FLASH_BUDGET_F32"
+echo "firmware (f32): links without any panic path; flash budget $FLASH_BUDGET_F32 bytes"

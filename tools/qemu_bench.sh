@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The on-target benchmark (issue 20): builds firmware/bench for thumbv7em-none-eabihf
-# (release, LTO) twice, as shipped for the Cortex-M4F and with -C target-cpu=cortex-m7
-# (double-precision FPU), runs each in QEMU (mps2-an386, mps2-an500) with -icount shift=0
+# (release, LTO) three times, as shipped for the Cortex-M4F, with -C target-cpu=cortex-m7
+# (double-precision FPU), and for the M4F with the bench's feature f32 (Otg<N, f32>),
+# runs each in QEMU (mps2-an386, mps2-an500, mps2-an386 as "an386-f32") with -icount shift=0
 # (instructions counted deterministically, see docs/PERFORMANCE.md "On target"), prints
 # the table and checks every figure against firmware/budgets.txt (measured + 10 %).
 #
 # usage: tools/qemu_bench.sh [--update-budgets]
 #   --update-budgets  rewrite firmware/budgets.txt from this run (measured + 10 %)
-# Results: firmware/bench/target/qemu/{an386,an500}.txt; exits 1 on an overrun, a failed
+# Results: firmware/bench/target/qemu/{an386,an500,an386-f32}.txt; exits 1 on an overrun, a failed
 # calculation, a missing DP FPU on the an500, or a QEMU run that does not finish.
 set -euo pipefail
 
@@ -34,14 +35,17 @@ cd "$bench"
 RUSTFLAGS="-C link-arg=-Tlink.x" CARGO_TARGET_DIR=target/m4 cargo build --quiet --release
 RUSTFLAGS="-C link-arg=-Tlink.x -C target-cpu=cortex-m7" CARGO_TARGET_DIR=target/m7 \
     cargo build --quiet --release
+RUSTFLAGS="-C link-arg=-Tlink.x" CARGO_TARGET_DIR=target/m4f32 \
+    cargo build --quiet --release --features f32
 
-run_board() { # BOARD IMAGE
+run_board() { # BOARD IMAGE [NAME]
     timeout 600 qemu-system-arm -M "mps2-$1" -nographic -monitor none -serial none \
         -icount shift=0 -semihosting-config enable=on,target=native -kernel "$2" \
-        >"$out/$1.txt"
+        >"$out/${3:-$1}.txt"
 }
 run_board an386 target/m4/thumbv7em-none-eabihf/release/otg-bench
 run_board an500 target/m7/thumbv7em-none-eabihf/release/otg-bench
+run_board an386 target/m4f32/thumbv7em-none-eabihf/release/otg-bench an386-f32
 
 python3 - "$root" "$out" "$update" <<'PY'
 import os, sys
@@ -51,7 +55,7 @@ from elf_size import sizes
 root, out, update = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
 budgets_path = os.path.join(root, "firmware", "budgets.txt")
 blob = sum(os.path.getsize(os.path.join(out, "inputs", f"inputs_{n}.bin")) for n in (1, 3, 6, 7))
-images = {"an386": "m4", "an500": "m7"}
+images = {"an386": "m4", "an500": "m7", "an386-f32": "m4f32"}
 metrics = ["calc_mean", "calc_p99", "calc_max", "step_mean", "step_p99", "step_max", "stack"]
 measured, errors = {}, []
 for board, build in images.items():
@@ -66,6 +70,9 @@ for board, build in images.items():
         kv = dict(zip(r[0::2], r[1::2]))
         if kv["failed"] != "0":
             errors.append(f"{board} {kv['dofs']} DOFs: {kv['failed']} calculations failed")
+        # (f32's range is narrower: the inputs outside it are skipped, and said so.)
+        if kv.get("rejected", "0") != "0":
+            print(f"{board} {kv['dofs']} DOFs: {kv['rejected']} inputs outside the range, skipped")
         for m in metrics:
             measured[(board, kv["dofs"], m)] = int(kv[m])
     elf = os.path.join(root, "firmware", "bench", "target", build, "thumbv7em-none-eabihf", "release", "otg-bench")

@@ -17,6 +17,12 @@ use core::panic::PanicInfo;
 use cortex_m_rt::entry;
 use otg::{Input, Otg};
 
+/// The precision linked: `f64`, or `f32` with the feature `f32`.
+#[cfg(not(feature = "f32"))]
+type F = f64;
+#[cfg(feature = "f32")]
+type F = f32;
+
 unsafe extern "C" {
     /// Not defined anywhere: a reachable panic makes the link fail with this name.
     fn otg_firmware_panic_path_is_reachable() -> !;
@@ -30,8 +36,8 @@ fn panic(_: &PanicInfo) -> ! {
 
 #[entry]
 fn main() -> ! {
-    let mut otg = Otg::<6>::new(black_box(0.001));
-    let mut input = Input::<6>::new(
+    let mut otg = Otg::<6, F>::new(black_box(0.001));
+    let mut input = Input::<6, F>::new(
         black_box([1.0, 1.5, 2.0, 1.0, 3.0, 2.5]),
         black_box([2.0, 3.0, 4.0, 2.0, 5.0, 4.0]),
         black_box([10.0, 20.0, 30.0, 10.0, 40.0, 30.0]),

@@ -25,7 +25,17 @@ use core::panic::PanicInfo;
 use cortex_m::peripheral::{SYST, syst::SystClkSource};
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
-use otg::{DurationDiscretization, Input, Otg, Status, Trajectory};
+use otg::{DurationDiscretization, Status};
+
+/// The precision measured: `f64`, or `f32` with the bench's feature `f32` (the inputs,
+/// stored as f64, rounded to f32; an input outside f32's range is skipped and counted).
+#[cfg(not(feature = "f32"))]
+type F = f64;
+#[cfg(feature = "f32")]
+type F = f32;
+type Input<const N: usize> = otg::Input<N, F>;
+type Otg<const N: usize> = otg::Otg<N, F>;
+type Trajectory<const N: usize> = otg::Trajectory<N, F>;
 
 /// Repetitions of each measured call.
 const REPS: usize = 4;
@@ -37,7 +47,7 @@ const STEP_INPUTS: usize = 8;
 /// Steps at most along one trajectory.
 const MAX_STEPS: usize = 2000;
 /// The cycle time of `step` and of `Discrete` durations.
-const CYCLE: f64 = 0.001;
+const CYCLE: F = 0.001;
 /// The first inputs of each set, from the fixed set of `examples/common/inputs.rs` (the
 /// rest are the manifold sets: `FIXED` in firmware/bench-inputs).
 const FIXED_INPUTS: usize = 80;
@@ -124,12 +134,12 @@ fn input<const N: usize>(bytes: &[u8], k: usize) -> Input<N> {
     let base = k * (2 + 9 * N);
     let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
     let md = f64_at(bytes, base);
-    input.minimum_duration = (md >= 0.0).then_some(md);
+    input.minimum_duration = (md >= 0.0).then_some(md as F);
     if f64_at(bytes, base + 1) != 0.0 {
         input.duration_discretization = DurationDiscretization::Discrete;
     }
     for i in 0..N {
-        let d = |j: usize| f64_at(bytes, base + 2 + 9 * i + j);
+        let d = |j: usize| f64_at(bytes, base + 2 + 9 * i + j) as F;
         input.current_position[i] = d(0);
         input.current_velocity[i] = d(1);
         input.current_acceleration[i] = d(2);
@@ -197,8 +207,19 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     let mut failed = 0;
     let mut ok_each = [true; MAX_INPUTS];
     let mut traj = [Trajectory::<N>::default(); REPS];
-    for (k, calc_k) in calc.iter_mut().enumerate().take(count) {
-        let input = black_box(input::<N>(bytes, k));
+    // Inputs outside the precision's range (f32's is narrower): skipped, and counted.
+    let mut valid = [0_usize; MAX_INPUTS];
+    let mut n_valid = 0;
+    for k in 0..count {
+        if input::<N>(bytes, k).validate().is_ok() {
+            valid[n_valid] = k;
+            n_valid += 1;
+        }
+    }
+    let rejected = count - n_valid;
+    let count = n_valid;
+    for (n, calc_k) in calc.iter_mut().enumerate().take(count) {
+        let input = black_box(input::<N>(bytes, valid[n]));
         let otg = Otg::<N>::new(CYCLE);
         let t0 = now();
         let mut ok = true;
@@ -208,7 +229,7 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
         let t1 = now();
         black_box(&traj);
         failed += usize::from(!ok);
-        ok_each[k] = ok;
+        ok_each[n] = ok;
         *calc_k = per_call(ticks(t0, t1), empty);
     }
     // Every count, 20 a line (a failed calculation negative), for the side-by-side table.
@@ -226,7 +247,7 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     let mut step = [0_u32; STEP_INPUTS * MAX_STEPS];
     let mut steps = 0;
     for k in 0..count.min(STEP_INPUTS) {
-        let mut cur = input::<N>(bytes, k);
+        let mut cur = input::<N>(bytes, valid[k]);
         let mut otg = Otg::<N>::new(CYCLE);
         let Ok(out) = otg.step(&cur) else { continue };
         cur.current_position = out.new_position;
@@ -259,7 +280,7 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
 
     // The stack high-water mark of a full step (a calculation), over every input.
     let mut stack = 0;
-    for k in 0..count {
+    for &k in &valid[..count] {
         let input = input::<N>(bytes, k);
         let mut otg = Otg::<N>::new(CYCLE);
         paint();
@@ -269,9 +290,10 @@ fn run<const N: usize>(bytes: &[u8], empty: u32) {
     }
 
     hprintln!(
-        "dofs {} inputs {} failed {} calc_mean {} calc_p99 {} calc_max {} fixed_mean {} fixed_max {} steps {} step_mean {} step_p99 {} step_max {} stack {}",
+        "dofs {} inputs {} rejected {} failed {} calc_mean {} calc_p99 {} calc_max {} fixed_mean {} fixed_max {} steps {} step_mean {} step_p99 {} step_max {} stack {}",
         N,
         count,
+        rejected,
         failed,
         c_mean,
         c_p99,
