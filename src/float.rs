@@ -151,9 +151,34 @@ pub(crate) mod sealed {
     }
 
     impl Elementary for f32 {
-        #[inline]
+        /// The square root: a first guess from the bits (the exponent halved, within 3.5 %),
+        /// then three Newton steps y ← (y + x/y)/2, to an error of about 1e-14 in exact
+        /// arithmetic, so to within an ulp (f32's tolerances are tens of ulps). Not
+        /// `libm::sqrtf`: on a core whose FPU has single precision (`thumbv7em`) it is a
+        /// routine of integer steps, and the solver takes some hundred roots per calculation,
+        /// where these are four FPU operations each. (Not inlined: a copy at each of some
+        /// 140 call sites cost 12 KB of flash, for 2 % of the instructions.)
+        #[inline(never)]
         fn sqrt(self) -> Self {
-            libm::sqrtf(self)
+            if !(self > 0.0) || self == f32::INFINITY {
+                // 0 (of either sign) and +inf are their own roots; below zero and NaN: NaN.
+                return if self == 0.0 || self == f32::INFINITY {
+                    self
+                } else {
+                    f32::NAN
+                };
+            }
+            // Subnormal: scale by 2^24 first (its root, 2^12, after).
+            let (a, scale) = if self < f32::MIN_POSITIVE {
+                (self * 16_777_216.0, 1.0 / 4096.0)
+            } else {
+                (self, 1.0)
+            };
+            let mut y = f32::from_bits((a.to_bits() >> 1) + 0x1fbd_1df5);
+            for _ in 0..3 {
+                y = 0.5 * (y + a / y);
+            }
+            y * scale
         }
 
         fn acos(self) -> Self {

@@ -19,7 +19,7 @@
 # with both, the 2.5 KB of headroom kept.
 set -euo pipefail
 FLASH_BUDGET=188000
-# f32's image (Otg<6, f32>, the same calls): 116,632 bytes at its introduction, plus 10 %.
+# f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %.
 FLASH_BUDGET_F32=128300
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
