@@ -38,9 +38,13 @@ pub(crate) const END_POSITION: R = by_precision(1e-9, 2e-6);
 /// ramp ends 1.5e-10 off the target, 1300 ulp of p. With [`END_POSITION`] this floor
 /// accepts 1e-12·|p|.
 ///
-/// In f32: 4: with END_POSITION 8e-6·|p|, some 67 ulps of |p|, the rounding an f32 state
-/// carries from its trajectory.
-pub(crate) const POSITION_FLOOR: R = by_precision(1e-3, 4.0);
+/// In f32: 10: with END_POSITION 2e-5·|p|, some 170 ulps of |p|. A state evaluated near the
+/// end of an f32 trajectory carries some ten ulps of the trajectory's whole excursion, which
+/// can be tens of times its own |p|; with 4 (67 ulps) 165 of 10^5 replans from such states
+/// (tests/f32.rs) found no profile near the rest of the motion and took a detour of half
+/// its duration, with 10 111, with 25 67 but more shorter, wrong candidates accepted far from
+/// the target on motions small beside |p|.
+pub(crate) const POSITION_FLOOR: R = by_precision(1e-3, 10.0);
 
 /// The floor of [`POSITION_FLOOR`] never admits an error above this share of the distance
 /// the motion covers: the rounding of |p| cannot stand for a motion it swamps. A motion of
