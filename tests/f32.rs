@@ -668,3 +668,85 @@ fn phase_copy_of_a_brake() {
         );
     });
 }
+
+/// Known open class: velocities of some 1e5 of the velocity unit A²/J beside small
+/// accelerations (a long motion near a velocity limit): the candidates' equations in v²
+/// cancel to about 1e-3 in f32, no candidate ends within the end tolerances, and the
+/// calculation returns `NoProfile` (4 of 3·10^5 one-DOF inputs). `step` falls back to its
+/// safety layer there: jerk within ±J and the state finite. (When the class is fixed, the
+/// calculation succeeds and this test says so.)
+#[test]
+fn no_profile_class_falls_back() {
+    on_a_big_stack(|| {
+        let cases: [[f64; 11]; 3] = [
+            [
+                6.354145113977413,
+                -6.785562448882143,
+                0.007799282664359202,
+                2.337085940082162,
+                -6.785562448882143,
+                -0.001270208587032482,
+                6.785562448882143,
+                -6.785562448882143,
+                0.011219487107252513,
+                -0.011219487107252513,
+                0.035517897709159925,
+            ],
+            [
+                0.02619754184174382,
+                -1.6127046606462319,
+                -0.06557373696862985,
+                -0.09006305584732788,
+                -1.612706810603722,
+                -0.19833669864149286,
+                1.612706810603722,
+                -1.612706810603722,
+                0.19833669864149286,
+                -0.19833669864149286,
+                10.0,
+            ],
+            [
+                -0.5623968304304734,
+                919.9856681383685,
+                -0.004679819519052902,
+                0.358370993150039,
+                919.9856681383685,
+                0.0033145395266681865,
+                919.9856681383685,
+                -919.9856681383685,
+                0.007074384676870195,
+                -0.007074384676870195,
+                12.29083526187732,
+            ],
+        ];
+        for c in cases {
+            let lim = Limits {
+                vmax: c[6],
+                vmin: c[7],
+                amax: c[8],
+                amin: c[9],
+                jmax: c[10],
+            };
+            let d = Dof {
+                p0: c[0],
+                v0: c[1],
+                a0: c[2],
+                pf: c[3],
+                vf: c[4],
+                af: c[5],
+                lim,
+            };
+            let i = rounded(&[d]).expect("a valid input");
+            match solve32(&i) {
+                Ok(_) => eprintln!("solved now: {d:?}"),
+                Err(e) => {
+                    assert!(e.contains("NoProfile"), "{e}");
+                    let out = Otg::<1, f32>::new(0.001).step(&i).expect("step falls back");
+                    assert!(out.fallback.is_some());
+                    assert!(out.new_jerk[0].abs() <= i.max_jerk[0]);
+                    assert!(out.new_position[0].is_finite() && out.new_velocity[0].is_finite());
+                }
+            }
+        }
+    });
+}
