@@ -97,10 +97,10 @@ impl<const N: usize, F: Float> Otg<N, F> {
     /// Any [`Error`] describing an invalid input: non-finite or out-of-range numbers,
     /// limits of the wrong sign, a target beyond the limits or unreachable. A current state
     /// beyond the limits is not an error: the X.001–X.009 tree brings it back inside.
-    /// With [`DurationDiscretization::Discrete`] (whatever the synchronization), a cycle
-    /// time not between [`MIN_CYCLE_TIME`] and [`MAX_CYCLE_TIME`] is
+    /// With [`DurationDiscretization::Discrete`](crate::DurationDiscretization::Discrete) (whatever the synchronization), a cycle
+    /// time not between [`MIN_CYCLE_TIME`](crate::MIN_CYCLE_TIME) and [`MAX_CYCLE_TIME`](crate::MAX_CYCLE_TIME) is
     /// [`Error::InvalidCycleTime`], checked before the input; with
-    /// [`DurationDiscretization::Continuous`] the cycle time is not used.
+    /// [`DurationDiscretization::Continuous`](crate::DurationDiscretization::Continuous) the cycle time is not used.
     /// [`Error::NoProfile`] is a numerical failure of the solver.
     ///
     /// # Position limits
@@ -191,8 +191,8 @@ impl<const N: usize, F: Float> Otg<N, F> {
     ///
     /// # Errors
     /// The rejected inputs of [`Otg::calculate`] (never [`Error::NoProfile`]), and
-    /// [`Error::InvalidCycleTime`] for a cycle time not between [`MIN_CYCLE_TIME`] and
-    /// [`MAX_CYCLE_TIME`] whatever the discretization (checked first: a step advances by
+    /// [`Error::InvalidCycleTime`] for a cycle time not between [`MIN_CYCLE_TIME`](crate::MIN_CYCLE_TIME) and
+    /// [`MAX_CYCLE_TIME`](crate::MAX_CYCLE_TIME) whatever the discretization (checked first: a step advances by
     /// the cycle time). A rejected input leaves the cached trajectory unchanged (not so
     /// [`Error::PositionLimits`], see above).
     pub fn step(&mut self, input: &Input<N, F>) -> Result<Output<N, F>, Error> {
