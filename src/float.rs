@@ -22,15 +22,32 @@ pub trait Float:
     /// Zero.
     #[doc(hidden)]
     const ZERO: Self;
+    /// Largest magnitude accepted in any input field (f64: [`crate::MAX_MAGNITUDE`],
+    /// 1e12; f32: 1e3).
+    const MAX_MAGNITUDE: Self;
+    /// Smallest limit accepted (f64: [`crate::MIN_LIMIT`], 1e-12; f32: 1e-3).
+    const MIN_LIMIT: Self;
+    /// Smallest cycle time accepted \[s\] (f64: [`crate::MIN_CYCLE_TIME`], 1e-12; f32: 1e-6).
+    const MIN_CYCLE_TIME: Self;
+    /// Largest cycle time accepted \[s\] (f64: [`crate::MAX_CYCLE_TIME`], 1e12; f32: 1e3).
+    const MAX_CYCLE_TIME: Self;
 }
 
 impl Float for f64 {
     const ZERO: Self = 0.0;
+    const MAX_MAGNITUDE: Self = crate::double::solver::tolerance::MAX_MAGNITUDE;
+    const MIN_LIMIT: Self = crate::double::solver::tolerance::MIN_LIMIT;
+    const MIN_CYCLE_TIME: Self = crate::double::solver::tolerance::MIN_CYCLE_TIME;
+    const MAX_CYCLE_TIME: Self = crate::double::solver::tolerance::MAX_CYCLE_TIME;
 }
 
 #[cfg(not(test))]
 impl Float for f32 {
     const ZERO: Self = 0.0;
+    const MAX_MAGNITUDE: Self = crate::single::solver::tolerance::MAX_MAGNITUDE;
+    const MIN_LIMIT: Self = crate::single::solver::tolerance::MIN_LIMIT;
+    const MIN_CYCLE_TIME: Self = crate::single::solver::tolerance::MIN_CYCLE_TIME;
+    const MAX_CYCLE_TIME: Self = crate::single::solver::tolerance::MAX_CYCLE_TIME;
 }
 
 pub(crate) mod sealed {
@@ -138,12 +155,43 @@ pub(crate) mod sealed {
     }
 
     impl Elementary for f32 {
-        #[inline]
+        /// The square root: with the feature `vsqrt-f32`, the FPU's (correctly rounded);
+        /// otherwise a first guess from the bits (the exponent halved, within 3.5 %), then
+        /// three Newton steps y ← (y + x/y)/2, to an error of about 1e-14 in exact
+        /// arithmetic, so to within an ulp (f32's tolerances are tens of ulps). Not
+        /// `libm::sqrtf`: on a core whose FPU has single precision (`thumbv7em`) it is a
+        /// routine of integer steps, and the solver takes some hundred roots per calculation,
+        /// where these are four FPU operations each. (Not inlined: a copy at each of some
+        /// 140 call sites cost 12 KB of flash, for 2 % of the instructions.) The two differ
+        /// in the last ulp of some roots, so `vsqrt-f32` can move f32 results by rounding
+        /// (never f64's).
+        #[cfg_attr(feature = "vsqrt-f32", inline)]
+        #[cfg_attr(not(feature = "vsqrt-f32"), inline(never))]
         fn sqrt(self) -> Self {
             #[cfg(feature = "vsqrt-f32")]
             return otg_vsqrt::sqrt_f32(self);
             #[cfg(not(feature = "vsqrt-f32"))]
-            return libm::sqrtf(self);
+            {
+                if !(self > 0.0) || self == f32::INFINITY {
+                    // 0 (of either sign) and +inf are their own roots; below zero and NaN: NaN.
+                    return if self == 0.0 || self == f32::INFINITY {
+                        self
+                    } else {
+                        f32::NAN
+                    };
+                }
+                // Subnormal: scale by 2^24 first (its root, 2^12, after).
+                let (a, scale) = if self < f32::MIN_POSITIVE {
+                    (self * 16_777_216.0, 1.0 / 4096.0)
+                } else {
+                    (self, 1.0)
+                };
+                let mut y = f32::from_bits((a.to_bits() >> 1) + 0x1fbd_1df5);
+                for _ in 0..3 {
+                    y = 0.5 * (y + a / y);
+                }
+                y * scale
+            }
         }
 
         fn acos(self) -> Self {

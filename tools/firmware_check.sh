@@ -17,8 +17,13 @@
 # refuses at once, validation and the step's stop inside them: +5,568 bytes) and velocity
 # control (issue 21 item 1, its closed forms in soft-float f64: +7,208): 185,512 bytes
 # with both, the 2.5 KB of headroom kept.
+# Raised to 209,500 (2026-12-21, later) for the lower orders (issue 21 item 4, closed forms
+# in soft-float f64: +16,944) and the anchored tail of a profile (issue 19: +4,152):
+# 206,608 bytes, the headroom kept.
 set -euo pipefail
-FLASH_BUDGET=205000
+FLASH_BUDGET=209500
+# f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %.
+FLASH_BUDGET_F32=128300
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"
@@ -29,3 +34,10 @@ if ! cargo build --release; then
 fi
 python3 "$root/tools/elf_size.py" target/thumbv7em-none-eabihf/release/otg-firmware "$FLASH_BUDGET"
 echo "firmware: links without any panic path; flash budget $FLASH_BUDGET bytes"
+# The same calls on Otg<6, f32>, in their own image (its own flash budget).
+if ! CARGO_TARGET_DIR=target/f32 cargo build --release --features f32; then
+    echo "firmware (f32): the build or link failed; a panic path is reachable from the f32 solver"
+    exit 1
+fi
+python3 "$root/tools/elf_size.py" target/f32/thumbv7em-none-eabihf/release/otg-firmware "$FLASH_BUDGET_F32"
+echo "firmware (f32): links without any panic path; flash budget $FLASH_BUDGET_F32 bytes"
