@@ -19,11 +19,12 @@
 # with both, the 2.5 KB of headroom kept.
 # Raised to 209,500 (2026-12-21, later) for the lower orders (issue 21 item 4, closed forms
 # in soft-float f64: +16,944) and the anchored tail of a profile (issue 19: +4,152):
-# 206,608 bytes, the headroom kept.
+# 206,776 bytes, the headroom kept.
 set -euo pipefail
 FLASH_BUDGET=209500
-# f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %.
-FLASH_BUDGET_F32=128300
+# f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %
+# (128,300); raised to 131,500 for the lower orders and the anchored tail (129,636 bytes).
+FLASH_BUDGET_F32=131500
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"
