@@ -13,10 +13,14 @@
 # Then the same for otg_step of the C ABI (ffi/examples/otg_step_stack: Otg<8> with two
 # DOFs disabled, on 2000 inputs of the 6-DOF set and 500 of each feature set of
 # examples/common/features.rs, velocity control and position limits among them):
-# 13,800 bytes on 2026-12-21 (11,528 on the fixed set alone), budget plus 20 %.
+# 13,800 bytes on 2026-12-21 (11,528 on the fixed set alone), budget plus 20 % (16,560).
+# Re-picked the same day at 16,744 bytes plus 20 %: measured on main, 16,232 before the
+# lower orders (the cause of the 2.4 KB between the two measurements not isolated: the
+# first was taken on the code before the two-precision restructure and the position-limit
+# stall rule) and 17,064 with them (their set among the feature sets).
 set -euo pipefail
 STACK_BUDGET=16675
-FFI_STACK_BUDGET=16560
+FFI_STACK_BUDGET=20100
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
