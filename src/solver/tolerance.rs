@@ -321,10 +321,11 @@ pub(crate) const NEAR_DURATION: R = by_precision(1e-9, 3e-5);
 
 /// How far (relative to the position's magnitude and the rest's travel, the velocity and
 /// acceleration ranges) the start of a profile's late segments may move when they are
-/// integrated anew backwards from the target (`Profile::anchor_tail`): a few hundred ulps,
-/// the rounding of an ordinary walk; a long creep's drift, which can reach the landing
-/// allowance, stays where it is (at the end).
-pub(crate) const ANCHOR: R = 5e-13;
+/// integrated anew backwards from the target (`Profile::anchor_tail`): in f64 some two
+/// thousand ulps, the rounding of an ordinary walk; in f32 17 ulps (2e-6, as
+/// `POSITION_LIMIT`), where the end check's allowance is far wider; a long creep's drift,
+/// which can reach the landing allowance, stays where it is (at the end).
+pub(crate) const ANCHOR: R = by_precision(5e-13, 2e-6);
 
 /// Where step 2 finds no profile of a duration this close above (relative) a DOF's minimum
 /// and the target is at rest, the DOF takes its minimum-time profile and rests on the
