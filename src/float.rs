@@ -111,6 +111,10 @@ pub(crate) mod sealed {
         /// (Not `libm::cbrt`: it brings `fma` along, 3.4 KB of flash on a target without
         /// one.)
         fn cbrt(self) -> Self;
+        /// The larger of two (the other where one is NaN), as `f64::max`.
+        fn fmax(self, other: Self) -> Self;
+        /// The smaller of two (the other where one is NaN), as `f64::min`.
+        fn fmin(self, other: Self) -> Self;
         /// Arc cosine (`libm`).
         fn acos(self) -> Self;
         /// The smallest integer not below (`libm`).
@@ -124,6 +128,16 @@ pub(crate) mod sealed {
             return otg_vsqrt::sqrt_f64(self);
             #[cfg(not(feature = "vsqrt-f64"))]
             return libm::sqrt(self);
+        }
+
+        #[inline(always)]
+        fn fmax(self, other: Self) -> Self {
+            self.max(other)
+        }
+
+        #[inline(always)]
+        fn fmin(self, other: Self) -> Self {
+            self.min(other)
         }
 
         fn acos(self) -> Self {
@@ -191,6 +205,27 @@ pub(crate) mod sealed {
                     y = 0.5 * (y + a / y);
                 }
                 y * scale
+            }
+        }
+
+        /// By comparisons, not `f32::max`: a single-precision FPU without `vmaxnm` (the
+        /// Cortex-M4F's) makes that a call of `fmaxf`.
+        #[inline(always)]
+        fn fmax(self, other: Self) -> Self {
+            if self > other || other.is_nan() {
+                self
+            } else {
+                other
+            }
+        }
+
+        /// By comparisons (see `fmax`).
+        #[inline(always)]
+        fn fmin(self, other: Self) -> Self {
+            if self < other || other.is_nan() {
+                self
+            } else {
+                other
             }
         }
 

@@ -23,8 +23,10 @@
 set -euo pipefail
 FLASH_BUDGET=209500
 # f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %
-# (128,300); raised to 131,500 for the lower orders and the anchored tail (129,636 bytes).
-FLASH_BUDGET_F32=131500
+# (128,300); raised to 131,500 for the lower orders and the anchored tail (129,636 bytes),
+# then to 142,000 for f32's min/max as comparisons, inlined (138,564 bytes: 8.9 KB for 12 %
+# of the M4F's instructions).
+FLASH_BUDGET_F32=142000
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"

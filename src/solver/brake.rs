@@ -17,6 +17,7 @@ use super::math::sqrt_pos;
 use super::problem::Limits;
 use super::profile::integrate;
 use crate::bounds::MAX_BRAKE_SEGMENTS;
+use crate::float::sealed::Elementary as _;
 use crate::profile::{Intermediate, MAX_INTERMEDIATE};
 
 /// The intermediate motion the tree chose: segments (duration, jerk) in real units and the
@@ -47,7 +48,7 @@ impl Walk {
     /// Appends a segment given in the frame (jerk `frame_jerk` = ±J or 0) and advances the
     /// state.
     fn push(&mut self, t: R, frame_jerk: R) {
-        let t = t.max(0.0);
+        let t = t.fmax(0.0);
         let _ = self.out.segments.push((t, self.sign * frame_jerk));
         (self.p, self.v, self.a) = integrate(self.p, self.v, self.a, frame_jerk, t);
     }
@@ -145,14 +146,14 @@ fn x_005(w: &mut Walk) {
 /// on the acceleration limit, not beyond it (seen: 7e-11 of the limit beyond it, outside
 /// what step 1 accepts, from v = vmax, a = amax).
 fn x_006(w: &mut Walk) {
-    let ae = sqrt_pos(w.a * w.a + 2.0 * w.j * (w.b.vmin - w.v)).min(w.b.amax);
+    let ae = sqrt_pos(w.a * w.a + 2.0 * w.j * (w.b.vmin - w.v)).fmin(w.b.amax);
     if w.b.vmin + ae * ae / (2.0 * w.j) <= w.b.vmax {
         w.push((ae - w.a) / w.j, w.j);
         w.v = w.b.vmin;
         w.piece(Intermediate::PosLin);
     } else {
         // Peak ap: v + (2ap² − a²)/(2J) = vmax.
-        let ap = sqrt_pos(w.j * (w.b.vmax - w.v) + 0.5 * w.a * w.a).min(w.b.amax);
+        let ap = sqrt_pos(w.j * (w.b.vmax - w.v) + 0.5 * w.a * w.a).fmin(w.b.amax);
         w.push((ap - w.a) / w.j, w.j);
         w.push(ap / w.j, -w.j);
         w.v = w.b.vmax;

@@ -30,6 +30,7 @@ use super::math::sqrt_pos;
 use super::problem::{DofProblem, Limits};
 use super::sync;
 use super::validate;
+use crate::float::sealed::Elementary as _;
 use crate::output::Fallback;
 use crate::profile::ProfileKind;
 
@@ -74,7 +75,7 @@ pub(crate) fn trajectory<const N: usize>(
             *stopped = true;
             stop_profile(input, i, prof);
         }
-        traj.duration = traj.duration.max(prof.duration());
+        traj.duration = traj.duration.fmax(prof.duration());
     }
     report
 }
@@ -131,12 +132,12 @@ fn stop_segments(v: R, a: R, b: &Limits, j: R) -> [(R, R); 3] {
         (free, 0.0)
     } else {
         // (Below `floor` already, by the tolerance of a state on its limit: held there.)
-        let l = floor.min(a);
-        (l, ((v + (a * a - 2.0 * l * l) / (2.0 * j)) / -l).max(0.0))
+        let l = floor.fmin(a);
+        (l, ((v + (a * a - 2.0 * l * l) / (2.0 * j)) / -l).fmax(0.0))
     };
     [
-        (((a - trough) / j).max(0.0), -s * j),
+        (((a - trough) / j).fmax(0.0), -s * j),
         (hold, 0.0),
-        ((-trough / j).max(0.0), s * j),
+        ((-trough / j).fmax(0.0), s * j),
     ]
 }

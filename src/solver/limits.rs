@@ -50,6 +50,7 @@ use super::sync;
 use super::tolerance;
 use crate::bounds::{POSITION_BISECTIONS, POSITION_GROWTH, POSITION_GROWTHS, POSITION_STALLS};
 use crate::error::Error;
+use crate::float::sealed::Elementary as _;
 use crate::input::Synchronization;
 use crate::trajectory::Quantity;
 
@@ -158,11 +159,11 @@ fn excess_of(
         } else {
             0.0
         };
-        let worst = below.max(above);
+        let worst = below.fmax(above);
         if worst.is_nan() {
             return R::INFINITY;
         }
-        most = most.max(worst);
+        most = most.fmax(worst);
     }
     most
 }
@@ -248,10 +249,10 @@ fn least_peak(p: R, v: R, a: R, j: R, floor: R) -> Option<R> {
     }
     if tp <= t1 {
         let (x, _, _) = integrate(p, v, a, -j, tp);
-        return Some(x.max(p));
+        return Some(x.fmax(p));
     }
     let (x1, v1, _) = integrate(p, v, a, -j, t1);
-    Some((x1 + v1 * v1 / (-2.0 * floor)).max(p))
+    Some((x1 + v1 * v1 / (-2.0 * floor)).fmax(p))
 }
 
 /// Whether DOF `i` keeps its own minimum whatever the synchronization time.

@@ -10,6 +10,7 @@
 use super::R;
 use super::math::{abs, cbrt, sqrt_pos};
 use super::tolerance;
+use crate::float::sealed::Elementary as _;
 
 /// Limits of one DOF in the form the checks use.
 #[derive(Clone, Copy, Debug)]
@@ -87,10 +88,10 @@ impl DofProblem {
         let reachable = sqrt_pos(self.jmax * (b.vmax - b.vmin));
         let a = b
             .amax
-            .max(-b.amin)
-            .min(reachable)
-            .max(abs(self.a0))
-            .max(abs(self.af));
+            .fmax(-b.amin)
+            .fmin(reachable)
+            .fmax(abs(self.a0))
+            .fmax(abs(self.af));
         let t = a / self.jmax;
         let v = a * t;
         Units { a, t, v, p: v * t }
@@ -118,24 +119,24 @@ impl DofProblem {
         // powers, without roots: an ordinary motion pays a few products.
         let small = u.a * (1.0 / tolerance::TINY_MOTION);
         let d = abs(self.pf - self.p0);
-        let tiny = abs(self.a0).max(abs(self.af)) < small
-            && j * abs(self.v0).max(abs(self.vf)) < small * small
+        let tiny = abs(self.a0).fmax(abs(self.af)) < small
+            && j * abs(self.v0).fmax(abs(self.vf)) < small * small
             && j * j * d < small * small * small;
         if !tiny {
             return None;
         }
         let cj = cbrt(j);
-        let m = (cj * cj * cbrt(d.max(tolerance::TINY_MOTION_FLOOR)))
-            .max(sqrt_pos(j * abs(self.v0)))
-            .max(sqrt_pos(j * abs(self.vf)))
-            .max(abs(self.a0))
-            .max(abs(self.af));
+        let m = (cj * cj * cbrt(d.fmax(tolerance::TINY_MOTION_FLOOR)))
+            .fmax(sqrt_pos(j * abs(self.v0)))
+            .fmax(sqrt_pos(j * abs(self.vf)))
+            .fmax(abs(self.a0))
+            .fmax(abs(self.af));
         let cap = tolerance::TINY_MOTION_CAP;
         let (a_cap, v_cap) = (cap * m, cap * m * m / j);
         let mut capped = *self;
         let l = &mut capped.limits;
-        (l.vmax, l.vmin) = (l.vmax.min(v_cap), l.vmin.max(-v_cap));
-        (l.amax, l.amin) = (l.amax.min(a_cap), l.amin.max(-a_cap));
+        (l.vmax, l.vmin) = (l.vmax.fmin(v_cap), l.vmin.fmax(-v_cap));
+        (l.amax, l.amin) = (l.amax.fmin(a_cap), l.amin.fmax(-a_cap));
         Some(capped)
     }
 
@@ -160,7 +161,7 @@ impl DofProblem {
             vmin: vmin * iv,
             amax: amax * ia,
             amin: amin * ia,
-            p_abs: abs(self.p0).max(abs(self.pf)) * ip,
+            p_abs: abs(self.p0).fmax(abs(self.pf)) * ip,
         }
     }
 }

@@ -7,6 +7,7 @@ use super::problem::Limits;
 use super::tolerance;
 use super::{DofState, Profile, Segment};
 use crate::bounds::ANCHOR_SEGMENTS;
+use crate::float::sealed::Elementary as _;
 use crate::profile::{Intermediate, MAX_SEGMENTS, ProfileKind};
 
 /// Advances the state (p, v, a) by `t` under constant jerk `j`.
@@ -149,7 +150,7 @@ impl EndCheck {
     /// positions are at least `pabs` in magnitude (their rounding).
     #[inline(always)]
     fn new(b: &Limits, vf: R, pabs: R) -> Self {
-        let vscale = (b.vmax - b.vmin).max(super::math::abs(vf));
+        let vscale = (b.vmax - b.vmin).fmax(super::math::abs(vf));
         let ascale = b.amax - b.amin;
         Self {
             vscale,
@@ -172,13 +173,13 @@ impl EndCheck {
         if !(t > 0.0) {
             return true;
         }
-        self.vpeak = self.vpeak.max(super::math::abs(s.velocity));
+        self.vpeak = self.vpeak.fmax(super::math::abs(s.velocity));
         self.drift += t * self.vpeak;
         self.travel += t
             * (super::math::abs(s.velocity)
                 + t * (0.5 * super::math::abs(s.acceleration)
                     + t * super::math::abs(s.jerk) * (1.0 / 6.0)));
-        self.pabs = self.pabs.max(super::math::abs(s.position));
+        self.pabs = self.pabs.fmax(super::math::abs(s.position));
         // The state at the end of every segment, and any velocity extremum inside (the
         // start of the first is the caller's state, checked by validation).
         let a_end = s.acceleration + s.jerk * s.duration;
@@ -200,7 +201,7 @@ impl EndCheck {
     fn finish(&self, b: &Limits, end: (R, R, R), target: (R, R, R)) -> Option<R> {
         let (p, v, a) = end;
         let (pf, vf, af) = target;
-        let pabs = self.pabs.max(super::math::abs(p));
+        let pabs = self.pabs.fmax(super::math::abs(p));
         // (The constant factors are folded at compile time: no division at run time.)
         const SHARE: R = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
         const ULPS: R = tolerance::POSITION_ULPS * R::EPSILON / tolerance::END_POSITION;
@@ -208,9 +209,9 @@ impl EndCheck {
         // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
         const LEAST: R = R::from_bits(1) / R::EPSILON;
         let floor = (tolerance::POSITION_FLOOR * pabs)
-            .min(SHARE * self.travel)
-            .max(ULPS * pabs.max(LEAST))
-            .max(DRIFT * self.drift);
+            .fmin(SHARE * self.travel)
+            .fmax(ULPS * pabs.fmax(LEAST))
+            .fmax(DRIFT * self.drift);
         let pscale = self.travel + floor;
         if !(v <= b.vmax + self.vtol && v >= b.vmin - self.vtol) {
             return None;
@@ -219,7 +220,7 @@ impl EndCheck {
         let ev = super::math::abs(v - vf) / (tolerance::END_VELOCITY * self.vscale);
         let ea = super::math::abs(a - af) / (tolerance::END_ACCELERATION * self.ascale);
         // NaN-safe: a NaN error compares false and yields None below.
-        let err = ep.max(ev).max(ea);
+        let err = ep.fmax(ev).fmax(ea);
         if err <= R::MAX { Some(err) } else { None }
     }
 }
@@ -430,7 +431,7 @@ impl Profile {
         let two_j = 2.0 * jmax;
         let p0 = first.position;
         let reach = super::math::abs(pf - p0)
-            + tolerance::POSITION_FLOOR * super::math::abs(p0).max(super::math::abs(pf));
+            + tolerance::POSITION_FLOOR * super::math::abs(p0).fmax(super::math::abs(pf));
         tolerance::DRIFT_ULPS * R::EPSILON * self.duration * (two_j * vm + a0 * a0)
             <= tolerance::END_POSITION * two_j * reach
             || self.land_exactly(pf, vf, af, b)
@@ -466,27 +467,28 @@ impl Profile {
             last.duration,
         );
         let mut travel = 0.0;
-        let mut pabs = super::math::abs(pf).max(super::math::abs(p));
+        let mut pabs = super::math::abs(pf).fmax(super::math::abs(p));
         for s in segments {
-            let t = s.duration.max(0.0);
+            let t = s.duration.fmax(0.0);
             travel += t
                 * (super::math::abs(s.velocity)
                     + t * (0.5 * super::math::abs(s.acceleration)
                         + t * super::math::abs(s.jerk) * (1.0 / 6.0)));
-            pabs = pabs.max(super::math::abs(s.position));
+            pabs = pabs.fmax(super::math::abs(s.position));
         }
         // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
         const LEAST: R = R::from_bits(1) / R::EPSILON;
         // (The floor of the rounding a state carries, not capped by the travel as the
         // candidates' is, which must not prefer a wrong candidate on it: the rest of a
         // motion replanned from its last ramp ends as far off as its state carries.)
-        let floor = (tolerance::POSITION_FLOOR * pabs)
-            .max(tolerance::POSITION_ULPS * R::EPSILON / tolerance::END_POSITION * pabs.max(LEAST));
+        let floor = (tolerance::POSITION_FLOOR * pabs).fmax(
+            tolerance::POSITION_ULPS * R::EPSILON / tolerance::END_POSITION * pabs.fmax(LEAST),
+        );
         let ep = super::math::abs(p - pf) / (tolerance::END_POSITION * (travel + floor));
         let ev = super::math::abs(v - vf)
-            / (tolerance::END_VELOCITY * (b.vmax - b.vmin).max(super::math::abs(vf)));
+            / (tolerance::END_VELOCITY * (b.vmax - b.vmin).fmax(super::math::abs(vf)));
         let ea = super::math::abs(a - af) / (tolerance::END_ACCELERATION * (b.amax - b.amin));
-        let error = ep.max(ev).max(ea);
+        let error = ep.fmax(ev).fmax(ea);
         if error <= R::MAX { error } else { R::INFINITY }
     }
 
@@ -519,7 +521,7 @@ impl Profile {
         };
         let vpeak = head
             .iter()
-            .fold(0.0, |m: R, s| m.max(super::math::abs(s.velocity)));
+            .fold(0.0, |m: R, s| m.fmax(super::math::abs(s.velocity)));
         let rest: R = tail.iter().map(|s| s.duration).sum();
         let bound = tolerance::DRIFT_ULPS * R::EPSILON * vpeak;
         let mut moved = 0.0;
@@ -593,7 +595,7 @@ impl Profile {
             *slot = (p, v, a);
         }
         let near = |x: R, y: R, scale: R| super::math::abs(x - y) <= tolerance::ANCHOR * scale;
-        let pscale = super::math::abs(f.position).max(super::math::abs(e.position));
+        let pscale = super::math::abs(f.position).fmax(super::math::abs(e.position));
         if near(p, f.position, pscale)
             && near(v, f.velocity, b.vmax - b.vmin + super::math::abs(v))
             && near(a, f.acceleration, b.amax - b.amin + super::math::abs(a))
@@ -648,7 +650,7 @@ pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
     for s in segments {
         let end = start + s.duration;
         if t < end {
-            let tau = (t - start).max(0.0);
+            let tau = (t - start).fmax(0.0);
             let (p, v, a) = integrate(s.position, s.velocity, s.acceleration, s.jerk, tau);
             return DofState {
                 position: p,
@@ -659,7 +661,7 @@ pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
         }
         start = end;
     }
-    let tau = (t - prof.duration).max(0.0);
+    let tau = (t - prof.duration).fmax(0.0);
     let e = &prof.end;
     let (p, v, a) = integrate(e.position, e.velocity, e.acceleration, 0.0, tau);
     DofState {

@@ -22,6 +22,7 @@ use super::math::abs;
 use super::profile::integrate;
 use super::roots::{monotone_root, quadratic};
 use super::tolerance;
+use crate::float::sealed::Elementary as _;
 use crate::trajectory::Quantity;
 
 /// One cubic piece of a DOF's motion: the state at its start, its jerk and its length.
@@ -82,7 +83,7 @@ fn pieces(prof: &Profile, total: R) -> impl Iterator<Item = Piece> + '_ {
         v: e.velocity,
         a: e.acceleration,
         j: 0.0,
-        len: (total - prof.duration()).max(0.0),
+        len: (total - prof.duration()).fmax(0.0),
     };
     segments.chain(core::iter::once(tail))
 }
@@ -112,7 +113,7 @@ pub(crate) fn extrema(prof: &Profile, total: R, q: Quantity) -> Extrema {
     );
     let mut ext = Extrema::at(first, 0.0);
     // (Times as sums of segment durations may pass the end by rounding.)
-    let mut add = |x: R, t: R| ext.add(x, t.min(total).max(0.0));
+    let mut add = |x: R, t: R| ext.add(x, t.fmin(total).fmax(0.0));
     for piece in pieces(prof, total) {
         add(value(&piece, 0.0), piece.t0);
         // The critical points inside: v = 0 for the position, a = 0 for the velocity.
@@ -142,7 +143,7 @@ pub(crate) fn first_time_at(prof: &Profile, total: R, x: R) -> Option<R> {
         return None;
     }
     // (Times as sums of segment durations may pass the end by rounding.)
-    let at = |t: R| Some(t.min(total).max(0.0));
+    let at = |t: R| Some(t.fmin(total).fmax(0.0));
     for piece in pieces(prof, total) {
         // The rounding of the piece's positions: of their magnitude and of the terms
         // that make them (at most the piece's travel).
@@ -169,7 +170,7 @@ pub(crate) fn first_time_at(prof: &Profile, total: R, x: R) -> Option<R> {
                     (p - x, v)
                 };
                 let tau = monotone_root(lo, f_lo, hi, f_hi, tolerance::FINAL_NEWTON_STEP, &g);
-                return at(piece.t0 + tau.max(lo).min(hi));
+                return at(piece.t0 + tau.fmax(lo).fmin(hi));
             }
             (lo, f_lo) = (hi, f_hi);
         }

@@ -5,6 +5,7 @@ use super::super::R;
 use super::super::problem::Limits;
 use super::super::tolerance;
 use super::Piece;
+use crate::float::sealed::Elementary as _;
 
 /// The minimum-time piece over `d`: at the velocity limit in its direction.
 pub(super) fn min_piece(d: R, b: &Limits) -> Piece {
@@ -29,5 +30,5 @@ pub(super) fn piece_of(d: R, tau: R, b: &Limits) -> Option<Piece> {
     if !(c <= b.vmax + vtol && c >= b.vmin - vtol) {
         return None;
     }
-    Some((tau, c.max(b.vmin).min(b.vmax)))
+    Some((tau, c.fmax(b.vmin).fmin(b.vmax)))
 }

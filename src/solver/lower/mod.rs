@@ -62,6 +62,7 @@ use super::math::abs;
 use super::problem::{DofProblem, Limits};
 use super::profile::integrate;
 use super::tolerance;
+use crate::float::sealed::Elementary as _;
 use crate::profile::{DofState, Intermediate, ProfileKind};
 
 /// One piece of a lower-order profile: (duration, acceleration) in the second order,
@@ -175,10 +176,10 @@ impl Lower {
                 } else {
                     a
                 };
-                Some([(tau.max(0.0), a), z, z])
+                Some([(tau.fmax(0.0), a), z, z])
             }
             (Order::First, false) => first::piece_of(d, tau, b).map(|p| [p, z, z]),
-            (Order::First, true) => Some([(tau.max(0.0), self.vf), z, z]),
+            (Order::First, true) => Some([(tau.fmax(0.0), self.vf), z, z]),
         }
     }
 
@@ -213,7 +214,7 @@ impl Lower {
         let vtol = tolerance::LIMIT * (b.vmax - b.vmin);
         let braked = self.brake.0 > 0.0;
         let mut travel: R = 0.0;
-        let mut vscale = abs(self.v0).max(abs(self.vf));
+        let mut vscale = abs(self.v0).fmax(abs(self.vf));
         let mut pabs = abs(self.pf);
         for (k, s) in out.segments().iter().enumerate() {
             let (_, v_end, _) = integrate(s.position, s.velocity, s.acceleration, 0.0, s.duration);
@@ -223,8 +224,8 @@ impl Lower {
                 return false;
             }
             travel += s.duration * (abs(s.velocity) + 0.5 * abs(s.acceleration) * s.duration);
-            vscale = vscale.max(abs(s.velocity)).max(abs(v_end));
-            pabs = pabs.max(abs(s.position));
+            vscale = vscale.fmax(abs(s.velocity)).fmax(abs(v_end));
+            pabs = pabs.fmax(abs(s.position));
         }
         let e = out.end_state();
         let pos_ok = self.velocity

@@ -8,6 +8,7 @@ use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Limits;
 use super::super::tolerance;
 use super::Piece;
+use crate::float::sealed::Elementary as _;
 
 /// The ramp from velocity `v` to `w` at the full acceleration (`amax` up, `amin` down):
 /// (duration, acceleration).
@@ -30,7 +31,7 @@ fn direct(v1: R, vf: R, b: &Limits) -> R {
 
 /// Ramp to the level `c`, cruise `h` there, ramp to `vf`.
 fn pieces(v1: R, c: R, h: R, vf: R, b: &Limits) -> [Piece; 3] {
-    [ramp(v1, c, b), (h.max(0.0), 0.0), ramp(c, vf, b)]
+    [ramp(v1, c, b), (h.fmax(0.0), 0.0), ramp(c, vf, b)]
 }
 
 /// The displacement of the profile through the level `c` without a cruise.
@@ -48,7 +49,7 @@ pub(super) fn min_pieces(v1: R, vf: R, d: R, b: &Limits) -> [Piece; 3] {
     let (c, h) = if d >= direct(v1, vf, b) {
         // (c² − v1²)/(2A) + (c² − vf²)/(2B) = d.
         let c2 = (d + 0.5 * (v1 * v1 * ia + vf * vf * ib)) / (0.5 * (ia + ib));
-        let c = sqrt_pos(c2).max(v1.max(vf));
+        let c = sqrt_pos(c2).fmax(v1.fmax(vf));
         if c > b.vmax {
             (b.vmax, (d - through(v1, b.vmax, vf, b)) / b.vmax)
         } else {
@@ -57,7 +58,7 @@ pub(super) fn min_pieces(v1: R, vf: R, d: R, b: &Limits) -> [Piece; 3] {
     } else {
         // (v1² − c²)/(2B) + (vf² − c²)/(2A) = d.
         let c2 = (0.5 * (v1 * v1 * ib + vf * vf * ia) - d) / (0.5 * (ia + ib));
-        let c = (-sqrt_pos(c2)).min(v1.min(vf));
+        let c = (-sqrt_pos(c2)).fmin(v1.fmin(vf));
         if c < b.vmin {
             (b.vmin, (d - through(v1, b.vmin, vf, b)) / b.vmin)
         } else {
@@ -86,13 +87,13 @@ fn discriminant(x: R, scale: R) -> Option<R> {
 #[inline(never)]
 pub(super) fn pieces_of(v1: R, vf: R, d: R, tau: R, b: &Limits) -> Option<[Piece; 3]> {
     let (ia, ib) = (1.0 / b.amax, -1.0 / b.amin);
-    let (lo, hi) = (v1.min(vf), v1.max(vf));
+    let (lo, hi) = (v1.fmin(vf), v1.fmax(vf));
     let span = tau - ramp(v1, vf, b).0;
     let d_direct = direct(v1, vf, b);
     if !(span >= -tolerance::SAME_DURATION * tau) {
         return None;
     }
-    let span = span.max(0.0);
+    let span = span.fmax(0.0);
     let k2 = 0.5 * (ia + ib);
     let c = if d > d_direct + hi * span {
         // Above: k2·c² − g·c + k = 0, the smaller root (the cruise lasts g/(2·k2) − c).
@@ -107,7 +108,7 @@ pub(super) fn pieces_of(v1: R, vf: R, d: R, tau: R, b: &Limits) -> Option<[Piece
         if !(c <= b.vmax + tolerance::LIMIT * (b.vmax - b.vmin)) {
             return None;
         }
-        c.max(hi).min(b.vmax.max(hi))
+        c.fmax(hi).fmin(b.vmax.fmax(hi))
     } else if d < d_direct + lo * span {
         // Below: k2·c² + g·c + k = 0, the larger root.
         let g = tau - ib * v1 - ia * vf;
@@ -121,9 +122,9 @@ pub(super) fn pieces_of(v1: R, vf: R, d: R, tau: R, b: &Limits) -> Option<[Piece
         if !(c >= b.vmin - tolerance::LIMIT * (b.vmax - b.vmin)) {
             return None;
         }
-        c.max(b.vmin.min(lo)).min(lo)
+        c.fmax(b.vmin.fmin(lo)).fmin(lo)
     } else if span > 0.0 {
-        ((d - d_direct) / span).max(lo).min(hi)
+        ((d - d_direct) / span).fmax(lo).fmin(hi)
     } else {
         v1
     };
@@ -155,7 +156,7 @@ pub(super) fn inoperative(v1: R, vf: R, d: R, b: &Limits) -> Option<(R, R)> {
         return None;
     }
     // The trough levels ±r whose displacement is d.
-    let r = sqrt_pos((top - d) / (0.5 * (i_down + i_up))).min(v1.min(vf));
+    let r = sqrt_pos((top - d) / (0.5 * (i_down + i_up))).fmin(v1.fmin(vf));
     let t2 = (v1 - r) * i_down + (vf - r) * i_up;
     let t3 = if -r >= floor {
         (v1 + r) * i_down + (vf + r) * i_up

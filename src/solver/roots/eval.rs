@@ -6,6 +6,7 @@ use super::super::math::abs;
 use super::super::tolerance;
 use super::Roots;
 use crate::bounds::MAX_DEGREE;
+use crate::float::sealed::Elementary as _;
 
 /// Horner evaluation of `c[0] + c[1] x + … + c[4] x^4` and of the sum of the magnitudes of
 /// its terms (the scale against which a value counts as zero). Written out for degree four
@@ -72,8 +73,8 @@ pub(super) fn root_free(c: &[R; MAX_DEGREE + 1], n: usize, lo: R, hi: R) -> bool
     let bound = (((abs(q4) * w + abs(q3)) * w + abs(q2)) * w + abs(q1)) * w;
     // The magnitude of the terms grows with |x|: its largest value on the interval bounds
     // the double-root threshold anywhere in it.
-    let (_, magnitude) = eval(c, abs(lo).max(abs(hi)));
-    q0 > bound + tolerance::DOUBLE_ROOT * magnitude.max(q0) + 4.0 * R::EPSILON * (q0 + bound)
+    let (_, magnitude) = eval(c, abs(lo).fmax(abs(hi)));
+    q0 > bound + tolerance::DOUBLE_ROOT * magnitude.fmax(q0) + 4.0 * R::EPSILON * (q0 + bound)
 }
 
 /// Appends to `out` each end of `[lo, hi]` at which `c` is zero up to rounding (a root a

@@ -9,6 +9,7 @@ use super::super::tolerance;
 use super::Roots;
 use super::eval::{eval, eval_with_derivative, push_ends};
 use crate::bounds::{MAX_DEGREE, QUARTIC_CRITICAL, QUARTIC_POLISH};
+use crate::float::sealed::Elementary as _;
 
 /// The real roots in `[lo, hi]` of the cubic `c[0] + c[1] x + c[2] x² + c[3] x³`
 /// (`c[3] != 0`), in increasing order, in closed form (Cardano's formula for one real root,
@@ -76,7 +77,7 @@ fn cos_small(x: R) -> R {
 /// [`roots_in`]: super::roots_in
 pub(super) fn quartic_in(c: &[R; MAX_DEGREE + 1], lo: R, hi: R, out: &mut Roots) -> bool {
     let c4 = c[4];
-    let x_max = abs(lo).max(abs(hi));
+    let x_max = abs(lo).fmax(abs(hi));
     let (_, magnitude) = eval(c, x_max);
     let lead = abs(c4) * (x_max * x_max) * (x_max * x_max);
     if !(lead > tolerance::QUARTIC_DEGENERATE * magnitude) {
@@ -127,7 +128,7 @@ pub(super) fn quartic_in(c: &[R; MAX_DEGREE + 1], lo: R, hi: R, out: &mut Roots)
     };
     for pair in real.windows(2) {
         if let [x, y] = *pair
-            && (!(y - x > apart * (abs(x).max(abs(y)).max(x_max)))
+            && (!(y - x > apart * (abs(x).fmax(abs(y)).fmax(x_max)))
                 || near_double(0.5 * (x + y), 0.5 * (y - x)))
         {
             return false;

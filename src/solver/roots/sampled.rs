@@ -11,6 +11,7 @@ use super::super::math::abs;
 use super::super::tolerance;
 use super::monotone::{midpoint, monotone_root};
 use crate::bounds::{EDGE_BISECTIONS, ROOT_BISECTIONS};
+use crate::float::sealed::Elementary as _;
 
 /// Offers to `accept` the roots of the residual `sloped` (its value and slope) between the
 /// sorted sample points `xs` until `accept` takes one; `false` if it takes none.
@@ -100,7 +101,7 @@ fn up_to_edge(
 
 /// Whether `m` lies strictly between `a` and `b` (a bisection that can still shrink).
 fn strictly_between(m: R, a: R, b: R) -> bool {
-    m > a.min(b) && m < a.max(b)
+    m > a.fmin(b) && m < a.fmax(b)
 }
 
 /// The last point of the domain between `good` (inside it) and `bad` (outside), and its
@@ -158,7 +159,7 @@ fn edge(
             }
             None => b = m,
         }
-        if abs(b - g) <= 4.0 * R::EPSILON * abs(g).max(abs(b)) {
+        if abs(b - g) <= 4.0 * R::EPSILON * abs(g).fmax(abs(b)) {
             break;
         }
     }
@@ -224,7 +225,7 @@ fn illinois(
     // equation, as the held variant's is, comes out so at the first interpolation, after
     // which the far end of the bracket would only be bisected down to it). It is offered
     // once; should `accept` refuse it, the search goes on.
-    let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).max(abs(fhi));
+    let mut zero = tolerance::BRACKET_RESIDUAL * abs(flo).fmax(abs(fhi));
     // The point offered for that residual, if `accept` refused it.
     let mut missed = R::NAN;
     let mut tally = crate::stats::Tally::new(crate::stats::Loop::Step2Root);
@@ -240,7 +241,7 @@ fn illinois(
         let m = if !bisect && strictly_between(interpolated, lo, hi) {
             interpolated
         } else {
-            midpoint(lo.min(hi), lo.max(hi))
+            midpoint(lo.fmin(hi), lo.fmax(hi))
         };
         if !strictly_between(m, lo, hi) || abs(hi - lo) <= 2.0 * R::EPSILON * abs(m) {
             break;

@@ -8,6 +8,7 @@ use super::super::problem::Oriented;
 use super::super::tolerance;
 use super::select::{Best, may_reach};
 use super::shape::PATTERN;
+use crate::float::sealed::Elementary as _;
 
 /// The corners of the plateau-free families, in closed form: the profiles whose first or
 /// last ramp has zero length, so that the acceleration reaches the target acceleration
@@ -24,7 +25,7 @@ use super::shape::PATTERN;
 pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
-    let rounding = tolerance::PLAUSIBLE * (o.vmax - o.vmin).max(abs(v0)).max(abs(vf));
+    let rounding = tolerance::PLAUSIBLE * (o.vmax - o.vmin).fmax(abs(v0)).fmax(abs(vf));
     // Most corners miss the displacement by far: they are not offered then.
     let offer = |best: &mut Best<'_>, t: [R; 7]| {
         if may_reach(o, &t) {
@@ -65,7 +66,7 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
 /// is no rounding, and leaves `t` as it is.
 fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
     let spread = 0.5 * (o.a0 * o.a0 + o.af * o.af);
-    if !(abs(o.v0).max(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+    if !(abs(o.v0).fmax(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
         return t;
     }
     // The end position, and its slope in the hold's duration: the velocity at the hold's
@@ -73,7 +74,7 @@ fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
     let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
     let (mut slope, mut after) = (0.0, 0.0);
     for (i, (&ti, &j)) in t.iter().zip(PATTERN.iter()).enumerate() {
-        let ti = ti.max(0.0);
+        let ti = ti.fmax(0.0);
         (p, v, a) = super::super::profile::integrate(p, v, a, j, ti);
         if i == k {
             slope = v;
@@ -155,7 +156,7 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
 pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let spread = 0.5 * (a0 * a0 + af * af);
-    if !(abs(v0).max(abs(vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+    if !(abs(v0).fmax(abs(vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
         return;
     }
     let dv = vf - v0;
@@ -172,7 +173,7 @@ pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
         let root = sqrt_pos(sq);
         for mut x in [root, -root] {
             // The level must lie beyond both ends' accelerations.
-            if !(j * x >= (j * a0).max(j * af) - slack) {
+            if !(j * x >= (j * a0).fmax(j * af) - slack) {
                 continue;
             }
             // One step: the level is off by the rounding of vf − v0, and the step leaves

@@ -11,6 +11,7 @@ use super::super::roots::{self};
 use super::super::tolerance;
 use super::select::{Best, Trust};
 use crate::bounds::CROSSING_SAMPLES;
+use crate::float::sealed::Elementary as _;
 
 /// The plateau family: rise to (V, 0), cruise, fall to (vf, af); closed form: the
 /// profile [`through_peak`] gives at vp = V, with the cruise that covers the rest of the
@@ -59,11 +60,11 @@ pub(super) fn sample(o: &Oriented, vp: R) -> Sample {
 pub(super) fn through_peak(o: &Oriented, vp: R) -> ([R; 7], R, R) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     // Rise: peak p1 with p1² = vp − v0 + a0²/2 (at least a0: rounding at vp = b0).
-    let p1 = sqrt_pos(vp - v0 + 0.5 * a0 * a0).max(a0);
+    let p1 = sqrt_pos(vp - v0 + 0.5 * a0 * a0).fmax(a0);
     let (t1, h1, t3, p1) = if p1 > a {
         (
             a - a0,
-            ((vp - v0 - a * a + 0.5 * a0 * a0) / a).max(0.0),
+            ((vp - v0 - a * a + 0.5 * a0 * a0) / a).fmax(0.0),
             a,
             a,
         )
@@ -71,11 +72,11 @@ pub(super) fn through_peak(o: &Oriented, vp: R) -> ([R; 7], R, R) {
         (p1 - a0, 0.0, p1, p1)
     };
     // Fall: trough p2 with p2² = vp − vf + af²/2 (at most af).
-    let p2 = (-sqrt_pos(vp - vf + 0.5 * af * af)).min(af);
+    let p2 = (-sqrt_pos(vp - vf + 0.5 * af * af)).fmin(af);
     let (t5, h2, t7, p2) = if p2 < am {
         (
             -am,
-            ((vp - vf - am * am + 0.5 * af * af) / -am).max(0.0),
+            ((vp - vf - am * am + 0.5 * af * af) / -am).fmax(0.0),
             af - am,
             am,
         )
@@ -295,9 +296,9 @@ pub(super) fn corner_root(o: &Oriented, lo: R, r_lo: R, top: &Sample, guess: R) 
     };
     let z = sqrt_pos(guess - lo);
     let z = if z > 0.0 && z < width { z } else { 0.5 * width };
-    let scale = abs(lo).max(abs(top.vp));
+    let scale = abs(lo).fmax(abs(top.vp));
     let within =
-        (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).min(tolerance::CORNER_WITHIN);
+        (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).fmin(tolerance::CORNER_WITHIN);
     let z = roots::monotone_root_from(0.0, r_lo, width, z, within, &in_z);
     lo + z * z
 }
@@ -307,15 +308,15 @@ pub(super) fn corner_root(o: &Oriented, lo: R, r_lo: R, top: &Sample, guess: R) 
 /// lower one (convex: its curvature is clamped at zero), in the stable form (no division
 /// by the curvature): the first guess of a crossing root ([`crossing`], [`refine`](super::estimate::refine)).
 pub(super) fn fit_below(r: R, slope: R, r_lo: R, w: R) -> R {
-    let c = ((r_lo - r + slope * w) / (w * w)).max(0.0);
-    let disc = (slope * slope - 4.0 * c * r).max(0.0);
+    let c = ((r_lo - r + slope * w) / (w * w)).fmax(0.0);
+    let disc = (slope * slope - 4.0 * c * r).fmax(0.0);
     2.0 * r / (slope + sqrt_pos(disc))
 }
 
 /// The lower end of [`crossing`]'s range: the larger of the velocities at which the rise
 /// and the fall vanish.
 pub(super) fn crossing_low(o: &Oriented) -> R {
-    (o.v0 + 0.5 * o.a0 * abs(o.a0)).max(o.vf - 0.5 * o.af * abs(o.af))
+    (o.v0 + 0.5 * o.a0 * abs(o.a0)).fmax(o.vf - 0.5 * o.af * abs(o.af))
 }
 
 /// The share of a [`crossing`] bracket with a square-root corner at its lower end within

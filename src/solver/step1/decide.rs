@@ -7,6 +7,7 @@ use super::super::R;
 use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Oriented;
 use super::super::tolerance;
+use crate::float::sealed::Elementary as _;
 
 /// Whether a valid plateau profile in orientation `o` is the optimum, without looking at
 /// any other family: the motion never runs backward on its fastest rise (v0 ≥ 0 where
@@ -164,7 +165,7 @@ pub(super) fn jerk_bounds(o: &Oriented, lo: R, hi: R) -> (R, R) {
     };
     // The roots in (lo, hi) of the slope c2·T² + c1·T + c0, and the bound's extreme.
     let extreme = |c2: R, c1: R, c0: R, at: &dyn Fn(R) -> R, most: bool| {
-        let pick = |x: R, y: R| if most { x.max(y) } else { x.min(y) };
+        let pick = |x: R, y: R| if most { x.fmax(y) } else { x.fmin(y) };
         let mut best = pick(at(lo), at(hi));
         let disc = c1 * c1 - 4.0 * c2 * c0;
         if disc >= 0.0 {
@@ -234,7 +235,7 @@ pub(super) fn lens_low(v0: R, a0: R, vf: R, af: R, lo: R, hi: R) -> R {
         } else {
             t_total - (sqrt_pos(af * af + 2.0 * (vf - b0)) - af)
         };
-        t.max(0.0).min(t_total)
+        t.fmax(0.0).fmin(t_total)
     };
     let at = |t_total: R| {
         let t = cross(t_total);
@@ -273,7 +274,7 @@ impl Fastest {
         let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
         let (mut duration, mut travel) = (0.0, 0.0);
         for (&ti, jerk) in t.iter().zip([j, 0.0, -j]) {
-            let ti = ti.max(0.0);
+            let ti = ti.fmax(0.0);
             travel += ti * (abs(v) + ti * (0.5 * abs(a) + ti * (1.0 / 6.0)));
             (p, v, a) = super::super::profile::integrate(p, v, a, jerk, ti);
             duration += ti;

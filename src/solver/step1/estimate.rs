@@ -6,6 +6,7 @@ use super::super::math::abs;
 use super::super::problem::{DofProblem, Units};
 use super::super::tolerance;
 use super::crossing::{crossing_low, fit_below, plateau, sample};
+use crate::float::sealed::Elementary as _;
 
 /// A cheap estimate of the minimum duration \[s\] of problem `pr` (normalized by
 /// `units`), or `None` where neither orientation has a crossing range, for
@@ -36,7 +37,7 @@ pub(crate) fn estimate(pr: &DofProblem, units: &Units) -> Option<Estimate> {
         let bottom = sample(&o, lo);
         if bottom.r > 0.0 {
             let t = bottom.t.iter().sum::<R>() * units.t;
-            longest_bottom = Some(longest_bottom.map_or(t, |l: R| l.max(t)));
+            longest_bottom = Some(longest_bottom.map_or(t, |l: R| l.fmax(t)));
             continue;
         }
         let top = sample(&o, v);
@@ -100,13 +101,13 @@ pub(crate) fn refine(pr: &DofProblem, units: &Units, b: &Bracket) -> R {
     // The quadratic r + s·(x − V) + c·(x − V)² through (lo, D(lo) − d); its root
     // V − y in [lo, V] (the stable form, no division by c).
     let w = v - lo;
-    let y = fit_below(b.top_r, b.top_slope, b.bottom_r, w).min(w);
+    let y = fit_below(b.top_r, b.top_slope, b.bottom_r, w).fmin(w);
     let s = sample(&o, v - y);
     let step = s.r / s.slope;
     if abs(step) <= tolerance::ESTIMATE_STEP * abs(s.vp) {
         return s.t.iter().sum::<R>() * units.t;
     }
     // (Not `clamp`: its assertion that lo ≤ v would be a panic path.)
-    let vp = (s.vp - step).max(lo).min(v);
+    let vp = (s.vp - step).fmax(lo).fmin(v);
     sample(&o, vp).t.iter().sum::<R>() * units.t
 }

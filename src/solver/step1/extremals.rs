@@ -9,6 +9,7 @@ use super::super::problem::DofProblem;
 use super::super::tolerance;
 use super::shape::build;
 use crate::bounds::MAX_EXTREMALS;
+use crate::float::sealed::Elementary as _;
 
 /// The valid profiles step 1 found for one DOF, one per distinct duration: the ends of the
 /// intervals of feasible durations. Each is kept as its orientation and normalized segment
@@ -47,7 +48,7 @@ impl Extremals {
     /// duration within [`tolerance::PRECISE_WINDOW`] is there already. When full, the
     /// longest is dropped.
     pub(crate) fn insert(&mut self, t: R, up: bool, shape: [R; 7]) {
-        let same = |&d: &R| abs(d - t) <= tolerance::PRECISE_WINDOW * t.max(d);
+        let same = |&d: &R| abs(d - t) <= tolerance::PRECISE_WINDOW * t.fmax(d);
         if self.durations().iter().any(same) {
             return;
         }

@@ -11,6 +11,7 @@ use super::super::tolerance;
 use super::polish::{Affine, Pairs, relative_miss, worth_polishing};
 use super::prune::{Caps, out_of_reach};
 use super::select::{Best, Trust};
+use crate::float::sealed::Elementary as _;
 
 /// `PosTriNegTri`: peak a1 and trough a2 free; the resultant of the velocity and position
 /// equations in a1, then a2 = ±sqrt(a1² − k) from the velocity equation.
@@ -31,7 +32,7 @@ pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide:
         return;
     };
     // The duration T = 2(a1 − a2) + af − a0, with |a2| = sqrt(a1² + k), is at most:
-    let widest = abs(lo).max(abs(hi));
+    let widest = abs(lo).fmax(abs(hi));
     let reach = sqrt_pos(widest * widest + k);
     if out_of_reach(o, 2.0 * (hi + reach) + af - a0) {
         return;
@@ -74,7 +75,7 @@ fn peak_range(
         };
     }
     if trough_above && af * af - k >= 0.0 {
-        top = top.max(sqrt_pos(af * af - k));
+        top = top.fmax(sqrt_pos(af * af - k));
     }
     if top == R::NEG_INFINITY {
         return None;
@@ -86,7 +87,7 @@ fn peak_range(
         widest_sq = o.amin * o.amin - k;
     }
     if trough_above {
-        widest_sq = widest_sq.max(af * af - k);
+        widest_sq = widest_sq.fmax(af * af - k);
     }
     if !(widest_sq >= 0.0) {
         return None;
@@ -98,8 +99,8 @@ fn peak_range(
     } else {
         sqrt_pos(-k)
     };
-    let lo = a0.max(o.amin).max(-sqrt_pos(widest_sq)).max(floor) - s;
-    let hi = o.amax.min(caps.peak).min(top) + s;
+    let lo = a0.fmax(o.amin).fmax(-sqrt_pos(widest_sq)).fmax(floor) - s;
+    let hi = o.amax.fmin(caps.peak).fmin(top) + s;
     Some((lo, hi))
 }
 
@@ -238,10 +239,10 @@ pub(super) fn free_lobes_monotone(
     };
     // The rounding of D − d, over the magnitude of D's terms on the range (a bound).
     let m = abs(a0)
-        .max(abs(af))
-        .max(abs(lo))
-        .max(abs(hi))
-        .max(sqrt_pos(abs(k)));
+        .fmax(abs(af))
+        .fmax(abs(lo))
+        .fmax(abs(hi))
+        .fmax(sqrt_pos(abs(k)));
     let tangent =
         tolerance::PLAUSIBLE * (abs(o.d) + o.p_abs + 8.0 * m * (m * m + abs(v0) + abs(vf)));
     // The samples (variable, residual): the ends and the turning points.

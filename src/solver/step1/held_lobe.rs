@@ -10,6 +10,7 @@ use super::super::tolerance;
 use super::polish::{Affine, Pairs};
 use super::prune::{Caps, out_of_reach};
 use super::select::Best;
+use crate::float::sealed::Elementary as _;
 
 /// `PosTrapNegTri` with its trough above zero: the peak held at A for h1, the trough a2
 /// free; or, with `reversed`, `PosTriNegTrap` with its peak below zero, the same family
@@ -59,12 +60,12 @@ pub(super) fn held_lobe(o: &Oriented, caps: &Caps, best: &mut Best<'_>, reversed
     let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
     // (A hold of at least zero: a2² ≥ A² − a0²/2 + af²/2 + v0 − vf, from h1 below.)
     let held = a * a - 0.5 * a0 * a0 + 0.5 * af * af + v0 - vf;
-    let lowest = r.amin.max(trough).max(0.0).max(sqrt_pos(held));
-    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.min(af) + s) else {
+    let lowest = r.amin.fmax(trough).fmax(0.0).fmax(sqrt_pos(held));
+    let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.fmin(af) + s) else {
         return;
     };
     let longest = |x: R| (x / a - 2.0) * x + c0;
-    if out_of_reach(&r, longest(lo).max(longest(hi))) {
+    if out_of_reach(&r, longest(lo).fmax(longest(hi))) {
         return;
     }
     // With u0 = v0 − a0²/2 and uf = vf − af²/2 (factored with sympy from its 15 monomials):

@@ -6,6 +6,7 @@ use super::super::R;
 use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Oriented;
 use super::super::tolerance;
+use crate::float::sealed::Elementary as _;
 
 /// Bounds on the acceleration levels of a plateau-free profile in orientation `o`, from the
 /// velocity limit alone (with [`PLAUSIBLE`](super::super::tolerance::PLAUSIBLE) slack, so they only ever widen an interval).
@@ -27,10 +28,10 @@ pub(super) struct Caps {
 }
 
 pub(super) fn caps(o: &Oriented) -> Caps {
-    let slack = tolerance::PLAUSIBLE * (o.vmax - o.vmin).max(abs(o.v0)).max(abs(o.vf));
+    let slack = tolerance::PLAUSIBLE * (o.vmax - o.vmin).fmax(abs(o.v0)).fmax(abs(o.vf));
     let (a0, af) = (o.a0, o.af);
-    let over_start = 0.5 * a0 * a0 + 0.5 * af.max(0.0) * af.max(0.0);
-    let over_end = 0.5 * af * af + 0.5 * (-a0).max(0.0) * (-a0).max(0.0);
+    let over_start = 0.5 * a0 * a0 + 0.5 * af.fmax(0.0) * af.fmax(0.0);
+    let over_end = 0.5 * af * af + 0.5 * (-a0).fmax(0.0) * (-a0).fmax(0.0);
     Caps {
         peak: sqrt_pos(o.vmax - o.v0 + over_start + slack),
         trough: -sqrt_pos(o.vmax - o.vf + over_end + slack),
@@ -45,10 +46,10 @@ pub(super) fn caps(o: &Oriented) -> Caps {
 /// end. The profiles without a crossing are short, and most motions are far longer:
 /// their quartics are then not solved at all.
 pub(super) fn out_of_reach(o: &Oriented, t: R) -> bool {
-    let am = o.amax.max(-o.amin);
+    let am = o.amax.fmax(-o.amin);
     let swing = 0.25 * am * t * t;
-    let most = (t * o.vmax).min((t * o.v0.max(o.vf) + swing).max(0.0));
-    let least = (t * o.vmin).max((t * o.v0.min(o.vf) - swing).min(0.0));
+    let most = (t * o.vmax).fmin((t * o.v0.fmax(o.vf) + swing).fmax(0.0));
+    let least = (t * o.vmin).fmax((t * o.v0.fmin(o.vf) - swing).fmin(0.0));
     let slack = tolerance::PLAUSIBLE * (abs(o.d) + o.p_abs + t * (o.vmax - o.vmin));
     o.d > most + slack || o.d < least - slack
 }

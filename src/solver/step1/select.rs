@@ -10,6 +10,7 @@ use super::super::problem::{DofProblem, Oriented, Units};
 use super::super::tolerance;
 use super::extremals::Extremals;
 use super::shape::{PATTERN, build_into, check};
+use crate::float::sealed::Elementary as _;
 
 /// A candidate profile: its orientation, its normalized segment durations, and its
 /// duration in seconds (as built).
@@ -57,7 +58,7 @@ impl Best<'_> {
     /// The duration of the best candidate so far \[s\], if any.
     pub(super) fn best_duration(&self) -> Option<R> {
         match (&self.precise, &self.loose) {
-            (Some(p), Some(l)) => Some(p.duration.min(l.duration)),
+            (Some(p), Some(l)) => Some(p.duration.fmin(l.duration)),
             (Some(p), None) => Some(p.duration),
             (None, Some(l)) => Some(l.duration),
             (None, None) => None,
@@ -99,7 +100,7 @@ impl Best<'_> {
         }
         let r = sqrt_pos(disc);
         let (x1, x2) = ((-c1 - r) / (2.0 * c2), (-c1 + r) / (2.0 * c2));
-        let (a, b) = (lo.max(x1), hi.min(x2));
+        let (a, b) = (lo.fmax(x1), hi.fmin(x2));
         if a <= b { Some((a, b)) } else { None }
     }
 }
@@ -152,7 +153,7 @@ impl Best<'_> {
                 return false; // negative or NaN
             }
             clamped |= *ti < 0.0;
-            *ti = ti.max(0.0);
+            *ti = ti.fmax(0.0);
         }
         let pr = self.problem;
         let ts = self.units.t;
@@ -244,8 +245,8 @@ pub(super) enum Trust {
 /// the end near the target, each with [`PLAUSIBLE`](super::super::tolerance::PLAUSIBLE) slack.
 pub(super) fn plausible(o: &Oriented, t: &[R; 7]) -> bool {
     let (vr, ar) = (
-        (o.vmax - o.vmin).max(abs(o.v0)),
-        (o.amax - o.amin).max(abs(o.a0)),
+        (o.vmax - o.vmin).fmax(abs(o.v0)),
+        (o.amax - o.amin).fmax(abs(o.a0)),
     );
     let (vs, as_) = (tolerance::PLAUSIBLE * vr, tolerance::PLAUSIBLE * ar);
     let (mut p, mut v, mut a) = (0.0, o.v0, o.a0);
@@ -261,7 +262,7 @@ pub(super) fn plausible(o: &Oriented, t: &[R; 7]) -> bool {
             if j == 0.0 && abs(a - level) <= as_ {
                 a = level;
             }
-            vpeak = vpeak.max(abs(v));
+            vpeak = vpeak.fmax(abs(v));
             travel += ti * vpeak;
             let a_end = a + j * ti;
             if j != 0.0 && (a < 0.0) != (a_end < 0.0) {
@@ -312,14 +313,14 @@ pub(super) fn end_miss(o: &Oriented, t: &[R; 7], clamp: bool) -> (R, R) {
     for (&ti, &j) in t.iter().zip(PATTERN.iter()) {
         if ti > 0.0 || (!clamp && ti < 0.0) {
             (p, v, a) = super::super::profile::integrate(p, v, a, j, ti);
-            w = w.max(abs(v));
-            aa = aa.max(abs(a));
+            w = w.fmax(abs(v));
+            aa = aa.fmax(abs(a));
             total += abs(ti);
         }
     }
     let (vr, ar) = (
-        (o.vmax - o.vmin).max(abs(o.v0)),
-        (o.amax - o.amin).max(abs(o.a0)),
+        (o.vmax - o.vmin).fmax(abs(o.v0)),
+        (o.amax - o.amin).fmax(abs(o.a0)),
     );
     let scale = abs(o.d) + o.p_abs + total * (2.0 * w + total * (aa + total));
     (abs(p - o.d), scale + vr + ar * total * total)

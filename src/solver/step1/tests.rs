@@ -9,6 +9,7 @@ use super::polish::{Affine, polish, residual};
 use super::select::Minimum;
 use super::shape::{build, kind_of};
 use super::*;
+use crate::float::sealed::Elementary as _;
 
 /// Uniform, symmetric and log-uniform draws from the unit tests' generator.
 struct Rng(Box<dyn FnMut() -> R>);
@@ -42,7 +43,7 @@ fn decided_and_exhaustive(pr: &DofProblem) -> (Minimum, Minimum) {
     ) else {
         panic!("no profile for {pr:?}");
     };
-    let rel = (fast.duration() - full.duration()).abs() / full.duration().max(1e-300);
+    let rel = (fast.duration() - full.duration()).abs() / full.duration().fmax(1e-300);
     assert!(
         rel <= 1e-12,
         "{pr:?}: decided {} ({}) vs exhaustive {} ({})",

@@ -17,6 +17,7 @@ use super::super::tolerance;
 use super::frame::Frame;
 use super::shape::Shape;
 use crate::bounds::{CRUISE_SUBDIVISIONS, GUESS_STEPS, MAX_POINTS};
+use crate::float::sealed::Elementary as _;
 
 /// A fastest change of velocity at full jerk: segments of jerk (s, 0, −s).
 #[derive(Clone, Copy, Debug)]
@@ -47,12 +48,12 @@ impl Ramp {
 // between their arguments, which costs more on step 2's hottest path than the branches.
 fn ramp_to(v: R, a: R, vc: R, amax: R, amin: R) -> Ramp {
     if vc >= v + 0.5 * a * abs(a) {
-        let ap = sqrt_pos(vc - v + 0.5 * a * a).max(a);
+        let ap = sqrt_pos(vc - v + 0.5 * a * a).fmax(a);
         if ap > amax {
             let h = (vc - v - amax * amax + 0.5 * a * a) / amax;
             Ramp {
                 s: 1.0,
-                t: [amax - a, h.max(0.0), amax],
+                t: [amax - a, h.fmax(0.0), amax],
             }
         } else {
             Ramp {
@@ -61,12 +62,12 @@ fn ramp_to(v: R, a: R, vc: R, amax: R, amin: R) -> Ramp {
             }
         }
     } else {
-        let am = (-sqrt_pos(v - vc + 0.5 * a * a)).min(a);
+        let am = (-sqrt_pos(v - vc + 0.5 * a * a)).fmin(a);
         if am < amin {
             let h = (vc - v + amin * amin - 0.5 * a * a) / amin;
             Ramp {
                 s: -1.0,
-                t: [a - amin, h.max(0.0), -amin],
+                t: [a - amin, h.fmax(0.0), -amin],
             }
         } else {
             Ramp {
@@ -87,12 +88,12 @@ fn ramp_to(v: R, a: R, vc: R, amax: R, amin: R) -> Ramp {
 /// the profile's kind).
 fn ramp_from(vc: R, vf: R, af: R, amax: R, amin: R) -> Ramp {
     if vf - 0.5 * af * abs(af) >= vc {
-        let ap = sqrt_pos(vf - vc + 0.5 * af * af).max(af);
+        let ap = sqrt_pos(vf - vc + 0.5 * af * af).fmax(af);
         if ap > amax {
             let h = (vf - vc - amax * amax + 0.5 * af * af) / amax;
             Ramp {
                 s: 1.0,
-                t: [amax, h.max(0.0), amax - af],
+                t: [amax, h.fmax(0.0), amax - af],
             }
         } else {
             Ramp {
@@ -101,12 +102,12 @@ fn ramp_from(vc: R, vf: R, af: R, amax: R, amin: R) -> Ramp {
             }
         }
     } else {
-        let am = (-sqrt_pos(vc - vf + 0.5 * af * af)).min(af);
+        let am = (-sqrt_pos(vc - vf + 0.5 * af * af)).fmin(af);
         if am < amin {
             let h = (vf - vc + amin * amin - 0.5 * af * af) / amin;
             Ramp {
                 s: -1.0,
-                t: [-amin, h.max(0.0), af - amin],
+                t: [-amin, h.fmax(0.0), af - amin],
             }
         } else {
             Ramp {
@@ -212,7 +213,7 @@ fn cruise_margin(f: &Frame, vc: R) -> (R, R) {
 pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>) -> bool) -> bool {
     let residual = residual_of(f);
     let mut accept = |vc: R| build(f, cruise(f, vc));
-    let plain = (f.o.d / f.t).max(f.o.vmin).min(f.o.vmax);
+    let plain = (f.o.d / f.t).fmax(f.o.vmin).fmin(f.o.vmax);
     let mut x = cruise_guess(f, plain);
     let (mut r, mut slope) = match residual(x) {
         Some(v) => v,
@@ -231,7 +232,7 @@ pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>
         if r == 0.0 {
             return accept(x);
         }
-        let next = (x - r / slope).max(f.o.vmin).min(f.o.vmax);
+        let next = (x - r / slope).fmax(f.o.vmin).fmin(f.o.vmax);
         #[allow(clippy::float_cmp)] // exact: a step that the limits stop
         if !(next != x) {
             return false;
@@ -288,7 +289,7 @@ fn cruise_guess(f: &Frame, plain: R) -> R {
     let (t1, t2) = (r.r1.duration(), r.r2.duration());
     let vc = (f.o.d - 0.5 * (t1 * f.o.v0 + t2 * f.o.vf)) / (f.t - 0.5 * (t1 + t2));
     if vc.is_finite() {
-        vc.max(f.o.vmin).min(f.o.vmax)
+        vc.fmax(f.o.vmin).fmin(f.o.vmax)
     } else {
         plain
     }

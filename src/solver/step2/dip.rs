@@ -16,6 +16,7 @@ use super::super::tolerance;
 use super::frame::Frame;
 use super::shape::Shape;
 use crate::bounds::{DIP_POINTS, DIP_SAMPLES, MAX_CORNERS};
+use crate::float::sealed::Elementary as _;
 
 /// Variants of the dip family, by which peaks are held at the acceleration limit, each
 /// with the variable that starts at a corner of the family (a zero-length first or last
@@ -96,7 +97,7 @@ fn dip(f: &Frame, variant: Dip, x: R) -> Option<Shape> {
         return None;
     }
     Some(Shape {
-        t: t.map(|ti| ti.max(0.0)),
+        t: t.map(|ti| ti.fmax(0.0)),
         j: [1.0, 0.0, -1.0, 0.0, 1.0, 0.0, -1.0],
         level: [0.0, a1, 0.0, 0.0, 0.0, a3, 0.0],
         first_up: true,
@@ -191,7 +192,7 @@ const CORNER_NUDGE: R = super::super::tolerance::by_precision(1e-9, 1e-5);
 /// [lo, hi].
 #[inline(always)]
 fn nudged(c: R, w: R, lo: R, hi: R) -> [R; 3] {
-    [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w].map(|x| x.max(lo).min(hi))
+    [c - CORNER_NUDGE * w, c, c + CORNER_NUDGE * w].map(|x| x.fmax(lo).fmin(hi))
 }
 
 /// Sample points over [lo, hi]: uniform, plus geometric toward `lo` (from 1e-12 of the

@@ -5,6 +5,7 @@ use super::super::R;
 use super::super::math::abs;
 use super::super::problem::{DofProblem, Oriented, Units};
 use super::super::tolerance;
+use crate::float::sealed::Elementary as _;
 
 /// The problem in normalized units and one orientation, with the target duration.
 #[derive(Clone, Copy, Debug)]
@@ -36,8 +37,8 @@ impl Frame {
     /// DRIFT_ULPS of the drift).
     pub(super) fn tolerable(&self) -> R {
         let (o, t) = (&self.o, self.t);
-        let v = o.vmax.max(-o.vmin).max(abs(o.v0)).max(abs(o.vf));
-        let a = o.amax.max(-o.amin).max(abs(o.a0)).max(abs(o.af));
+        let v = o.vmax.fmax(-o.vmin).fmax(abs(o.v0)).fmax(abs(o.vf));
+        let a = o.amax.fmax(-o.amin).fmax(abs(o.a0)).fmax(abs(o.af));
         let travel = t * (v + t * (0.5 * a + t * (1.0 / 6.0)));
         let floor = tolerance::FLOOR_SHARE * travel
             + tolerance::POSITION_ULPS * R::EPSILON * (o.p_abs + travel)

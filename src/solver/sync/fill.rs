@@ -11,6 +11,7 @@ use super::super::step2::Stages;
 use super::plan::Plan;
 use super::{Fail, Pass, Round, same};
 use crate::error::Error;
+use crate::float::sealed::Elementary as _;
 
 /// Without synchronization: every DOF's minimum profile, and the longest as the
 /// trajectory's duration. (Every DOF is solved then: none is left to step 2.)
@@ -23,7 +24,7 @@ pub(super) fn minimum_profiles<const N: usize>(
             if !plan.min_profile(prof) {
                 return Err(Fail::Unverified);
             }
-            traj.duration = traj.duration.max(prof.duration());
+            traj.duration = traj.duration.fmax(prof.duration());
         }
     }
     Ok(())

@@ -67,6 +67,7 @@ use super::step1;
 use super::tolerance;
 use super::validate;
 use crate::error::Error;
+use crate::float::sealed::Elementary as _;
 use crate::input::{DurationDiscretization, Synchronization};
 use plan::Plan;
 
@@ -382,7 +383,7 @@ fn solve_leading<const N: usize>(pass: &Pass, plans: &mut [Option<Plan>; N]) -> 
         if !plan.solve(pass.all, pass.verify, !pass.verify) {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
-        longest = longest.max(plan.t_min);
+        longest = longest.fmax(plan.t_min);
     }
     Ok(())
 }
@@ -468,7 +469,7 @@ fn synchronize<const N: usize>(
 
 /// Whether two durations are the same instant (see [`tolerance::SAME_DURATION`]).
 fn same(a: R, b: R) -> bool {
-    abs(a - b) <= tolerance::SAME_DURATION * a.max(b)
+    abs(a - b) <= tolerance::SAME_DURATION * a.fmax(b)
 }
 
 #[cfg(test)]
@@ -515,7 +516,7 @@ mod tests {
             let Some((fast, full)) = both_passes(&input) else {
                 continue;
             };
-            let close = |a: R, b: R| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+            let close = |a: R, b: R| (a - b).abs() <= 1e-12 * a.abs().fmax(b.abs());
             assert!(close(fast.duration, full.duration), "{input:?}");
             for (p, q) in fast.profiles.iter().zip(full.profiles.iter()) {
                 assert!(close(p.duration(), q.duration()), "{input:?}");
@@ -587,7 +588,7 @@ mod tests {
             let Some((fast, full)) = both_passes(&input) else {
                 continue;
             };
-            let close = |a: R, b: R| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+            let close = |a: R, b: R| (a - b).abs() <= 1e-12 * a.abs().fmax(b.abs());
             assert!(
                 close(fast.duration, full.duration),
                 "{} vs {} for {input:?}",
@@ -603,7 +604,7 @@ mod tests {
             }
             for (m, n) in fast.min_durations.iter().zip(full.min_durations.iter()) {
                 if let (Some(m), Some(n)) = (m, n) {
-                    assert!((m - n).abs() <= 1e-9 * m.max(*n), "{input:?}");
+                    assert!((m - n).abs() <= 1e-9 * m.fmax(*n), "{input:?}");
                 }
             }
             compared += 1;

@@ -14,6 +14,7 @@ use super::super::validate;
 use super::super::velocity::Velocity;
 use super::{Fail, same};
 use crate::error::Error;
+use crate::float::sealed::Elementary as _;
 
 /// One enabled DOF, planned: its problem, the intermediate motion the X.001–X.009 tree
 /// placed first (if its state is beyond the limits), and step 1's results from there.
@@ -295,7 +296,7 @@ impl Plan {
         self.solved = true;
         // (Its own minimum lies below the horizon but for rounding.)
         self.horizon =
-            unbraked_horizon(&self.problem).max(self.t_min * (1.0 + tolerance::SAME_DURATION));
+            unbraked_horizon(&self.problem).fmax(self.t_min * (1.0 + tolerance::SAME_DURATION));
         true
     }
 
@@ -534,7 +535,7 @@ fn unbraked_horizon(pr: &DofProblem) -> R {
     };
     let a_lo = super::super::math::sqrt_pos(2.0 * pr.jmax * over);
     let by_gain = if a_lo > 0.0 { gain / a_lo } else { R::INFINITY };
-    (super::super::math::abs(pr.a0) / pr.jmax).min(by_gain.max(0.0))
+    (super::super::math::abs(pr.a0) / pr.jmax).fmin(by_gain.fmax(0.0))
 }
 
 /// Writes to `out` the profile that `solve` finds from the state after the brake (if

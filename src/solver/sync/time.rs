@@ -14,6 +14,7 @@ use super::super::tolerance;
 use super::plan::Plan;
 use super::{Pass, same};
 use crate::bounds::MAX_EXTREMALS;
+use crate::float::sealed::Elementary as _;
 
 /// The lower bound of the synchronization time that the solved DOFs set.
 pub(super) struct Lower {
@@ -109,7 +110,7 @@ pub(super) fn sync_time<const N: usize>(
 /// Rounds `t` up to whole cycles of `dt` (a duration within rounding of a whole number of
 /// cycles stays there).
 fn whole_cycles(t: R, dt: R) -> R {
-    let n = super::super::math::ceil(t / dt).max(0.0);
+    let n = super::super::math::ceil(t / dt).fmax(0.0);
     // One cycle less only where `t` exceeds it by rounding (of the division), a tiny
     // fraction of a cycle: the result is never shorter than `t` by more than that.
     if n >= 1.0 && t - (n - 1.0) * dt <= tolerance::SAME_DURATION * dt {

@@ -7,6 +7,7 @@ use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Limits;
 use super::super::tolerance;
 use super::segments;
+use crate::float::sealed::Elementary as _;
 
 /// The discriminant `d` of a quadratic whose terms are of size `scale`, with a rounding
 /// below zero taken as zero; `None` where it is truly negative.
@@ -24,13 +25,13 @@ fn discriminant(d: R, scale: R) -> Option<R> {
 /// exactly `tau`; `None` where no level within the limits `b` does (`tau` below the
 /// minimum, or in the inoperative interval).
 pub(super) fn segments_of(a1: R, af: R, dv: R, tau: R, b: &Limits, j: R) -> Option<[(R, R); 3]> {
-    let (lo, hi) = (a1.min(af), a1.max(af));
+    let (lo, hi) = (a1.fmin(af), a1.fmax(af));
     let direct = 0.5 * (a1 + af) * (hi - lo) / j;
     let span = tau - (hi - lo) / j;
     if !(span >= -tolerance::SAME_DURATION * tau) {
         return None;
     }
-    let span = span.max(0.0);
+    let span = span.fmax(0.0);
     let (s, q) = (a1 + af, 0.5 * (a1 * a1 + af * af));
     let c = if dv > direct + hi * span {
         // Above: c² − 2g·c + (q + J·dv) = 0 with g = (Jτ + s)/2, the smaller root.
@@ -45,7 +46,7 @@ pub(super) fn segments_of(a1: R, af: R, dv: R, tau: R, b: &Limits, j: R) -> Opti
         if c > b.amax * (1.0 + tolerance::LIMIT) {
             return None;
         }
-        c.max(hi).min(b.amax.max(hi))
+        c.fmax(hi).fmin(b.amax.fmax(hi))
     } else if dv < direct + lo * span {
         // Below: c² + 2g·c + (q − J·dv) = 0 with g = (Jτ − s)/2, the larger root.
         let g = 0.5 * (j * tau - s);
@@ -59,9 +60,9 @@ pub(super) fn segments_of(a1: R, af: R, dv: R, tau: R, b: &Limits, j: R) -> Opti
         if c < b.amin * (1.0 + tolerance::LIMIT) {
             return None;
         }
-        c.max(b.amin.min(lo)).min(lo)
+        c.fmax(b.amin.fmin(lo)).fmin(lo)
     } else if span > 0.0 {
-        ((dv - direct) / span).max(lo).min(hi)
+        ((dv - direct) / span).fmax(lo).fmin(hi)
     } else {
         a1
     };

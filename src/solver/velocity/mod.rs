@@ -48,6 +48,7 @@ use super::R;
 use super::math::{abs, sqrt_pos};
 use super::problem::{DofProblem, Limits};
 use super::tolerance;
+use crate::float::sealed::Elementary as _;
 use crate::profile::ProfileKind;
 
 /// One velocity-controlled DOF, planned: its brake, minimum and inoperative interval.
@@ -79,7 +80,7 @@ fn segments(a1: R, c: R, h: R, af: R, j: R) -> [(R, R); 3] {
         let jerk = if to >= from { j } else { -j };
         (abs(to - from) / j, jerk)
     };
-    [ramp(a1, c), (h.max(0.0), 0.0), ramp(c, af)]
+    [ramp(a1, c), (h.fmax(0.0), 0.0), ramp(c, af)]
 }
 
 impl Velocity {
@@ -128,14 +129,14 @@ impl Velocity {
         let q = 0.5 * (a1 * a1 + af * af);
         let direct = 0.5 * (a1 + af) * abs(af - a1) / j;
         let (c, h) = if dv >= direct {
-            let c = sqrt_pos(j * dv + q).max(a1.max(af));
+            let c = sqrt_pos(j * dv + q).fmax(a1.fmax(af));
             if c > b.amax {
                 (b.amax, (dv - (b.amax * b.amax - q) / j) / b.amax)
             } else {
                 (c, 0.0)
             }
         } else {
-            let c = (-sqrt_pos(q - j * dv)).min(a1.min(af));
+            let c = (-sqrt_pos(q - j * dv)).fmin(a1.fmin(af));
             if c < b.amin {
                 (b.amin, (dv - (q - b.amin * b.amin) / j) / b.amin)
             } else {
@@ -225,13 +226,13 @@ impl Velocity {
 pub(crate) fn end_ok(prof: &mut Profile, vf: R, af: R, b: &Limits, v0: R) -> bool {
     let ascale = b.amax - b.amin;
     let atol = tolerance::LIMIT * ascale;
-    let mut vscale = abs(v0).max(abs(vf));
+    let mut vscale = abs(v0).fmax(abs(vf));
     for s in prof.segments() {
         let a_end = s.acceleration + s.jerk * s.duration;
         if !(a_end <= b.amax + atol && a_end >= b.amin - atol) {
             return false;
         }
-        vscale = vscale.max(abs(s.velocity)) + ascale * s.duration;
+        vscale = vscale.fmax(abs(s.velocity)) + ascale * s.duration;
     }
     let e = prof.end_state();
     let ok = abs(e.velocity - vf) <= tolerance::VELOCITY_END * vscale
