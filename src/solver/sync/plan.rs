@@ -129,56 +129,22 @@ impl Plan {
     #[inline(never)]
     fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem) {
         let v = Velocity::new(pr);
-        // Its inoperative interval, if any, as the ends of an extremal list (only their
-        // durations are read: `Plan::blocked_until`), after the brake as step 1's are. One
-        // narrower than `tolerance::PRECISE_WINDOW` would merge there, and is left out.
-        let extremals = v.blocked.and_then(|(l, r)| {
-            let mut e = Extremals::new();
-            e.insert(l - v.t_brake, true, [0.0; 7]);
-            e.insert(r - v.t_brake, true, [0.0; 7]);
-            (e.durations().len() == 2).then_some(e)
-        });
         #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
         let resting = pr.v0 == 0.0 && pr.a0 == 0.0 && pr.vf == 0.0 && pr.af == 0.0;
-        *slot = Some(Self {
-            problem: *pr,
-            inner: *pr,
-            units: Units {
-                a: 1.0,
-                t: 1.0,
-                v: 1.0,
-                p: 1.0,
-            },
-            brake: None,
-            t_brake: v.t_brake,
-            min: Minimum::IDLE,
-            t_min: v.t_min,
-            extremals,
+        *slot = Some(Self::closed_form(
+            pr,
+            (v.t_brake, v.t_min),
+            v.blocked,
             resting,
-            own: false,
-            early: false,
-            solved: true,
-            velocity: true,
-            lower: false,
-            estimate: v.t_min,
-            refine: None,
-            quick_missed: R::NAN,
-            horizon: R::INFINITY,
-        });
+            false,
+        ));
     }
 
-    /// [`Plan::prepare`] of a DOF of a lower order: solved in closed form at once (its
-    /// inoperative interval, if any, as the ends of an extremal list, as a velocity DOF's).
+    /// [`Plan::prepare`] of a DOF of a lower order: solved in closed form at once.
     #[cold]
     #[inline(never)]
     fn prepare_lower(slot: &mut Option<Self>, pr: &DofProblem) {
         let l = Lower::new(pr);
-        let extremals = l.blocked.and_then(|(lo, hi)| {
-            let mut e = Extremals::new();
-            e.insert(lo - l.t_brake, true, [0.0; 7]);
-            e.insert(hi - l.t_brake, true, [0.0; 7]);
-            (e.durations().len() == 2).then_some(e)
-        });
         // At rest on a target at rest: no motion whatever the duration (a current
         // acceleration, or in the first order velocity, is replaced: the end state is the
         // target's).
@@ -187,7 +153,34 @@ impl Plan {
             && pr.af == 0.0
             && (pr.velocity() || pr.p0 == pr.pf)
             && (pr.v0 == 0.0 || pr.limits.amax == R::INFINITY);
-        *slot = Some(Self {
+        *slot = Some(Self::closed_form(
+            pr,
+            (l.t_brake, l.t_min),
+            l.blocked,
+            resting,
+            true,
+        ));
+    }
+
+    /// The plan of a DOF solved in closed form (velocity control, a lower order): its brake
+    /// and minimum times `(t_brake, t_min)`, and its inoperative interval `blocked`, if any,
+    /// as the ends of an extremal list (only their durations are read:
+    /// `Plan::blocked_until`), after the brake as step 1's are. One narrower than
+    /// `tolerance::PRECISE_WINDOW` would merge there, and is left out.
+    fn closed_form(
+        pr: &DofProblem,
+        (t_brake, t_min): (R, R),
+        blocked: Option<(R, R)>,
+        resting: bool,
+        lower: bool,
+    ) -> Self {
+        let extremals = blocked.and_then(|(l, r)| {
+            let mut e = Extremals::new();
+            e.insert(l - t_brake, true, [0.0; 7]);
+            e.insert(r - t_brake, true, [0.0; 7]);
+            (e.durations().len() == 2).then_some(e)
+        });
+        Self {
             problem: *pr,
             inner: *pr,
             units: Units {
@@ -197,21 +190,21 @@ impl Plan {
                 p: 1.0,
             },
             brake: None,
-            t_brake: l.t_brake,
+            t_brake,
             min: Minimum::IDLE,
-            t_min: l.t_min,
+            t_min,
             extremals,
             resting,
             own: false,
             early: false,
             solved: true,
             velocity: pr.velocity(),
-            lower: true,
-            estimate: l.t_min,
+            lower,
+            estimate: t_min,
             refine: None,
             quick_missed: R::NAN,
             horizon: R::INFINITY,
-        });
+        }
     }
 
     /// Whether the target moves (a target exactly at rest does not: it can be reached
