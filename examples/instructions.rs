@@ -24,6 +24,8 @@ mod features;
 mod inputs;
 #[path = "common/manifolds.rs"]
 mod manifolds;
+#[path = "common/sets.rs"]
+mod sets;
 #[path = "common/usage.rs"]
 mod usage;
 
@@ -31,6 +33,7 @@ use std::hint::black_box;
 use std::process::ExitCode;
 
 use otg::{Input, Otg, Trajectory};
+use sets::{input_set, known_set, set_names};
 
 /// The measured work: one calculation, no cache.
 #[inline(never)]
@@ -97,27 +100,6 @@ usage: instructions [--dofs N] [--index K [--all] | --indices K1,K2,...] [--seed
   --set NAME       take the manifold or feature set NAME of `worst_case --set NAME`
                    (default fixed)
   -h, --help       print this text";
-
-/// The set `name` (a manifold set or a feature set) of `count` inputs from `seed`.
-fn input_set<const N: usize>(name: &str, count: usize, seed: u64) -> Option<Vec<Input<N>>> {
-    manifolds::manifold_set::<N>(name, count, seed)
-        .or_else(|| features::feature_set::<N>(name, count, seed))
-}
-
-/// Whether `--set` knows `name`.
-fn known_set(name: &str) -> bool {
-    manifolds::SETS.contains(&name) || features::SETS.contains(&name)
-}
-
-/// Every name `--set` accepts.
-fn set_names() -> String {
-    let names: Vec<&str> = manifolds::SETS
-        .iter()
-        .chain(&features::SETS)
-        .copied()
-        .collect();
-    names.join(", ")
-}
 
 /// The command line.
 struct Options {

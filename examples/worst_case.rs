@@ -43,6 +43,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use otg::{ControlInterface, Input, Otg, Status, Trajectory};
+use sets::{input_set, known_set, set_names};
 
 /// Control cycle [s].
 const CYCLE: f64 = 0.001;
@@ -53,6 +54,8 @@ mod features;
 mod inputs;
 #[path = "common/manifolds.rs"]
 mod manifolds;
+#[path = "common/sets.rs"]
+mod sets;
 #[path = "common/usage.rs"]
 mod usage;
 
@@ -223,29 +226,9 @@ usage: worst_case [--count N] [--reps R] [--dump FILE] [--top K] [--seed S] [--s
   --seed S     draw the set from seed S instead of the fixed one
   --set NAME   time a manifold set: fixed (default), extreme, on_limit, ramp, replan,
                replan_slow, stretch; ruckig, the distribution of Ruckig's benchmark; or
-               a feature set: velocity, velocity_mixed, position_limits, position_held
+               a feature set: velocity, velocity_mixed, position_limits, position_held,
+               lower_orders
   -h, --help   print this text";
-
-/// The set `name` (a manifold set or a feature set) of `count` inputs from `seed`.
-fn input_set<const N: usize>(name: &str, count: usize, seed: u64) -> Option<Vec<Input<N>>> {
-    manifolds::manifold_set::<N>(name, count, seed)
-        .or_else(|| features::feature_set::<N>(name, count, seed))
-}
-
-/// Whether `--set` knows `name`.
-fn known_set(name: &str) -> bool {
-    manifolds::SETS.contains(&name) || features::SETS.contains(&name)
-}
-
-/// Every name `--set` accepts.
-fn set_names() -> String {
-    let names: Vec<&str> = manifolds::SETS
-        .iter()
-        .chain(&features::SETS)
-        .copied()
-        .collect();
-    names.join(", ")
-}
 
 /// The command line.
 struct Options {
