@@ -42,7 +42,9 @@ use std::io::Write;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use otg::{ControlInterface, Input, Otg, Status, Trajectory};
+use otg::{
+    ControlInterface, DurationDiscretization, Input, Otg, Status, Synchronization, Trajectory,
+};
 use sets::{input_set, known_set, set_names};
 
 /// Control cycle [s].
@@ -164,57 +166,102 @@ fn run<const N: usize>(
     );
 }
 
-/// One input as a JSON line of the CLI (with the control interfaces and position limits
-/// where set: an infinite limit as `null`).
+/// One input as a JSON line of the CLI, every field that differs from its default (an
+/// infinite limit as `"inf"` or `"-inf"`, a position limit that is absent on a DOF as
+/// `null`), so that `cli` solves the very input that was timed.
 fn json<const N: usize>(i: &Input<N>) -> String {
-    let arr = |a: &[f64; N]| {
-        let items: Vec<String> = a
-            .iter()
-            .map(|x| {
-                if x.is_finite() {
-                    format!("{x:?}")
-                } else {
-                    "null".to_string()
-                }
-            })
-            .collect();
-        format!("[{}]", items.join(","))
+    let num = |x: f64| {
+        if x.is_finite() {
+            format!("{x:?}")
+        } else if x > 0.0 {
+            "\"inf\"".to_string()
+        } else {
+            "\"-inf\"".to_string()
+        }
+    };
+    let list = |items: Vec<String>| format!("[{}]", items.join(","));
+    let arr = |a: &[f64; N]| list(a.iter().map(|&x| num(x)).collect());
+    let position_limit = |a: &[f64; N]| {
+        list(
+            a.iter()
+                .map(|&x| {
+                    if x.is_finite() {
+                        num(x)
+                    } else {
+                        "null".to_string()
+                    }
+                })
+                .collect(),
+        )
     };
     let mode = |c: ControlInterface| {
         if c == ControlInterface::Velocity {
-            "\"velocity\""
+            "\"velocity\"".to_string()
         } else {
-            "\"position\""
+            "\"position\"".to_string()
         }
     };
-    let mut extra = String::new();
-    if i.control_interface != ControlInterface::Position {
-        extra += &format!(",\"control_interface\":{}", mode(i.control_interface));
+    let sync = |s: Synchronization| {
+        match s {
+            Synchronization::Phase => "\"phase\"",
+            Synchronization::None => "\"none\"",
+            Synchronization::TimeIfNecessary => "\"time_if_necessary\"",
+            _ => "\"time\"",
+        }
+        .to_string()
+    };
+    let mut fields = vec![
+        format!("\"dofs\":{N}"),
+        format!("\"current_position\":{}", arr(&i.current_position)),
+        format!("\"current_velocity\":{}", arr(&i.current_velocity)),
+        format!("\"current_acceleration\":{}", arr(&i.current_acceleration)),
+        format!("\"target_position\":{}", arr(&i.target_position)),
+        format!("\"target_velocity\":{}", arr(&i.target_velocity)),
+        format!("\"target_acceleration\":{}", arr(&i.target_acceleration)),
+        format!("\"max_velocity\":{}", arr(&i.max_velocity)),
+        format!("\"max_acceleration\":{}", arr(&i.max_acceleration)),
+        format!("\"max_jerk\":{}", arr(&i.max_jerk)),
+        format!("\"cycle_time\":{CYCLE:?}"),
+    ];
+    if let Some(m) = i.min_velocity {
+        fields.push(format!("\"min_velocity\":{}", arr(&m)));
     }
-    if let Some(m) = i.per_dof_control_interface {
-        let items: Vec<&str> = m.iter().map(|&c| mode(c)).collect();
-        extra += &format!(",\"control_interface\":[{}]", items.join(","));
+    if let Some(m) = i.min_acceleration {
+        fields.push(format!("\"min_acceleration\":{}", arr(&m)));
     }
     if let Some(m) = i.min_position {
-        extra += &format!(",\"min_position\":{}", arr(&m));
+        fields.push(format!("\"min_position\":{}", position_limit(&m)));
     }
     if let Some(m) = i.max_position {
-        extra += &format!(",\"max_position\":{}", arr(&m));
+        fields.push(format!("\"max_position\":{}", position_limit(&m)));
     }
-    format!(
-        "{{\"dofs\":{N},\"current_position\":{},\"current_velocity\":{},\"current_acceleration\":{},\
-         \"target_position\":{},\"target_velocity\":{},\"target_acceleration\":{},\
-         \"max_velocity\":{},\"max_acceleration\":{},\"max_jerk\":{}{extra}}}",
-        arr(&i.current_position),
-        arr(&i.current_velocity),
-        arr(&i.current_acceleration),
-        arr(&i.target_position),
-        arr(&i.target_velocity),
-        arr(&i.target_acceleration),
-        arr(&i.max_velocity),
-        arr(&i.max_acceleration),
-        arr(&i.max_jerk)
-    )
+    if i.synchronization != Synchronization::Time {
+        fields.push(format!("\"synchronization\":{}", sync(i.synchronization)));
+    }
+    if let Some(m) = i.per_dof_synchronization {
+        let items = m.iter().map(|&s| sync(s)).collect();
+        fields.push(format!("\"per_dof_synchronization\":{}", list(items)));
+    }
+    if let Some(m) = i.per_dof_control_interface {
+        let items = m.iter().map(|&c| mode(c)).collect();
+        fields.push(format!("\"control_interface\":{}", list(items)));
+    } else if i.control_interface != ControlInterface::Position {
+        fields.push(format!(
+            "\"control_interface\":{}",
+            mode(i.control_interface)
+        ));
+    }
+    if i.duration_discretization == DurationDiscretization::Discrete {
+        fields.push("\"discretization\":\"discrete\"".to_string());
+    }
+    if let Some(t) = i.minimum_duration {
+        fields.push(format!("\"minimum_duration\":{}", num(t)));
+    }
+    if i.enabled.iter().any(|&e| !e) {
+        let items = i.enabled.iter().map(|e| e.to_string()).collect();
+        fields.push(format!("\"enabled\":{}", list(items)));
+    }
+    format!("{{{}}}", fields.join(","))
 }
 
 const USAGE: &str = "\

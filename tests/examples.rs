@@ -202,3 +202,71 @@ fn firmware_loop_moves_on_through_rejected_setpoints() {
         "the axes stand still while rejecting:\n{stdout}"
     );
 }
+
+/// `worst_case --dump` writes the inputs it times, whole: solved by `cli`, every dumped
+/// line gives the duration `instructions` reports for the same input of the same set
+/// (the sets with minimum durations, `Discrete`, phase and per-DOF modes, disabled DOFs,
+/// velocity control, position limits and infinite limits among them).
+#[test]
+fn worst_case_dumps_the_timed_inputs() {
+    let count = 3;
+    let dir = std::env::temp_dir().join(format!("otg-dump-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let (cli, instructions) = (example("cli"), example("instructions"));
+    for set in [
+        "fixed",
+        "stretch",
+        "replan_slow",
+        "velocity_mixed",
+        "position_limits",
+        "lower_orders",
+    ] {
+        let file = dir.join(format!("{set}.jsonl"));
+        let out = Command::new(example("worst_case"))
+            .args(["--count", &count.to_string(), "--reps", "1", "--set", set])
+            .arg("--dump")
+            .arg(&file)
+            .output()
+            .expect("worst_case runs");
+        assert!(out.status.success(), "worst_case --set {set}");
+        let lines = std::fs::read_to_string(&file).expect("the dump");
+        let lines: Vec<&str> = lines.lines().collect();
+        assert_eq!(lines.len(), 4 * count, "{set}");
+        for (k, line) in lines.iter().enumerate() {
+            let (dofs, index) = ([1, 3, 6, 7][k / count], k % count);
+            let mut run = Command::new(&cli)
+                .stdin(std::process::Stdio::piped())
+                .stdout(std::process::Stdio::piped())
+                .spawn()
+                .expect("cli runs");
+            std::io::Write::write_all(
+                &mut run.stdin.take().expect("cli's input"),
+                format!("{line}\n").as_bytes(),
+            )
+            .expect("cli reads");
+            let solved = run.wait_with_output().expect("cli ends");
+            let solved = String::from_utf8_lossy(&solved.stdout);
+            let counted = Command::new(&instructions)
+                .args(["--set", set, "--dofs", &dofs.to_string()])
+                .args(["--index", &index.to_string()])
+                .output()
+                .expect("instructions runs");
+            let counted = String::from_utf8_lossy(&counted.stdout);
+            let expected = if counted.contains(": error") {
+                "\"status\":\"error\"".to_string()
+            } else {
+                let t = counted
+                    .split("duration ")
+                    .nth(1)
+                    .and_then(|s| s.split(' ').next())
+                    .unwrap_or_else(|| panic!("instructions prints the duration: {counted}"));
+                format!("\"duration\":{t},")
+            };
+            assert!(
+                solved.contains(&expected),
+                "{set} {dofs} DOFs input {index}: instructions {counted}, cli {solved}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
