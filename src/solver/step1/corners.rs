@@ -101,7 +101,11 @@ fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
 /// rounding of vf − v0 (a ramp of 1e-5 s at 44 m/s ended 2 tolerances off the target), and
 /// the families near a vanishing lobe lose it to the same rounding. Every orientation holds
 /// the ramp: +J in slot 0 or 6, −J in slot 2 or 4, the cruise in slot 3.
-pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
+///
+/// Returns whether the ramp alone was taken as the best, on the target within the end
+/// tolerances: it is then the minimum (no profile changes the acceleration from a0 to af
+/// faster than at full jerk, in |af − a0|/J), and the cruises, longer, are not offered.
+pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
     let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
     let r = af - a0;
     // The ramp's velocity gain, |r|·(a0 + af)/2 for either sign of the jerk.
@@ -111,7 +115,7 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
     // v0 = −1e-19 as it is would beat the exact profile).
     let vs = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + abs(gain));
     if !(abs(v0 + gain - vf) <= vs) {
-        return;
+        return false;
     }
     let (t, j) = (abs(r), if r >= 0.0 { 1.0 } else { -1.0 });
     // The ramp after a cruise of `first`, or before one of `last`.
@@ -128,8 +132,8 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
     let (d_ramp, _, _) = super::super::profile::integrate(0.0, v0, a0, j, t);
     if t > 0.0 {
         let t7 = ramp(0.0, 0.0);
-        if may_reach(o, &t7) {
-            let _ = best.offer(o, t7);
+        if may_reach(o, &t7) && best.offer(o, t7) {
+            return true;
         }
     }
     // The cruise, where the acceleration at its level is zero to the pre-check's slack.
@@ -145,6 +149,7 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) {
             }
         }
     }
+    false
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both

@@ -157,13 +157,17 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             let _ = best.offer(o, s.t);
         }
         // (The durations grow with vp, both ramps lengthening: a bracket whose lower end
-        // is already too long to beat the best so far holds no root that could.)
+        // is already too long to beat the best so far holds no root that could; nor one
+        // whose lower end is no shorter than a precise best, such as a tangency there
+        // that was taken as the best: the root of a target one ramp away lies on the
+        // range's lower end, and a search toward it only bisects.)
         if let Some(p) = prev
             && p.vp < x
             && p.r != 0.0
             && s.r != 0.0
             && (p.r < 0.0) != (s.r < 0.0)
             && best.may_win(prev_duration)
+            && !best.settled_at(prev_duration)
         {
             let root = bracket_root(o, &p, &s);
             // Exact where the displacement is met to well within the end tolerance.

@@ -156,6 +156,11 @@ pub(super) fn solve(
         defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
+    // Decision: a target one ramp away. That ramp, where it meets the target, is the
+    // minimum (`one_ramp`; in either orientation, so the first is asked).
+    if decide && best.all.is_none() && one_ramp(&orient[0], &mut best) {
+        return best.winner();
+    }
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
     // even its plateau.
     let (only, cornerless) = if decide {
@@ -225,7 +230,7 @@ fn families(
         loop_back(o, best);
     }
     coast(o, best);
-    one_ramp(o, best);
+    let _ = one_ramp(o, best);
     two_ramps(o, best);
     if !cornerless {
         corners(o, best);

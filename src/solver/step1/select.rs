@@ -65,6 +65,17 @@ impl Best<'_> {
         }
     }
 
+    /// Whether no candidate of normalized duration `t` or longer, unpolished, can change
+    /// the result: a precise best is at most that long (never while collecting every
+    /// candidate).
+    pub(super) fn settled_at(&self, t: R) -> bool {
+        self.all.is_none()
+            && self
+                .precise
+                .as_ref()
+                .is_some_and(|b| b.duration <= t * self.units.t)
+    }
+
     /// Whether a candidate of normalized duration `t`, before its polish (which moves it
     /// by at most [`POLISH_REACH`](super::super::tolerance::POLISH_REACH) of itself), can still beat the best so far; always
     /// while collecting every candidate or before any.
