@@ -430,6 +430,12 @@ pub(crate) const FINAL_NEWTON_STEP: R = by_precision(1e-10, 1e-5);
 /// In f32: 1e-3: δ³ is 1e-9, below f32's rounding.
 pub(crate) const FINAL_HALLEY_STEP: R = by_precision(1e-7, 1e-3);
 
+/// How many ulps of the lower end lo of a square-root corner's bracket the corner's search
+/// (`step1::corner_root`, in z² = vp − lo) resolves: below z² = 2 ulps of lo, vp rounds
+/// onto lo or next to it, and a root there is lo itself to rounding. The same count of ulps
+/// in either precision.
+pub(crate) const CORNER_RESOLUTION_ULPS: R = 2.0;
+
 /// Cap of the relative step at which the square-root corner's search (`step1::corner_root`,
 /// in the variable z² = vp − lo) stops: 1e-6 in f64, whatever the corner's own scale says;
 /// in f32 1e-4, some 800 ulps (the cap must stay above the rounding of the steps).

@@ -303,7 +303,24 @@ pub(super) fn corner_root(o: &Oriented, lo: R, r_lo: R, top: &Sample, guess: R) 
     let scale = abs(lo).fmax(abs(top.vp));
     let within =
         (tolerance::FINAL_NEWTON_STEP * scale / (2.0 * z * z)).fmin(tolerance::CORNER_WITHIN);
-    let z = roots::monotone_root_from(0.0, r_lo, width, z, within, &in_z);
+    // Below z_res, vp = lo + z² rounds onto lo or an ulp or two off it, where the residual
+    // only jumps (by the corner's slope times √ulp): a root there is lo to rounding, and a
+    // search would bisect toward the jump to the last bit of z.
+    let z_res = sqrt_pos(tolerance::CORNER_RESOLUTION_ULPS * R::EPSILON * abs(lo));
+    let (z_lo, r_z_lo) = if z_res > 0.0 && z_res < width {
+        let (r_res, _) = in_z(z_res);
+        if (r_res < 0.0) != (r_lo < 0.0) {
+            return if abs(r_lo) <= abs(r_res) {
+                lo
+            } else {
+                lo + z_res * z_res
+            };
+        }
+        (z_res, r_res)
+    } else {
+        (0.0, r_lo)
+    };
+    let z = roots::monotone_root_from(z_lo, r_z_lo, width, z, within, &in_z);
     lo + z * z
 }
 

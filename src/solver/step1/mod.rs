@@ -156,11 +156,6 @@ pub(super) fn solve(
         defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
-    // Decision: a target one ramp away. That ramp, where it meets the target, is the
-    // minimum (`one_ramp`; in either orientation, so the first is asked).
-    if decide && best.all.is_none() && one_ramp(&orient[0], &mut best) {
-        return best.winner();
-    }
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
     // even its plateau.
     let (only, cornerless) = if decide {
@@ -206,7 +201,9 @@ pub(super) fn solve(
         if only.is_some_and(|up| up != o.up) {
             continue;
         }
-        families(o, top, &mut best, at_target, cornerless, decide);
+        if families(o, top, &mut best, at_target, cornerless, decide) {
+            return best.winner();
+        }
     }
     if at_target {
         return Some(Minimum::IDLE);
@@ -217,7 +214,8 @@ pub(super) fn solve(
 /// Every family of orientation `o` but the plateau (whose ramps `top` holds), offered to
 /// `best`: the closed-form edges first (the loop back where the state lies `at_target`,
 /// the coast, the corners unless the orientation was decided `cornerless`), then the
-/// quartic families, then the crossing.
+/// quartic families, then the crossing. Returns whether the search ended early, on a
+/// target one ramp away (a decision).
 fn families(
     o: &Oriented,
     top: &Sample,
@@ -225,12 +223,16 @@ fn families(
     at_target: bool,
     cornerless: bool,
     decide: bool,
-) {
+) -> bool {
     if at_target {
         loop_back(o, best);
     }
     coast(o, best);
-    let _ = one_ramp(o, best);
+    // Decision: a target one ramp away. That ramp, where it meets the target, is the
+    // minimum (`one_ramp`), in either orientation.
+    if one_ramp(o, best) && decide && best.all.is_none() {
+        return true;
+    }
     two_ramps(o, best);
     if !cornerless {
         corners(o, best);
@@ -245,4 +247,5 @@ fn families(
         free_lobes(o, &caps, best, decide);
     }
     crossing(o, top, best);
+    false
 }
