@@ -38,7 +38,7 @@ mod sampled;
 use super::R;
 use crate::bounds::MAX_ROOTS;
 
-pub(crate) use monotone::{converged, monotone_root, monotone_root_from, monotone_root_resolved};
+pub(crate) use monotone::{converged, monotone_root, monotone_root_from};
 pub(crate) use poly::{quadratic, roots_in};
 pub(crate) use sampled::scan;
 

@@ -58,32 +58,14 @@ pub(crate) fn monotone_root(
 /// relative last step `within` (see [`converged`]) in place of
 /// [`tolerance::FINAL_NEWTON_STEP`].
 ///
-pub(crate) fn monotone_root_from(
-    lo: R,
-    f_lo: R,
-    hi: R,
-    start: R,
-    within: R,
-    f: &impl Fn(R) -> (R, R),
-) -> R {
-    monotone_root_resolved(lo, f_lo, hi, start, within, 0.0, f)
-}
-
-/// [`monotone_root_from`] with the absolute `resolution` of the variable: a Newton step or
-/// a bracket below it ends the search. Where the root lies near zero and the variable's
-/// rounding is that of its natural scale (a cruise velocity that vanishes, computed with
-/// velocities of order one), the residual at such steps is rounding only, and relative
-/// steps would bisect it down to the smallest numbers.
-///
 /// (One loop, kept whole: its safeguards share the bracket, the last two steps, the last
 /// Newton step and the best iterate.)
-pub(crate) fn monotone_root_resolved(
+pub(crate) fn monotone_root_from(
     mut lo: R,
     f_lo: R,
     mut hi: R,
     start: R,
     within: R,
-    resolution: R,
     f: &impl Fn(R) -> (R, R),
 ) -> R {
     let rising = f_lo < 0.0;
@@ -124,9 +106,8 @@ pub(crate) fn monotone_root_resolved(
         let newton = x - fx / dfx;
         // Converged: the step is within rounding of the iterate (further steps would only
         // oscillate by an ulp, and the safeguard would turn them into bisections).
-        let rounding =
-            tolerance::NEWTON_ROUNDING_ULPS * R::EPSILON * (abs(x) + abs(newton - x)) + resolution;
-        if abs(newton - x) <= rounding || hi - lo <= resolution {
+        let rounding = tolerance::NEWTON_ROUNDING_ULPS * R::EPSILON * (abs(x) + abs(newton - x));
+        if abs(newton - x) <= rounding {
             break;
         }
         // Converging: a step this small, inside the bracket, after one that was far longer

@@ -9,17 +9,16 @@
 use super::super::R;
 use super::super::math::abs;
 use super::super::tolerance;
-use super::monotone::{midpoint, monotone_root_resolved};
+use super::monotone::{midpoint, monotone_root};
 use crate::bounds::{EDGE_BISECTIONS, ROOT_BISECTIONS};
 use crate::float::sealed::Elementary as _;
 
 /// Offers to `accept` the roots of the residual `sloped` (its value and slope) between the
 /// sorted sample points `xs` until `accept` takes one; `false` if it takes none.
 ///
-/// With `increasing` (`Some(resolution)`), the residual grows strictly over its domain
-/// and its slope is known: sign changes are refined by Newton's method, to the variable's
-/// absolute `resolution` ([`monotone_root_resolved`]), and no edge is searched beyond a
-/// sample above zero (or before one below). Otherwise the slope is ignored and sign changes are
+/// With `increasing`, the residual grows strictly over its domain and its slope is known:
+/// sign changes are refined by Newton's method, and no edge is searched beyond a sample
+/// above zero (or before one below). Otherwise the slope is ignored and sign changes are
 /// refined by Illinois steps. Between a sample inside the domain and one outside, the
 /// domain's edge is located ([`edge`]; by Newton steps on `margin`, the family's
 /// continuous margin to its edge, where it has one) and the piece up to it searched,
@@ -31,7 +30,7 @@ pub(crate) fn scan(
     xs: &[R],
     sloped: &impl Fn(R) -> Option<(R, R)>,
     margin: &impl Fn(R) -> (R, R),
-    increasing: Option<R>,
+    increasing: bool,
     gap: R,
     tolerable: &impl Fn() -> R,
     accept: &mut impl FnMut(R) -> bool,
@@ -76,13 +75,13 @@ fn up_to_edge(
     outside: R,
     sloped: &impl Fn(R) -> Option<(R, R)>,
     margin: &impl Fn(R) -> (R, R),
-    increasing: Option<R>,
+    increasing: bool,
     accept: &mut impl FnMut(R) -> bool,
 ) -> bool {
     let rightward = outside > inside;
     // A residual that grows over the domain has no root beyond its edge from a sample
     // already above zero (or before it from one below): the edge search is spared.
-    if increasing.is_some()
+    if increasing
         && (if rightward {
             f_inside > 0.0
         } else {
@@ -168,16 +167,15 @@ fn edge(
 }
 
 /// Refines a sign change of the residual `sloped` on [lo, hi], by Newton's method where
-/// `newton` is `Some(resolution)` (the residual is monotone there and `sloped` gives its
-/// slope; to that absolute resolution of the variable), else by [`illinois`], and offers
-/// the root to `accept`.
+/// `newton` (the residual is monotone there and `sloped` gives its slope), else by
+/// [`illinois`], and offers the root to `accept`.
 fn bracket(
     lo: R,
     flo: R,
     hi: R,
     fhi: R,
     sloped: &impl Fn(R) -> Option<(R, R)>,
-    newton: Option<R>,
+    newton: bool,
     accept: &mut impl FnMut(R) -> bool,
 ) -> bool {
     if flo == 0.0 {
@@ -191,17 +189,14 @@ fn bracket(
     }
     // A residual that knows its slope converges by Newton. (Outside the function's domain
     // the residual is NaN, which ends the search.)
-    if let Some(resolution) = newton {
+    if newton {
         let f = |x: R| sloped(x).unwrap_or((R::NAN, R::NAN));
-        // (From the secant point of the bracket, as `monotone_root` starts.)
-        let secant = lo - flo * (hi - lo) / (fhi - flo);
-        return accept(monotone_root_resolved(
+        return accept(monotone_root(
             lo,
             flo,
             hi,
-            secant,
+            fhi,
             tolerance::FIXED_NEWTON_STEP,
-            resolution,
             &f,
         ));
     }

@@ -263,13 +263,12 @@ pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>
             } else {
                 lo - flo * (hi - lo) / (fhi - flo)
             };
-            return accept(super::super::roots::monotone_root_resolved(
+            return accept(super::super::roots::monotone_root_from(
                 lo,
                 flo,
                 hi,
                 start,
                 tolerance::FIXED_NEWTON_STEP,
-                resolution(f),
                 &g,
             ));
         }
@@ -277,19 +276,6 @@ pub(super) fn from_guess(f: &Frame, build: &mut impl FnMut(&Frame, Option<Shape>
         (x, r, slope) = (next, rn, sn);
     }
     false
-}
-
-/// The resolution of the cruise velocity: its rounding at the scale of the velocities
-/// the residual is computed from (the ends', the ramps' gains from the end
-/// accelerations, J = 1, and the mean velocity d/T); a root near zero is no finer. (Not
-/// the limits': a slow motion far below them may need a cruise velocity far finer.)
-fn resolution(f: &Frame) -> R {
-    let o = &f.o;
-    let v = abs(o.v0)
-        .fmax(abs(o.vf))
-        .fmax(0.5 * (o.a0 * o.a0 + o.af * o.af))
-        .fmax(abs(o.d) / f.t);
-    tolerance::CRUISE_RESOLUTION_ULPS * R::EPSILON * v
 }
 
 /// A first guess for the cruise velocity of duration `f.t`, better than the mean velocity
@@ -418,7 +404,7 @@ pub(super) fn scan_at(
         pts,
         &residual_of(f),
         &margin,
-        Some(resolution(f)),
+        true,
         0.0,
         &|| f.tolerable(),
         &mut |vc| build(f, cruise(f, vc)),

@@ -311,7 +311,7 @@ pub(super) fn dips(
                 xs.get(..n).unwrap_or(&[]),
                 &residual,
                 &no_margin,
-                None,
+                false,
                 R::INFINITY,
                 &|| f.tolerable(),
                 &mut |x| build(&f, dip(&f, variant, x)),
