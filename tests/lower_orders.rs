@@ -780,6 +780,57 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(proptest_config(400))]
+
+    /// A second-order DOF stretched to 10² to 10⁸ times its minimum (a `minimum_duration`,
+    /// as a DOF synchronized to a far slower one is): a valid trajectory ending on its
+    /// target. (A cruise near zero after a ramp from a faster velocity once took its level
+    /// from the ramp's end, whose rounding put the end 2e-12 off over 7.6e6 s: `NoProfile`.)
+    #[test]
+    fn second_order_stretched(
+        v0 in -1.0f64..1.0,
+        a0 in -3.0f64..3.0,
+        d in -1.0f64..1.0,
+        vf in prop_oneof![Just(0.0), -1.0f64..1.0],
+        amax in 0.1f64..10.0,
+        stretch in 2.0f64..8.0,
+    ) {
+        let input = one([0.0, v0, a0, d, vf, 0.0], 1.0, amax, INF);
+        let own = Otg::<1>::new(0.001).calculate(&input).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        let mut stretched = input;
+        stretched.minimum_duration = Some(own.duration().max(1e-3) * 10f64.powf(stretch));
+        let traj = Otg::<1>::new(0.001).calculate(&stretched).map_err(|e| TestCaseError::fail(format!("{e} for {stretched:?}")))?;
+        check(&stretched, &traj).map_err(TestCaseError::fail)?;
+    }
+}
+
+/// The 7-DOF input of the `lower_orders` benchmark set that found it: DOF 5, of the
+/// second order, synchronized to a third-order DOF of 7.6e6 s.
+#[test]
+fn second_order_cruise_near_zero() {
+    let mut input = one(
+        [
+            -0.023499544270906385,
+            -0.03062539730780663,
+            14.83896382149106,
+            -0.025015463978611017,
+            0.0,
+            0.0,
+        ],
+        0.45879117659347524,
+        3.0913949225157675,
+        INF,
+    );
+    input.minimum_duration = Some(7551283.111671333);
+    let traj = solved(&input);
+    assert!(
+        close(traj.duration(), 7551283.111671333),
+        "{}",
+        traj.duration()
+    );
+}
+
 /// Position limits on a second-order DOF: where even the hardest braking (the acceleration
 /// at its limit at once) passes a limit, the refusal is immediate; otherwise the
 /// trajectory stays inside.

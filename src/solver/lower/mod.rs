@@ -69,6 +69,13 @@ use crate::profile::{DofState, Intermediate, ProfileKind};
 /// (duration, velocity) in the first.
 pub(crate) type Piece = (R, R);
 
+/// The pieces after the brake (ramp, cruise, ramp) and the cruise's velocity level (NaN
+/// where it has none): the cruise segment starts exactly at that level, not at the end
+/// of the ramp before it (whose rounding, of the velocities it ramps between, can be far
+/// coarser than a cruise near zero: a level of −1.8e-10 after a ramp from −0.03 came out
+/// 1.6e-9 of itself off, 2e-12 of position over a cruise of 7.6e6 s).
+pub(crate) type Main = ([Piece; 3], R);
+
 /// The order of a lower-order DOF.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Order {
@@ -138,7 +145,7 @@ impl Lower {
             t_min: 0.0,
             blocked: None,
         };
-        let main = plan.min_pieces();
+        let (main, _) = plan.min_pieces();
         plan.t_min = plan.t_brake + main.iter().map(|p| p.0).sum::<R>();
         if order == Order::Second && !velocity {
             plan.blocked = second::inoperative(v1, pr.vf, pr.pf - p1, &b)
@@ -148,19 +155,19 @@ impl Lower {
     }
 
     /// The minimum-time pieces after the brake.
-    fn min_pieces(&self) -> [Piece; 3] {
+    fn min_pieces(&self) -> Main {
         let (d, b) = (self.pf - self.p1, &self.limits);
         let z = (0.0, 0.0);
         match (self.order, self.velocity) {
             (Order::Second, false) => second::min_pieces(self.v1, self.vf, d, b),
-            (Order::Second, true) => [second::ramp(self.v1, self.vf, b), z, z],
-            (Order::First, false) => [first::min_piece(d, b), z, z],
-            (Order::First, true) => [z, z, z],
+            (Order::Second, true) => ([second::ramp(self.v1, self.vf, b), z, z], R::NAN),
+            (Order::First, false) => ([first::min_piece(d, b), z, z], R::NAN),
+            (Order::First, true) => ([z, z, z], R::NAN),
         }
     }
 
     /// The pieces after the brake lasting `tau`; `None` where there are none.
-    fn pieces_of(&self, tau: R) -> Option<[Piece; 3]> {
+    fn pieces_of(&self, tau: R) -> Option<Main> {
         let (d, b) = (self.pf - self.p1, &self.limits);
         let z = (0.0, 0.0);
         match (self.order, self.velocity) {
@@ -176,20 +183,20 @@ impl Lower {
                 } else {
                     a
                 };
-                Some([(tau.fmax(0.0), a), z, z])
+                Some(([(tau.fmax(0.0), a), z, z], R::NAN))
             }
-            (Order::First, false) => first::piece_of(d, tau, b).map(|p| [p, z, z]),
-            (Order::First, true) => Some([(tau.fmax(0.0), self.vf), z, z]),
+            (Order::First, false) => first::piece_of(d, tau, b).map(|p| ([p, z, z], R::NAN)),
+            (Order::First, true) => Some(([(tau.fmax(0.0), self.vf), z, z], R::NAN)),
         }
     }
 
     /// Writes the profile of the pieces after the brake (with the brake first) to `out`;
     /// `false` where it misses the target or leaves the limits.
-    fn build(&self, main: [Piece; 3], out: &mut Profile) -> bool {
+    fn build(&self, (main, level): Main, out: &mut Profile) -> bool {
         let [r1, h, r2] = main;
         let list = [self.brake, r1, h, r2];
         let first = self.order == Order::First;
-        write(out, self.p0, self.v0, &list, first, self.kind(main));
+        write(out, self.p0, self.v0, &list, first, level, self.kind(main));
         self.end_ok(out)
     }
 
@@ -259,9 +266,18 @@ impl Lower {
 /// Writes the pieces `list` from position `p0` and velocity `v0` (second order: each
 /// piece's acceleration, the velocity continuous; `first`: each piece's velocity) to
 /// `out` as segments of jerk 0, the pieces of zero length left out; the end state is
-/// where the last ends (with the last acceleration).
+/// where the last ends (with the last acceleration). In the second order, a piece of zero
+/// acceleration starts at the velocity `level` where that is finite (see [`Main`]).
 #[inline(never)]
-fn write(out: &mut Profile, p0: R, v0: R, list: &[Piece], first: bool, kind: ProfileKind) {
+fn write(
+    out: &mut Profile,
+    p0: R,
+    v0: R,
+    list: &[Piece],
+    first: bool,
+    level: R,
+    kind: ProfileKind,
+) {
     for slot in out.intermediate.iter_mut().take(out.n_intermediate) {
         *slot = Intermediate::NegLin;
     }
@@ -276,7 +292,13 @@ fn write(out: &mut Profile, p0: R, v0: R, list: &[Piece], first: bool, kind: Pro
         let Some(slot) = out.segments.get_mut(n) else {
             break;
         };
-        (v, a) = if first { (x, 0.0) } else { (v, x) };
+        (v, a) = if first {
+            (x, 0.0)
+        } else if x == 0.0 && level.is_finite() {
+            (level, x)
+        } else {
+            (v, x)
+        };
         *slot = Segment {
             duration: t,
             jerk: 0.0,
@@ -351,6 +373,7 @@ pub(crate) fn stop(pr: &DofProblem, out: &mut Profile) {
         pr.v0,
         &[plan.brake, ramp],
         plan.order == Order::First,
+        R::NAN,
         ProfileKind::Stop,
     );
     let end = out.end_state().position;
@@ -396,6 +419,7 @@ pub(crate) fn scaled(
         pr.v0,
         list.get(..n).unwrap_or(&[]),
         first,
+        R::NAN,
         lead.kind(),
     );
     plan.end_ok(out)

@@ -7,7 +7,7 @@ use super::super::R;
 use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Limits;
 use super::super::tolerance;
-use super::Piece;
+use super::{Main, Piece};
 use crate::float::sealed::Elementary as _;
 
 /// The ramp from velocity `v` to `w` at the full acceleration (`amax` up, `amin` down):
@@ -29,9 +29,9 @@ fn direct(v1: R, vf: R, b: &Limits) -> R {
     0.5 * (v1 + vf) * ramp(v1, vf, b).0
 }
 
-/// Ramp to the level `c`, cruise `h` there, ramp to `vf`.
-fn pieces(v1: R, c: R, h: R, vf: R, b: &Limits) -> [Piece; 3] {
-    [ramp(v1, c, b), (h.fmax(0.0), 0.0), ramp(c, vf, b)]
+/// Ramp to the level `c`, cruise `h` there, ramp to `vf`; and the level.
+fn pieces(v1: R, c: R, h: R, vf: R, b: &Limits) -> Main {
+    ([ramp(v1, c, b), (h.fmax(0.0), 0.0), ramp(c, vf, b)], c)
 }
 
 /// The displacement of the profile through the level `c` without a cruise.
@@ -44,7 +44,7 @@ fn through(v1: R, c: R, vf: R, b: &Limits) -> R {
 /// where `d` is at least the direct ramp's displacement, a trough (or a cruise at
 /// `vmin`) otherwise.
 #[inline(never)]
-pub(super) fn min_pieces(v1: R, vf: R, d: R, b: &Limits) -> [Piece; 3] {
+pub(super) fn min_pieces(v1: R, vf: R, d: R, b: &Limits) -> Main {
     let (ia, ib) = (1.0 / b.amax, -1.0 / b.amin);
     let (c, h) = if d >= direct(v1, vf, b) {
         // (c² − v1²)/(2A) + (c² − vf²)/(2B) = d.
@@ -85,7 +85,7 @@ fn discriminant(x: R, scale: R) -> Option<R> {
 /// duration); `None` where no level within the velocity limits gives `d` (`tau` below the
 /// minimum, or inoperative).
 #[inline(never)]
-pub(super) fn pieces_of(v1: R, vf: R, d: R, tau: R, b: &Limits) -> Option<[Piece; 3]> {
+pub(super) fn pieces_of(v1: R, vf: R, d: R, tau: R, b: &Limits) -> Option<Main> {
     let (ia, ib) = (1.0 / b.amax, -1.0 / b.amin);
     let (lo, hi) = (v1.fmin(vf), v1.fmax(vf));
     let span = tau - ramp(v1, vf, b).0;
