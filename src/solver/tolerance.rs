@@ -430,11 +430,20 @@ pub(crate) const FINAL_NEWTON_STEP: R = by_precision(1e-10, 1e-5);
 /// In f32: 1e-3: δ³ is 1e-9, below f32's rounding.
 pub(crate) const FINAL_HALLEY_STEP: R = by_precision(1e-7, 1e-3);
 
+/// The rounding of step 2's cruise residual (`step2::cruise`), in ulps of the sum of its
+/// terms (the ramps' displacements, the cruise's, the target's): a residual within it is
+/// zero. Seen: a DOF stretched a thousand times its minimum, its cruise velocity near
+/// −4e-19, bisected for 60 steps while the residual flipped by one ulp of its terms.
+pub(crate) const CRUISE_RESIDUAL_ULPS: R = 8.0;
+
 /// How many ulps of the lower end lo of a square-root corner's bracket the corner's search
 /// (`step1::corner_root`, in z² = vp − lo) resolves: below z² = 2 ulps of lo, vp rounds
-/// onto lo or next to it, and a root there is lo itself to rounding. The same count of ulps
-/// in either precision.
-pub(crate) const CORNER_RESOLUTION_ULPS: R = 2.0;
+/// onto lo or next to it, and a root there is lo itself to rounding.
+///
+/// In f32: 0, the search to the last bit: f32's vp is coarse enough that its jump at lo
+/// can hold the root that passes the end check (2 ulps failed one more of 20,000 f32
+/// replans, `tests/f32.rs`).
+pub(crate) const CORNER_RESOLUTION_ULPS: R = by_precision(2.0, 0.0);
 
 /// Cap of the relative step at which the square-root corner's search (`step1::corner_root`,
 /// in the variable z² = vp − lo) stops: 1e-6 in f64, whatever the corner's own scale says;

@@ -180,8 +180,20 @@ fn cruise_residual(f: &Frame, vc: R) -> Option<(R, R)> {
         let (p, v, a) = super::super::profile::integrate(p, v, a, 0.0, h);
         super::super::profile::integrate(p, v, a, -r.s, t3).0
     };
-    let d = ramp(f.o.v0, f.o.a0, &r1, r1.level(f)) + vc * t4 + ramp(vc, 0.0, &r2, r2.level(f));
-    Some((d - f.o.d, t4 + 0.5 * (p1 + p2)))
+    let (d1, cruise, d2) = (
+        ramp(f.o.v0, f.o.a0, &r1, r1.level(f)),
+        vc * t4,
+        ramp(vc, 0.0, &r2, r2.level(f)),
+    );
+    let r = d1 + cruise + d2 - f.o.d;
+    // Zero where it is its terms' rounding: no search can get it closer (a cruise
+    // velocity near zero would otherwise be bisected down to the smallest numbers while
+    // the residual flips by an ulp), and every root search takes a zero as it is.
+    let rounding = tolerance::CRUISE_RESIDUAL_ULPS
+        * R::EPSILON
+        * (abs(d1) + abs(cruise) + abs(d2) + abs(f.o.d));
+    let r = if abs(r) <= rounding { 0.0 } else { r };
+    Some((r, t4 + 0.5 * (p1 + p2)))
 }
 
 /// [`cruise_residual`] of frame `f`, as the one function of `vc` that both the guess and
