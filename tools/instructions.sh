@@ -19,6 +19,12 @@
 #                                    # position limits): per set and DOF count, the
 #                                    # highest count of the 10 slowest of 10,000 (by
 #                                    # time), appended (the other rows kept)
+#   tools/instructions.sh --record   # re-record every row's count (the rows kept)
+#   tools/instructions.sh --sweep SET DOFS [COUNT]
+#                                    # count every input of a set (default 10,000), not
+#                                    # only the slowest by time: one callgrind dump per
+#                                    # calculation; prints the mean, the maximum and the
+#                                    # 5 costliest ("index count")
 #
 # A row is "dofs index instructions [set]"; without a set it is the fixed set's.
 #
@@ -43,6 +49,39 @@ count() {
     grep '^summary:' "$out" | awk '{print $2}'
     rm -f "$out"
 }
+
+if [[ "${1:-}" == --sweep ]]; then
+    set_name="${2:?--sweep SET DOFS [COUNT]}"
+    dofs="${3:?--sweep SET DOFS [COUNT]}"
+    total="${4:-10000}"
+    dir="$(mktemp -d)"
+    trap 'rm -rf "$dir"' EXIT
+    valgrind --tool=callgrind --toggle-collect='*measured_calculation*' \
+        --dump-after='instructions::measured_calculation' --dump-instr=no --dump-line=no \
+        --callgrind-out-file="$dir/cg" target/release/examples/instructions \
+        --dofs "$dofs" --set "$set_name" --index "$((total - 1))" --all >/dev/null 2>&1
+    # Dump k (cg.k) is input k - 1; its first summary line is its count.
+    (cd "$dir" && grep -m1 '^summary' cg.[0-9]* | sed 's/^cg\.\([0-9]*\):summary: /\1 /' |
+        awk '{print $1 - 1, $2}') >"$dir/list"
+    awk -v s="$set_name" -v n="$dofs" '{t += $2; if ($2 > m) m = $2}
+        END {printf "%s %s DOFs: %d inputs, mean %.0f, max %d\n", s, n, NR, t / NR, m}' "$dir/list"
+    echo "costliest: $(sort -k2,2nr "$dir/list" | head -5 | tr '\n' ';')"
+    exit 0
+fi
+
+if [[ "${1:-}" == --record ]]; then
+    while IFS= read -r line; do
+        if [[ "$line" == \#* || -z "$line" ]]; then
+            echo "$line"
+            continue
+        fi
+        read -r dofs index _ set <<<"$line"
+        echo "$dofs $index $(count "$dofs" "$index" "${set:-fixed}")${set:+ $set}"
+    done <"$data" >"$data.new"
+    mv "$data.new" "$data"
+    cat "$data"
+    exit 0
+fi
 
 if [[ "${1:-}" == --select ]]; then
     candidates="$(target/release/examples/worst_case --count 10000 --reps 5 --top 5 2>&1 >/dev/null \
