@@ -54,6 +54,8 @@
 //!   `orientation_decision_is_exact`; undecided, both orientations are solved;
 //! * the question whether the velocity-plateau profile is the answer is
 //!   `decide::plateau_decides`, proven where the motion runs forward at both ends;
+//! * a target one ramp away ends the search at that ramp (`corners::one_ramp`): no
+//!   profile changes the acceleration from a0 to af faster than at full jerk;
 //! * the deeper questions, which lobe is a triangle and which is held, are no decisions:
 //!   the crossing equation covers every such family at once (its kinks, where a ramp
 //!   reaches its limit, tell the family of a root), and the quartic families are solved
