@@ -192,7 +192,14 @@ pub(super) fn polish(o: &Oriented, f: &Affine, mut x: R, mut y: R) -> (R, R) {
         let Some((nx, ny, nerr, nrv, nrp, ndv, ndp)) = accepted else {
             break;
         };
+        // A damped step that did not halve the error: the Jacobian is near singular (a
+        // tangency, two roots about to meet), where each further step gains a few per
+        // cent at the cost of every halving; the pair stands as it is.
+        let crawling = step < 1.0 && nerr > 0.5 * err;
         (x, y, err, rv, rp, dv, dp) = (nx, ny, nerr, nrv, nrp, ndv, ndp);
+        if crawling {
+            break;
+        }
     }
     (x, y)
 }
