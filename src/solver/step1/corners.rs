@@ -104,7 +104,8 @@ fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
 ///
 /// Returns whether the ramp alone was taken as the best, on the target within the end
 /// tolerances: it is then the minimum (no profile changes the acceleration from a0 to af
-/// faster than at full jerk, in |af − a0|/J), and the cruises, longer, are not offered.
+/// faster than at full jerk, in |af − a0|/J), and the cruises, longer, are not offered
+/// (unless every extremal is collected).
 pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
     let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
     let r = af - a0;
@@ -130,9 +131,12 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
         t7
     };
     let (d_ramp, _, _) = super::super::profile::integrate(0.0, v0, a0, j, t);
+    let mut alone = false;
     if t > 0.0 {
         let t7 = ramp(0.0, 0.0);
-        if may_reach(o, &t7) && best.offer(o, t7) {
+        alone = may_reach(o, &t7) && best.offer(o, t7);
+        // (Collecting every extremal, the cruises are extremals too.)
+        if alone && best.all.is_none() {
             return true;
         }
     }
@@ -149,7 +153,7 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
             }
         }
     }
-    false
+    alone
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both
