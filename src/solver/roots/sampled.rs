@@ -134,9 +134,15 @@ fn edge(
     for _ in 0..EDGE_BISECTIONS {
         tally.tick();
         // Newton while it stays in the bracket and at least halves its step; bisection
-        // otherwise.
+        // otherwise. A Newton step onto the bad end itself (to the edge's rounding: the
+        // margin there a rounding below zero) is taken that rounding short of it, inside
+        // (bisection would crawl up to it from the good end).
+        let short = b + (g - b).signum() * tolerance::EDGE_STEP * abs(b);
         let m = if strictly_between(newton, g, b) && 2.0 * abs(newton - x) <= last_step {
             newton
+        } else if abs(newton - b) <= tolerance::EDGE_STEP * abs(b) && strictly_between(short, g, b)
+        {
+            short
         } else {
             0.5 * (g + b)
         };
