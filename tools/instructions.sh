@@ -2,7 +2,7 @@
 # Instruction counts of full calculations under valgrind's callgrind (repeatable from run to
 # run, unlike times), for the regression set tests/data/instruction_regressions.txt: the 10
 # inputs of the worst-case set (examples/common/inputs.rs) with the highest counts, and the
-# slowest input of each manifold set (examples/common/manifolds.rs) per DOF count.
+# costliest input of each manifold set (examples/common/manifolds.rs) per DOF count.
 #
 #   tools/instructions.sh            # check: fails if any count grew more than 10 % over
 #                                    # the recorded one (prints every change)
@@ -11,8 +11,8 @@
 #                                    # the 10 highest recorded (the manifold rows kept)
 #   tools/instructions.sh --select-manifolds
 #                                    # re-select the manifold rows: per set and DOF count,
-#                                    # the 5 slowest of 10,000 (by time), counted, the
-#                                    # highest recorded (the fixed set's rows kept)
+#                                    # the costliest of 10,000 by count (--sweep; about
+#                                    # 40 minutes), the fixed set's rows kept
 #   tools/instructions.sh --select-features
 #                                    # (re-)select the feature sets' rows
 #                                    # (examples/common/features.rs: velocity control,
@@ -50,22 +50,27 @@ count() {
     rm -f "$out"
 }
 
-if [[ "${1:-}" == --sweep ]]; then
-    set_name="${2:?--sweep SET DOFS [COUNT]}"
-    dofs="${3:?--sweep SET DOFS [COUNT]}"
-    total="${4:-10000}"
+# sweep SET DOFS COUNT LIST: the count of every input of a set, one callgrind dump per
+# calculation (dump k, cg.k, is input k - 1), written to LIST as "index count" lines.
+sweep() {
+    local dir
     dir="$(mktemp -d)"
-    trap 'rm -rf "$dir"' EXIT
     valgrind --tool=callgrind --toggle-collect='*measured_calculation*' \
         --dump-after='instructions::measured_calculation' --dump-instr=no --dump-line=no \
         --callgrind-out-file="$dir/cg" target/release/examples/instructions \
-        --dofs "$dofs" --set "$set_name" --index "$((total - 1))" --all >/dev/null 2>&1
-    # Dump k (cg.k) is input k - 1; its first summary line is its count.
+        --dofs "$2" --set "$1" --index "$(($3 - 1))" --all >/dev/null 2>&1
     (cd "$dir" && grep -m1 '^summary' cg.[0-9]* | sed 's/^cg\.\([0-9]*\):summary: /\1 /' |
-        awk '{print $1 - 1, $2}') >"$dir/list"
-    awk -v s="$set_name" -v n="$dofs" '{t += $2; if ($2 > m) m = $2}
-        END {printf "%s %s DOFs: %d inputs, mean %.0f, max %d\n", s, n, NR, t / NR, m}' "$dir/list"
-    echo "costliest: $(sort -k2,2nr "$dir/list" | head -5 | tr '\n' ';')"
+        awk '{print $1 - 1, $2}') >"$4"
+    rm -rf "$dir"
+}
+
+if [[ "${1:-}" == --sweep ]]; then
+    list="$(mktemp)"
+    sweep "${2:?--sweep SET DOFS [COUNT]}" "${3:?--sweep SET DOFS [COUNT]}" "${4:-10000}" "$list"
+    awk -v s="$2" -v n="$3" '{t += $2; if ($2 > m) m = $2}
+        END {printf "%s %s DOFs: %d inputs, mean %.0f, max %d\n", s, n, NR, t / NR, m}' "$list"
+    echo "costliest: $(sort -k2,2nr "$list" | head -5 | tr '\n' ';')"
+    rm -f "$list"
     exit 0
 fi
 
@@ -94,8 +99,8 @@ if [[ "${1:-}" == --select ]]; then
         echo "# instruction counts of one full calculation (callgrind, x86-64 release, rustc $(rustc --version | awk '{print $2}')),"
         echo "# chosen among the 20 slowest by time per DOF count of 10,000 by tools/instructions.sh --select."
         echo "# tools/instructions.sh (run by .ci/run) fails when a count grows more than 10 %."
-        echo "# Then, with a fourth column naming the set, the slowest input per DOF count of each manifold"
-        echo "# set (examples/common/manifolds.rs: the highest count of the 5 slowest by time of 10,000),"
+        echo "# Then, with a fourth column naming the set, the costliest input per DOF count of each manifold"
+        echo "# set (examples/common/manifolds.rs: the highest count of all 10,000, counted one by one),"
         echo "# selected by tools/instructions.sh --select-manifolds."
         echo "# dofs index instructions [set]"
         echo "$rows"
@@ -125,14 +130,17 @@ if [[ "${1:-}" == --select-features ]]; then
 fi
 
 if [[ "${1:-}" == --select-manifolds ]]; then
+    # By count over every input (--sweep), not by time: the slowest by time missed the
+    # costliest by far (1-DOF replan: 3,867 against 32,355).
     manifolds="extreme on_limit ramp replan replan_slow stretch"
+    list="$(mktemp)"
     rows="$(for set in $manifolds; do
-        target/release/examples/worst_case --set "$set" --count 10000 --reps 5 --top 5 2>&1 >/dev/null \
-            | awk '$1 == "slowest" {print $2, $3}' \
-            | while read -r dofs index; do
-                echo "$dofs $index $(count "$dofs" "$index" "$set") $set"
-            done | sort -k1,1n -k3,3nr | awk '!seen[$1]++'
+        for dofs in 1 3 6 7; do
+            sweep "$set" "$dofs" 10000 "$list"
+            sort -k2,2nr "$list" | head -1 | awk -v d="$dofs" -v s="$set" '{print d, $1, $2, s}'
+        done
     done)"
+    rm -f "$list"
     {
         grep -vE " (${manifolds// /|})$" "$data"
         echo "$rows"
