@@ -14,7 +14,7 @@ mod common;
 
 use common::strategies::{dof, fraction, log_uniform, nonzero_fraction};
 use common::{Dof, Limits, input_of};
-use otg::{DurationDiscretization, Input, Otg, Synchronization, Trajectory};
+use otg::{DurationDiscretization, Float, Input, Otg, Synchronization, Trajectory};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
@@ -63,10 +63,10 @@ fn runner(default: u32) -> TestRunner {
     })
 }
 
-/// Every field of a f64 input rounded to f32.
-fn to32<const N: usize>(i: &Input<N>) -> Input<N, f32> {
-    let r = |a: [f64; N]| a.map(|x| x as f32);
-    let mut o = Input::<N, f32>::new(r(i.max_velocity), r(i.max_acceleration), r(i.max_jerk));
+/// Every field of `i` converted by `f` (the modes and flags as they are).
+fn convert<const N: usize, A: Float, B: Float>(i: &Input<N, A>, f: fn(A) -> B) -> Input<N, B> {
+    let r = |a: [A; N]| a.map(f);
+    let mut o = Input::<N, B>::new(r(i.max_velocity), r(i.max_acceleration), r(i.max_jerk));
     o.current_position = r(i.current_position);
     o.current_velocity = r(i.current_velocity);
     o.current_acceleration = r(i.current_acceleration);
@@ -82,33 +82,19 @@ fn to32<const N: usize>(i: &Input<N>) -> Input<N, f32> {
     o.control_interface = i.control_interface;
     o.per_dof_control_interface = i.per_dof_control_interface;
     o.duration_discretization = i.duration_discretization;
-    o.minimum_duration = i.minimum_duration.map(|x| x as f32);
+    o.minimum_duration = i.minimum_duration.map(f);
     o.enabled = i.enabled;
     o
 }
 
+/// Every field of a f64 input rounded to f32.
+fn to32<const N: usize>(i: &Input<N>) -> Input<N, f32> {
+    convert(i, |x| x as f32)
+}
+
 /// The f32 input given exactly in f64.
 fn to64<const N: usize>(i: &Input<N, f32>) -> Input<N> {
-    let r = |a: [f32; N]| a.map(f64::from);
-    let mut o = Input::<N>::new(r(i.max_velocity), r(i.max_acceleration), r(i.max_jerk));
-    o.current_position = r(i.current_position);
-    o.current_velocity = r(i.current_velocity);
-    o.current_acceleration = r(i.current_acceleration);
-    o.target_position = r(i.target_position);
-    o.target_velocity = r(i.target_velocity);
-    o.target_acceleration = r(i.target_acceleration);
-    o.min_velocity = i.min_velocity.map(r);
-    o.min_acceleration = i.min_acceleration.map(r);
-    o.min_position = i.min_position.map(r);
-    o.max_position = i.max_position.map(r);
-    o.synchronization = i.synchronization;
-    o.per_dof_synchronization = i.per_dof_synchronization;
-    o.control_interface = i.control_interface;
-    o.per_dof_control_interface = i.per_dof_control_interface;
-    o.duration_discretization = i.duration_discretization;
-    o.minimum_duration = i.minimum_duration.map(f64::from);
-    o.enabled = i.enabled;
-    o
+    convert(i, f64::from)
 }
 
 /// Checks an f32 trajectory against its input, evaluating its segments in f64: starts

@@ -26,7 +26,7 @@
 
 use otg::{ControlInterface, Input, Otg};
 
-use super::inputs::{Rng, random_dof};
+use super::inputs::{Rng, base};
 
 /// The names `--set` accepts from this file.
 pub const SETS: [&str; 5] = [
@@ -51,16 +51,6 @@ pub fn feature_set<const N: usize>(name: &str, count: usize, seed: u64) -> Optio
         _ => |rng, k| position_limited(rng, k, false),
     };
     Some((0..count).map(|k| make(&mut rng, k)).collect())
-}
-
-/// A fixed-set input of every DOF (`random_dof`), a fifth of them with DOFs beyond.
-fn base<const N: usize>(rng: &mut Rng, k: usize) -> Input<N> {
-    let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
-    for i in 0..N {
-        let beyond = k % 5 == 4 && rng.chance(0.5);
-        random_dof(rng, &mut input, i, beyond);
-    }
-    input
 }
 
 /// DOF `i` made a velocity DOF's: a target velocity up to twice the velocity limit in a

@@ -17,6 +17,16 @@ mod rng;
 
 pub use rng::Rng;
 
+/// A fixed-set input (the base of the manifold and feature sets) of every DOF (`random_dof`), a fifth of them with DOFs beyond.
+pub fn base<const N: usize>(rng: &mut Rng, k: usize) -> Input<N> {
+    let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
+    for i in 0..N {
+        let beyond = k % 5 == 4 && rng.chance(0.5);
+        random_dof(rng, &mut input, i, beyond);
+    }
+    input
+}
+
 /// Fills DOF `i` of `input`: inside the limits, or (with `beyond`) beyond them.
 pub fn random_dof<const N: usize>(rng: &mut Rng, input: &mut Input<N>, i: usize, beyond: bool) {
     let vmax = rng.log_uniform(0.1, 10.0);

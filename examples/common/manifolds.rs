@@ -29,7 +29,7 @@
 
 use otg::{DurationDiscretization, Input, Otg};
 
-use super::inputs::{Rng, inputs_seeded, random_dof, set_dof};
+use super::inputs::{Rng, base, inputs_seeded, set_dof};
 
 #[path = "benchmark_target.rs"]
 mod benchmark_target;
@@ -68,16 +68,6 @@ pub fn manifold_set<const N: usize>(name: &str, count: usize, seed: u64) -> Opti
         _ => stretch,
     };
     Some((0..count).map(|k| make(&mut rng, k)).collect())
-}
-
-/// A fixed-set input of every DOF (`random_dof`), a fifth of them with DOFs beyond.
-fn base<const N: usize>(rng: &mut Rng, k: usize) -> Input<N> {
-    let mut input = Input::<N>::new([1.0; N], [1.0; N], [1.0; N]);
-    for i in 0..N {
-        let beyond = k % 5 == 4 && rng.chance(0.5);
-        random_dof(rng, &mut input, i, beyond);
-    }
-    input
 }
 
 fn braking(v: f64, a: f64, j: f64) -> f64 {

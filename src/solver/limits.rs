@@ -77,6 +77,13 @@ pub(crate) fn solve<const N: usize>(
     }
 }
 
+/// DOF `i`'s position limits (lo, hi) from the optional arrays: ∓∞ where an array is
+/// absent, NaN past its end (no DOF lies there: the arrays have N entries).
+fn limit_pair(lo: Option<&[R]>, hi: Option<&[R]>, i: usize) -> (R, R) {
+    let at = |a: Option<&[R]>, none: R| a.map_or(none, |a| a.get(i).copied().unwrap_or(R::NAN));
+    (at(lo, R::NEG_INFINITY), at(hi, R::INFINITY))
+}
+
 /// The first enabled DOF of `traj` that leaves its position limits on `[0, duration]`
 /// (to [`tolerance::POSITION_LIMIT`]).
 pub(crate) fn outside<const N: usize>(input: &Input<N>, traj: &Trajectory<N>) -> Option<usize> {
@@ -100,13 +107,9 @@ fn first_leaving(
     hi: Option<&[R]>,
     total: R,
 ) -> Option<usize> {
-    let at = |a: Option<&[R]>, i: usize, none: R| {
-        a.map_or(none, |a| a.get(i).copied().unwrap_or(R::NAN))
-    };
     let dofs = enabled.iter().zip(profiles).zip(start).enumerate();
     for (i, ((&on, prof), &p0)) in dofs {
-        let limits = (at(lo, i, R::NEG_INFINITY), at(hi, i, R::INFINITY));
-        if on && leaves(prof, total, limits, p0) {
+        if on && leaves(prof, total, limit_pair(lo, hi, i), p0) {
             return Some(i);
         }
     }
@@ -137,16 +140,13 @@ fn excess_of(
     hi: Option<&[R]>,
     total: R,
 ) -> R {
-    let at = |a: Option<&[R]>, i: usize, none: R| {
-        a.map_or(none, |a| a.get(i).copied().unwrap_or(R::NAN))
-    };
     let mut most: R = 0.0;
     let dofs = enabled.iter().zip(profiles).zip(start).enumerate();
     for (i, ((&on, prof), &p0)) in dofs {
         if !on {
             continue;
         }
-        let (lo, hi) = (at(lo, i, R::NEG_INFINITY), at(hi, i, R::INFINITY));
+        let (lo, hi) = limit_pair(lo, hi, i);
         let e = extrema(prof, total, Quantity::Position);
         let scale = |lim: R| abs(lim) + abs(p0) + (e.max - e.min);
         let below = if lo > R::NEG_INFINITY {
@@ -185,12 +185,9 @@ fn first_beyond_reach(
     lo: Option<&[R]>,
     hi: Option<&[R]>,
 ) -> Option<usize> {
-    let at = |a: Option<&[R]>, i: usize, none: R| {
-        a.map_or(none, |a| a.get(i).copied().unwrap_or(R::NAN))
-    };
     problems.iter().enumerate().position(|(i, pr)| {
-        let limits = (at(lo, i, R::NEG_INFINITY), at(hi, i, R::INFINITY));
-        pr.as_ref().is_some_and(|pr| beyond_reach(pr, limits))
+        pr.as_ref()
+            .is_some_and(|pr| beyond_reach(pr, limit_pair(lo, hi, i)))
     })
 }
 
