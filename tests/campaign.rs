@@ -14,8 +14,8 @@
 //! trajectory (its last 20 %), whose remaining time must be the rest of the original.
 //! Every case must calculate without error, and every trajectory pass the oracle
 //! (`common::check_trajectory`). A failure prints its seed, case index and input, so that
-//! it can be replayed alone with `OTG_CAMPAIGN_SEED`. `OTG_CAMPAIGN_REPLANS=0` leaves the
-//! replans out (their share of the failures is known: see docs/TESTING.md).
+//! it can be replayed alone with `OTG_CAMPAIGN_SEED` and `OTG_CAMPAIGN_CASE`.
+//! `OTG_CAMPAIGN_REPLANS=0` leaves the replans out.
 
 mod common;
 #[path = "../examples/common/inputs.rs"]
@@ -209,6 +209,11 @@ fn campaign() {
             .unwrap_or(default)
     };
     let total = env("OTG_CAMPAIGN", 20_000);
+    // `OTG_CAMPAIGN_CASE=k`: case k alone.
+    let (first, last) = std::env::var("OTG_CAMPAIGN_CASE")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok())
+        .map_or((0, total), |k| (k, k + 1));
     let seed = env("OTG_CAMPAIGN_SEED", 1);
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
     let tally = Tally::default();
@@ -218,7 +223,7 @@ fn campaign() {
             let tally = &tally;
             scope.spawn(move || {
                 // Case k draws from its own generator: any case replays alone.
-                for k in (thread..total).step_by(threads as usize) {
+                for k in (first + thread..last).step_by(threads as usize) {
                     let mut rng = Rng((seed << 40) ^ k.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
                     let id = format!("seed {seed} case {k}");
                     match 1 + rng.next_u64() % 7 {
