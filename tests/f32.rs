@@ -143,6 +143,15 @@ fn check32<const N: usize>(input: &Input<N, f32>, traj: &Trajectory<N, f32>) -> 
         let as_ = segs
             .iter()
             .fold((l.amax - l.amin).max(a0.abs()), |m, s| m.max(s[4].abs()));
+        // Continuity scale: the positions the whole walk passes and the distance it
+        // covers (the last segments are integrated back from the target, so their starts
+        // carry the rounding of the walk after them too).
+        let walk = segs
+            .iter()
+            .fold(p0.abs().max(pf.abs()).max((pf - p0).abs()), |m, s| {
+                let t = s[0];
+                m.max(s[2].abs()) + t * (s[3].abs() + t * (0.5 * s[4].abs() + t * s[1].abs() / 6.0))
+            });
         let (mut p, mut v, mut a) = (p0, v0, a0);
         let mut pscale = p0.abs().max(pf.abs()).max((pf - p0).abs());
         let mut total = 0.0;
@@ -153,7 +162,7 @@ fn check32<const N: usize>(input: &Input<N, f32>, traj: &Trajectory<N, f32>) -> 
             if j.abs() > l.jmax * (1.0 + 1e-6) {
                 return Err(format!("dof {i}: jerk {j} beyond {}", l.jmax));
             }
-            let cp = (sp - p).abs() / pscale.max(f64::MIN_POSITIVE);
+            let cp = (sp - p).abs() / walk.max(f64::MIN_POSITIVE);
             let cv = (sv - v).abs() / vs;
             let ca = (sa - a).abs() / as_;
             if cp > 1e-5 || cv > 1e-5 || ca > 1e-5 {

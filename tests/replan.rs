@@ -104,9 +104,13 @@ fn minima_tied_to_rounding() {
 /// (1e-4) above the rest, and the two others, on their last ramps onto moving targets,
 /// cannot take those 4e-6 s but by a loop.
 /// Step 1 is right for the state it is given; the cure is a trajectory whose last
-/// segments are consistent with its target to their own rounding (`profile.rs`).
+/// segments are consistent with its target to their own rounding (`profile.rs`). Today's
+/// trajectories are (their tails anchored within `tolerance::ANCHOR` of the positions and
+/// the distance of the whole walk), and the campaign's replans from their own states pass;
+/// these states, recorded from earlier trajectories, lie off the rest by more than its end
+/// tolerances, as a measured state may: for them the loop stays.
 #[test]
-#[ignore = "open: replans still answered with a loop"]
+#[ignore = "open: states off the rest by more than its end tolerances"]
 fn open_replans() {
     let misses = misses(OPEN);
     assert!(misses.is_empty(), "{misses:#?}");

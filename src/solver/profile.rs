@@ -3,6 +3,7 @@
 //! the evaluation at any time.
 
 use super::R;
+use super::math::abs;
 use super::problem::Limits;
 use super::tolerance;
 use super::{DofState, Profile, Segment};
@@ -67,10 +68,9 @@ impl Walk {
             // (Relative to every magnitude the acceleration carries the rounding of: a
             // tiny ramp after a large one ends within the large one's rounding of zero.)
             let a_end = a + j * t;
-            let snap = tolerance::SNAP_ACCELERATION
-                * (self.a_terms + super::math::abs(a) + super::math::abs(j * t));
+            let snap = tolerance::SNAP_ACCELERATION * (self.a_terms + abs(a) + abs(j * t));
             for level in [0.0, bounds.amax, bounds.amin] {
-                if super::math::abs(a_end - level) <= snap {
+                if abs(a_end - level) <= snap {
                     let t_level = (level - a) / j;
                     if t_level >= 0.0 {
                         t = t_level;
@@ -82,7 +82,7 @@ impl Walk {
             // What rounding leaves after the adjusted ramps (an ulp of their terms).
             let snap = tolerance::SNAP_ACCELERATION * self.a_terms;
             for level in [0.0, bounds.amax, bounds.amin] {
-                if super::math::abs(a - level) <= snap {
+                if abs(a - level) <= snap {
                     a = level;
                 }
             }
@@ -90,7 +90,7 @@ impl Walk {
         // (A ramp of zero length rounds nothing; one that follows others adds its terms to
         // the rounding they left.)
         if t > 0.0 {
-            self.a_terms += super::math::abs(a) + super::math::abs(j * t);
+            self.a_terms += abs(a) + abs(j * t);
         }
         let seg = Segment {
             duration: t,
@@ -150,7 +150,7 @@ impl EndCheck {
     /// positions are at least `pabs` in magnitude (their rounding).
     #[inline(always)]
     fn new(b: &Limits, vf: R, pabs: R) -> Self {
-        let vscale = (b.vmax - b.vmin).fmax(super::math::abs(vf));
+        let vscale = (b.vmax - b.vmin).fmax(abs(vf));
         let ascale = b.amax - b.amin;
         Self {
             vscale,
@@ -173,13 +173,11 @@ impl EndCheck {
         if !(t > 0.0) {
             return true;
         }
-        self.vpeak = self.vpeak.fmax(super::math::abs(s.velocity));
+        self.vpeak = self.vpeak.fmax(abs(s.velocity));
         self.drift += t * self.vpeak;
-        self.travel += t
-            * (super::math::abs(s.velocity)
-                + t * (0.5 * super::math::abs(s.acceleration)
-                    + t * super::math::abs(s.jerk) * (1.0 / 6.0)));
-        self.pabs = self.pabs.fmax(super::math::abs(s.position));
+        self.travel +=
+            t * (abs(s.velocity) + t * (0.5 * abs(s.acceleration) + t * abs(s.jerk) * (1.0 / 6.0)));
+        self.pabs = self.pabs.fmax(abs(s.position));
         // The state at the end of every segment, and any velocity extremum inside (the
         // start of the first is the caller's state, checked by validation).
         let a_end = s.acceleration + s.jerk * s.duration;
@@ -201,7 +199,7 @@ impl EndCheck {
     fn finish(&self, b: &Limits, end: (R, R, R), target: (R, R, R)) -> Option<R> {
         let (p, v, a) = end;
         let (pf, vf, af) = target;
-        let pabs = self.pabs.fmax(super::math::abs(p));
+        let pabs = self.pabs.fmax(abs(p));
         // (The constant factors are folded at compile time: no division at run time.)
         const SHARE: R = tolerance::FLOOR_SHARE / tolerance::END_POSITION;
         const ULPS: R = tolerance::POSITION_ULPS * R::EPSILON / tolerance::END_POSITION;
@@ -216,9 +214,12 @@ impl EndCheck {
         if !(v <= b.vmax + self.vtol && v >= b.vmin - self.vtol) {
             return None;
         }
-        let ep = super::math::abs(p - pf) / (tolerance::END_POSITION * pscale);
-        let ev = super::math::abs(v - vf) / (tolerance::END_VELOCITY * self.vscale);
-        let ea = super::math::abs(a - af) / (tolerance::END_ACCELERATION * self.ascale);
+        // (Less the rounding of the integration itself: see `tolerance::ROUNDING_ULPS`.)
+        const ROUNDING: R = tolerance::ROUNDING_ULPS * R::EPSILON;
+        let miss = (abs(p - pf) - ROUNDING * pabs.fmax(LEAST)).fmax(0.0);
+        let ep = miss / (tolerance::END_POSITION * pscale);
+        let ev = abs(v - vf) / (tolerance::END_VELOCITY * self.vscale);
+        let ea = abs(a - af) / (tolerance::END_ACCELERATION * self.ascale);
         // NaN-safe: a NaN error compares false and yields None below.
         let err = ep.fmax(ev).fmax(ea);
         if err <= R::MAX { Some(err) } else { None }
@@ -237,7 +238,7 @@ pub(crate) fn check_segments(
 ) -> Option<(R, R)> {
     let (p, v, a) = start;
     let mut walk = Walk::new(p, v, a);
-    let mut check = EndCheck::new(bounds, target.1, super::math::abs(target.0));
+    let mut check = EndCheck::new(bounds, target.1, abs(target.0));
     for (k, &(t, j)) in segments.iter().enumerate() {
         let next_is_plateau = segments.get(k + 1).is_some_and(|&(_, jn)| jn == 0.0);
         let seg = walk.step(t, j, next_is_plateau, bounds);
@@ -399,7 +400,7 @@ impl Profile {
     /// so that a value up to 1 is acceptable.
     #[must_use]
     pub(crate) fn end_error(&self, pf: R, vf: R, af: R, b: &Limits) -> Option<R> {
-        let mut check = EndCheck::new(b, vf, super::math::abs(pf));
+        let mut check = EndCheck::new(b, vf, abs(pf));
         for s in self.segments() {
             if !check.segment(b, s) {
                 return None;
@@ -425,13 +426,12 @@ impl Profile {
         // The largest |v| of the profile: inside the limits, but for the brake of a state
         // beyond them, which runs from v0 at most to its braking velocity, within
         // a0²/(2J) of v0. (Compared without a division.)
-        let (v0, a0) = (super::math::abs(first.velocity), first.acceleration);
+        let (v0, a0) = (abs(first.velocity), first.acceleration);
         let vm = if v0 > b.vmax { v0 } else { b.vmax };
         let vm = if vm > -b.vmin { vm } else { -b.vmin };
         let two_j = 2.0 * jmax;
         let p0 = first.position;
-        let reach = super::math::abs(pf - p0)
-            + tolerance::POSITION_FLOOR * super::math::abs(p0).fmax(super::math::abs(pf));
+        let reach = abs(pf - p0) + tolerance::POSITION_FLOOR * abs(p0).fmax(abs(pf));
         tolerance::DRIFT_ULPS * R::EPSILON * self.duration * (two_j * vm + a0 * a0)
             <= tolerance::END_POSITION * two_j * reach
             || self.land_exactly(pf, vf, af, b)
@@ -467,14 +467,13 @@ impl Profile {
             last.duration,
         );
         let mut travel = 0.0;
-        let mut pabs = super::math::abs(pf).fmax(super::math::abs(p));
+        let mut pabs = abs(pf).fmax(abs(p));
         for s in segments {
             let t = s.duration.fmax(0.0);
             travel += t
-                * (super::math::abs(s.velocity)
-                    + t * (0.5 * super::math::abs(s.acceleration)
-                        + t * super::math::abs(s.jerk) * (1.0 / 6.0)));
-            pabs = pabs.fmax(super::math::abs(s.position));
+                * (abs(s.velocity)
+                    + t * (0.5 * abs(s.acceleration) + t * abs(s.jerk) * (1.0 / 6.0)));
+            pabs = pabs.fmax(abs(s.position));
         }
         // (The ulp of a subnormal position is the least subnormal, not eps·|p|.)
         const LEAST: R = R::from_bits(1) / R::EPSILON;
@@ -484,10 +483,9 @@ impl Profile {
         let floor = (tolerance::POSITION_FLOOR * pabs).fmax(
             tolerance::POSITION_ULPS * R::EPSILON / tolerance::END_POSITION * pabs.fmax(LEAST),
         );
-        let ep = super::math::abs(p - pf) / (tolerance::END_POSITION * (travel + floor));
-        let ev = super::math::abs(v - vf)
-            / (tolerance::END_VELOCITY * (b.vmax - b.vmin).fmax(super::math::abs(vf)));
-        let ea = super::math::abs(a - af) / (tolerance::END_ACCELERATION * (b.amax - b.amin));
+        let ep = abs(p - pf) / (tolerance::END_POSITION * (travel + floor));
+        let ev = abs(v - vf) / (tolerance::END_VELOCITY * (b.vmax - b.vmin).fmax(abs(vf)));
+        let ea = abs(a - af) / (tolerance::END_ACCELERATION * (b.amax - b.amin));
         let error = ep.fmax(ev).fmax(ea);
         if error <= R::MAX { error } else { R::INFINITY }
     }
@@ -519,9 +517,7 @@ impl Profile {
         let Some((head, tail)) = segments.split_at_mut_checked(k) else {
             return;
         };
-        let vpeak = head
-            .iter()
-            .fold(0.0, |m: R, s| m.fmax(super::math::abs(s.velocity)));
+        let vpeak = head.iter().fold(0.0, |m: R, s| m.fmax(abs(s.velocity)));
         let rest: R = tail.iter().map(|s| s.duration).sum();
         let bound = tolerance::DRIFT_ULPS * R::EPSILON * vpeak;
         let mut moved = 0.0;
@@ -538,7 +534,7 @@ impl Profile {
             );
             let dv = (pf - p_end) / rest;
             moved += dv;
-            if !(super::math::abs(moved) <= bound) || dv == 0.0 {
+            if !(abs(moved) <= bound) || dv == 0.0 {
                 return;
             }
             let mut state = None;
@@ -594,11 +590,20 @@ impl Profile {
             (p, v, a) = integrate(p, v, a, s.jerk, -s.duration);
             *slot = (p, v, a);
         }
-        let near = |x: R, y: R, scale: R| super::math::abs(x - y) <= tolerance::ANCHOR * scale;
-        let pscale = super::math::abs(f.position).fmax(super::math::abs(e.position));
-        if near(p, f.position, pscale)
-            && near(v, f.velocity, b.vmax - b.vmin + super::math::abs(v))
-            && near(a, f.acceleration, b.amax - b.amin + super::math::abs(a))
+        let near = |x: R, y: R, scale: R| abs(x - y) <= tolerance::ANCHOR * scale;
+        // The walk's rounding is of the positions it passes and the distance it covers
+        // (summed only where the move is not within the rounding of its ends' positions).
+        let walk = || {
+            head.iter()
+                .chain(tail.iter())
+                .fold(abs(e.position), |m, s| {
+                    m.fmax(abs(s.position)) + s.duration * abs(s.velocity)
+                })
+        };
+        let pscale = abs(f.position).fmax(abs(e.position));
+        if (near(p, f.position, pscale) || near(p, f.position, walk()))
+            && near(v, f.velocity, (b.vmax - b.vmin).fmax(abs(v)))
+            && near(a, f.acceleration, (b.amax - b.amin).fmax(abs(a)))
         {
             for (s, &(p, v, a)) in tail.iter_mut().zip(&back) {
                 (s.position, s.velocity, s.acceleration) = (p, v, a);

@@ -60,6 +60,14 @@ pub(crate) const FLOOR_SHARE: R = by_precision(1e-4, 1e-3);
 /// stop 8e-16 short of its target at p = 0.049 of the case above is 120 ulp off.
 pub(crate) const POSITION_ULPS: R = 8.0;
 
+/// Ulp of |p| of end-position error that counts as none: the rounding of integrating the
+/// profile from a state that itself carries a few ulps. Without it, a motion small beside
+/// its position (the last ramp of a trajectory, a few 1e-7 from a target at 0.008) could
+/// count as exact ([`PRECISE_END`]) only below an ulp, and its ramp, landing 6 ulps off,
+/// would lose to a lobed profile 1e-9 longer, which the DOFs onto moving targets that it is
+/// synchronized with can only meet by a loop. Half of [`POSITION_ULPS`].
+pub(crate) const ROUNDING_ULPS: R = 4.0;
+
 /// Ulps of a piece's position scale (|position| at its start, |x| and the piece's travel)
 /// within which a trajectory counts as at position x (`Trajectory::first_time_at_position`):
 /// the integration of one cubic rounds a few ulps of its terms, so a position the motion
@@ -319,12 +327,14 @@ pub(crate) const SAME_DURATION: R = by_precision(1e-12, 1e-5);
 /// In f32: 3e-5, above f32's SAME_DURATION and below the 1e-4 of the comparison.
 pub(crate) const NEAR_DURATION: R = by_precision(1e-9, 3e-5);
 
-/// How far (relative to the position's magnitude and the rest's travel, the velocity and
-/// acceleration ranges) the start of a profile's late segments may move when they are
-/// integrated anew backwards from the target (`Profile::anchor_tail`): in f64 some two
-/// thousand ulps, the rounding of an ordinary walk; in f32 17 ulps (2e-6, as
-/// `POSITION_LIMIT`), where the end check's allowance is far wider; a long creep's drift,
-/// which can reach the landing allowance, stays where it is (at the end).
+/// How far (relative to the positions the profile passes plus the distance it covers, and
+/// to the velocity and acceleration ranges) the start of a profile's late segments may move
+/// when they are integrated anew backwards from the target (`Profile::anchor_tail`): in f64
+/// some two thousand ulps, the rounding of an ordinary walk (a step-2 profile 1.9 s long
+/// through |p| ≤ 0.14 ended 7.3e-14 off, 5e-13 of its largest |p| but 1.4e-13 of that plus
+/// its travel); in f32 17 ulps (2e-6, as `POSITION_LIMIT`), where the end check's allowance
+/// is far wider; a long creep's drift, which can reach the landing allowance, stays where
+/// it is (at the end).
 pub(crate) const ANCHOR: R = by_precision(5e-13, 2e-6);
 
 /// Where step 2 finds no profile of a duration this close above (relative) a DOF's minimum

@@ -51,6 +51,18 @@ pub fn check_trajectory<const N: usize>(
             .fold((amax - amin).max(a0.abs()), |m, s| {
                 m.max(s.acceleration.abs())
             });
+        // Continuity scale: the positions the whole walk passes and the distance it
+        // covers (a profile's last segments are integrated back from the target, so their
+        // starts carry the rounding of the walk after them too).
+        let walk = prof
+            .segments()
+            .iter()
+            .fold(p0.abs().max(pf.abs()).max(1.0), |m, s| {
+                let t = s.duration;
+                m.max(s.position.abs())
+                    + t * (s.velocity.abs()
+                        + t * (0.5 * s.acceleration.abs() + t * s.jerk.abs() / 6.0))
+            });
         // End: integrate the segments exactly and compare with the target.
         let (mut p, mut v, mut a) = (p0, v0, a0);
         let mut pscale = p0.abs().max(pf.abs());
@@ -63,7 +75,7 @@ pub fn check_trajectory<const N: usize>(
                 return Err(format!("dof {i}: jerk {} beyond {jmax}", s.jerk));
             }
             // continuity: the segment starts where the previous ended
-            let cont_p = rel(s.position - p, pscale.max(1.0));
+            let cont_p = rel(s.position - p, walk);
             let cont_v = rel(s.velocity - v, vs);
             let cont_a = rel(s.acceleration - a, as_);
             if cont_p > 1e-12 || cont_v > 1e-12 || cont_a > 1e-12 {
