@@ -108,16 +108,10 @@ fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
 /// (unless every extremal is collected).
 pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
     let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
-    let r = af - a0;
-    // The ramp's velocity gain, |r|·(a0 + af)/2 for either sign of the jerk.
-    let gain = 0.5 * abs(r) * (a0 + af);
-    // Relative to the velocities of the motion itself, not to the range: a state within
-    // the end tolerance of a target at rest is no ramp away (a ramp of 2e-20 s that leaves
-    // v0 = −1e-19 as it is would beat the exact profile).
-    let vs = tolerance::PLAUSIBLE * (abs(v0) + abs(vf) + abs(gain));
-    if !(abs(v0 + gain - vf) <= vs) {
+    if !ramp_meets_velocity(o) {
         return false;
     }
+    let r = af - a0;
     let (t, j) = (abs(r), if r >= 0.0 { 1.0 } else { -1.0 });
     // The ramp after a cruise of `first`, or before one of `last`.
     let ramp = |first: R, last: R| {
@@ -154,6 +148,36 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
         }
     }
     alone
+}
+
+/// Whether the single ramp from a0 to af ends at the target velocity (to the pre-check's
+/// slack): the first test of [`one_ramp`].
+fn ramp_meets_velocity(o: &Oriented) -> bool {
+    let r = o.af - o.a0;
+    // The ramp's velocity gain, |r|·(a0 + af)/2 for either sign of the jerk.
+    let gain = 0.5 * abs(r) * (o.a0 + o.af);
+    // Relative to the velocities of the motion itself, not to the range: a state within
+    // the end tolerance of a target at rest is no ramp away (a ramp of 2e-20 s that leaves
+    // v0 = −1e-19 as it is would beat the exact profile).
+    let vs = tolerance::PLAUSIBLE * (abs(o.v0) + abs(o.vf) + abs(gain));
+    abs(o.v0 + gain - o.vf) <= vs
+}
+
+/// The single ramp of [`one_ramp`] alone, offered first where synchronization may not need
+/// the extremals (`step1::min_time_all_or_decided`), unless it lasts less than `floor`
+/// \[s\]: whether it is the exact best.
+pub(super) fn ramp_alone(o: &Oriented, best: &mut Best<'_>, floor: R) -> bool {
+    let r = o.af - o.a0;
+    if !(r != 0.0) || !(abs(r) * best.units.t >= floor) || !ramp_meets_velocity(o) {
+        return false;
+    }
+    // (+J in slot 0, −J in slot 2: the ramp that `one_ramp` offers without a cruise.)
+    let t7 = if r > 0.0 {
+        [abs(r), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    } else {
+        [0.0, 0.0, abs(r), 0.0, 0.0, 0.0, 0.0]
+    };
+    may_reach(o, &t7) && best.offer(o, t7)
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both

@@ -63,7 +63,9 @@
 //!   may still win;
 //! * trees 1B and 1C are replaced by collecting every valid extremal profile
 //!   ([`min_time_all`], [`Extremals`]); synchronization reads the inoperative intervals
-//!   from their sorted durations.
+//!   from their sorted durations. A DOF one ramp from its target that may set the time
+//!   ends the search at the ramp before any is collected ([`min_time_all_or_decided`]),
+//!   and lists them only if a longer duration is asked of it.
 //!
 //! # Work skipped where it cannot win
 //! The closed-form candidates come first (the plateau, the corners), so their durations
@@ -97,13 +99,14 @@ pub(crate) use estimate::{Bracket, estimate, refine};
 pub(crate) use extremals::Extremals;
 pub(crate) use select::Minimum;
 
-use self::corners::{coast, corners, loop_back, one_ramp, two_ramps};
+use self::corners::{coast, corners, loop_back, one_ramp, ramp_alone, two_ramps};
 use self::crossing::{Sample, crossing, plateau, sample};
 use self::decide::{orientation_decides, plateau_decides};
 use self::free_lobes::free_lobes;
 use self::held_lobe::held_lobe;
 use self::prune::caps;
 use self::select::{Best, Trust};
+use super::R;
 use super::problem::{DofProblem, Oriented, Units};
 
 /// The time-optimal profile of one DOF whose state is inside the limits; `None` if no
@@ -125,14 +128,45 @@ pub(crate) fn min_time_all(
     solve(pr, units, false, Some(all), !verify)
 }
 
+/// [`min_time_all`], but ending where a decision proves a minimum of at least `floor`
+/// \[s\] (a target one ramp away) with the extremals only begun:
+/// `Some((min, true))` then, and `all` is to be listed again by [`min_time_all`] if it is
+/// needed (a DOF that sets the synchronization time, or ties with it, needs none; one
+/// whose minimum lies below `floor`, the longest minimum so far, does).
+#[must_use]
+pub(crate) fn min_time_all_or_decided(
+    pr: &DofProblem,
+    units: &Units,
+    all: &mut Extremals,
+    verify: bool,
+    floor: R,
+) -> Option<(Minimum, bool)> {
+    let mut decided = (floor, false);
+    let min = run(pr, units, false, Some(all), !verify, Some(&mut decided))?;
+    Some((min, decided.1))
+}
+
 /// The solver; without `decide`, every family runs even where a decision would end the
 /// search (the tests compare both).
 pub(super) fn solve(
     pr: &DofProblem,
     units: &Units,
     decide: bool,
+    all: Option<&mut Extremals>,
+    defer: bool,
+) -> Option<Minimum> {
+    run(pr, units, decide, all, defer, None)
+}
+
+/// [`solve`]; with `decided` (a floor \[s\] and a flag), collecting extremals, the search
+/// ends at a decision that proves a minimum of at least the floor, and sets the flag.
+fn run(
+    pr: &DofProblem,
+    units: &Units,
+    decide: bool,
     mut all: Option<&mut Extremals>,
     defer: bool,
+    mut decided: Option<&mut (R, bool)>,
 ) -> Option<Minimum> {
     // Exactly at the target: no motion.
     #[allow(clippy::float_cmp)] // exact: only a bit-identical state needs no motion
@@ -158,6 +192,17 @@ pub(super) fn solve(
         defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
+    // Decision, where synchronization may not need the extremals: a target one ramp
+    // away, of a duration that may set the time (at least the floor), ends the search
+    // before any extremal is listed.
+    // (Either orientation holds the same ramp: the first is enough.)
+    if let Some(d) = decided.as_mut()
+        && ramp_alone(&orient[0], &mut best, d.0)
+        && best.precise_at_least(d.0)
+    {
+        d.1 = true;
+        return best.winner();
+    }
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
     // even its plateau.
     let (only, cornerless) = if decide {

@@ -141,6 +141,11 @@ impl Best<'_> {
 }
 
 impl Best<'_> {
+    /// Whether the exact best so far lasts at least `t` \[s\].
+    pub(super) fn precise_at_least(&self, t: R) -> bool {
+        self.precise.as_ref().is_some_and(|b| b.duration >= t)
+    }
+
     /// Checks the candidate with normalized segment durations `t` in orientation `up`, and
     /// keeps it if valid and shorter than the best so far; `true` if it is the new exact
     /// best.

@@ -380,7 +380,15 @@ fn solve_leading<const N: usize>(pass: &Pass, plans: &mut [Option<Plan>; N]) -> 
             plan.estimate = plan.t_brake + step1::refine(&plan.inner, &plan.units, &b);
             continue;
         }
-        if !plan.solve(pass.all, pass.verify, !pass.verify) {
+        // (Whole cycles move the time above the minima, so that every DOF needs its
+        // extremals. The pass that checks every candidate lists them all, as the
+        // reference of `speculation_changes_nothing_in_any_mode`.)
+        let solved = if pass.discrete || pass.verify {
+            plan.solve(pass.all, pass.verify, !pass.verify)
+        } else {
+            plan.solve_deferring(pass.all, pass.verify, !pass.verify, longest)
+        };
+        if !solved {
             return Err(Fail::Error(Error::NoProfile { dof: i }));
         }
         longest = longest.fmax(plan.t_min);
@@ -527,17 +535,18 @@ mod tests {
         assert!(compared > 2000, "only {compared} valid inputs");
     }
 
-    /// Solving only the DOFs that may set the time (and deferring step 1's checks) gives
-    /// the trajectory that solving every DOF (with every check) gives, in every mode: time
-    /// or phase synchronization, whole cycles, a minimum duration, a disabled DOF, a DOF at
-    /// rest on its target (random 4-DOF inputs, limits over two decades, inside and beyond
-    /// them, targets of Types III to V).
+    /// Solving only the DOFs that may set the time (deferring step 1's checks, and the
+    /// extremals of a DOF decided one ramp from its target) gives the trajectory that
+    /// solving every DOF (with every check and extremal) gives, in every mode: time or
+    /// phase synchronization, whole cycles, a minimum duration, a disabled DOF, a DOF at
+    /// rest on its target, targets one ramp away (random 4-DOF inputs, limits over two
+    /// decades, inside and beyond them, targets of Types III to V).
     #[test]
     fn speculation_changes_nothing_in_any_mode() {
         let mut next = uniform(0x9e37_79b9_7f4a_7c15);
         let mut compared = 0;
         for _ in 0..2000 {
-            let mut u = [0.0; 40];
+            let mut u = [0.0; 48];
             for x in &mut u {
                 *x = next();
             }
@@ -585,6 +594,42 @@ mod tests {
                 input.target_velocity[i] = 0.0;
                 input.target_acceleration[i] = 0.0;
             }
+            // Targets one ramp away (valid ones) from states inside the limits, where step
+            // 1 decides at once.
+            for i in 0..4 {
+                let (v0, a0, jmax) = (
+                    input.current_velocity[i],
+                    input.current_acceleration[i],
+                    input.max_jerk[i],
+                );
+                let inside = v0.abs() <= input.max_velocity[i]
+                    && a0.abs() <= input.max_acceleration[i]
+                    && (v0 + a0 * a0.abs() / (2.0 * jmax)).abs() <= input.max_velocity[i];
+                if inside && u[40 + i] < 0.4 {
+                    let (v, a, jmax) = (
+                        input.max_velocity[i],
+                        input.max_acceleration[i],
+                        input.max_jerk[i],
+                    );
+                    let j = if u[44 + i] < 0.5 { jmax } else { -jmax };
+                    let t = (0.05 + u[44 + i]) * a / jmax;
+                    let (p0, v0, a0) = (
+                        input.current_position[i],
+                        input.current_velocity[i],
+                        input.current_acceleration[i],
+                    );
+                    let vf = v0 + t * (a0 + 0.5 * t * j);
+                    let af = a0 + t * j;
+                    if vf.abs() <= v
+                        && af.abs() <= a
+                        && (vf - af * af.abs() / (2.0 * jmax)).abs() <= v
+                    {
+                        input.target_position[i] = p0 + t * (v0 + t * (0.5 * a0 + t * j / 6.0));
+                        input.target_velocity[i] = vf;
+                        input.target_acceleration[i] = af;
+                    }
+                }
+            }
             let Some((fast, full)) = both_passes(&input) else {
                 continue;
             };
@@ -604,7 +649,10 @@ mod tests {
             }
             for (m, n) in fast.min_durations.iter().zip(full.min_durations.iter()) {
                 if let (Some(m), Some(n)) = (m, n) {
-                    assert!((m - n).abs() <= 1e-9 * m.fmax(*n), "{input:?}");
+                    assert!(
+                        (m - n).abs() <= 1e-9 * m.fmax(*n),
+                        "{m} vs {n} for {input:?}"
+                    );
                 }
             }
             compared += 1;

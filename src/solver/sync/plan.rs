@@ -32,6 +32,10 @@ pub(super) struct Plan {
     /// Step 1's extremal profiles, for a DOF solved with them (`None` before: an empty
     /// list is 600 bytes to write).
     pub(super) extremals: Option<Extremals>,
+    /// Where step 1 ended at a decision before it listed the extremals
+    /// ([`Plan::solve_deferring`]): whether to check every candidate when they are listed
+    /// (`Plan::blocked_until`, at the first duration above the minimum asked about).
+    pub(super) deferred: Option<bool>,
     /// At rest on a target at rest: stays idle for any duration.
     pub(super) resting: bool,
     /// Takes no part in the synchronization (its mode is `Synchronization::None`): moves on
@@ -111,6 +115,7 @@ impl Plan {
             min: Minimum::IDLE,
             t_min: 0.0,
             extremals: None,
+            deferred: None,
             resting,
             own: false,
             early: false,
@@ -194,6 +199,7 @@ impl Plan {
             min: Minimum::IDLE,
             t_min,
             extremals,
+            deferred: None,
             resting,
             own: false,
             early: false,
@@ -229,6 +235,27 @@ impl Plan {
     /// (Not for a DOF under velocity control, solved from the start: the callers that may
     /// meet one ask `solved` first.)
     pub(super) fn solve(&mut self, all: bool, verify: bool, unbraked: bool) -> bool {
+        self.solve_as(all, None, verify, unbraked)
+    }
+
+    /// [`Plan::solve`], where `all` asks for the extremals, ending step 1 at a decision
+    /// that proves a minimum of at least `longest` \[s\], the longest so far
+    /// (`step1::min_time_all_or_decided`): the extremals are then listed only where a
+    /// duration above the minimum is asked about (`Plan::blocked_until`). A DOF that sets
+    /// the synchronization time, or ties with it, never needs them.
+    pub(super) fn solve_deferring(
+        &mut self,
+        all: bool,
+        verify: bool,
+        unbraked: bool,
+        longest: R,
+    ) -> bool {
+        // (A tie to rounding counts: the DOF takes its minimum within NEAR_DURATION.)
+        let floor = longest * (1.0 - tolerance::NEAR_DURATION) - self.t_brake;
+        self.solve_as(all, Some(floor), verify, unbraked)
+    }
+
+    fn solve_as(&mut self, all: bool, defer: Option<R>, verify: bool, unbraked: bool) -> bool {
         // (A DOF on its own minimum needs no extremal: it takes no other duration.)
         let all = all && !self.own;
         // (A state beyond the limits that may run onto its target: the first pass tries
@@ -245,7 +272,18 @@ impl Plan {
         // matters and the decisions of step 1 may end the search early.
         let min = if all && self.moving_target() {
             let extremals = self.extremals.insert(Extremals::new());
-            step1::min_time_all(&self.inner, &self.units, extremals, verify)
+            if let Some(floor) = defer {
+                step1::min_time_all_or_decided(&self.inner, &self.units, extremals, verify, floor)
+                    .map(|(min, decided)| {
+                        if decided {
+                            self.extremals = None;
+                            self.deferred = Some(verify);
+                        }
+                        min
+                    })
+            } else {
+                step1::min_time_all(&self.inner, &self.units, extremals, verify)
+            }
         } else {
             step1::min_time(&self.inner, &self.units, verify)
         };
@@ -256,6 +294,26 @@ impl Plan {
         self.t_min = self.t_brake + min.duration();
         self.solved = true;
         true
+    }
+
+    /// Lists the extremals [`Plan::solve_deferring`] left out, for a duration `t` above the
+    /// minimum (not within rounding or [`tolerance::NEAR_DURATION`] of it, where the DOF
+    /// takes its minimum).
+    #[inline(never)]
+    fn list_deferred(&mut self, t: R) {
+        let Some(verify) = self.deferred else {
+            return;
+        };
+        if !(t > self.t_min)
+            || same(t, self.t_min)
+            || t - self.t_min <= tolerance::NEAR_DURATION * t
+        {
+            return;
+        }
+        self.deferred = None;
+        let extremals = self.extremals.insert(Extremals::new());
+        // (The minimum stays the one found: the same to rounding.)
+        let _ = step1::min_time_all(&self.inner, &self.units, extremals, verify);
     }
 
     /// [`Plan::solve`] without the brake, for a state that may run onto its target
@@ -321,7 +379,8 @@ impl Plan {
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
     #[inline(never)]
-    pub(super) fn blocked_until(&self, t: R) -> Option<R> {
+    pub(super) fn blocked_until(&mut self, t: R) -> Option<R> {
+        self.list_deferred(t);
         let ext = self.extremal_durations();
         let mut k = ext.len();
         while k >= 2 {

@@ -69,7 +69,7 @@ pub(super) fn largest_minimum<const N: usize>(
 /// intervals are taken as read: a false one there is a known limit.
 pub(super) fn sync_time<const N: usize>(
     pass: &Pass,
-    plans: &[Option<Plan>; N],
+    plans: &mut [Option<Plan>; N],
     mut t: R,
     mut limiting: Option<usize>,
     scratch: &mut [Profile; N],
@@ -90,7 +90,7 @@ pub(super) fn sync_time<const N: usize>(
     for _ in 0..N * MAX_EXTREMALS {
         tally.tick();
         let mut moved = false;
-        for (i, (plan, out)) in plans.iter().zip(scratch.iter_mut()).enumerate() {
+        for (i, (plan, out)) in plans.iter_mut().zip(scratch.iter_mut()).enumerate() {
             if let Some(p) = plan
                 && let Some(r) = p.blocked_until(t)
                 && !(ask && p.fixed_any(t, Stages::Quick, out))
