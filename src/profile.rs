@@ -337,7 +337,10 @@ impl<F: Float> Profile<F> {
     }
 
     /// The state at time `t` \[s\] after the start. Before 0 it is the start state; after the
-    /// end, the end state advanced at constant acceleration.
+    /// end, the end state advanced at constant acceleration. The second half of the last
+    /// segment is integrated back from the end state, so that a state late in the motion
+    /// is consistent with the target to the rounding of the short rest (a replan from it
+    /// finds that rest).
     #[must_use]
     pub fn at_time(&self, t: F) -> DofState<F> {
         F::at_time(self, t)

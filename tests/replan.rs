@@ -183,6 +183,50 @@ fn replan_rest<const N: usize>(
     Ok(())
 }
 
+/// Solves `dofs` in mode `sync`, replans from the state a share `gap` of its duration
+/// before the end, and checks the rest: within `tol` of the duration.
+fn replan_at_end<const N: usize>(
+    dofs: &[Dof; N],
+    sync: Synchronization,
+    gap: f64,
+    tol: f64,
+) -> Result<(), TestCaseError> {
+    let mut input = input_of(dofs);
+    input.synchronization = sync;
+    let otg = Otg::<N>::new(0.001);
+    let Ok(traj) = otg.calculate(&input) else {
+        return Ok(());
+    };
+    let duration = traj.duration();
+    prop_assume!(duration > 0.0);
+    let t = duration * (1.0 - gap);
+    let s = traj.at_time(t);
+    input.current_position = s.position;
+    input.current_velocity = s.velocity;
+    input.current_acceleration = s.acceleration;
+    let again = otg
+        .calculate(&input)
+        .map_err(|e| TestCaseError::fail(format!("{e:?} replanned at {t} for {input:?}")))?;
+    check_trajectory(&input, &again).map_err(TestCaseError::fail)?;
+    let rest = duration - t;
+    // (Plus the time a DOF takes to move 16 ulps of its position: the rest of a motion
+    // billionths of a second long is only known to that.)
+    let ulps = (0..N)
+        .map(|i| {
+            let p = input.current_position[i]
+                .abs()
+                .max(input.target_position[i].abs());
+            16.0 * f64::EPSILON * p / input.current_velocity[i].abs().max(1e-300)
+        })
+        .fold(0.0, f64::max);
+    prop_assert!(
+        (again.duration() - rest).abs() <= tol * duration + ulps.min(rest),
+        "replanned at {t} of {duration}: {} remaining, {rest} expected: {input:?}",
+        again.duration()
+    );
+    Ok(())
+}
+
 fn sync_mode() -> impl Strategy<Value = Synchronization> {
     prop_oneof![Just(Synchronization::Time), Just(Synchronization::Phase)]
 }
@@ -207,6 +251,39 @@ proptest! {
         u in fraction(),
     ) {
         replan_rest(&[a, b, c], sync, u)?;
+    }
+
+    /// One DOF replanned in the last 1e-9 to 1e-2 of its motion: the rest, within 1e-6 of
+    /// the duration. Found failing: states on a long last segment evaluated forwards, whose
+    /// terms' rounding put their own minimum a lobe above the rest (3.7e-5 s for 2.7e-5 s
+    /// left of 8.25 s), now integrated back from the target; a last ramp between large
+    /// accelerations, whose duration from their difference kept 8 digits, now refined on
+    /// the position (`corners::ramp_on_position`); a last hold at an acceleration limit
+    /// (`corners::hold_alone`); and a ramp onto the limit, where the plateau decision took
+    /// a 40 s profile before the ramp of 2.8e-8 s was offered.
+    #[test]
+    fn replans_one_dof_at_its_end(
+        d in strategies::dof(0.1, 10.0, 2.0),
+        gap in strategies::log_uniform(1e-9, 1e-2),
+    ) {
+        replan_at_end(&[d], Synchronization::Time, gap, 1e-6)?;
+    }
+
+    /// Three DOFs, synchronized, replanned in the last 1e-9 to 1e-2 of the motion: the rest.
+    /// Open: each DOF's state is that of a time rounded to an ulp of the original's (7e-15
+    /// s at 35 s), so that the DOFs' own minima from there differ by as much; where that is
+    /// 1e-8 of a rest of 2e-7 s, beyond `tolerance::NEAR_DURATION`, a DOF onto a moving
+    /// target cannot take the longest but by a loop.
+    #[test]
+    #[ignore = "open: minima tied to the rounding of the original's time"]
+    fn replans_synchronized_at_their_end(
+        a in strategies::dof(0.1, 10.0, 2.0),
+        b in strategies::dof(0.1, 10.0, 2.0),
+        c in strategies::dof(0.1, 10.0, 2.0),
+        sync in sync_mode(),
+        gap in strategies::log_uniform(1e-9, 1e-2),
+    ) {
+        replan_at_end(&[a, b, c], sync, gap, 1e-6)?;
     }
 }
 

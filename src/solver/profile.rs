@@ -64,7 +64,9 @@ impl Walk {
         if j != 0.0 && next_is_plateau {
             // A ramp into a plateau ends exactly on the plateau's level (zero or a limit)
             // when it ends within rounding of it: its duration is adjusted, so the
-            // motion stays continuous and the plateau exact.
+            // motion stays continuous and the plateau exact. (Not into a plateau of zero
+            // length: there the ramp's duration, refined on the position, is the more exact
+            // one.)
             // (Relative to every magnitude the acceleration carries the rounding of: a
             // tiny ramp after a large one ends within the large one's rounding of zero.)
             let a_end = a + j * t;
@@ -121,7 +123,7 @@ fn walk_into<'s>(
         let Some((t, j)) = list.next() else {
             break;
         };
-        let next_is_plateau = list.peek().is_some_and(|&(_, jn)| jn == 0.0);
+        let next_is_plateau = list.peek().is_some_and(|&(tn, jn)| jn == 0.0 && tn > 0.0);
         *slot = walk.step(t, j, next_is_plateau, bounds);
         n += 1;
     }
@@ -240,7 +242,9 @@ pub(crate) fn check_segments(
     let mut walk = Walk::new(p, v, a);
     let mut check = EndCheck::new(bounds, target.1, abs(target.0));
     for (k, &(t, j)) in segments.iter().enumerate() {
-        let next_is_plateau = segments.get(k + 1).is_some_and(|&(_, jn)| jn == 0.0);
+        let next_is_plateau = segments
+            .get(k + 1)
+            .is_some_and(|&(tn, jn)| jn == 0.0 && tn > 0.0);
         let seg = walk.step(t, j, next_is_plateau, bounds);
         if !check.segment(bounds, &seg) {
             return None;
@@ -299,7 +303,9 @@ impl Profile {
         self.kind = kind;
         let mut walk = Walk::new(p, v, a);
         for (k, (slot, &(t, j))) in self.segments.iter_mut().zip(segments).enumerate() {
-            let next_is_plateau = segments.get(k + 1).is_some_and(|&(_, jn)| jn == 0.0);
+            let next_is_plateau = segments
+                .get(k + 1)
+                .is_some_and(|&(tn, jn)| jn == 0.0 && tn > 0.0);
             *slot = walk.step(t, j, next_is_plateau, bounds);
         }
         self.len = segments.len();
@@ -643,6 +649,17 @@ impl Profile {
     }
 }
 
+/// Whether segment `s` ends on the velocity and acceleration of state `e` (to the end
+/// tolerances of its own terms).
+fn runs_into(s: &Segment, e: &DofState) -> bool {
+    let (t, j) = (s.duration, s.jerk);
+    let (da, dv) = (j * t, t * (s.acceleration + 0.5 * j * t));
+    abs(s.acceleration + da - e.acceleration)
+        <= tolerance::END_ACCELERATION * (abs(s.acceleration) + abs(da))
+        && abs(s.velocity + dv - e.velocity)
+            <= tolerance::END_VELOCITY * (abs(s.velocity) + abs(dv))
+}
+
 /// [`Profile::at_time`] in this precision.
 pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
     let mut start = 0.0;
@@ -652,11 +669,28 @@ pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
     } else {
         &[]
     };
-    for s in segments {
+    let last = segments.len().saturating_sub(1);
+    for (k, s) in segments.iter().enumerate() {
         let end = start + s.duration;
         if t < end {
             let tau = (t - start).fmax(0.0);
-            let (p, v, a) = integrate(s.position, s.velocity, s.acceleration, s.jerk, tau);
+            // The second half of the last segment from its end, the target: a state late on
+            // the trajectory is then consistent with the target to the rounding of the short
+            // rest, not of the whole segment's terms (a replan from there finds that rest).
+            // (Not where the segment does not run into the end state: a lower order's
+            // acceleration or velocity jumps onto the target's.)
+            let (p, v, a) = if k == last && tau > 0.5 * s.duration && runs_into(s, &prof.end) {
+                let e = &prof.end;
+                integrate(
+                    e.position,
+                    e.velocity,
+                    e.acceleration,
+                    s.jerk,
+                    tau - s.duration,
+                )
+            } else {
+                integrate(s.position, s.velocity, s.acceleration, s.jerk, tau)
+            };
             return DofState {
                 position: p,
                 velocity: v,

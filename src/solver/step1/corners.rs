@@ -112,9 +112,12 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
         return false;
     }
     let r = af - a0;
+    if r == 0.0 && hold_alone(o, best) {
+        return true;
+    }
     let (t, j) = (abs(r), if r >= 0.0 { 1.0 } else { -1.0 });
-    // The ramp after a cruise of `first`, or before one of `last`.
-    let ramp = |first: R, last: R| {
+    // The ramp of `t` after a cruise of `first`, or before one of `last`.
+    let ramp = |t: R, first: R, last: R| {
         let mut t7 = [0.0, 0.0, 0.0, first + last, 0.0, 0.0, 0.0];
         match (r >= 0.0, first > 0.0) {
             (true, true) => t7[6] = t,
@@ -127,8 +130,12 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
     let (d_ramp, _, _) = super::super::profile::integrate(0.0, v0, a0, j, t);
     let mut alone = false;
     if t > 0.0 {
-        let t7 = ramp(0.0, 0.0);
+        let t7 = ramp(t, 0.0, 0.0);
         alone = may_reach(o, &t7) && best.offer(o, t7);
+        if !alone && let Some(t) = ramp_on_position(o, t, j, d_ramp) {
+            let t7 = ramp(t, 0.0, 0.0);
+            alone = may_reach(o, &t7) && best.offer(o, t7);
+        }
         // (Collecting every extremal, the cruises are extremals too.)
         if alone && best.all.is_none() {
             return true;
@@ -140,7 +147,11 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
         if abs(level) <= az && v != 0.0 {
             let h = (o.d - d_ramp) / v;
             if h > 0.0 {
-                let t7 = if first { ramp(h, 0.0) } else { ramp(0.0, h) };
+                let t7 = if first {
+                    ramp(t, h, 0.0)
+                } else {
+                    ramp(t, 0.0, h)
+                };
                 if may_reach(o, &t7) {
                     let _ = best.offer(o, t7);
                 }
@@ -148,6 +159,49 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
         }
     }
     alone
+}
+
+/// The ramp's duration `t` (jerk `j`, displacement `d_ramp`) moved by one Newton step onto
+/// the target position, where that step is rounding (within the pre-check's slack of `t`):
+/// the difference af − a0 of large accelerations keeps only a few digits of a short ramp
+/// (a ramp of 1.2e-7 s between accelerations of 1.18 lost 2e-8 of its duration, and at
+/// 1.8 m/s 20 tolerances of the target position), which the end position recovers.
+fn ramp_on_position(o: &Oriented, t: R, j: R, d_ramp: R) -> Option<R> {
+    let v_end = o.v0 + t * (o.a0 + 0.5 * j * t);
+    let step = (o.d - d_ramp) / v_end;
+    (abs(step) <= tolerance::PLAUSIBLE * t && step != 0.0).then_some(t + step)
+}
+
+/// The hold alone, from a0 = af on an acceleration limit to the target velocity and
+/// position (the remainder of a profile on its acceleration plateau, a trapezoid's top):
+/// whether it was taken as the exact best (it is then the minimum: the velocity changes no
+/// faster than at the limit). Its duration comes from the velocities, then one Newton step
+/// on the position, as [`ramp_on_position`].
+#[allow(clippy::float_cmp)] // exact: a state on the limit, held there
+fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
+    let slot = if o.a0 == o.amax {
+        1
+    } else if o.a0 == o.amin {
+        5
+    } else {
+        return false;
+    };
+    let h = (o.vf - o.v0) / o.a0;
+    if !(h > 0.0) {
+        return false;
+    }
+    let v_end = o.v0 + o.a0 * h;
+    let step = (o.d - h * (o.v0 + 0.5 * o.a0 * h)) / v_end;
+    let h = if abs(step) <= tolerance::PLAUSIBLE * h {
+        h + step
+    } else {
+        h
+    };
+    let mut t7 = [0.0; 7];
+    if let Some(x) = t7.get_mut(slot) {
+        *x = h;
+    }
+    may_reach(o, &t7) && best.offer(o, t7)
 }
 
 /// Whether the single ramp from a0 to af ends at the target velocity (to the pre-check's
@@ -172,12 +226,20 @@ pub(super) fn ramp_alone(o: &Oriented, best: &mut Best<'_>, floor: R) -> bool {
         return false;
     }
     // (+J in slot 0, −J in slot 2: the ramp that `one_ramp` offers without a cruise.)
-    let t7 = if r > 0.0 {
-        [abs(r), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    } else {
-        [0.0, 0.0, abs(r), 0.0, 0.0, 0.0, 0.0]
+    let ramp = |t: R| {
+        if r > 0.0 {
+            [t, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        } else {
+            [0.0, 0.0, t, 0.0, 0.0, 0.0, 0.0]
+        }
     };
-    may_reach(o, &t7) && best.offer(o, t7)
+    let (t, j) = (abs(r), if r > 0.0 { 1.0 } else { -1.0 });
+    if may_reach(o, &ramp(t)) && best.offer(o, ramp(t)) {
+        return true;
+    }
+    let (d_ramp, _, _) = super::super::profile::integrate(0.0, o.v0, o.a0, j, t);
+    ramp_on_position(o, t, j, d_ramp)
+        .is_some_and(|t| may_reach(o, &ramp(t)) && best.offer(o, ramp(t)))
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both

@@ -192,15 +192,24 @@ fn run(
         defer,
     };
     let orient = [pr.oriented(&units, true), pr.oriented(&units, false)];
-    // Decision, where synchronization may not need the extremals: a target one ramp
-    // away, of a duration that may set the time (at least the floor), ends the search
-    // before any extremal is listed.
+    // Decision: a target one ramp away is reached fastest by that ramp, before any other
+    // decision (the plateau's fails there: from a state a rounding below the acceleration
+    // limit, onto a target on it, the plateau profile was taken for 40 s against a ramp
+    // of 2.8e-8 s). Where synchronization may not need the extremals, a ramp that may set
+    // the time (at least the floor) ends the search before any extremal is listed.
     // (Either orientation holds the same ramp: the first is enough.)
-    if let Some(d) = decided.as_mut()
-        && ramp_alone(&orient[0], &mut best, d.0)
-        && best.precise_at_least(d.0)
+    let floor = match decided.as_deref() {
+        Some(d) => Some(d.0),
+        None if decide && best.all.is_none() => Some(0.0),
+        None => None,
+    };
+    if let Some(floor) = floor
+        && ramp_alone(&orient[0], &mut best, floor)
+        && best.precise_at_least(floor)
     {
-        d.1 = true;
+        if let Some(d) = decided.as_mut() {
+            d.1 = true;
+        }
         return best.winner();
     }
     // Decision: the orientation (`orientation_decides`); the other one is not solved, not
