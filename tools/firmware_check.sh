@@ -20,13 +20,17 @@
 # Raised to 209,500 (2026-12-21, later) for the lower orders (issue 21 item 4, closed forms
 # in soft-float f64: +16,944) and the anchored tail of a profile (issue 19: +4,152):
 # 206,776 bytes, the headroom kept.
+# Raised to 214,000 (2026-12-21, a later session) for issue 19's replans: the deferred
+# extremals, the one-ramp and one-hold remainders refined on the position, the last
+# segment evaluated from its end and the anchoring's walk scale (+4,224 bytes, 211,728).
 set -euo pipefail
-FLASH_BUDGET=209500
+FLASH_BUDGET=214000
 # f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %
 # (128,300); raised to 131,500 for the lower orders and the anchored tail (129,636 bytes),
 # then to 142,000 for f32's min/max as comparisons, inlined (138,564 bytes: 8.9 KB for 12 %
-# of the M4F's instructions).
-FLASH_BUDGET_F32=142000
+# of the M4F's instructions), then to 146,500 for issue 19's replans (143,924 bytes: +5.0
+# KB, the same code as f64's above).
+FLASH_BUDGET_F32=146500
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"

@@ -56,8 +56,9 @@ impl Walk {
     fn step(&mut self, mut t: R, j: R, next_is_plateau: bool, bounds: &Limits) -> Segment {
         // A duration a rounding below zero (a root of a step-2 equation at a vanishing
         // segment) is none: integrated, it moved the state back by an ulp, and the
-        // profile's start was no longer exactly the caller's state.
-        if t < 0.0 {
+        // profile's start was no longer exactly the caller's state. (And −0 is +0: the
+        // clamps' max of −0 and +0 is either, by the FPU, and the boards' bits differed.)
+        if t <= 0.0 {
             t = 0.0;
         }
         let mut a = self.a;
@@ -649,17 +650,6 @@ impl Profile {
     }
 }
 
-/// Whether segment `s` ends on the velocity and acceleration of state `e` (to the end
-/// tolerances of its own terms).
-fn runs_into(s: &Segment, e: &DofState) -> bool {
-    let (t, j) = (s.duration, s.jerk);
-    let (da, dv) = (j * t, t * (s.acceleration + 0.5 * j * t));
-    abs(s.acceleration + da - e.acceleration)
-        <= tolerance::END_ACCELERATION * (abs(s.acceleration) + abs(da))
-        && abs(s.velocity + dv - e.velocity)
-            <= tolerance::END_VELOCITY * (abs(s.velocity) + abs(dv))
-}
-
 /// [`Profile::at_time`] in this precision.
 pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
     let mut start = 0.0;
@@ -669,46 +659,53 @@ pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
     } else {
         &[]
     };
-    let last = segments.len().saturating_sub(1);
-    for (k, s) in segments.iter().enumerate() {
-        let end = start + s.duration;
-        if t < end {
-            let tau = (t - start).fmax(0.0);
-            // The second half of the last segment from its end, the target: a state late on
-            // the trajectory is then consistent with the target to the rounding of the short
-            // rest, not of the whole segment's terms (a replan from there finds that rest).
-            // (Not where the segment does not run into the end state: a lower order's
-            // acceleration or velocity jumps onto the target's.)
-            let (p, v, a) = if k == last && tau > 0.5 * s.duration && runs_into(s, &prof.end) {
-                let e = &prof.end;
-                integrate(
-                    e.position,
-                    e.velocity,
-                    e.acceleration,
-                    s.jerk,
-                    tau - s.duration,
-                )
-            } else {
-                integrate(s.position, s.velocity, s.acceleration, s.jerk, tau)
-            };
-            return DofState {
-                position: p,
-                velocity: v,
-                acceleration: a,
-                jerk: s.jerk,
-            };
-        }
-        start = end;
-    }
-    let tau = (t - prof.duration).fmax(0.0);
-    let e = &prof.end;
-    let (p, v, a) = integrate(e.position, e.velocity, e.acceleration, 0.0, tau);
-    DofState {
+    let state = |(p, v, a): (R, R, R), j: R| DofState {
         position: p,
         velocity: v,
         acceleration: a,
-        jerk: 0.0,
+        jerk: j,
+    };
+    let (last, head) = match segments.split_last() {
+        Some((last, head)) => (Some(last), head),
+        None => (None, segments),
+    };
+    for s in head {
+        let end = start + s.duration;
+        if t < end {
+            let tau = (t - start).fmax(0.0);
+            let moved = integrate(s.position, s.velocity, s.acceleration, s.jerk, tau);
+            return state(moved, s.jerk);
+        }
+        start = end;
     }
+    let e = &prof.end;
+    if let Some(s) = last
+        && t < start + s.duration
+    {
+        let tau = (t - start).fmax(0.0);
+        // The second half of a last ramp from its end, the target: a state late on the
+        // trajectory is then consistent with the target to the rounding of the short
+        // rest, not of the whole segment's terms (a replan from there finds that rest).
+        // (A ramp: a lower order's pieces, of zero jerk, may jump onto the target's
+        // acceleration or velocity at the end.)
+        let moved = if s.jerk != 0.0 && tau > 0.5 * s.duration {
+            integrate(
+                e.position,
+                e.velocity,
+                e.acceleration,
+                s.jerk,
+                tau - s.duration,
+            )
+        } else {
+            integrate(s.position, s.velocity, s.acceleration, s.jerk, tau)
+        };
+        return state(moved, s.jerk);
+    }
+    let tau = (t - prof.duration).fmax(0.0);
+    state(
+        integrate(e.position, e.velocity, e.acceleration, 0.0, tau),
+        0.0,
+    )
 }
 
 #[cfg(test)]
