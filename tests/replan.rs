@@ -155,32 +155,7 @@ fn replan_rest<const N: usize>(
     sync: Synchronization,
     u: f64,
 ) -> Result<(), TestCaseError> {
-    let mut input = input_of(dofs);
-    input.synchronization = sync;
-    let otg = Otg::<N>::new(0.001);
-    // (A target that is no valid target, or a first motion the solver cannot solve, is
-    // another property's business.)
-    let Ok(traj) = otg.calculate(&input) else {
-        return Ok(());
-    };
-    let duration = traj.duration();
-    prop_assume!(duration > 0.0);
-    let t = duration * (0.8 + 0.2 * u);
-    let s = traj.at_time(t);
-    input.current_position = s.position;
-    input.current_velocity = s.velocity;
-    input.current_acceleration = s.acceleration;
-    let again = otg
-        .calculate(&input)
-        .map_err(|e| TestCaseError::fail(format!("{e:?} replanned at {t} for {input:?}")))?;
-    check_trajectory(&input, &again).map_err(TestCaseError::fail)?;
-    let rest = duration - t;
-    prop_assert!(
-        (again.duration() - rest).abs() <= 1e-6 * duration,
-        "replanned at {t} of {duration}: {} remaining, {rest} expected: {input:?}",
-        again.duration()
-    );
-    Ok(())
+    replan_at(dofs, sync, 0.8 + 0.2 * u, 1e-6, false)
 }
 
 /// Solves `dofs` in mode `sync`, replans from the state a share `gap` of its duration
@@ -191,15 +166,30 @@ fn replan_at_end<const N: usize>(
     gap: f64,
     tol: f64,
 ) -> Result<(), TestCaseError> {
+    replan_at(dofs, sync, 1.0 - gap, tol, true)
+}
+
+/// Solves `dofs` in mode `sync`, replans from the state at the share `at` of its
+/// duration, and checks the rest: within `tol` of the duration (and, with `ulp_slack`, the
+/// time a DOF takes to move 16 ulps of its position).
+fn replan_at<const N: usize>(
+    dofs: &[Dof; N],
+    sync: Synchronization,
+    at: f64,
+    tol: f64,
+    ulp_slack: bool,
+) -> Result<(), TestCaseError> {
     let mut input = input_of(dofs);
     input.synchronization = sync;
     let otg = Otg::<N>::new(0.001);
+    // (A target that is no valid target, or a first motion the solver cannot solve, is
+    // another property's business.)
     let Ok(traj) = otg.calculate(&input) else {
         return Ok(());
     };
     let duration = traj.duration();
     prop_assume!(duration > 0.0);
-    let t = duration * (1.0 - gap);
+    let t = duration * at;
     let s = traj.at_time(t);
     input.current_position = s.position;
     input.current_velocity = s.velocity;
@@ -209,18 +199,23 @@ fn replan_at_end<const N: usize>(
         .map_err(|e| TestCaseError::fail(format!("{e:?} replanned at {t} for {input:?}")))?;
     check_trajectory(&input, &again).map_err(TestCaseError::fail)?;
     let rest = duration - t;
-    // (Plus the time a DOF takes to move 16 ulps of its position: the rest of a motion
-    // billionths of a second long is only known to that.)
-    let ulps = (0..N)
-        .map(|i| {
-            let p = input.current_position[i]
-                .abs()
-                .max(input.target_position[i].abs());
-            16.0 * f64::EPSILON * p / input.current_velocity[i].abs().max(1e-300)
-        })
-        .fold(0.0, f64::max);
+    // (The rest of a motion billionths of a second long is only known to the time a DOF
+    // takes to move 16 ulps of its position.)
+    let ulps = if ulp_slack {
+        (0..N)
+            .map(|i| {
+                let p = input.current_position[i]
+                    .abs()
+                    .max(input.target_position[i].abs());
+                16.0 * f64::EPSILON * p / input.current_velocity[i].abs().max(1e-300)
+            })
+            .fold(0.0, f64::max)
+            .min(rest)
+    } else {
+        0.0
+    };
     prop_assert!(
-        (again.duration() - rest).abs() <= tol * duration + ulps.min(rest),
+        (again.duration() - rest).abs() <= tol * duration + ulps,
         "replanned at {t} of {duration}: {} remaining, {rest} expected: {input:?}",
         again.duration()
     );
