@@ -155,7 +155,7 @@ fn replan_rest<const N: usize>(
     sync: Synchronization,
     u: f64,
 ) -> Result<(), TestCaseError> {
-    replan_at(dofs, sync, 0.8 + 0.2 * u, 1e-6, false)
+    replan_at(dofs, sync, 0.8 + 0.2 * u, 1e-6, true)
 }
 
 /// Solves `dofs` in mode `sync`, replans from the state a share `gap` of its duration
@@ -265,12 +265,17 @@ proptest! {
     }
 
     /// Three DOFs, synchronized, replanned in the last 1e-9 to 1e-2 of the motion: the rest.
-    /// Open: each DOF's state is that of a time rounded to an ulp of the original's (7e-15
-    /// s at 35 s), so that the DOFs' own minima from there differ by as much; where that is
-    /// 1e-8 of a rest of 2e-7 s, beyond `tolerance::NEAR_DURATION`, a DOF onto a moving
-    /// target cannot take the longest but by a loop.
+    /// It found: the DOFs' states, each evaluated at its own rounding of the time within
+    /// its segments (an ulp of 6280 s is 9e-13 s), whose own minima from there spread
+    /// beyond `tolerance::NEAR_DURATION` of rests of microseconds, where a DOF onto a
+    /// moving target takes the longest only by a loop (now `at_time` times the second half
+    /// from the end, and a DOF may arrive early by 1e-9 of the cycle time,
+    /// `tolerance::near_below`); trailing zero-length segments that hid the last ramp from
+    /// `at_time` and `Profile::anchor_tail`; a hold or cruise evaluated forwards over its
+    /// whole length (its second half is now integrated back from its end); a long creep
+    /// ending 1.1e-12 off its target, within its tolerances but not the last ramp's (its
+    /// drift is now closed before the tail is anchored); and an unbraked DOF at its horizon.
     #[test]
-    #[ignore = "open: minima tied to the rounding of the original's time"]
     fn replans_synchronized_at_their_end(
         a in strategies::dof(0.1, 10.0, 2.0),
         b in strategies::dof(0.1, 10.0, 2.0),
@@ -3659,4 +3664,134 @@ fn unbraked_dof_stretched_beyond_its_horizon() {
         "{}",
         one.duration()
     );
+}
+
+/// A DOF beyond its velocity limit only by its braking velocity whose durations without
+/// the brake end at its last extremal, 0.9795602052261327 s: the original trajectory was
+/// synchronized to that end (campaign seed 4, case 85368321, at 7.0978 s of 8.0774 s),
+/// and the replanned time, the longest minimum, lies 3e-15 above it, where step 2's quick
+/// stages find no profile. It took the extremal profile only planned with its brake (in
+/// `Plan::profile_of`); unbraked it was braked again, to 33.19 s.
+#[test]
+fn unbraked_dof_at_its_last_extremal() {
+    let c = Case {
+        id: 85368321,
+        duration: 8.07735730586262,
+        rest: 0.9795602052261341,
+        state: [
+            &[-0.5644676359602037, -2.46090605073864, 2.0362791897361485],
+            &[0.4571684361325933, 2.2350257391821007, -1.8725665164342895],
+            &[0.1587009483349846, 0.6285515810905673, -0.619455175854255],
+        ],
+        target: [
+            &[
+                -0.05127124247675405,
+                0.014486103126876692,
+                0.019963804331159043,
+            ],
+            &[0.5503239607974634, 2.8168682022936116, -2.002455534153865],
+            &[-0.08162210420697384, 0.6071183836937548, 0.0],
+        ],
+        limits: [
+            &[0.5642880151746493, 3.261668723837287, 3.286370637992013],
+            &[0.15870094833498458, 4.100468743549182, 0.619455175854255],
+            &[0.4635126655944585, 0.12481309151192593, 3.775643311680639],
+        ],
+        min_velocity: None,
+        min_acceleration: None,
+        sync: Synchronization::Time,
+    };
+    let misses = misses(&[c]);
+    assert!(misses.is_empty(), "{misses:#?}");
+}
+
+/// Six DOFs replanned 7.2e-6 s before the end of a 42.66 s motion (campaign seed 4, case
+/// 18153762): each DOF's state carries the rounding of the time it was evaluated at (an
+/// ulp of 42.66 s is 7e-15 s), so that their own minima from there spread over 1e-14 s,
+/// 1.4e-9 of the rest, beyond `tolerance::NEAR_DURATION`; DOF 4, onto a moving target,
+/// found no profile 9e-15 s above its minimum (`NoProfile`). Now it arrives that much
+/// early (`tolerance::near_below`: 1e-9 of the cycle time).
+#[test]
+fn minima_spread_over_a_rounding_of_the_original_time() {
+    let c = Case {
+        id: 18153762,
+        duration: 42.65750568581364,
+        rest: 42.65750568581364 - 42.65749844127661,
+        state: [
+            &[
+                -0.060609828985033226,
+                0.00028318594132119057,
+                0.6432123441965888,
+                0.09530142343827376,
+                0.07329938903928428,
+                -0.7013924329547254,
+            ],
+            &[
+                -2.390886261012699e-10,
+                -2.196442623419433e-9,
+                1.5119370910291448,
+                -1.915232500484285,
+                -0.7100605756757201,
+                -4.427806422382363e-10,
+            ],
+            &[
+                6.600521893016648e-5,
+                0.0006063721163145852,
+                4.012309843006769e-6,
+                0.5702890429633918,
+                -0.060101729658036264,
+                0.00012223849252425355,
+            ],
+        ],
+        target: [
+            &[
+                -0.0606098289850338,
+                0.0002831859413158865,
+                0.6432232974808268,
+                0.09528754848046692,
+                0.07329424497758175,
+                -0.7013924329547265,
+            ],
+            &[
+                0.0,
+                0.0,
+                1.5119370910436785,
+                -1.915228369000005,
+                -0.7100610099151473,
+                0.0,
+            ],
+            &[0.0, 0.0, 0.0, 0.5702901997168949, -0.0597787888328075, 0.0],
+        ],
+        limits: [
+            &[
+                0.11285090027177032,
+                0.31636283063820114,
+                3.537238779957088,
+                3.4094250605175973,
+                5.599310125336314,
+                0.8496778552470396,
+            ],
+            &[
+                2.161421487782685,
+                0.12269751126260975,
+                0.564476646048274,
+                0.6048054699733335,
+                0.15643347787868767,
+                0.2994994412042308,
+            ],
+            &[
+                9.111033421083487,
+                83.70060285740851,
+                0.5538393727865782,
+                0.15967252264984044,
+                44.57715161897099,
+                16.87319592278198,
+            ],
+        ],
+        min_velocity: None,
+        min_acceleration: None,
+        sync: Synchronization::Time,
+    };
+    let misses = misses(&[c]);
+    assert!(misses.is_empty(), "{misses:#?}");
 }

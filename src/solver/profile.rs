@@ -422,8 +422,9 @@ impl Profile {
     /// [`tolerance::LANDING`]. Every built profile passed the end check, so only the
     /// allowance that check makes for drift can leave it off: where that allowance,
     /// bounded by the duration and the largest velocity of the profile, stays below the
-    /// allowance for the displacement (and the rounding of the positions), nothing is done. Otherwise the end is integrated,
-    /// and a drift beyond the end tolerances is closed ([`Profile::close_drift`]).
+    /// allowance for the displacement (and the rounding of the positions), nothing is done.
+    /// Otherwise the end is integrated, and a drift beyond the end tolerances is closed
+    /// ([`Profile::close_drift`]).
     #[inline(always)]
     #[must_use]
     pub(crate) fn land(&mut self, pf: R, vf: R, af: R, b: &Limits, jmax: R) -> bool {
@@ -453,7 +454,7 @@ impl Profile {
             return true;
         }
         // (Closed as far as it goes; the end decides.)
-        self.close_drift(pf);
+        let _ = self.close_drift(pf);
         self.landing_error(pf, vf, af, b) <= tolerance::LANDING
     }
 
@@ -506,9 +507,10 @@ impl Profile {
     /// after it are integrated anew: the end lands on the target position, and the
     /// velocity steps by that rounding where the creep starts. Nothing is done where there
     /// is no such creep, and nothing more once the drift would exceed that rounding.
-    fn close_drift(&mut self, pf: R) {
+    /// Returns whether the creep was moved.
+    fn close_drift(&mut self, pf: R) -> bool {
         let Some(segments) = self.segments.get_mut(..self.len) else {
-            return;
+            return false;
         };
         let mut creep = None;
         let mut longest = 0.0;
@@ -519,18 +521,18 @@ impl Profile {
             }
         }
         let Some(k) = creep else {
-            return;
+            return false;
         };
         let Some((head, tail)) = segments.split_at_mut_checked(k) else {
-            return;
+            return false;
         };
         let vpeak = head.iter().fold(0.0, |m: R, s| m.fmax(abs(s.velocity)));
         let rest: R = tail.iter().map(|s| s.duration).sum();
         let bound = tolerance::DRIFT_ULPS * R::EPSILON * vpeak;
-        let mut moved = 0.0;
+        let (mut moved, mut applied) = (0.0, false);
         for _ in 0..crate::bounds::DRIFT_CLOSURES {
             let Some(last) = tail.last() else {
-                return;
+                return false;
             };
             let (p_end, _, _) = integrate(
                 last.position,
@@ -542,8 +544,9 @@ impl Profile {
             let dv = (pf - p_end) / rest;
             moved += dv;
             if !(abs(moved) <= bound) || dv == 0.0 {
-                return;
+                return applied;
             }
+            applied = true;
             let mut state = None;
             for s in tail.iter_mut() {
                 match state {
@@ -558,6 +561,7 @@ impl Profile {
                 state = Some((p, v));
             }
         }
+        applied
     }
 
     /// Sets the end state to exactly `(pf, vf, af)`, once [`Profile::end_error`] has shown it
@@ -571,25 +575,52 @@ impl Profile {
         };
     }
 
-    /// Writes the start states of the profile's last [`ANCHOR_SEGMENTS`] segments anew, integrated
+    /// Writes the start states of the profile's last [`ANCHOR_SEGMENTS`] segments that last
+    /// (and of the zero-length ones after them) anew, integrated
     /// backwards from its end state (the target), where that moves the first of them by no
     /// more than [`tolerance::ANCHOR`] (rounding): so that a state on its last segments is
     /// consistent with the target to the rounding of those, not of the whole walk, and a
     /// replan from there finds the rest exactly. The walk's rounding moves from the end to
     /// that segment's start.
-    pub(crate) fn anchor_tail(&mut self, b: &Limits) {
+    ///
+    /// Where the tail would move by more, as a long creep's end does (a step-2 profile
+    /// creeping 7170 s ends 1.1e-12 off, well within its end tolerances but 4e-5 of its
+    /// last ramp's travel, so that a state on that ramp replanned to a profile 6 % longer),
+    /// the creep's drift is closed first ([`Profile::close_drift`]), then it is anchored;
+    /// only with `creeps`: a profile stretched to a longer duration than its minimum, of
+    /// constant-jerk segments continuous in acceleration and velocity (not a lower
+    /// order's pieces, which jump).
+    pub(crate) fn anchor_tail(&mut self, b: &Limits, creeps: bool) {
+        if !self.anchor_once(b) && creeps && self.close_drift(self.end.position) {
+            self.anchor_once(b);
+        }
+    }
+
+    /// [`Profile::anchor_tail`]'s anchoring: `false` where it would move the tail by more
+    /// than [`tolerance::ANCHOR`] (the tail is then left as it is).
+    fn anchor_once(&mut self, b: &Limits) -> bool {
         let e = self.end;
         let n = self.len;
-        let first = n.saturating_sub(ANCHOR_SEGMENTS).max(1);
+        // (Counted from the last segment that lasts: zero-length ones after it, as a
+        // profile whose last plateaus vanished has, move nothing.)
+        let lasting = self
+            .segments()
+            .iter()
+            .rposition(|s| s.duration > 0.0)
+            .map_or(n, |k| k + 1);
+        let first = lasting.saturating_sub(ANCHOR_SEGMENTS).max(1);
         let Some((head, rest)) = self.segments.split_at_mut_checked(first) else {
-            return;
+            return true;
         };
-        let Some(tail) = rest.get_mut(..n.saturating_sub(first)) else {
-            return;
+        let Some((tail, rest)) = rest.split_at_mut_checked(lasting.saturating_sub(first)) else {
+            return true;
         };
+        let trailing = rest
+            .get_mut(..n.saturating_sub(lasting))
+            .unwrap_or_default();
         // (Never a segment that starts at time 0: `at_time(0)` is the start, exactly.)
         let (Some(f), true) = (tail.first(), head.iter().any(|s| s.duration > 0.0)) else {
-            return;
+            return true;
         };
         let mut back = [(0.0, 0.0, 0.0); ANCHOR_SEGMENTS];
         let (mut p, mut v, mut a) = (e.position, e.velocity, e.acceleration);
@@ -615,7 +646,12 @@ impl Profile {
             for (s, &(p, v, a)) in tail.iter_mut().zip(&back) {
                 (s.position, s.velocity, s.acceleration) = (p, v, a);
             }
+            for s in trailing {
+                (s.position, s.velocity, s.acceleration) = (e.position, e.velocity, e.acceleration);
+            }
+            return true;
         }
+        false
     }
 
     /// Appends a rest of `t` \[s\] on the end state (a zero-jerk segment; for an end state
@@ -650,26 +686,94 @@ impl Profile {
     }
 }
 
+/// Whether zero-jerk segment `s` ends with velocity `v` and acceleration `a` (the next
+/// one's start, or the target), to rounding: a hold does, a lower order's piece that jumps
+/// does not.
+fn joins(s: &Segment, v: R, a: R) -> bool {
+    #[allow(clippy::float_cmp)] // exact: a hold keeps its acceleration
+    let held = s.acceleration == a;
+    let reached = s.velocity + s.acceleration * s.duration;
+    held && abs(reached - v) <= tolerance::ANCHOR * abs(reached).fmax(abs(v)).fmax(abs(s.velocity))
+}
+
 /// [`Profile::at_time`] in this precision.
+///
+/// The second half of the motion is timed from its end: `duration − t` is exact there
+/// (the two lie within a factor of two), so that every DOF of a synchronized trajectory is
+/// evaluated at the same instant before its end, not each at its own rounding of `t`
+/// within its segments (an ulp of a 6280 s motion is 9e-13 s, which spread the DOFs'
+/// minima from a state 1.3 ms before the end over 1.4e-12 s, and one onto a moving target
+/// took a loop of 152 s for it). The second half of a last ramp is integrated back from
+/// the end state, the target: a late state is then consistent with the target to the
+/// rounding of the short rest, not of the whole segment's terms. Both only where the
+/// segments end at the duration to rounding (`SAME_DURATION`); where they end early
+/// (within `tolerance::near_below`), the motion is timed from its start and waits on the
+/// target.
 pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
-    let mut start = 0.0;
-    // From its duration on, the end state (the segments may sum a rounding past it).
-    let segments = if t < prof.duration {
-        prof.segments()
-    } else {
-        &[]
-    };
     let state = |(p, v, a): (R, R, R), j: R| DofState {
         position: p,
         velocity: v,
         acceleration: a,
         jerk: j,
     };
-    let (last, head) = match segments.split_last() {
-        Some((last, head)) => (Some(last), head),
-        None => (None, segments),
+    let e = &prof.end;
+    // From its duration on, the end state (the segments may sum a rounding past it).
+    if !(t < prof.duration) {
+        let tau = (t - prof.duration).fmax(0.0);
+        return state(
+            integrate(e.position, e.velocity, e.acceleration, 0.0, tau),
+            0.0,
+        );
+    }
+    // (The last ramp is the last segment that lasts: zero-length ones after it are never
+    // reached.)
+    let segments = prof.segments();
+    let lasting = segments
+        .iter()
+        .rposition(|s| s.duration > 0.0)
+        .map_or(0, |k| k + 1);
+    let segments = segments.get(..lasting).unwrap_or(segments);
+    // (The sum only for a late `t`: it costs what the walk from the start would.)
+    let ends_at_duration = || {
+        let sum = segments.iter().fold(0.0, |acc, s| acc + s.duration);
+        abs(sum - prof.duration) <= tolerance::SAME_DURATION * prof.duration
     };
-    for s in head {
+    if t >= 0.5 * prof.duration && ends_at_duration() {
+        let before = prof.duration - t;
+        let mut after = 0.0;
+        // The state and jerk at the end of the segment reached (walking back): the target,
+        // then each segment's start.
+        let mut end = ((e.position, e.velocity, e.acceleration), None);
+        for s in segments.iter().rev() {
+            let end_of = after;
+            after += s.duration;
+            if before <= after {
+                // `back`: how long before its own end the segment is at `t`.
+                let back = (before - end_of).fmax(0.0);
+                // Its second half back from its end (the start of the next segment, or
+                // the target), where it runs on continuously into it: not a lower order's
+                // pieces, of zero jerk, which may jump onto the next one's acceleration or
+                // velocity.
+                let ((p, v, a), next_jerk) = end;
+                let continuous =
+                    s.jerk != 0.0 || next_jerk.is_some_and(|j: R| j != 0.0) || joins(s, v, a);
+                let moved = if continuous && back < 0.5 * s.duration {
+                    // (A segment of zero jerk keeps its own acceleration: the next one's
+                    // start may carry a rounding of it, which a long creep would turn
+                    // into a velocity beyond the limit.)
+                    let a = if s.jerk == 0.0 { s.acceleration } else { a };
+                    integrate(p, v, a, s.jerk, -back)
+                } else {
+                    let tau = (s.duration - back).fmax(0.0);
+                    integrate(s.position, s.velocity, s.acceleration, s.jerk, tau)
+                };
+                return state(moved, s.jerk);
+            }
+            end = ((s.position, s.velocity, s.acceleration), Some(s.jerk));
+        }
+    }
+    let mut start = 0.0;
+    for s in segments {
         let end = start + s.duration;
         if t < end {
             let tau = (t - start).fmax(0.0);
@@ -678,34 +782,8 @@ pub(crate) fn at_time(prof: &Profile, t: R) -> DofState {
         }
         start = end;
     }
-    let e = &prof.end;
-    if let Some(s) = last
-        && t < start + s.duration
-    {
-        let tau = (t - start).fmax(0.0);
-        // The second half of a last ramp from its end, the target: a state late on the
-        // trajectory is then consistent with the target to the rounding of the short
-        // rest, not of the whole segment's terms (a replan from there finds that rest).
-        // (A ramp: a lower order's pieces, of zero jerk, may jump onto the target's
-        // acceleration or velocity at the end.)
-        let moved = if s.jerk != 0.0 && tau > 0.5 * s.duration {
-            integrate(
-                e.position,
-                e.velocity,
-                e.acceleration,
-                s.jerk,
-                tau - s.duration,
-            )
-        } else {
-            integrate(s.position, s.velocity, s.acceleration, s.jerk, tau)
-        };
-        return state(moved, s.jerk);
-    }
-    let tau = (t - prof.duration).fmax(0.0);
-    state(
-        integrate(e.position, e.velocity, e.acceleration, 0.0, tau),
-        0.0,
-    )
+    // Between the end of the segments and the duration: on the target.
+    state((e.position, e.velocity, e.acceleration), 0.0)
 }
 
 #[cfg(test)]

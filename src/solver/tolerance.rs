@@ -5,6 +5,7 @@
 //! the same in millimetres and in metres.
 
 use super::R;
+use crate::float::sealed::Elementary as _;
 
 /// A tolerance's value in each precision: `double` where `R` is `f64` (exactly the value
 /// written, so that the f64 solver computes bit for bit as before), `single` where `R` is
@@ -326,6 +327,21 @@ pub(crate) const SAME_DURATION: R = by_precision(1e-12, 1e-5);
 ///
 /// In f32: 3e-5, above f32's SAME_DURATION and below the 1e-4 of the comparison.
 pub(crate) const NEAR_DURATION: R = by_precision(1e-9, 3e-5);
+
+/// Whether duration `d` lies at or below `t` by at most [`NEAR_DURATION`] of `t`, or of
+/// the cycle time `cycle` where that is longer. The floor is the resolution of the
+/// controller, which samples the motion once per cycle: a DOF that arrives 1e-9 of a
+/// cycle early (1e-12 s at 1 ms) and waits on its target is off its target's motion by
+/// |vf|·1e-12 s in between. Durations far below a cycle need the floor: a
+/// synchronized motion replanned from its own state 7e-6 s before its end carries the
+/// rounding of the time it was evaluated at, an ulp of 42.66 s (7e-15 s), into every
+/// DOF's state, so that the DOFs' own minima from there spread over 1.4e-9 of that rest,
+/// and a DOF onto a moving target can take a duration that much above its minimum only
+/// by a loop, or not at all.
+#[inline(always)]
+pub(crate) fn near_below(d: R, t: R, cycle: R) -> bool {
+    d <= t && t - d <= NEAR_DURATION * t.fmax(cycle)
+}
 
 /// How far (relative to the positions the profile passes plus the distance it covers, and
 /// to the velocity and acceleration ranges) the start of a profile's late segments may move

@@ -108,10 +108,11 @@ pub fn check_trajectory<const N: usize>(
                 "dof {i}: ends at ({p}, {v}, {a}), target ({pf}, {vf}, {af})"
             ));
         }
-        // A synchronized profile may rest on its end state for up to 1e-9 of its duration
-        // (its segment sum a rounding error short of the synchronization time).
+        // A synchronized profile may rest on its end state for up to 1e-9 of its duration,
+        // or of the cycle time (1 ms here) where that is longer (its segment sum a
+        // rounding error short of the synchronization time, `tolerance::near_below`).
         if t_acc > prof.duration() * (1.0 + 1e-12) + 1e-300
-            || t_acc < prof.duration() * (1.0 - 2e-9)
+            || t_acc < prof.duration() - 2e-9 * prof.duration().max(1e-3)
         {
             return Err(format!("dof {i}: segment durations do not add up"));
         }

@@ -334,15 +334,16 @@ pub(crate) fn min_profile(pr: &DofProblem, out: &mut Profile) -> bool {
 
 /// The profile of duration `t` of `pr`, or just above its minimum or an end of its
 /// inoperative interval (where a quadratic's double root can round off) that extremal
-/// profile, ending within [`tolerance::NEAR_DURATION`]; `false` where none.
+/// profile, ending early within [`tolerance::near_below`] (of cycle time `cycle`); `false`
+/// where none.
 #[cold]
 #[inline(never)]
-pub(crate) fn profile_of(pr: &DofProblem, t: R, out: &mut Profile) -> bool {
+pub(crate) fn profile_of(pr: &DofProblem, t: R, cycle: R, out: &mut Profile) -> bool {
     let plan = Lower::new(pr);
     if plan.profile_of(t, out) {
         return true;
     }
-    let near = |d: R| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+    let near = |d: R| tolerance::near_below(d, t, cycle);
     if near(plan.t_min) && plan.min_profile(out) {
         return true;
     }

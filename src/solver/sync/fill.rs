@@ -76,7 +76,7 @@ pub(super) fn fill_profiles<const N: usize>(
             && p.horizon < R::INFINITY
             && built != Some(i)
         {
-            if t <= p.horizon && p.unbraked_profile(t, prof) {
+            if p.unbraked_profile(t, prof) {
                 continue;
             }
             if let Round::Again = braked_again(pass, slot, i, t)? {
@@ -100,10 +100,10 @@ pub(super) fn fill_profiles<const N: usize>(
 #[cold]
 #[inline(never)]
 fn braked_again(pass: &Pass, slot: &mut Option<Plan>, i: usize, t: R) -> Result<Round, Fail> {
-    let Some(pr) = slot.as_ref().map(|p| p.problem) else {
+    let Some((pr, cycle)) = slot.as_ref().map(|p| (p.problem, p.cycle)) else {
         return Ok(Round::Done);
     };
-    Plan::prepare(slot, &pr);
+    Plan::prepare(slot, &pr, cycle);
     let Some(plan) = slot.as_mut() else {
         return Ok(Round::Done);
     };
@@ -150,7 +150,7 @@ fn unsolved_profiles<const N: usize>(
 
 /// Sets the trajectory's duration (the longest profile, at least `t`) and makes every
 /// moving synchronized DOF end at the same instant, the end of the longest of them (their
-/// segment sums may differ in the last ulps, or by up to `NEAR_DURATION` where an
+/// segment sums may differ in the last ulps, or by up to `tolerance::near_below` where an
 /// extremal profile stood in). In whole cycles (`discrete`) that end is `t` itself where
 /// the longest lies within rounding of it, so that the last cycle (`n · cycle_time`, the
 /// same product) lands on the target exactly: a brake's segments summed a few ulps past it.

@@ -170,7 +170,11 @@ fn lands<const N: usize>(c: &Checked<N>, traj: &mut Trajectory<N>) -> Result<(),
             {
                 return Err(Error::BeyondPrecision { dof });
             }
-            prof.anchor_tail(&pr.limits);
+            // (A DOF under velocity control has no target position to anchor to. Only a
+            // stretched profile creeps.)
+            if !pr.velocity() {
+                prof.anchor_tail(&pr.limits, !minimal && !pr.lower());
+            }
         }
     }
     Ok(())
@@ -183,7 +187,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[R; N], Er
     for (i, (t, pr)) in out.iter_mut().zip(&c.problems).enumerate() {
         let mut slot = None;
         if let Some(pr) = pr {
-            Plan::prepare(&mut slot, pr);
+            Plan::prepare(&mut slot, pr, 0.0);
             let Some(plan) = slot.as_mut() else {
                 return Err(Error::NoProfile { dof: i });
             };
@@ -202,7 +206,7 @@ pub(crate) fn min_durations<const N: usize>(c: &Checked<N>) -> Result<[R; N], Er
 #[cold]
 pub(crate) fn own_minimum(pr: &DofProblem, out: &mut Profile) -> Option<R> {
     let mut slot = None;
-    Plan::prepare(&mut slot, pr);
+    Plan::prepare(&mut slot, pr, 0.0);
     let plan = slot.as_mut()?;
     ((plan.solved || plan.solve(false, true, true)) && plan.min_profile(out)).then_some(plan.t_min)
 }
@@ -309,7 +313,7 @@ fn solve_with<const N: usize>(
     let mut plans: [Option<Plan>; N] = core::array::from_fn(|_| None);
     for (slot, pr) in plans.iter_mut().zip(&c.problems) {
         if let Some(pr) = pr {
-            Plan::prepare(slot, pr);
+            Plan::prepare(slot, pr, cycle_time);
         }
     }
     if pass.apart {

@@ -63,18 +63,22 @@ pub(super) struct Plan {
     /// Where the plan dropped its brake ([`Plan::solve_unbraked`]), the time from which no
     /// profile without it exists ([`unbraked_horizon`]; infinite otherwise).
     pub(super) horizon: R,
+    /// The cycle time, the floor of the durations a profile may arrive early by
+    /// ([`tolerance::near_below`]; 0 where nothing is synchronized).
+    pub(super) cycle: R,
 }
 
 impl Plan {
     /// Prepares DOF problem `pr` in `slot`: the brake of a state beyond the limits, and the
-    /// normalization; step 1 is left to [`Plan::solve`].
-    pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem) {
+    /// normalization; step 1 is left to [`Plan::solve`]. `cycle` is the cycle time
+    /// ([`Plan::near`]).
+    pub(super) fn prepare(slot: &mut Option<Self>, pr: &DofProblem, cycle: R) {
         if pr.lower() {
-            Self::prepare_lower(slot, pr);
+            Self::prepare_lower(slot, pr, cycle);
             return;
         }
         if pr.velocity() {
-            Self::prepare_velocity(slot, pr);
+            Self::prepare_velocity(slot, pr, cycle);
             return;
         }
         let (inner, brake) = if validate::state_inside(pr) {
@@ -126,13 +130,14 @@ impl Plan {
             refine: None,
             quick_missed: R::NAN,
             horizon: R::INFINITY,
+            cycle,
         });
     }
 
     /// [`Plan::prepare`] of a DOF under velocity control.
     #[cold]
     #[inline(never)]
-    fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem) {
+    fn prepare_velocity(slot: &mut Option<Self>, pr: &DofProblem, cycle: R) {
         let v = Velocity::new(pr);
         #[allow(clippy::float_cmp)] // exact: a state at rest on a target at rest
         let resting = pr.v0 == 0.0 && pr.a0 == 0.0 && pr.vf == 0.0 && pr.af == 0.0;
@@ -142,13 +147,14 @@ impl Plan {
             v.blocked,
             resting,
             false,
+            cycle,
         ));
     }
 
     /// [`Plan::prepare`] of a DOF of a lower order: solved in closed form at once.
     #[cold]
     #[inline(never)]
-    fn prepare_lower(slot: &mut Option<Self>, pr: &DofProblem) {
+    fn prepare_lower(slot: &mut Option<Self>, pr: &DofProblem, cycle: R) {
         let l = Lower::new(pr);
         // At rest on a target at rest: no motion whatever the duration (a current
         // acceleration, or in the first order velocity, is replaced: the end state is the
@@ -164,6 +170,7 @@ impl Plan {
             l.blocked,
             resting,
             true,
+            cycle,
         ));
     }
 
@@ -178,6 +185,7 @@ impl Plan {
         blocked: Option<(R, R)>,
         resting: bool,
         lower: bool,
+        cycle: R,
     ) -> Self {
         let extremals = blocked.and_then(|(l, r)| {
             let mut e = Extremals::new();
@@ -210,6 +218,7 @@ impl Plan {
             refine: None,
             quick_missed: R::NAN,
             horizon: R::INFINITY,
+            cycle,
         }
     }
 
@@ -218,6 +227,13 @@ impl Plan {
     #[allow(clippy::float_cmp)] // exact zero: a target at rest
     pub(super) fn moving_target(&self) -> bool {
         self.problem.vf != 0.0 || self.problem.af != 0.0
+    }
+
+    /// Whether duration `d` lies at or just below `t`, near enough that the DOF may take
+    /// its profile of `d` for `t` and arrive early ([`tolerance::near_below`], with the
+    /// cycle time as its floor).
+    fn near(&self, d: R, t: R) -> bool {
+        tolerance::near_below(d, t, self.cycle)
     }
 
     /// The durations of step 1's extremal profiles, increasing (none before it ran, or
@@ -250,8 +266,9 @@ impl Plan {
         unbraked: bool,
         longest: R,
     ) -> bool {
-        // (A tie to rounding counts: the DOF takes its minimum within NEAR_DURATION.)
-        let floor = longest * (1.0 - tolerance::NEAR_DURATION) - self.t_brake;
+        // (A tie to rounding counts: the DOF takes its minimum that near below the time,
+        // `tolerance::near_below`.)
+        let floor = longest - tolerance::NEAR_DURATION * longest.fmax(self.cycle) - self.t_brake;
         self.solve_as(all, Some(floor), verify, unbraked)
     }
 
@@ -297,17 +314,14 @@ impl Plan {
     }
 
     /// Lists the extremals [`Plan::solve_deferring`] left out, for a duration `t` above the
-    /// minimum (not within rounding or [`tolerance::NEAR_DURATION`] of it, where the DOF
+    /// minimum (not within rounding of it or [`tolerance::near_below`], where the DOF
     /// takes its minimum).
     #[inline(never)]
     fn list_deferred(&mut self, t: R) {
         let Some(verify) = self.deferred else {
             return;
         };
-        if !(t > self.t_min)
-            || same(t, self.t_min)
-            || t - self.t_min <= tolerance::NEAR_DURATION * t
-        {
+        if !(t > self.t_min) || same(t, self.t_min) || self.near(self.t_min, t) {
             return;
         }
         self.deferred = None;
@@ -366,15 +380,57 @@ impl Plan {
         })
     }
 
-    /// The profile of duration `t` of a plan that dropped its brake, written to `out`: its
-    /// minimum (within [`tolerance::NEAR_DURATION`]), or step 2's quick stages'; `false`
+    /// The profile of duration `t` of a plan that dropped its brake, written to `out`: an
+    /// extremal one ([`Plan::extremal_at`]: its durations without the brake end at its
+    /// last extremal or at its horizon, where a state replanned from a trajectory
+    /// synchronized to that end lies), or below the horizon step 2's quick stages'; `false`
     /// where neither gives one.
     #[must_use]
     pub(super) fn unbraked_profile(&self, t: R, out: &mut Profile) -> bool {
-        if t >= self.t_min && t - self.t_min <= tolerance::NEAR_DURATION * t {
-            return self.min_profile(out);
+        match self.extremal_at(t, out) {
+            Some(built) => built,
+            None => t <= self.horizon && self.fixed(t, Stages::Quick, out),
         }
-        self.fixed(t, Stages::Quick, out)
+    }
+
+    /// The extremal profile (the minimum among them) of duration `t` to rounding, or just
+    /// below `t` ([`Plan::near`]), written to `out`: `Some` of
+    /// whether it was built (its deferred check may fail); `None` where no extremal lies
+    /// there. Just above an extremal duration the step-2 equation has a near-double root
+    /// that rounding can lift off zero, and that step 2 would search for at its full cost.
+    fn extremal_at(&self, t: R, out: &mut Profile) -> Option<bool> {
+        if same(t, self.t_min) {
+            return Some(self.min_profile(out));
+        }
+        let (pr, brake) = (&self.problem, self.brake.as_ref());
+        let extremal = |out: &mut Profile, d: R| {
+            after_brake(pr, brake, out, |m| {
+                self.extremals
+                    .as_ref()
+                    .is_some_and(|e| e.profile(&self.inner, d, m))
+            })
+        };
+        // The end of an inoperative interval: that extremal profile.
+        if let Some(&d) = self
+            .extremal_durations()
+            .iter()
+            .find(|&&d| same(t, self.t_brake + d))
+            && extremal(out, d)
+        {
+            return Some(true);
+        }
+        if self.near(self.t_min, t) {
+            return Some(self.min_profile(out));
+        }
+        if let Some(&d) = self
+            .extremal_durations()
+            .iter()
+            .find(|&&d| self.near(self.t_brake + d, t))
+            && extremal(out, d)
+        {
+            return Some(true);
+        }
+        None
     }
 
     /// The end of the inoperative interval that holds duration `t`, if one does.
@@ -388,11 +444,10 @@ impl Plan {
                 break;
             };
             let (l, r) = (self.t_brake + l, self.t_brake + r);
-            // Within `tolerance::NEAR_DURATION` above its lower end the DOF takes that
-            // extremal profile (`Plan::profile_of`): DOFs whose minima tie to rounding (a
-            // synchronized motion replanned from its own last segments) keep their time.
-            let near = t - l <= tolerance::NEAR_DURATION * t;
-            if t > l && t < r && !same(t, l) && !same(t, r) && !near {
+            // Just above its lower end (`Plan::near`) the DOF takes that extremal profile
+            // (`Plan::profile_of`): DOFs whose minima tie to rounding (a synchronized
+            // motion replanned from its own last segments) keep their time.
+            if t > l && t < r && !same(t, l) && !same(t, r) && !self.near(l, t) {
                 return Some(r);
             }
             k -= 2;
@@ -414,7 +469,7 @@ impl Plan {
     /// unsolved DOFs or after the velocity branch of `profile_of`).
     pub(super) fn fixed_any(&self, t: R, stages: Stages, out: &mut Profile) -> bool {
         if self.lower {
-            return lower::profile_of(&self.problem, t, out);
+            return lower::profile_of(&self.problem, t, self.cycle, out);
         }
         if self.velocity {
             return velocity_fixed(&self.problem, t, out);
@@ -429,49 +484,20 @@ impl Plan {
             return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
         }
         if self.lower {
-            return lower::profile_of(&self.problem, t, out)
+            return lower::profile_of(&self.problem, t, self.cycle, out)
                 .then_some(())
                 .ok_or(Fail::Error(Error::NoProfile { dof }));
         }
         if self.velocity {
-            return velocity_profile_of(&self.problem, t, dof, out);
+            return velocity_profile_of(&self.problem, t, self.cycle, dof, out);
+        }
+        if let Some(built) = self.extremal_at(t, out) {
+            return built.then_some(()).ok_or(Fail::Unverified);
         }
         // Without its brake the DOF takes no duration from `horizon` on; with it, it may:
         // the calculation runs again braked (the verified pass).
         if t > self.horizon {
             return Err(Fail::Unverified);
-        }
-        let (pr, brake) = (&self.problem, self.brake.as_ref());
-        let extremal = |out: &mut Profile, d: R| {
-            after_brake(pr, brake, out, |m| {
-                self.extremals
-                    .as_ref()
-                    .is_some_and(|e| e.profile(&self.inner, d, m))
-            })
-        };
-        // The end of an inoperative interval: that extremal profile.
-        if let Some(&d) = self
-            .extremal_durations()
-            .iter()
-            .find(|&&d| same(t, self.t_brake + d))
-            && extremal(out, d)
-        {
-            return Ok(());
-        }
-        // Just above an extremal duration the step-2 equation has a near-double root that
-        // rounding can lift off zero, and that step 2 would search for at its full cost;
-        // the extremal profile itself ends within [`tolerance::NEAR_DURATION`] of `t`.
-        let near = |d: R| d <= t && t - d <= tolerance::NEAR_DURATION * t;
-        if near(self.t_min) {
-            return self.min_profile(out).then_some(()).ok_or(Fail::Unverified);
-        }
-        if let Some(&d) = self
-            .extremal_durations()
-            .iter()
-            .find(|&&d| near(self.t_brake + d))
-            && extremal(out, d)
-        {
-            return Ok(());
         }
         // (Where the quick stages found nothing at this very duration, the rest.)
         #[allow(clippy::float_cmp)] // exact: the duration the quick stages were given
@@ -517,15 +543,21 @@ fn velocity_fixed(pr: &DofProblem, t: R, out: &mut Profile) -> bool {
 
 /// [`Plan::profile_of`] of a DOF under velocity control: its fixed-duration profile, or
 /// just above its minimum or an end of its inoperative interval (where the quadratic's double root
-/// can round off), the extremal profile, ending within [`tolerance::NEAR_DURATION`].
+/// can round off), the extremal profile, ending early within [`tolerance::near_below`].
 #[cold]
 #[inline(never)]
-fn velocity_profile_of(pr: &DofProblem, t: R, dof: usize, out: &mut Profile) -> Result<(), Fail> {
+fn velocity_profile_of(
+    pr: &DofProblem,
+    t: R,
+    cycle: R,
+    dof: usize,
+    out: &mut Profile,
+) -> Result<(), Fail> {
     let v = Velocity::new(pr);
     if v.profile_of(t, out) {
         return Ok(());
     }
-    let near = |d: R| d <= t && t - d <= tolerance::NEAR_DURATION * t;
+    let near = |d: R| tolerance::near_below(d, t, cycle);
     if near(v.t_min) && v.min_profile(out) {
         return Ok(());
     }
