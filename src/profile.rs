@@ -337,9 +337,11 @@ impl<F: Float> Profile<F> {
     }
 
     /// The state at time `t` \[s\] after the start. Before 0 it is the start state; after the
-    /// end, the end state advanced at constant acceleration. The second half of the last
-    /// segment is integrated back from the end state, so that a state late in the motion
-    /// is consistent with the target to the rounding of the short rest (a replan from it
+    /// end, the end state advanced at constant acceleration. The second half of the motion
+    /// is timed from its end (`duration − t`, the same instant for every DOF of a
+    /// trajectory), and the second half of each segment is integrated back from its end
+    /// (the next segment's start, or the target), so that a state late in the motion is
+    /// consistent with the target to the rounding of the short rest (a replan from it
     /// finds that rest).
     #[must_use]
     pub fn at_time(&self, t: F) -> DofState<F> {

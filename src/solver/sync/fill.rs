@@ -69,9 +69,9 @@ pub(super) fn fill_profiles<const N: usize>(
         return Ok(Round::Again);
     }
     for (i, (prof, slot)) in profiles.iter_mut().zip(plans.iter_mut()).enumerate() {
-        // A DOF that dropped its brake takes its minimum or what step 2's quick stages find
-        // (from a state beyond the limits, the rest of step 2 is no cheaper than braking
-        // again); otherwise it is planned braked again.
+        // A DOF that dropped its brake takes an extremal profile (its minimum among them)
+        // or what step 2's quick stages find (from a state beyond the limits, the rest of
+        // step 2 is no cheaper than braking again); otherwise it is planned braked again.
         if let Some(p) = slot.as_ref()
             && p.horizon < R::INFINITY
             && built != Some(i)
