@@ -131,9 +131,16 @@ pub(crate) fn monotone_root_from(
             // (Once: from an end within rounding of the root, a residual at the level of
             // its rounding can send the next step over the other end, and so on.)
             let end = if newton > hi { hi } else { lo };
+            // A root at a square-root corner (f ~ √(x − r), where an equation meets the
+            // edge of its domain) sends Newton as far past it as it was short: half the
+            // step, Newton's on f², which is linear there, lands on it (bisection would
+            // take some fifty halvings to rounding).
+            let half = x - 0.5 * fx / dfx;
             if !landed && abs(newton - end) <= rounding {
                 landed = true;
                 end
+            } else if half > lo && half < hi {
+                half
             } else {
                 midpoint(lo, hi)
             }
