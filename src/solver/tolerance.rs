@@ -340,7 +340,13 @@ pub(crate) const NEAR_DURATION: R = by_precision(1e-9, 3e-5);
 /// by a loop, or not at all.
 #[inline(always)]
 pub(crate) fn near_below(d: R, t: R, cycle: R) -> bool {
-    d <= t && t - d <= NEAR_DURATION * t.fmax(cycle)
+    d <= t && d >= near_floor(t, cycle)
+}
+
+/// The shortest duration [`near_below`] `t` (of cycle time `cycle`).
+#[inline(always)]
+pub(crate) fn near_floor(t: R, cycle: R) -> R {
+    t - NEAR_DURATION * t.fmax(cycle)
 }
 
 /// How far (relative to the positions the profile passes plus the distance it covers, and

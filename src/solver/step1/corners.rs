@@ -130,12 +130,7 @@ pub(super) fn one_ramp(o: &Oriented, best: &mut Best<'_>) -> bool {
     let (d_ramp, _, _) = super::super::profile::integrate(0.0, v0, a0, j, t);
     let mut alone = false;
     if t > 0.0 {
-        let t7 = ramp(t, 0.0, 0.0);
-        alone = may_reach(o, &t7) && best.offer(o, t7);
-        if !alone && let Some(t) = ramp_on_position(o, t, j, d_ramp) {
-            let t7 = ramp(t, 0.0, 0.0);
-            alone = may_reach(o, &t7) && best.offer(o, t7);
-        }
+        alone = offer_ramp(o, best, (t, j), || d_ramp, |t| ramp(t, 0.0, 0.0));
         // (Collecting every extremal, the cruises are extremals too.)
         if alone && best.all.is_none() {
             return true;
@@ -234,12 +229,28 @@ pub(super) fn ramp_alone(o: &Oriented, best: &mut Best<'_>, floor: R) -> bool {
         }
     };
     let (t, j) = (abs(r), if r > 0.0 { 1.0 } else { -1.0 });
-    if may_reach(o, &ramp(t)) && best.offer(o, ramp(t)) {
+    let d_ramp = || super::super::profile::integrate(0.0, o.v0, o.a0, j, t).0;
+    offer_ramp(o, best, (t, j), d_ramp, ramp)
+}
+
+/// Offers the ramp of duration `t` and jerk `j` (its profile `t7_of(t)`), and where that
+/// is not taken, the ramp refined on the position ([`ramp_on_position`], from its
+/// displacement `d_ramp()`): whether either was taken as the best.
+fn offer_ramp(
+    o: &Oriented,
+    best: &mut Best<'_>,
+    (t, j): (R, R),
+    d_ramp: impl FnOnce() -> R,
+    t7_of: impl Fn(R) -> [R; 7],
+) -> bool {
+    let t7 = t7_of(t);
+    if may_reach(o, &t7) && best.offer(o, t7) {
         return true;
     }
-    let (d_ramp, _, _) = super::super::profile::integrate(0.0, o.v0, o.a0, j, t);
-    ramp_on_position(o, t, j, d_ramp)
-        .is_some_and(|t| may_reach(o, &ramp(t)) && best.offer(o, ramp(t)))
+    ramp_on_position(o, t, j, d_ramp()).is_some_and(|t| {
+        let t7 = t7_of(t);
+        may_reach(o, &t7) && best.offer(o, t7)
+    })
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both

@@ -268,7 +268,7 @@ impl Plan {
     ) -> bool {
         // (A tie to rounding counts: the DOF takes its minimum that near below the time,
         // `tolerance::near_below`.)
-        let floor = longest - tolerance::NEAR_DURATION * longest.fmax(self.cycle) - self.t_brake;
+        let floor = tolerance::near_floor(longest, self.cycle) - self.t_brake;
         self.solve_as(all, Some(floor), verify, unbraked)
     }
 
