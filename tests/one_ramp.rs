@@ -170,7 +170,11 @@ fn conclude(name: &str, misses: &[String], tried: usize) {
 }
 
 /// Targets `n` segments (at most) away: never an error, a valid trajectory, and no
-/// longer than the construction (1e-9 relative).
+/// longer than the construction (1e-9 relative), or than the time in which the end
+/// velocity moves the position by 8 of its ulps (the solver's rounding floor on positions,
+/// `tolerance::POSITION_ULPS`): a target known to an ulp of |p| fixes the duration to no
+/// better (a 9 µs motion at 9 mm/s, 1.5 m from the origin, to 3e-13 s), capped at 1e-5 of
+/// it.
 fn few_segments_away(seed: u64, n: usize, count: usize, name: &str) {
     let mut rng = Rng(seed);
     let otg = Otg::<1>::new(0.001);
@@ -184,10 +188,11 @@ fn few_segments_away(seed: u64, n: usize, count: usize, name: &str) {
         };
         tried += 1;
         let input = input1(p0, v0, a0, pf, vf, af, l);
+        let unresolved = 8.0 * f64::EPSILON * p0.abs().max(pf.abs()) / vf.abs();
         match solve(&otg, &input) {
-            Ok(d) if d <= t * (1.0 + 1e-9) => {}
+            Ok(d) if d <= t * (1.0 + 1e-9) + unresolved.min(1e-5 * t) => {}
             Ok(d) => misses.push(format!("{d} vs {t} ({}x) for {input:?}", d / t)),
-            Err(e) => misses.push(e),
+            Err(e) => misses.push(format!("{e} (construction {t})")),
         }
     }
     conclude(name, &misses, tried);
@@ -199,15 +204,121 @@ fn one_segment_away() {
 }
 
 #[test]
-#[ignore = "open: 0.1 to 0.2 per cent still miss (issue 19); run with --ignored"]
 fn two_segments_away() {
     few_segments_away(0x7a0b_c0de_2222_0001, 2, cases(2000), "two segments");
 }
 
 #[test]
-#[ignore = "open: 0.1 to 0.2 per cent still miss (issue 19); run with --ignored"]
 fn three_segments_away() {
     few_segments_away(0x3333_0bad_cafe_0003, 3, cases(2000), "three segments");
+}
+
+/// Targets two or three segments away from states fast against their lobes (|v| some 1e4
+/// to 1e7 lobe velocities A²/J): the crossing root's velocity vp resolves the lobes only
+/// to its rounding over their levels, and the two ramps' level from the velocity equation
+/// only to the rounding of vf − v0, which the velocity carried to the end beyond its
+/// tolerance. They were `NoProfile`, a velocity 3.6e-7 off the target hidden by the
+/// snapped end, or loops of an hour; each is the end of its construction
+/// (`few_segments_away`, seeds of `two_segments_away` and `three_segments_away` at 20,000
+/// cases), with its duration.
+#[test]
+fn fast_against_their_lobes() {
+    // (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, construction)
+    let cases: [[f64; 12]; 5] = [
+        // Two segments: NoProfile.
+        [
+            -4.867390387727109,
+            -16.78272330623398,
+            0.010219935138605876,
+            -4.869679787941516,
+            -16.782724144499998,
+            -0.022580057489404327,
+            23.428967224008996,
+            -23.428967224008996,
+            0.08249898984076556,
+            -0.08249898984076556,
+            241.8157910215061,
+            0.00013641410671176417,
+        ],
+        // Three segments: the end velocity 3.6e-7 off, snapped.
+        [
+            -1.715976649000629,
+            -76.64954665645215,
+            -0.00149951519117832,
+            -1.72295658245035,
+            -76.64954629573523,
+            0.0,
+            67.12894930272172,
+            -85.99688952897273,
+            0.01570034332382232,
+            -0.004806604033955975,
+            355.7309747811652,
+            0.00009106294523418731,
+        ],
+        // Three segments: a loop of 3239 s.
+        [
+            -3.3436405327468197,
+            27.942056569217762,
+            -0.010611299123019016,
+            -3.3423436281765277,
+            27.94205625446105,
+            -0.022382519240468596,
+            40.93009239752843,
+            -40.93009239752843,
+            0.034501748057905075,
+            -0.034501748057905075,
+            974.6842791012242,
+            0.00004641407018548566,
+        ],
+        // Three segments: 2.6e-9 longer (the root passed as exact).
+        [
+            4.07982757420598,
+            -6.781761618765971,
+            -0.00712553809431893,
+            4.079461335416957,
+            -6.781761873764526,
+            -0.007150005580096966,
+            16.526084021018935,
+            -16.526084021018935,
+            0.013278618842403674,
+            -0.013278618842403674,
+            551.9016986408005,
+            0.00005400348766627694,
+        ],
+        // Two segments (two ramps) from 1.5e4 lobe velocities: a loop of 1.7 s.
+        [
+            -1.509864672922585,
+            -0.009323668360169415,
+            -0.019042031343265892,
+            -1.5098647551815645,
+            -0.009323809549937313,
+            -0.01534276704051088,
+            0.09375503711144195,
+            -0.09375503711144195,
+            0.021557193063489462,
+            -0.021557193063489462,
+            768.0220841171628,
+            0.000008822527879270458,
+        ],
+    ];
+    let otg = Otg::<1>::new(0.001);
+    for [p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
+        let mut input = Input::<1>::new([vmax], [amax], [jmax]);
+        input.current_position = [p0];
+        input.current_velocity = [v0];
+        input.current_acceleration = [a0];
+        input.target_position = [pf];
+        input.target_velocity = [vf];
+        input.target_acceleration = [af];
+        input.min_velocity = Some([vmin]);
+        input.min_acceleration = Some([amin]);
+        let d = solve(&otg, &input).unwrap_or_else(|e| panic!("{e}"));
+        let unresolved = 8.0 * f64::EPSILON * p0.abs().max(pf.abs()) / vf.abs();
+        assert!(
+            d <= t * (1.0 + 1e-9) + unresolved,
+            "{d} vs {t} for {input:?}"
+        );
+    }
 }
 
 /// States on the solver's own trajectories to a moving target, in the last 20 % of the

@@ -239,15 +239,17 @@ pub(crate) const NEGATIVE_DURATION: R = by_precision(1e-6, 1e-3);
 pub(crate) const ORIENTATION_BAND: R = by_precision(1e-6, 2e-3);
 
 /// Normalized velocity (in units of the lobes' own, A²/J, plus the levels' squares) beyond
-/// which step 1 also offers the two-ramp profiles with their level refined on the end
-/// position (`step1::two_ramps`): there the rounding of vf − v0, some 1e-16·|v|, moves a
-/// level taken from the velocity equation by as much, and the duration error it makes,
-/// times |v|, reaches the end tolerance (1e-9 of the travel) near |v| ~ 1e7. 1e4 leaves a
-/// thousandfold margin, and spares the refinement on ordinary inputs.
+/// which step 1 also offers the two-ramp profiles, and refines a corner's hold, on the end
+/// position (`step1::corners`): there the rounding of vf − v0, some 1e-16·|v|, moves a
+/// level or hold taken from the velocity equation by as much, and the duration error it
+/// makes, times |v|, reaches the end tolerance (1e-9 of the travel) near |v| ~ 1e7. The
+/// families' corner roots magnify that rounding (their levels paired through a square
+/// root): a target two ramps away from 1.5e4 was missed. 1e3 leaves a margin below that,
+/// and spares the refinement on ordinary inputs.
 ///
 /// In f32: 1: with END_POSITION of 17 ulps the refinement is needed from |v| ~ 20 on, so
 /// f32 offers it wherever the level's velocity is above one unit.
-pub(crate) const FAST_STATE: R = by_precision(1e4, 1.0);
+pub(crate) const FAST_STATE: R = by_precision(1e3, 1.0);
 
 /// Slack when a polynomial root is tested against the interval its variable must lie in
 /// (relative to the acceleration range, in normalized units): roots on an interval end
@@ -451,6 +453,18 @@ pub(crate) const TINY_MOTION_FLOOR: R = by_precision(1e-280, 1e-30);
 /// In f32: 1e-5: the error after the step is 1e-10, below f32's rounding, and a linear
 /// error of that size stays below the 1e-4 of the comparison.
 pub(crate) const FINAL_NEWTON_STEP: R = by_precision(1e-10, 1e-5);
+
+/// Share of the end-position tolerance ([`END_POSITION`] of the displacement) beyond which
+/// the rounding of a crossing root's velocity vp may move the end (`step1::crossing`):
+/// its lobes' durations are resolved to ε·|vp|/(2·level), which the velocity carries to
+/// the end position. Beyond it the root is polished in the lobes' levels themselves,
+/// which are as fine as the lobes. A thousandth leaves the polish to states fast against
+/// their lobes (|v| some 1e4 lobe velocities and up, or lobes of 1e-4 of the acceleration
+/// limit), and the end well inside its tolerance elsewhere.
+///
+/// In f32: 0.1: with END_POSITION of 17 ulps, a thousandth would polish nearly every
+/// root; a tenth keeps the end within its tolerance.
+pub(crate) const CROSSING_RESOLUTION: R = by_precision(1e-3, 0.1);
 
 /// [`FINAL_NEWTON_STEP`] for the crossing equation (`step1::crossing`), whose search takes
 /// Halley's steps: the error after one of relative size δ is of the order of δ³ (times

@@ -256,9 +256,12 @@ fn offer_ramp(
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both
 /// roots of their level from the velocity equation (a1² = vf − v0 + (a0² + af²)/2, or
 /// a2² = (a0² + af²)/2 − (vf − v0)), each refined by one Newton step on the end position:
-/// the remainder of a profile on its last two ramps, or a target two ramps away. Offered only
+/// the remainder of a profile on its last two ramps, or a target two ramps away. Offered
 /// from states fast beyond [`tolerance::FAST_STATE`], where the level from the velocity
-/// alone misses the position (see there); the families and corners hold the others.
+/// alone misses the position by the rounding of vf − v0 times |v|, and the families, which
+/// hold these profiles as their corner where a ramp vanishes, miss them: `free_lobes`
+/// pairs its levels through the velocity equation's square root, which magnifies that
+/// rounding. Below it the families and corners hold them.
 pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let spread = 0.5 * (a0 * a0 + af * af);

@@ -9,6 +9,7 @@ use super::super::math::{abs, sort, sqrt_pos};
 use super::super::problem::Oriented;
 use super::super::roots::{self};
 use super::super::tolerance;
+use super::polish::{Affine, polish};
 use super::select::{Best, Trust};
 use crate::bounds::CROSSING_SAMPLES;
 use crate::float::sealed::Elementary as _;
@@ -170,18 +171,76 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
             && !best.settled_at(prev_duration)
         {
             let root = bracket_root(o, &p, &s);
-            // Exact where the displacement is met to well within the end tolerance.
+            // Exact where the displacement is met to well within the end tolerance (and
+            // vp resolves the end position to as much).
             let s = sample(o, root);
-            let trust = if abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
+            let coarse = coarse(o, &s);
+            let trust = if !coarse && abs(s.r) <= tolerance::DEFER_RESIDUAL * scale(&s) {
                 Trust::Exact
             } else {
                 Trust::Valid
             };
-            let _ = best.offer_checked(o, s.t, trust);
+            // (A coarse root that is not the precise best and may still beat it is
+            // polished; an extremal that cannot is listed as it is.)
+            if !best.offer_checked(o, s.t, trust) && coarse && best.may_beat(s.t.iter().sum::<R>())
+            {
+                let _ = best.offer(o, on_both_ends(o, &s));
+            }
         }
         prev_duration = s.t.iter().sum::<R>();
         prev = Some(s);
     }
+}
+
+/// Whether the rounding of the crossing velocity of sample `s` may move its end position
+/// beyond [`tolerance::CROSSING_RESOLUTION`] of its tolerance: the lobes' durations are
+/// resolved to ε·|vp|/(2·level) (a held lobe's hold to ε·|vp|/A), but never beyond the
+/// lobe itself (a lobe of zero length, a corner, does not depend on vp), and the largest
+/// velocity carries that to the end.
+fn coarse(o: &Oriented, s: &Sample) -> bool {
+    let level = s.t[2].fmin(s.t[4]);
+    let vm = abs(s.vp).fmax(abs(o.v0)).fmax(abs(o.vf));
+    let rounding = R::EPSILON * abs(s.vp);
+    let allowed = tolerance::CROSSING_RESOLUTION * tolerance::END_POSITION * abs(o.d);
+    // (The lobe's error, the smaller of ε·|vp|/(2·level) and the level, without a
+    // division.)
+    if 2.0 * level * level <= rounding {
+        level * vm > allowed
+    } else {
+        rounding * vm > allowed * 2.0 * level
+    }
+}
+
+/// The crossing profile of sample `s` polished on the end velocity and position together
+/// (`polish::polish`), in its two free variables (each lobe's level, or its hold where it
+/// is held), for a root whose vp is too [`coarse`]: its rounding, some 1e-16·|vp|, each
+/// lobe's duration amplifies by 1/(2·level), and the end position by |v| times that.
+/// Apart, the levels are as fine as the lobes themselves.
+#[cold]
+#[inline(never)]
+fn on_both_ends(o: &Oriented, s: &Sample) -> [R; 7] {
+    let [t1, h1, t3, _, t5, h2, t7] = s.t;
+    let (mut base, mut dx, mut dy) = ([0.0; 7], [0.0; 7], [0.0; 7]);
+    // The rise: +J from a0 to the peak p1 (t1 = p1 − a0), a hold h1 at A, −J to zero
+    // (t3 = p1); free: p1, or h1 where the peak is held.
+    let x = if h1 > 0.0 {
+        (base[0], base[2], dx[1]) = (t1, t3, 1.0);
+        h1
+    } else {
+        (base[0], dx[0], dx[2]) = (-o.a0, 1.0, 1.0);
+        t3
+    };
+    // The fall: −J to the trough −p2 (t5 = p2), a hold h2 at Am, +J to af (t7 = af + p2).
+    let y = if h2 > 0.0 {
+        (base[4], base[6], dy[5]) = (t5, t7, 1.0);
+        h2
+    } else {
+        (base[6], dy[4], dy[6]) = (o.af, 1.0, 1.0);
+        t5
+    };
+    let fam = Affine { base, dx, dy };
+    let (x, y) = polish(o, &fam, x, y);
+    fam.at(x, y)
 }
 
 /// The samples of [`crossing`]'s equation on [lo, hi]: the two ends, and the turning

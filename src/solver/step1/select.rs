@@ -80,9 +80,12 @@ impl Best<'_> {
     /// by at most [`POLISH_REACH`](super::super::tolerance::POLISH_REACH) of itself), can still beat the best so far; always
     /// while collecting every candidate or before any.
     pub(super) fn may_win(&self, t: R) -> bool {
-        if self.all.is_some() {
-            return true;
-        }
+        self.all.is_some() || self.may_beat(t)
+    }
+
+    /// [`Best::may_win`], even while collecting: whether a candidate of normalized
+    /// duration `t` can still beat the best so far.
+    pub(super) fn may_beat(&self, t: R) -> bool {
         let Some(best) = self.best_duration() else {
             return true;
         };
