@@ -321,6 +321,60 @@ fn fast_against_their_lobes() {
     }
 }
 
+/// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), still missed:
+/// `free_lobes`'s root at its corner (a ramp of zero length) misses the end acceleration
+/// by some 30 tolerances, and the polish in its levels cannot hold the ramp at zero.
+/// `corners::two_ramps` offered from every state finds both, but there a precise two-ramp
+/// profile 3e-9 longer displaced a loose true minimum (`tests/replan.rs` case 7025, whose
+/// synchronized DOFs then looped). The first is of `two_segments_away` at 10⁵ cases (its
+/// construction's time), the second DOF 0 of the campaign's seed 7 case 8159049
+/// (phase-synchronized, replanned 1.5 ms before its end; the rest of its original).
+#[test]
+#[ignore = "open: slow targets two ramps away (issue 19); run with --ignored"]
+fn slow_two_ramps_away() {
+    // (p0, v0, a0, pf, vf, af, vmax, amax, jmax, expected)
+    let cases: [[f64; 10]; 2] = [
+        [
+            -2.085871703084389,
+            -0.0002648478873629907,
+            0.12958898144706307,
+            -2.085871736936996,
+            -0.0002499644036058305,
+            0.11135388707934618,
+            0.018349375377774212,
+            0.2140542089693456,
+            291.3772992005994,
+            0.0001316562987743253,
+        ],
+        [
+            0.09036989964531535,
+            1.3678246002067125,
+            0.00013953876131482044,
+            0.09246656967657169,
+            1.367824591093567,
+            0.0,
+            2.0441871832400427,
+            0.5909465047921334,
+            0.23312546241741158,
+            0.0015328500446605275,
+        ],
+    ];
+    for [p0, v0, a0, pf, vf, af, vmax, amax, jmax, expected] in cases {
+        let mut input = Input::<1>::new([vmax], [amax], [jmax]);
+        input.current_position = [p0];
+        input.current_velocity = [v0];
+        input.current_acceleration = [a0];
+        input.target_position = [pf];
+        input.target_velocity = [vf];
+        input.target_acceleration = [af];
+        let d = solve(&Otg::<1>::new(0.001), &input).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            d <= expected * (1.0 + 1e-6),
+            "{d} vs {expected} for {input:?}"
+        );
+    }
+}
+
 /// States on the solver's own trajectories to a moving target, in the last 20 % of the
 /// motion, replanned alone (and moved by `nudge` of their scales, far below the end
 /// tolerances): the remaining time is the rest of the original within 1e-6 of its
