@@ -303,15 +303,14 @@ fn fast_against_their_lobes() {
     ];
     let otg = Otg::<1>::new(0.001);
     for [p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
-        let mut input = Input::<1>::new([vmax], [amax], [jmax]);
-        input.current_position = [p0];
-        input.current_velocity = [v0];
-        input.current_acceleration = [a0];
-        input.target_position = [pf];
-        input.target_velocity = [vf];
-        input.target_acceleration = [af];
-        input.min_velocity = Some([vmin]);
-        input.min_acceleration = Some([amin]);
+        let lim = Limits {
+            vmax,
+            vmin,
+            amax,
+            amin,
+            jmax,
+        };
+        let input = input1(p0, v0, a0, pf, vf, af, lim);
         let d = solve(&otg, &input).unwrap_or_else(|e| panic!("{e}"));
         let unresolved = 8.0 * f64::EPSILON * p0.abs().max(pf.abs()) / vf.abs();
         assert!(
@@ -360,13 +359,7 @@ fn slow_two_ramps_away() {
         ],
     ];
     for [p0, v0, a0, pf, vf, af, vmax, amax, jmax, expected] in cases {
-        let mut input = Input::<1>::new([vmax], [amax], [jmax]);
-        input.current_position = [p0];
-        input.current_velocity = [v0];
-        input.current_acceleration = [a0];
-        input.target_position = [pf];
-        input.target_velocity = [vf];
-        input.target_acceleration = [af];
+        let input = input1(p0, v0, a0, pf, vf, af, Limits::symmetric(vmax, amax, jmax));
         let d = solve(&Otg::<1>::new(0.001), &input).unwrap_or_else(|e| panic!("{e}"));
         assert!(
             d <= expected * (1.0 + 1e-6),
