@@ -320,16 +320,13 @@ fn fast_against_their_lobes() {
     }
 }
 
-/// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), still missed:
-/// `free_lobes`'s root at its corner (a ramp of zero length) misses the end acceleration
-/// by some 30 tolerances, and the polish in its levels cannot hold the ramp at zero.
-/// `corners::two_ramps` offered from every state finds both, but there a precise two-ramp
-/// profile 3e-9 longer displaced a loose true minimum (`tests/replan.rs` case 7025, whose
-/// synchronized DOFs then looped). The first is of `two_segments_away` at 10⁵ cases (its
-/// construction's time), the second DOF 0 of the campaign's seed 7 case 8159049
+/// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), which
+/// `free_lobes` misses: its root at its corner (a ramp of zero length) misses the end
+/// acceleration by some 30 tolerances, and the polish in its levels cannot hold the ramp at
+/// zero; `corners::two_ramps` holds them. The first is of `two_segments_away` at 10⁵ cases
+/// (its construction's time), the second DOF 0 of the campaign's seed 7 case 8159049
 /// (phase-synchronized, replanned 1.5 ms before its end; the rest of its original).
 #[test]
-#[ignore = "open: slow targets two ramps away (issue 19); run with --ignored"]
 fn slow_two_ramps_away() {
     // (p0, v0, a0, pf, vf, af, vmax, amax, jmax, expected)
     let cases: [[f64; 10]; 2] = [

@@ -26,15 +26,18 @@
 # Raised to 216,400 (a later session) for the second half of a motion timed from its end
 # in `at_time` and a creep's drift closed before its tail is anchored (+2,480 bytes,
 # 214,208).
+# Raised to 218,500 for the proven ramp, the two-ramp profiles from every state and the
+# checks spared on ties (+456 bytes, 216,392).
 set -euo pipefail
-FLASH_BUDGET=216400
+FLASH_BUDGET=218500
 # f32's image (Otg<6, f32>, the same calls): 116,736 bytes at its introduction, plus 10 %
 # (128,300); raised to 131,500 for the lower orders and the anchored tail (129,636 bytes),
 # then to 142,000 for f32's min/max as comparisons, inlined (138,564 bytes: 8.9 KB for 12 %
 # of the M4F's instructions), then to 146,500 for issue 19's replans (143,924 bytes: +5.0
 # KB, the same code as f64's above); lowered to 141,000 when the same changes as f64's
-# last left 139,620 bytes (-4.3 KB: the compiler inlined less).
-FLASH_BUDGET_F32=141000
+# last left 139,620 bytes (-4.3 KB: the compiler inlined less); raised to 143,500 for the
+# proven ramp and its siblings above (142,040 bytes).
+FLASH_BUDGET_F32=143500
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/firmware"

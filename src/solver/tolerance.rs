@@ -239,16 +239,15 @@ pub(crate) const NEGATIVE_DURATION: R = by_precision(1e-6, 1e-3);
 pub(crate) const ORIENTATION_BAND: R = by_precision(1e-6, 2e-3);
 
 /// Normalized velocity (in units of the lobes' own, A²/J, plus the levels' squares) beyond
-/// which step 1 also offers the two-ramp profiles, and refines a corner's hold, on the end
-/// position (`step1::corners`): there the rounding of vf − v0, some 1e-16·|v|, moves a
-/// level or hold taken from the velocity equation by as much, and the duration error it
-/// makes, times |v|, reaches the end tolerance (1e-9 of the travel) near |v| ~ 1e7. The
-/// families' corner roots magnify that rounding (their levels paired through a square
-/// root): a target two ramps away from 1.5e4 was missed. 1e3 leaves a margin below that,
-/// and spares the refinement on ordinary inputs.
+/// which step 1 refines a corner's hold on the end position (`step1::corners`): there the
+/// rounding of vf − v0, some 1e-16·|v|, moves a hold taken from the velocity equation by
+/// as much, and the duration error it makes, times |v|, reaches the end tolerance (1e-9 of
+/// the travel) near |v| ~ 1e7; the families' corner roots magnify that rounding (a target
+/// two ramps away from 1.5e4 was missed). 1e3 leaves a margin below that, and spares the
+/// refinement on ordinary inputs.
 ///
 /// In f32: 1: with END_POSITION of 17 ulps the refinement is needed from |v| ~ 20 on, so
-/// f32 offers it wherever the level's velocity is above one unit.
+/// f32 refines wherever the level's velocity is above one unit.
 pub(crate) const FAST_STATE: R = by_precision(1e3, 1.0);
 
 /// Slack when a polynomial root is tested against the interval its variable must lie in
@@ -274,11 +273,13 @@ pub(crate) const PLAUSIBLE: R = by_precision(1e-6, 2e-3);
 /// In f32: 3e-3, a hundred times f32's PRECISE_WINDOW.
 pub(crate) const PRUNE_MARGIN: R = by_precision(1e-6, 3e-3);
 
-/// Relative margin above the best precise candidate's duration beyond which a candidate is
-/// clearly longer and not checked (`step1::Best`): the snapping of ramps into plateaus may
-/// still shorten a candidate when built, by rounding. 1e-9 in f64; 1e-5 in f32, some 80
-/// ulps of a duration.
-pub(crate) const CLEARLY_LONGER: R = by_precision(1e-9, 1e-5);
+/// Relative margin below the best precise candidate's duration within which a candidate
+/// ties with it and is not checked (`step1::Best`): the same optimum offered again (by
+/// both orientations, or by a family and a corner), or another motion of the same
+/// duration, which cannot change the result beyond rounding. Some 4,500 ulps in f64 (the
+/// snapping of ramps onto plateaus when built moves a duration by a few); 1e-6 in f32,
+/// some 8 ulps.
+pub(crate) const TIED: R = by_precision(1e-12, 1e-6);
 
 /// How far (relative to the candidate's total duration) the polish can move a segment
 /// duration of a root pair of the quartic families (`held_lobe`, `free_lobes`): the pair

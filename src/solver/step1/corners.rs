@@ -214,7 +214,7 @@ fn ramp_meets_velocity(o: &Oriented) -> bool {
 
 /// The single ramp of [`one_ramp`] alone, offered first where synchronization may not need
 /// the extremals (`step1::min_time_all_or_decided`), unless it lasts less than `floor`
-/// \[s\]: whether it is the exact best.
+/// \[s\]: whether it was taken as the best (see [`offer_ramp`]).
 pub(super) fn ramp_alone(o: &Oriented, best: &mut Best<'_>, floor: R) -> bool {
     let r = o.af - o.a0;
     if !(r != 0.0) || !(abs(r) * best.units.t >= floor) || !ramp_meets_velocity(o) {
@@ -234,8 +234,9 @@ pub(super) fn ramp_alone(o: &Oriented, best: &mut Best<'_>, floor: R) -> bool {
 }
 
 /// Offers the ramp of duration `t` and jerk `j` (its profile `t7_of(t)`), and where that
-/// is not taken, the ramp refined on the position ([`ramp_on_position`], from its
-/// displacement `d_ramp()`): whether either was taken as the best.
+/// is not taken as precise, the ramp refined on the position ([`ramp_on_position`], from
+/// its displacement `d_ramp()`): whether either was taken as the best, precise or within
+/// the end tolerances (then proven: `Best::proven`).
 fn offer_ramp(
     o: &Oriented,
     best: &mut Best<'_>,
@@ -243,52 +244,69 @@ fn offer_ramp(
     d_ramp: impl FnOnce() -> R,
     t7_of: impl Fn(R) -> [R; 7],
 ) -> bool {
-    let t7 = t7_of(t);
-    if may_reach(o, &t7) && best.offer(o, t7) {
+    let mut offer = |t7: [R; 7]| {
+        if may_reach(o, &t7) {
+            best.offer_tier(o, t7)
+        } else {
+            None
+        }
+    };
+    let first = offer(t7_of(t));
+    if first == Some(true) {
         return true;
     }
-    ramp_on_position(o, t, j, d_ramp()).is_some_and(|t| {
-        let t7 = t7_of(t);
-        may_reach(o, &t7) && best.offer(o, t7)
-    })
+    let refined = ramp_on_position(o, t, j, d_ramp()).and_then(|t| offer(t7_of(t)));
+    if refined == Some(true) {
+        return true;
+    }
+    // Merely tolerable, the ramp is still the minimum.
+    let taken = first.is_some() || refined.is_some();
+    if taken {
+        best.prove_loose();
+    }
+    taken
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both
 /// roots of their level from the velocity equation (a1² = vf − v0 + (a0² + af²)/2, or
 /// a2² = (a0² + af²)/2 − (vf − v0)), each refined by one Newton step on the end position:
-/// the remainder of a profile on its last two ramps, or a target two ramps away. Offered
-/// from states fast beyond [`tolerance::FAST_STATE`], where the level from the velocity
-/// alone misses the position by the rounding of vf − v0 times |v|, and the families, which
-/// hold these profiles as their corner where a ramp vanishes, miss them: `free_lobes`
-/// pairs its levels through the velocity equation's square root, which magnifies that
-/// rounding. Below it the families and corners hold them.
-pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
+/// the remainder of a profile on its last two ramps, or a target two ramps away. The
+/// families hold them as their corners where a ramp vanishes, and lose them to rounding:
+/// from states fast beyond [`tolerance::FAST_STATE`] the level from the velocity alone
+/// misses the position by the rounding of vf − v0 times |v|, which `free_lobes` magnifies
+/// (it pairs its levels through the velocity equation's square root); from slow states its
+/// corner root can miss the end acceleration by tens of tolerances, and its polish cannot
+/// keep a ramp at zero length. Where the other orientation is searched too (`both`), only
+/// the peak is offered here: the trough is that orientation's peak.
+pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>, both: bool) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let spread = 0.5 * (a0 * a0 + af * af);
-    if !(abs(v0).fmax(abs(vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
-        return;
-    }
     let dv = vf - v0;
     let slack = tolerance::ROOT_INTERVAL * (o.amax - o.amin);
     // j = 1: peak, segments 0 and 2; j = −1: trough, segments 4 and 6. With the level
     // x, the ramps last t1 = j(x − a0) and t2 = j(x − af), T = t1 + t2, and the end
     // position is v0·T + a0·T²/2 + j(T³/6 − t2³/3), whose slope in x is
     // j·(2v0 + 2a0·T + jT² − j·t2²).
-    for j in [1.0, -1.0] {
+    let jerks: &[R] = if both { &[1.0] } else { &[1.0, -1.0] };
+    for &j in jerks {
         let sq = j * dv + spread;
         if !(sq >= 0.0) {
             continue;
         }
         let root = sqrt_pos(sq);
         for mut x in [root, -root] {
-            // The level must lie beyond both ends' accelerations.
-            if !(j * x >= (j * a0).fmax(j * af) - slack) {
+            // The level must lie beyond both ends' accelerations, within the limits, and
+            // the profile may still win.
+            let (t1, t2) = (j * (x - a0), j * (x - af));
+            let tt = t1 + t2;
+            let inside = j * x >= (j * a0).fmax(j * af) - slack
+                && x <= o.amax + slack
+                && x >= o.amin - slack;
+            if !(inside && best.may_win(tt)) {
                 continue;
             }
             // One step: the level is off by the rounding of vf − v0, and the step leaves
             // the square of that.
-            let (t1, t2) = (j * (x - a0), j * (x - af));
-            let tt = t1 + t2;
             let p = v0 * tt + a0 * 0.5 * tt * tt + j * (tt * tt * tt / 6.0 - t2 * t2 * t2 / 3.0);
             let slope = j * (2.0 * v0 + 2.0 * a0 * tt + j * tt * tt - j * t2 * t2);
             // A step beyond the pre-check's slack is no rounding: another motion's level

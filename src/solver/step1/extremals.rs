@@ -43,6 +43,17 @@ impl Extremals {
         self.durations.get(..self.len).unwrap_or(&[])
     }
 
+    /// Whether a profile of duration `t` would not be inserted: one of the same duration
+    /// is there already, within half the window of [`Extremals::insert`] (which leaves
+    /// the rest of the window to the rounding between a candidate's segments and its
+    /// built duration).
+    pub(crate) fn holds(&self, t: R) -> bool {
+        let window = 0.5 * tolerance::PRECISE_WINDOW;
+        self.durations()
+            .iter()
+            .any(|&d| abs(d - t) <= window * t.fmax(d))
+    }
+
     /// Inserts the profile of duration `t` (orientation `up`, normalized segments `shape`;
     /// all zero for the empty profile at the target) in order, unless one of the same
     /// duration within [`tolerance::PRECISE_WINDOW`] is there already. When full, the

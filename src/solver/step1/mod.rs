@@ -33,6 +33,7 @@
 //! | `PosTriNegTrap` with its peak below zero | `held_lobe(…, true)`, the time reversal of the above | `held_lobe.rs` |
 //! | `PosTriNegTri` without a crossing | `free_lobes`, `free_lobes_monotone` | `free_lobes.rs` |
 //! | plateau-free kinds with a first or last ramp of zero length | `corners` | `corners.rs` |
+//! | `PosTriNegTri` with one lobe of zero length (two ramps) | `two_ramps` | `corners.rs` |
 //! | `PosTriZeroNegTri` with every ramp of zero length | `coast` | `corners.rs` |
 //! | `PosTriNegTri` leaving a moving target and returning to it | `loop_back` | `corners.rs` |
 //!
@@ -55,7 +56,8 @@
 //! * the question whether the velocity-plateau profile is the answer is
 //!   `decide::plateau_decides`, proven where the motion runs forward at both ends;
 //! * a target one ramp away ends the search at that ramp (`corners::one_ramp`): no
-//!   profile changes the acceleration from a0 to af faster than at full jerk;
+//!   profile changes the acceleration from a0 to af faster than at full jerk (so the
+//!   ramp wins even where it only meets the end tolerances, `select::Best::proven`);
 //! * the deeper questions, which lobe is a triangle and which is held, are no decisions:
 //!   the crossing equation covers every such family at once (its kinks, where a ramp
 //!   reaches its limit, tell the family of a root), and the quartic families are solved
@@ -188,6 +190,7 @@ fn run(
         precise: None,
         loose: None,
         rescue: None,
+        proven: None,
         all,
         defer,
     };
@@ -205,7 +208,7 @@ fn run(
     };
     if let Some(floor) = floor
         && ramp_alone(&orient[0], &mut best, floor)
-        && best.precise_at_least(floor)
+        && best.minimum_at_least(floor)
     {
         if let Some(d) = decided.as_mut() {
             d.1 = true;
@@ -257,7 +260,8 @@ fn run(
         if only.is_some_and(|up| up != o.up) {
             continue;
         }
-        if families(o, top, &mut best, at_target, cornerless, decide) {
+        let both = only.is_none();
+        if families(o, top, &mut best, at_target, cornerless, decide, both) {
             return best.winner();
         }
     }
@@ -269,8 +273,10 @@ fn run(
 
 /// Every family of orientation `o` but the plateau (whose ramps `top` holds), offered to
 /// `best`: the closed-form edges first (the loop back where the state lies `at_target`,
-/// the coast, the corners unless the orientation was decided `cornerless`), then the
-/// quartic families, then the crossing. Returns whether the search ended early, on a
+/// the coast, the ramp, the two ramps, the corners unless the orientation was decided
+/// `cornerless`), then the
+/// quartic families, then the crossing. `both`: the other orientation is searched as
+/// well (unless this one ends the search). Returns whether the search ended early, on a
 /// target one ramp away (a decision).
 fn families(
     o: &Oriented,
@@ -279,6 +285,7 @@ fn families(
     at_target: bool,
     cornerless: bool,
     decide: bool,
+    both: bool,
 ) -> bool {
     if at_target {
         loop_back(o, best);
@@ -289,7 +296,7 @@ fn families(
     if one_ramp(o, best) && decide && best.all.is_none() {
         return true;
     }
-    two_ramps(o, best);
+    two_ramps(o, best, both);
     if !cornerless {
         corners(o, best);
     }

@@ -28,7 +28,8 @@ pub(super) struct Candidate {
 /// the end tolerances, as long as the difference lies within
 /// [`tolerance::PRECISE_WINDOW`]. Near a tangency a root that did not polish can pass the
 /// tolerances with a duration slightly off the true one; a precise candidate is then the
-/// true optimum.
+/// true optimum. Above both tiers, a candidate that is the minimum by a bound wins within
+/// the end tolerances (`proven`).
 ///
 /// Candidates are checked in real units by the integration and the check of a built
 /// profile, without storing one (`profile::check_segments`), unless deferred (`defer`);
@@ -42,6 +43,10 @@ pub(super) struct Best<'a> {
     /// within [`tolerance::LAST_RESORT`] of them: (error, candidate), built only if
     /// nothing better turns up.
     pub(super) rescue: Option<(R, Candidate)>,
+    /// A candidate within the end tolerances that is the minimum by a bound (a ramp at
+    /// full jerk from a0 to af: no profile changes the acceleration faster): it wins over
+    /// longer precise ones, which can only be the same motion to rounding.
+    pub(super) proven: Option<Candidate>,
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
     pub(super) all: Option<&'a mut Extremals>,
@@ -122,7 +127,12 @@ impl Best<'_> {
 impl Best<'_> {
     /// The winner, if any (see [`Best`]).
     pub(super) fn winner(&self) -> Option<Minimum> {
-        let chosen = match (&self.precise, &self.loose) {
+        let proven = self.proven.as_ref().filter(|m| {
+            self.precise
+                .as_ref()
+                .is_none_or(|p| p.duration > m.duration)
+        });
+        let chosen = proven.or(match (&self.precise, &self.loose) {
             // A merely tolerable candidate that is clearly shorter is a real solution the
             // polish could not take further (a state within rounding of a limit, say); only
             // within the near-tangency window does the exact candidate win.
@@ -130,7 +140,7 @@ impl Best<'_> {
                 Some(l)
             }
             (p, l) => p.as_ref().or(l.as_ref()),
-        };
+        });
         chosen
             .or(self.rescue.as_ref().map(|(_, c)| c))
             .map(|c| Minimum {
@@ -144,9 +154,12 @@ impl Best<'_> {
 }
 
 impl Best<'_> {
-    /// Whether the exact best so far lasts at least `t` \[s\].
-    pub(super) fn precise_at_least(&self, t: R) -> bool {
-        self.precise.as_ref().is_some_and(|b| b.duration >= t)
+    /// Whether the exact or proven best so far lasts at least `t` \[s\].
+    pub(super) fn minimum_at_least(&self, t: R) -> bool {
+        self.precise
+            .as_ref()
+            .or(self.proven.as_ref())
+            .is_some_and(|b| b.duration >= t)
     }
 
     /// Checks the candidate with normalized segment durations `t` in orientation `up`, and
@@ -157,7 +170,24 @@ impl Best<'_> {
     }
 
     /// [`Best::offer`], trusting what `trust` says the candidate meets by construction.
-    pub(super) fn offer_checked(&mut self, o: &Oriented, mut t: [R; 7], trust: Trust) -> bool {
+    pub(super) fn offer_checked(&mut self, o: &Oriented, t: [R; 7], trust: Trust) -> bool {
+        self.offer_tiered(o, t, trust) == Some(true)
+    }
+
+    /// [`Best::offer`], telling where the candidate was taken as the best whether it is
+    /// precise (`Some(true)`) or merely tolerable (`Some(false)`).
+    pub(super) fn offer_tier(&mut self, o: &Oriented, t: [R; 7]) -> Option<bool> {
+        self.offer_tiered(o, t, Trust::Nothing)
+    }
+
+    /// Keeps the tolerable best, taken by [`Best::offer_tier`], as the winner: it is the
+    /// minimum by a bound (see [`Best::proven`]).
+    pub(super) fn prove_loose(&mut self) {
+        self.proven = self.loose;
+    }
+
+    /// [`Best::offer_checked`], with [`Best::offer_tier`]'s answer.
+    fn offer_tiered(&mut self, o: &Oriented, mut t: [R; 7], trust: Trust) -> Option<bool> {
         let up = o.up;
         let mut clamped = false;
         // Negative durations: a segment of exact length zero comes out a little negative by
@@ -169,46 +199,45 @@ impl Best<'_> {
         let scale = t.iter().map(|x| abs(*x)).sum::<R>();
         for ti in t.iter_mut() {
             if !(*ti >= -tolerance::NEGATIVE_DURATION * scale) {
-                return false; // negative or NaN
+                return None; // negative or NaN
             }
             clamped |= *ti < 0.0;
             *ti = ti.fmax(0.0);
         }
         let pr = self.problem;
         let ts = self.units.t;
-        let collecting = self.all.is_some();
-        // Clearly longer than the best exact candidate: not worth checking (the ramps into
-        // plateaus may still be adjusted by rounding when built, hence the margin).
-        if !collecting
-            && self
-                .precise
-                .as_ref()
-                .is_some_and(|b| scale * ts > b.duration * (1.0 + tolerance::CLEARLY_LONGER))
+        // Not shorter than the best exact candidate beyond a tie (the same optimum, or
+        // another of its duration), and while collecting, of a duration collected
+        // already: nothing its check could change.
+        let sum = scale * ts;
+        if self
+            .precise
+            .as_ref()
+            .is_some_and(|b| sum >= b.duration * (1.0 - tolerance::TIED))
+            && self.all.as_deref().is_none_or(|all| all.holds(sum))
         {
-            return false;
+            return None;
         }
         // A cheap look in normalized units first: most candidates that fail, fail grossly
         // (a root outside its family's realm overshoots a limit, or misses the target by
         // far), and are rejected before the exact check.
         if trust == Trust::Nothing && !plausible(o, &t) {
-            return false;
+            return None;
         }
         // On the target by construction, and not changed by the clamping: its check is
         // deferred (see `Best::defer`); its duration is the sum of its segments in seconds
         // (the build's snapping of ramps onto plateaus may move it by rounding).
         let deferred = self.defer && trust == Trust::Exact && !clamped;
-        let Some((err, duration)) = (if deferred {
-            Some((0.0, t.iter().fold(0.0, |sum, &ti| sum + ti * ts)))
+        let (err, duration) = if deferred {
+            (0.0, t.iter().fold(0.0, |sum, &ti| sum + ti * ts))
         } else {
-            check(pr, &self.units, up, &t)
-        }) else {
-            return false;
+            check(pr, &self.units, up, &t)?
         };
         // A profile of zero duration would have to start and end on the same state; only
         // the exact case qualifies (handled before the families). Within tolerance it
         // would let the snapped end contradict the start.
         if !(duration > 0.0) {
-            return false;
+            return None;
         }
         let cand = Candidate {
             up,
@@ -223,20 +252,21 @@ impl Best<'_> {
             all.insert(duration, up, t);
         }
         if !shorter(&self.precise) {
-            return false;
+            return None;
         }
         if err <= tolerance::PRECISE_END {
             self.precise = Some(cand);
-            return true;
+            return Some(true);
         } else if err <= 1.0 && shorter(&self.loose) {
             self.loose = Some(cand);
+            return Some(false);
         } else if err > 1.0
             && err <= tolerance::LAST_RESORT
             && self.rescue.is_none_or(|(e, _)| err < e)
         {
             self.rescue = Some((err, cand));
         }
-        false
+        None
     }
 }
 
