@@ -220,11 +220,11 @@ fn three_segments_away() {
 /// tolerance. They were `NoProfile`, a velocity 3.6e-7 off the target hidden by the
 /// snapped end, or loops of an hour; each is the end of its construction
 /// (`few_segments_away`, seeds of `two_segments_away` and `three_segments_away` at 20,000
-/// cases), with its duration.
+/// cases; the last three at 10⁶), with its duration.
 #[test]
 fn fast_against_their_lobes() {
     // (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, construction)
-    let cases: [[f64; 12]; 5] = [
+    let cases: [[f64; 12]; 8] = [
         // Two segments: NoProfile.
         [
             -4.867390387727109,
@@ -300,6 +300,52 @@ fn fast_against_their_lobes() {
             768.0220841171628,
             0.000008822527879270458,
         ],
+        // Two segments, down to the minimum, held and up, from a0 > 0 at 3.5e7 lobe
+        // velocities: a loop of 13,067 s.
+        [
+            -3.2395937059967794,
+            77.85171515262219,
+            0.004395754409086711,
+            -3.2085672162063164,
+            77.85170862280502,
+            0.00264741551058734,
+            88.15685606446236,
+            -88.15685606446236,
+            0.023831232807164923,
+            -0.023831232807164923,
+            252.36238436213748,
+            0.0003985331730113468,
+        ],
+        // Three segments: the crossing profile split its ramp at zero acceleration, the
+        // split snapped 1.7e-13 off the ramp's end (a discontinuity).
+        [
+            2.300680139455805,
+            -19.906805313669565,
+            -0.11037528667940233,
+            2.2842049595224627,
+            -19.906843058642135,
+            -0.1193014576114653,
+            42.90790622621541,
+            -88.23948989806962,
+            0.045282318406344696,
+            -0.12381599481375305,
+            334.9543609066688,
+            0.000827614718613887,
+        ],
+        [
+            -1.8950946558513626,
+            36.29073338659158,
+            0.009462886014093008,
+            -1.8244043213680388,
+            36.290738094508626,
+            0.010692272836514014,
+            59.979710577785625,
+            -126.03425063728913,
+            0.010792303834709825,
+            -0.0052920889788428925,
+            15.756455901516471,
+            0.0019478892787258483,
+        ],
     ];
     let otg = Otg::<1>::new(0.001);
     for [p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
@@ -318,6 +364,24 @@ fn fast_against_their_lobes() {
             "{d} vs {t} for {input:?}"
         );
     }
+}
+
+/// The one miss of `three_segments_away` at 10⁶ cases: `NoProfile` from 4e5 lobe
+/// velocities, a target 87 µs away.
+#[test]
+#[ignore = "open: a fast state's three-segment target (issue 19); run with --ignored"]
+fn fast_three_segments_open() {
+    let input = input1(
+        -4.19942219801414,
+        -1.1270077477083515,
+        0.01114279418062674,
+        -4.19952021897277,
+        -1.1270066614295078,
+        0.0,
+        Limits::symmetric(4.9477163787226, 0.046473637631081754, 766.3856146874879),
+    );
+    let d = solve(&Otg::<1>::new(0.001), &input).unwrap_or_else(|e| panic!("{e}"));
+    assert!(d <= 0.00008697457877410581 * (1.0 + 1e-9), "{d}");
 }
 
 /// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), which

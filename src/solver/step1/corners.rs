@@ -21,18 +21,33 @@ use crate::float::sealed::Elementary as _;
 /// which [`crossing`](super::crossing::crossing) samples and offers within rounding where it is the lower end of its
 /// velocity range, max(b0, bf). The others are offered here, and those two also where the
 /// other braking velocity lies above by no more than rounding (the corner then needs a
-/// ramp a rounding error below zero, which `Best::offer` clamps).
+/// ramp a rounding error below zero, which `Best::offer` clamps). From states fast beyond
+/// [`tolerance::FAST_STATE`] the crossing's variable cannot resolve the holds among them
+/// (`crossing::coarse`: a hold from a0 > 0 at 3.5e7 lobe velocities was answered by a
+/// loop of hours), and both holds are offered from every state.
 pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
     let rounding = tolerance::PLAUSIBLE * (o.vmax - o.vmin).fmax(abs(v0)).fmax(abs(vf));
-    // Most corners miss the displacement by far: they are not offered then.
-    let offer = |best: &mut Best<'_>, t: [R; 7]| {
+    // Most corners miss the displacement by far: they are not offered then. A hold `k`
+    // is refined on the position first (`on_position`), where the corner has no negative
+    // segment and may still win.
+    let offer = |best: &mut Best<'_>, t: [R; 7], hold: Option<usize>| {
+        let scale: R = t.iter().map(|x| abs(*x)).sum();
+        let negative = t
+            .iter()
+            .any(|&ti| !(ti >= -tolerance::NEGATIVE_DURATION * scale));
+        if negative || !best.may_win(t.iter().sum()) {
+            return;
+        }
+        let t = hold.map_or(t, |k| on_position(o, t, k));
         if may_reach(o, &t) {
             let _ = best.offer(o, t);
         }
     };
-    if af > 0.0 || (b0 >= bf && b0 - bf <= rounding) {
+    let up = af > 0.0 || (b0 >= bf && b0 - bf <= rounding);
+    let down = a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding);
+    if up {
         // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
         // A square a rounding error below zero is a peak of zero (a state on the braking
         // curve of its target, replanned from the last ramp of a trajectory).
@@ -40,22 +55,19 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
         let slack = 8.0 * R::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
         if a1_sq >= -slack {
             let a1 = sqrt_pos(a1_sq);
-            offer(best, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0]);
+            offer(best, [a1 - a0, 0.0, a1 - af, 0.0, 0.0, 0.0, 0.0], None);
         }
+    }
+    let fast = is_fast(o);
+    if up || fast {
         // Up to the limit, hold, down to af.
         let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
-        offer(
-            best,
-            on_position(o, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0], 1),
-        );
+        offer(best, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0], Some(1));
     }
-    if a0 < 0.0 || (bf >= b0 && bf - b0 <= rounding) {
+    if down || fast {
         // Down to the minimum, hold, up to af.
         let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
-        offer(
-            best,
-            on_position(o, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am], 5),
-        );
+        offer(best, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am], Some(5));
     }
 }
 
@@ -65,8 +77,7 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
 /// |v|, puts the end off the target (see [`two_ramps`]). A step beyond the pre-check's slack
 /// is no rounding, and leaves `t` as it is.
 fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
-    let spread = 0.5 * (o.a0 * o.a0 + o.af * o.af);
-    if !(abs(o.v0).fmax(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)) {
+    if !is_fast(o) {
         return t;
     }
     // The end position, and its slope in the hold's duration: the velocity at the hold's
@@ -91,6 +102,12 @@ fn on_position(o: &Oriented, mut t: [R; 7], k: usize) -> [R; 7] {
         *h -= step;
     }
     t
+}
+
+/// Whether the state or the target is fast beyond [`tolerance::FAST_STATE`].
+fn is_fast(o: &Oriented) -> bool {
+    let spread = 0.5 * (o.a0 * o.a0 + o.af * o.af);
+    abs(o.v0).fmax(abs(o.vf)) > tolerance::FAST_STATE * (1.0 + spread)
 }
 
 /// The single ramp from a0 to af, where it meets the target velocity (the remainder of any
@@ -276,9 +293,11 @@ fn offer_ramp(
 /// misses the position by the rounding of vf − v0 times |v|, which `free_lobes` magnifies
 /// (it pairs its levels through the velocity equation's square root); from slow states its
 /// corner root can miss the end acceleration by tens of tolerances, and its polish cannot
-/// keep a ramp at zero length. Where the other orientation is searched too (`both`), only
-/// the peak is offered here: the trough is that orientation's peak.
-pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>, both: bool) {
+/// keep a ramp at zero length. Each is the other orientation's too (a peak there is a
+/// trough here), and offered as one ramp across zero acceleration: the crossing family
+/// holds it split there, at a zero-length cruise whose start the build snaps onto zero,
+/// a rounding off the ramp's end in states fast against their lobes.
+pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
     let spread = 0.5 * (a0 * a0 + af * af);
     let dv = vf - v0;
@@ -287,8 +306,7 @@ pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>, both: bool) {
     // x, the ramps last t1 = j(x − a0) and t2 = j(x − af), T = t1 + t2, and the end
     // position is v0·T + a0·T²/2 + j(T³/6 − t2³/3), whose slope in x is
     // j·(2v0 + 2a0·T + jT² − j·t2²).
-    let jerks: &[R] = if both { &[1.0] } else { &[1.0, -1.0] };
-    for &j in jerks {
+    for j in [1.0, -1.0] {
         let sq = j * dv + spread;
         if !(sq >= 0.0) {
             continue;

@@ -256,14 +256,17 @@ fn run(
     } else {
         ((o_down, top_down), (o_up, top_up))
     };
+    // The two-ramp profiles are the same motions in either orientation: offered in the
+    // first searched, before any family that holds them as a corner.
+    let mut two = true;
     for (o, top) in [first, second] {
         if only.is_some_and(|up| up != o.up) {
             continue;
         }
-        let both = only.is_none();
-        if families(o, top, &mut best, at_target, cornerless, decide, both) {
+        if families(o, top, &mut best, at_target, cornerless, decide, two) {
             return best.winner();
         }
+        two = false;
     }
     if at_target {
         return Some(Minimum::IDLE);
@@ -275,9 +278,9 @@ fn run(
 /// `best`: the closed-form edges first (the loop back where the state lies `at_target`,
 /// the coast, the ramp, the two ramps, the corners unless the orientation was decided
 /// `cornerless`), then the
-/// quartic families, then the crossing. `both`: the other orientation is searched as
-/// well (unless this one ends the search). Returns whether the search ended early, on a
-/// target one ramp away (a decision).
+/// quartic families, then the crossing, then the corners that only fast states need;
+/// the two ramps only where `two`. Returns whether
+/// the search ended early, on a target one ramp away (a decision).
 fn families(
     o: &Oriented,
     top: &Sample,
@@ -285,7 +288,7 @@ fn families(
     at_target: bool,
     cornerless: bool,
     decide: bool,
-    both: bool,
+    two: bool,
 ) -> bool {
     if at_target {
         loop_back(o, best);
@@ -296,7 +299,9 @@ fn families(
     if one_ramp(o, best) && decide && best.all.is_none() {
         return true;
     }
-    two_ramps(o, best, both);
+    if two {
+        two_ramps(o, best);
+    }
     if !cornerless {
         corners(o, best);
     }
