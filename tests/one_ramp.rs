@@ -220,11 +220,11 @@ fn three_segments_away() {
 /// tolerance. They were `NoProfile`, a velocity 3.6e-7 off the target hidden by the
 /// snapped end, or loops of an hour; each is the end of its construction
 /// (`few_segments_away`, seeds of `two_segments_away` and `three_segments_away` at 20,000
-/// cases; the last three at 10⁶), with its duration.
+/// cases; the last four at 10⁶), with its duration.
 #[test]
 fn fast_against_their_lobes() {
     // (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, construction)
-    let cases: [[f64; 12]; 8] = [
+    let cases: [[f64; 12]; 9] = [
         // Two segments: NoProfile.
         [
             -4.867390387727109,
@@ -346,6 +346,22 @@ fn fast_against_their_lobes() {
             15.756455901516471,
             0.0019478892787258483,
         ],
+        // Three segments from 4e5 lobe velocities: NoProfile (the crossing's tangency at
+        // a lobe of 2.6e-6, 49 tolerances off, was not polished).
+        [
+            -4.19942219801414,
+            -1.1270077477083515,
+            0.01114279418062674,
+            -4.19952021897277,
+            -1.1270066614295078,
+            0.0,
+            4.9477163787226,
+            -4.9477163787226,
+            0.046473637631081754,
+            -0.046473637631081754,
+            766.3856146874879,
+            0.00008697457877410581,
+        ],
     ];
     let otg = Otg::<1>::new(0.001);
     for [p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
@@ -364,24 +380,6 @@ fn fast_against_their_lobes() {
             "{d} vs {t} for {input:?}"
         );
     }
-}
-
-/// The one miss of `three_segments_away` at 10⁶ cases: `NoProfile` from 4e5 lobe
-/// velocities, a target 87 µs away.
-#[test]
-#[ignore = "open: a fast state's three-segment target (issue 19); run with --ignored"]
-fn fast_three_segments_open() {
-    let input = input1(
-        -4.19942219801414,
-        -1.1270077477083515,
-        0.01114279418062674,
-        -4.19952021897277,
-        -1.1270066614295078,
-        0.0,
-        Limits::symmetric(4.9477163787226, 0.046473637631081754, 766.3856146874879),
-    );
-    let d = solve(&Otg::<1>::new(0.001), &input).unwrap_or_else(|e| panic!("{e}"));
-    assert!(d <= 0.00008697457877410581 * (1.0 + 1e-9), "{d}");
 }
 
 /// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), which
