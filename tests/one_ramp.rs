@@ -220,11 +220,11 @@ fn three_segments_away() {
 /// tolerance. They were `NoProfile`, a velocity 3.6e-7 off the target hidden by the
 /// snapped end, or loops of an hour; each is the end of its construction
 /// (`few_segments_away`, seeds of `two_segments_away` and `three_segments_away` at 20,000
-/// cases; the last four at 10⁶), with its duration.
+/// cases; the last six at 10⁶ and 10⁷), with its duration.
 #[test]
 fn fast_against_their_lobes() {
     // (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, construction)
-    let cases: [[f64; 12]; 9] = [
+    let cases: [[f64; 12]; 11] = [
         // Two segments: NoProfile.
         [
             -4.867390387727109,
@@ -362,9 +362,47 @@ fn fast_against_their_lobes() {
             766.3856146874879,
             0.00008697457877410581,
         ],
+        // Two segments from 4e8 and 4e7 lobe velocities: loops of 76,094 s and 24,077 s
+        // (vf − v0 normalized from both, each an ulp of |v| off).
+        [
+            0.20426306381758463,
+            -151.2604412074684,
+            0.005471898888301592,
+            0.1606632450921055,
+            -151.26043990433118,
+            0.010891007839872822,
+            70.3894465136693,
+            -294.12300770221555,
+            0.014409836468110025,
+            -0.0067271593566246455,
+            56.99841620800481,
+            0.0002882433669438314,
+        ],
+        [
+            3.0451920398771892,
+            63.24478609755356,
+            0.0016972603440024246,
+            3.0460265134471345,
+            63.244786145844174,
+            0.0082846595614837,
+            73.16660273386391,
+            -73.16660273386391,
+            0.010506913413684472,
+            -0.010506913413684472,
+            740.2387932920642,
+            0.000013194345672401611,
+        ],
     ];
+    within_construction(&cases);
+}
+
+/// Asserts that each case (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax,
+/// construction) is solved, valid, in at most its construction's time (and the time in
+/// which the end velocity moves the position by 8 ulps of it, which the rounded target
+/// cannot resolve).
+fn within_construction(cases: &[[f64; 12]]) {
     let otg = Otg::<1>::new(0.001);
-    for [p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
+    for &[p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax, t] in cases {
         let lim = Limits {
             vmax,
             vmin,
@@ -380,6 +418,72 @@ fn fast_against_their_lobes() {
             "{d} vs {t} for {input:?}"
         );
     }
+}
+
+/// Misses of `two_segments_away` and `three_segments_away` at 10⁷ cases (19 in all),
+/// still open: loops of hours from states of 1e6 to 1e8 lobe velocities, and from a slow
+/// state (v0 of 0.5 lobe velocities) a loop of 6.4 times the construction.
+#[test]
+#[ignore = "open: targets a few segments away at 10⁷ cases (issue 19); run with --ignored"]
+fn segments_away_open() {
+    within_construction(&[
+        [
+            -1.9164559183623808,
+            -24.83201575765638,
+            -0.00038181702411284324,
+            -1.9170240318032026,
+            -24.832015921678497,
+            -0.014645196362531955,
+            26.792343276465797,
+            -26.792343276465797,
+            0.02200320566572572,
+            -0.02200320566572572,
+            654.2588159753925,
+            0.00002287826510504185,
+        ],
+        [
+            -3.085046098189652,
+            -250.06063135837445,
+            0.005560709656515444,
+            -3.096070412983803,
+            -250.06063114747025,
+            0.011397490940823637,
+            55.400208899404035,
+            -258.1734206829821,
+            0.013340189958738211,
+            -0.0027577849754260196,
+            381.24647870338663,
+            0.0000440865670759632,
+        ],
+        [
+            1.6859136275150954,
+            79.06180480846066,
+            -0.0039692886233525,
+            1.6887697453158887,
+            79.06180466862135,
+            -0.00923179935081185,
+            91.02900099604804,
+            -91.02900099604804,
+            0.010114544385535117,
+            -0.010114544385535117,
+            361.01676905399796,
+            0.00003612512779624398,
+        ],
+        [
+            -3.9246603431462015,
+            8.535469021549516e-6,
+            -0.11375450690899662,
+            -3.924660342765758,
+            -8.771844050022471e-7,
+            -0.11648459480993674,
+            0.010370924071954944,
+            -0.010370924071954944,
+            0.11729111708305902,
+            -0.11729111708305902,
+            794.9701579879552,
+            0.00009849056923138798,
+        ],
+    ]);
 }
 
 /// Targets two ramps away from slow states (below `tolerance::FAST_STATE`), which

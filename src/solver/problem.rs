@@ -43,6 +43,10 @@ pub(crate) struct Oriented {
     pub d: R,
     pub vf: R,
     pub af: R,
+    /// vf − v0, taken in real units, where it is exact wherever the two are close
+    /// (Sterbenz): normalized apart, each carries an ulp of |v|, which in states fast
+    /// against their lobes (|v| ~ 1e8 A²/J) is a fair part of the difference itself.
+    pub dv: R,
     pub vmax: R,
     pub vmin: R,
     pub amax: R,
@@ -157,6 +161,7 @@ impl DofProblem {
             d: s * (self.pf - self.p0) * ip,
             vf: s * self.vf * iv,
             af: s * self.af * ia,
+            dv: s * (self.vf - self.v0) * iv,
             vmax: vmax * iv,
             vmin: vmin * iv,
             amax: amax * ia,
@@ -179,6 +184,7 @@ impl Oriented {
             a0: -self.af,
             vf: self.v0,
             af: -self.a0,
+            dv: -self.dv,
             amax: -self.amin,
             amin: -self.amax,
             ..*self

@@ -51,7 +51,7 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
         // Up, then down to af (no final +J): a1² = (vf − v0) + (a0² + af²)/2.
         // A square a rounding error below zero is a peak of zero (a state on the braking
         // curve of its target, replanned from the last ramp of a trajectory).
-        let a1_sq = vf - v0 + 0.5 * (a0 * a0 + af * af);
+        let a1_sq = o.dv + 0.5 * (a0 * a0 + af * af);
         let slack = 8.0 * R::EPSILON * (abs(vf) + abs(v0) + 0.5 * (a0 * a0 + af * af));
         if a1_sq >= -slack {
             let a1 = sqrt_pos(a1_sq);
@@ -61,12 +61,12 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     let fast = is_fast(o);
     if up || fast {
         // Up to the limit, hold, down to af.
-        let h1 = (vf - v0 - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
+        let h1 = (o.dv - 0.5 * (a * a - a0 * a0) - 0.5 * (a * a - af * af)) / a;
         offer(best, [a - a0, h1, a - af, 0.0, 0.0, 0.0, 0.0], Some(1));
     }
     if down || fast {
         // Down to the minimum, hold, up to af.
-        let h2 = (vf - v0 - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
+        let h2 = (o.dv - 0.5 * (a0 * a0 - am * am) - 0.5 * (af * af - am * am)) / am;
         offer(best, [0.0, 0.0, a0 - am, 0.0, 0.0, h2, af - am], Some(5));
     }
 }
@@ -198,7 +198,7 @@ fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
     } else {
         return false;
     };
-    let h = (o.vf - o.v0) / o.a0;
+    let h = o.dv / o.a0;
     if !(h > 0.0) {
         return false;
     }
@@ -226,7 +226,7 @@ fn ramp_meets_velocity(o: &Oriented) -> bool {
     // the end tolerance of a target at rest is no ramp away (a ramp of 2e-20 s that leaves
     // v0 = −1e-19 as it is would beat the exact profile).
     let vs = tolerance::PLAUSIBLE * (abs(o.v0) + abs(o.vf) + abs(gain));
-    abs(o.v0 + gain - o.vf) <= vs
+    abs(gain - o.dv) <= vs
 }
 
 /// The single ramp of [`one_ramp`] alone, offered first where synchronization may not need
@@ -298,9 +298,9 @@ fn offer_ramp(
 /// holds it split there, at a zero-length cruise whose start the build snaps onto zero,
 /// a rounding off the ramp's end in states fast against their lobes.
 pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
-    let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
+    let (a0, af, v0, d) = (o.a0, o.af, o.v0, o.d);
     let spread = 0.5 * (a0 * a0 + af * af);
-    let dv = vf - v0;
+    let dv = o.dv;
     let slack = tolerance::ROOT_INTERVAL * (o.amax - o.amin);
     // j = 1: peak, segments 0 and 2; j = −1: trough, segments 4 and 6. With the level
     // x, the ramps last t1 = j(x − a0) and t2 = j(x − af), T = t1 + t2, and the end

@@ -154,12 +154,9 @@ pub(super) fn crossing(o: &Oriented, top: &Sample, best: &mut Best<'_>) {
     for &x in pts.iter() {
         #[allow(clippy::float_cmp)] // exact: the top sample is this one, already computed
         let s = if x == top.vp { *top } else { sample(o, x) };
-        // (A coarse tangency, as a coarse root below, is polished where it may win.)
-        if tangent(&s)
-            && !best.offer(o, s.t)
-            && coarse(o, &s)
-            && best.precise.is_none()
-        {
+        // (A coarse tangency, as a coarse root below, is polished, while no candidate is
+        // exact.)
+        if tangent(&s) && !best.offer(o, s.t) && coarse(o, &s) && best.precise.is_none() {
             let _ = best.offer(o, on_both_ends(o, &s));
         }
         // (The durations grow with vp, both ramps lengthening: a bracket whose lower end

@@ -67,7 +67,7 @@ pub(super) fn plateau_decides(o: &Oriented) -> bool {
 /// the band: every corner ([`corners`](super::corners::corners)) misses the target, and none is offered.
 pub(super) fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<bool>, bool) {
     let (v0, a0, vf, af) = (up.v0, up.a0, up.vf, up.af);
-    let dv = vf - v0;
+    let dv = up.dv;
     let spread = 0.5 * (a0 * a0 + af * af);
     // The velocity gain of the single ramp from a0 to af; above it the fastest motion
     // rises first, below it falls first.
@@ -113,7 +113,7 @@ pub(super) fn orientation_decides(up: &Oriented, down: &Oriented) -> (Option<boo
 /// (else [`lens_low`]) puts on the first stretch's displacements, only the second holds
 /// d, and d₂ decides.
 pub(super) fn gap_decides(o: &Oriented, fastest: &Fastest) -> Option<bool> {
-    let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - (o.vf - o.v0);
+    let s = 0.5 * (o.a0 * o.a0 + o.af * o.af) - o.dv;
     let root = sqrt_pos(s);
     let first_end = Fastest::of(o, -1.0, [o.a0 - root, 0.0, o.af - root]);
     let second = two_ramps(o, -1.0, -root, root * root);

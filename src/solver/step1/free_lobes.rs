@@ -18,7 +18,7 @@ use crate::float::sealed::Elementary as _;
 pub(super) fn free_lobes(o: &Oriented, caps: &Caps, best: &mut Best<'_>, decide: bool) {
     let (a0, af, v0, vf) = (o.a0, o.af, o.v0, o.vf);
     // a2² = a1² + (v0 − vf) − a0²/2 + af²/2
-    let k = v0 - vf - 0.5 * a0 * a0 + 0.5 * af * af;
+    let k = -o.dv - 0.5 * a0 * a0 + 0.5 * af * af;
     // The crossing profiles (a1 ≥ 0 ≥ a2) are `crossing`'s; here the others: a peak
     // below zero (from a0 < 0), or a trough above it (up to af > 0, so that
     // a1² = a2² − k ≤ af² − k). The middle ramp falls (a1 ≥ a2): a trough above zero

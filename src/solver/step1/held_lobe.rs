@@ -57,9 +57,9 @@ pub(super) fn held_lobe(o: &Oriented, caps: &Caps, best: &mut Best<'_>, reversed
     };
     // Only troughs whose profile would beat the best so far: the duration
     // T(a2) = 2A − a0 + af − 2a2 + h1(a2) is a convex quadratic in a2.
-    let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af - v0 + vf) / a;
+    let c0 = 2.0 * a - a0 + af + (-a * a + 0.5 * a0 * a0 - 0.5 * af * af + r.dv) / a;
     // (A hold of at least zero: a2² ≥ A² − a0²/2 + af²/2 + v0 − vf, from h1 below.)
-    let held = a * a - 0.5 * a0 * a0 + 0.5 * af * af + v0 - vf;
+    let held = a * a - 0.5 * a0 * a0 + 0.5 * af * af - r.dv;
     let lowest = r.amin.fmax(trough).fmax(0.0).fmax(sqrt_pos(held));
     let Some((lo, hi)) = best.shorter_where(1.0 / a, -2.0, c0, lowest - s, a.fmin(af) + s) else {
         return;

@@ -78,6 +78,7 @@ fn polish_restores_a_perturbed_root() {
             d: 0.0,
             vf: 0.0,
             af,
+            dv: 0.0,
             vmax: 10.0,
             vmin: -10.0,
             amax: 1.0,
@@ -85,7 +86,7 @@ fn polish_restores_a_perturbed_root() {
             p_abs: 0.0,
         };
         let (rv, rp, _, _) = residual(&o, &fam.at(h1, a2));
-        (o.vf, o.d) = (rv, rp);
+        (o.vf, o.d, o.dv) = (rv, rp, rv - o.v0);
         let (x, y) = polish(&o, &fam, h1 * (1.0 + 1e-6), a2 - 1e-6 * af);
         let (rv, rp, _, _) = residual(&o, &fam.at(x, y));
         let scale = 1.0 + o.d.abs() + o.vf.abs();

@@ -45,7 +45,7 @@ enum Dip {
 /// q² − a2² = n (velocity): q + a2 = n/m.
 fn dip(f: &Frame, variant: Dip, x: R) -> Option<Shape> {
     let (a0, af, big_a, tt) = (f.o.a0, f.o.af, f.o.amax, f.t);
-    let dv = f.o.vf - f.o.v0;
+    let dv = f.o.dv;
     let ends = 0.5 * (a0 * a0 + af * af);
     // The other peak and the trough from the given peak p held for h.
     let pair = |p: R, h: R| -> Option<(R, R)> {
@@ -114,7 +114,7 @@ fn dip(f: &Frame, variant: Dip, x: R) -> Option<Shape> {
 /// a2 = (n/m − m)/2 meet a level c where n − 2c·m ± m² = 0.
 fn dip_corners(f: &Frame, variant: Dip, out: &mut [R; MAX_CORNERS]) -> usize {
     let (a0, af, big_a) = (f.o.a0, f.o.af, f.o.amax);
-    let dv = f.o.vf - f.o.v0;
+    let dv = f.o.dv;
     let ends = 0.5 * (a0 * a0 + af * af);
     let half = 0.5 * (f.t + a0 + af);
     // (m0, m1, n0, n1, n2, bound of the other peak at its own ramp's end)
