@@ -214,7 +214,7 @@ fn three_segments_away() {
 }
 
 /// Targets two or three segments away from states fast against their lobes (|v| some 1e4
-/// to 1e7 lobe velocities A²/J): the crossing root's velocity vp resolves the lobes only
+/// to 4e8 lobe velocities A²/J): the crossing root's velocity vp resolves the lobes only
 /// to its rounding over their levels, and the two ramps' level from the velocity equation
 /// only to the rounding of vf − v0, which the velocity carried to the end beyond its
 /// tolerance. They were `NoProfile`, a velocity 3.6e-7 off the target hidden by the
@@ -412,7 +412,7 @@ fn within_construction(cases: &[[f64; 12]]) {
         };
         let input = input1(p0, v0, a0, pf, vf, af, lim);
         let d = solve(&otg, &input).unwrap_or_else(|e| panic!("{e}"));
-        let unresolved = 8.0 * f64::EPSILON * p0.abs().max(pf.abs()) / vf.abs();
+        let unresolved = (8.0 * f64::EPSILON * p0.abs().max(pf.abs()) / vf.abs()).min(1e-5 * t);
         assert!(
             d <= t * (1.0 + 1e-9) + unresolved,
             "{d} vs {t} for {input:?}"
@@ -420,9 +420,8 @@ fn within_construction(cases: &[[f64; 12]]) {
     }
 }
 
-/// Misses of `two_segments_away` and `three_segments_away` at 10⁷ cases (19 in all),
-/// still open: loops of hours from states of 1e6 to 1e8 lobe velocities, and from a slow
-/// state (v0 of 0.5 lobe velocities) a loop of 6.4 times the construction.
+/// Misses of `two_segments_away` and `three_segments_away` at 10⁷ cases (18 in all),
+/// still open: loops of hours from states of 1e6 to 1e8 lobe velocities.
 #[test]
 #[ignore = "open: targets a few segments away at 10⁷ cases (issue 19); run with --ignored"]
 fn segments_away_open() {
@@ -469,20 +468,6 @@ fn segments_away_open() {
             361.01676905399796,
             0.00003612512779624398,
         ],
-        [
-            -3.9246603431462015,
-            8.535469021549516e-6,
-            -0.11375450690899662,
-            -3.924660342765758,
-            -8.771844050022471e-7,
-            -0.11648459480993674,
-            0.010370924071954944,
-            -0.010370924071954944,
-            0.11729111708305902,
-            -0.11729111708305902,
-            794.9701579879552,
-            0.00009849056923138798,
-        ],
     ]);
 }
 
@@ -491,11 +476,12 @@ fn segments_away_open() {
 /// acceleration by some 30 tolerances, and the polish in its levels cannot hold the ramp at
 /// zero; `corners::two_ramps` holds them. The first is of `two_segments_away` at 10⁵ cases
 /// (its construction's time), the second DOF 0 of the campaign's seed 7 case 8159049
-/// (phase-synchronized, replanned 1.5 ms before its end; the rest of its original).
+/// (phase-synchronized, replanned 1.5 ms before its end; the rest of its original), the
+/// third of `two_segments_away` at 10⁷.
 #[test]
 fn slow_two_ramps_away() {
     // (p0, v0, a0, pf, vf, af, vmax, amax, jmax, expected)
-    let cases: [[f64; 10]; 2] = [
+    let cases: [[f64; 10]; 3] = [
         [
             -2.085871703084389,
             -0.0002648478873629907,
@@ -507,6 +493,22 @@ fn slow_two_ramps_away() {
             0.2140542089693456,
             291.3772992005994,
             0.0001316562987743253,
+        ],
+        // A displacement of a few ulps of the positions (3.8e-10 at 3.9): the level from
+        // the velocity equation meets it to its rounding, and its Newton step on the
+        // position, beyond rounding, was taken for another motion's: 6.4 times as long
+        // (Ruckig's answer too).
+        [
+            -3.9246603431462015,
+            8.535469021549516e-6,
+            -0.11375450690899662,
+            -3.924660342765758,
+            -8.771844050022471e-7,
+            -0.11648459480993674,
+            0.010370924071954944,
+            0.11729111708305902,
+            794.9701579879552,
+            0.00009849056923138798,
         ],
         [
             0.09036989964531535,

@@ -239,12 +239,12 @@ pub(crate) const NEGATIVE_DURATION: R = by_precision(1e-6, 1e-3);
 pub(crate) const ORIENTATION_BAND: R = by_precision(1e-6, 2e-3);
 
 /// Normalized velocity (in units of the lobes' own, A²/J, plus the levels' squares) beyond
-/// which step 1 refines a corner's hold on the end position (`step1::corners`): there the
-/// rounding of vf − v0, some 1e-16·|v|, moves a hold taken from the velocity equation by
-/// as much, and the duration error it makes, times |v|, reaches the end tolerance (1e-9 of
-/// the travel) near |v| ~ 1e7; the families' corner roots magnify that rounding (a target
-/// two ramps away from 1.5e4 was missed). 1e3 leaves a margin below that, and spares the
-/// refinement on ordinary inputs.
+/// which step 1 offers both holds at an acceleration limit as corners and refines their
+/// holds on the end position (`step1::corners`): there the crossing family's variable vp,
+/// resolved to ε·|vp|, can no longer resolve the lobes of the holds that cross zero
+/// acceleration (`crossing::coarse`), and the rounding of a hold taken from the velocity
+/// equation, times |v|, approaches the end tolerance (1e-9 of the travel). Misses were
+/// seen from 4e5 lobe velocities on; 1e3 leaves a margin below that.
 ///
 /// In f32: 1: with END_POSITION of 17 ulps the refinement is needed from |v| ~ 20 on, so
 /// f32 refines wherever the level's velocity is above one unit.
@@ -276,9 +276,10 @@ pub(crate) const PRUNE_MARGIN: R = by_precision(1e-6, 3e-3);
 /// Relative margin below the best precise candidate's duration within which a candidate
 /// ties with it and is not checked (`step1::Best`): the same optimum offered again (by
 /// both orientations, or by a family and a corner), or another motion of the same
-/// duration, which cannot change the result beyond rounding. Some 4,500 ulps in f64 (the
-/// snapping of ramps onto plateaus when built moves a duration by a few); 1e-6 in f32,
-/// some 8 ulps.
+/// duration. What a skipped tie could still gain is below this, or the snapping of its
+/// ramps onto plateaus when built (an absolute rounding, some 1e-12·A/J, which for very
+/// short profiles is more relative to them). Some 4,500 ulps in f64; 1e-6 in f32, some 8
+/// ulps.
 pub(crate) const TIED: R = by_precision(1e-12, 1e-6);
 
 /// How far (relative to the candidate's total duration) the polish can move a segment

@@ -24,7 +24,7 @@ use crate::float::sealed::Elementary as _;
 /// ramp a rounding error below zero, which `Best::offer` clamps). From states fast beyond
 /// [`tolerance::FAST_STATE`] the crossing's variable cannot resolve the holds among them
 /// (`crossing::coarse`: a hold from a0 > 0 at 3.5e7 lobe velocities was answered by a
-/// loop of hours), and both holds are offered from every state.
+/// loop of hours), and both holds are offered from every fast state.
 pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     let (a, am, a0, af, v0, vf) = (o.amax, o.amin, o.a0, o.af, o.v0, o.vf);
     let (b0, bf) = (v0 + 0.5 * a0 * abs(a0), vf - 0.5 * af * abs(af));
@@ -327,13 +327,16 @@ pub(super) fn two_ramps(o: &Oriented, best: &mut Best<'_>) {
             // the square of that.
             let p = v0 * tt + a0 * 0.5 * tt * tt + j * (tt * tt * tt / 6.0 - t2 * t2 * t2 / 3.0);
             let slope = j * (2.0 * v0 + 2.0 * a0 * tt + j * tt * tt - j * t2 * t2);
-            // A step beyond the pre-check's slack is no rounding: another motion's level
-            // (it would trade the position's error for the velocity's).
+            // A step beyond the pre-check's slack is no rounding but another motion's
+            // level (it would trade the position's error for the velocity's), unless the
+            // level already ends within the ulps of the positions that the end check
+            // accepts: a displacement of a few ulps, known to no better than that.
             let step = (p - d) / slope;
-            if !(abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(x))) {
+            if abs(step) <= tolerance::PLAUSIBLE * (1.0 + abs(x)) {
+                x -= step;
+            } else if !(abs(p - d) <= tolerance::POSITION_ULPS * R::EPSILON * o.p_abs) {
                 continue;
             }
-            x -= step;
             let (t1, t2) = (j * (x - a0), j * (x - af));
             let t7 = if j > 0.0 {
                 [t1, 0.0, t2, 0.0, 0.0, 0.0, 0.0]

@@ -116,7 +116,7 @@ fn free_lobes_quartic(
     best: &mut Best<'_>,
 ) {
     let (a0, af, v0, vf, d) = (o.a0, o.af, o.v0, o.vf, o.d);
-    let q = -a0 * a0 + af * af + 2.0 * v0 - 2.0 * vf;
+    let q = -a0 * a0 + af * af - 2.0 * o.dv;
     let r = -a0 * a0 * a0 + 3.0 * a0 * v0 + af * af * af - 3.0 * af * vf + 3.0 * d;
     // The resultant's constant term, 8r² − 9q(q + 2a0² − 4v0)² (factored: a tenth of the
     // operations of its 28 monomials, and fewer roundings).

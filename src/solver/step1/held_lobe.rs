@@ -73,7 +73,7 @@ pub(super) fn held_lobe(o: &Oriented, caps: &Caps, best: &mut Best<'_>, reversed
     let (u0, uf) = (v0 - 0.5 * a0 * a0, vf - 0.5 * af * af);
     let c0 = a * a * (u0 + uf)
         + a * ((af * af * af - a0 * a0 * a0) * (1.0 / 3.0) + 2.0 * (af * uf - a0 * u0) - 2.0 * d)
-        + (uf - u0) * (uf + u0);
+        + (r.dv - 0.5 * (af * af - a0 * a0)) * (uf + u0);
     let c = [
         c0,
         2.0 * a * af * af - 4.0 * a * vf,
@@ -83,7 +83,7 @@ pub(super) fn held_lobe(o: &Oriented, caps: &Caps, best: &mut Best<'_>, reversed
     ];
     let mut pairs = Pairs::new();
     for a2 in roots_in(c, lo, hi) {
-        let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af - v0 + vf) / a;
+        let h1 = (-a * a + 0.5 * a0 * a0 + a2 * a2 - 0.5 * af * af + r.dv) / a;
         pairs.keep_worth(o, &fam, h1, a2, best);
     }
     pairs.polish_shortest_first(o, &fam, best);

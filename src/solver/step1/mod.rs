@@ -276,10 +276,8 @@ fn run(
 
 /// Every family of orientation `o` but the plateau (whose ramps `top` holds), offered to
 /// `best`: the closed-form edges first (the loop back where the state lies `at_target`,
-/// the coast, the ramp, the two ramps, the corners unless the orientation was decided
-/// `cornerless`), then the
-/// quartic families, then the crossing, then the corners that only fast states need;
-/// the two ramps only where `two`. Returns whether
+/// the coast, the ramp, the two ramps where `two`, the corners unless the orientation was
+/// decided `cornerless`), then the quartic families, then the crossing. Returns whether
 /// the search ended early, on a target one ramp away (a decision).
 fn families(
     o: &Oriented,

@@ -44,8 +44,8 @@ pub(super) struct Best<'a> {
     /// nothing better turns up.
     pub(super) rescue: Option<(R, Candidate)>,
     /// A candidate within the end tolerances that is the minimum by a bound (a ramp at
-    /// full jerk from a0 to af: no profile changes the acceleration faster): it wins over
-    /// longer precise ones, which can only be the same motion to rounding.
+    /// full jerk from a0 to af: no profile changes the acceleration faster): feasible and
+    /// no longer than any other, it wins over longer precise ones.
     pub(super) proven: Option<Candidate>,
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
@@ -154,12 +154,10 @@ impl Best<'_> {
 }
 
 impl Best<'_> {
-    /// Whether the exact or proven best so far lasts at least `t` \[s\].
+    /// Whether the winner so far, where it is exact or proven, lasts at least `t` \[s\].
     pub(super) fn minimum_at_least(&self, t: R) -> bool {
-        self.precise
-            .as_ref()
-            .or(self.proven.as_ref())
-            .is_some_and(|b| b.duration >= t)
+        (self.precise.is_some() || self.proven.is_some())
+            && self.winner().is_some_and(|m| m.duration >= t)
     }
 
     /// Checks the candidate with normalized segment durations `t` in orientation `up`, and
@@ -209,7 +207,7 @@ impl Best<'_> {
         // Not shorter than the best exact candidate beyond a tie (the same optimum, or
         // another of its duration), and while collecting, of a duration collected
         // already: nothing its check could change.
-        let sum = scale * ts;
+        let sum = t.iter().sum::<R>() * ts;
         if self
             .precise
             .as_ref()
