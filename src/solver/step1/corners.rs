@@ -186,8 +186,8 @@ fn ramp_on_position(o: &Oriented, t: R, j: R, d_ramp: R) -> Option<R> {
 
 /// The hold alone, from a0 = af on an acceleration limit to the target velocity and
 /// position (the remainder of a profile on its acceleration plateau, a trapezoid's top):
-/// whether it was taken as the exact best (it is then the minimum: the velocity changes no
-/// faster than at the limit). Its duration comes from the velocities, then one Newton step
+/// whether it was taken as the best, precise or within the end tolerances (it is then the
+/// minimum: the velocity changes no faster than at the limit; see `Best::proven`). Its duration comes from the velocities, then one Newton step
 /// on the position, as [`ramp_on_position`].
 #[allow(clippy::float_cmp)] // exact: a state on the limit, held there
 fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
@@ -213,7 +213,15 @@ fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
     if let Some(x) = t7.get_mut(slot) {
         *x = h;
     }
-    may_reach(o, &t7) && best.offer(o, t7)
+    match may_reach(o, &t7).then(|| best.offer_tier(o, t7)).flatten() {
+        Some(true) => true,
+        // Merely tolerable, the hold is still the minimum.
+        Some(false) => {
+            best.prove_loose();
+            true
+        }
+        None => false,
+    }
 }
 
 /// Whether the single ramp from a0 to af ends at the target velocity (to the pre-check's

@@ -44,8 +44,9 @@ pub(super) struct Best<'a> {
     /// nothing better turns up.
     pub(super) rescue: Option<(R, Candidate)>,
     /// A candidate within the end tolerances that is the minimum by a bound (a ramp at
-    /// full jerk from a0 to af: no profile changes the acceleration faster): feasible and
-    /// no longer than any other, it wins over longer precise ones.
+    /// full jerk from a0 to af, or a hold at an acceleration limit: no profile changes the
+    /// acceleration, or the velocity, faster): feasible and no longer than any other, it
+    /// wins over longer precise ones.
     pub(super) proven: Option<Candidate>,
     /// Where given, the duration of every valid candidate is also collected here
     /// (synchronization needs those of all extremal profiles, not only the shortest).
