@@ -6,7 +6,7 @@ use super::super::R;
 use super::super::math::{abs, sqrt_pos};
 use super::super::problem::Oriented;
 use super::super::tolerance;
-use super::select::{Best, may_reach};
+use super::select::{Best, clearly_negative, may_reach};
 use super::shape::PATTERN;
 use crate::float::sealed::Elementary as _;
 
@@ -33,11 +33,7 @@ pub(super) fn corners(o: &Oriented, best: &mut Best<'_>) {
     // is refined on the position first (`on_position`), where the corner has no negative
     // segment and may still win.
     let offer = |best: &mut Best<'_>, t: [R; 7], hold: Option<usize>| {
-        let scale: R = t.iter().map(|x| abs(*x)).sum();
-        let negative = t
-            .iter()
-            .any(|&ti| !(ti >= -tolerance::NEGATIVE_DURATION * scale));
-        if negative || !best.may_win(t.iter().sum()) {
+        if clearly_negative(&t) || !best.may_win(t.iter().sum()) {
             return;
         }
         let t = hold.map_or(t, |k| on_position(o, t, k));
@@ -187,8 +183,9 @@ fn ramp_on_position(o: &Oriented, t: R, j: R, d_ramp: R) -> Option<R> {
 /// The hold alone, from a0 = af on an acceleration limit to the target velocity and
 /// position (the remainder of a profile on its acceleration plateau, a trapezoid's top):
 /// whether it was taken as the best, precise or within the end tolerances (it is then the
-/// minimum: the velocity changes no faster than at the limit; see `Best::proven`). Its duration comes from the velocities, then one Newton step
-/// on the position, as [`ramp_on_position`].
+/// minimum: the velocity changes no faster than at the limit; see `Best::proven`). Its
+/// duration comes from the velocities, then one Newton step on the position, as
+/// [`ramp_on_position`].
 #[allow(clippy::float_cmp)] // exact: a state on the limit, held there
 fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
     let slot = if o.a0 == o.amax {
@@ -213,15 +210,8 @@ fn hold_alone(o: &Oriented, best: &mut Best<'_>) -> bool {
     if let Some(x) = t7.get_mut(slot) {
         *x = h;
     }
-    match may_reach(o, &t7).then(|| best.offer_tier(o, t7)).flatten() {
-        Some(true) => true,
-        // Merely tolerable, the hold is still the minimum.
-        Some(false) => {
-            best.prove_loose();
-            true
-        }
-        None => false,
-    }
+    let tier = may_reach(o, &t7).then(|| best.offer_tier(o, t7)).flatten();
+    best.take_minimum(tier)
 }
 
 /// Whether the single ramp from a0 to af ends at the target velocity (to the pre-check's
@@ -285,11 +275,7 @@ fn offer_ramp(
         return true;
     }
     // Merely tolerable, the ramp is still the minimum.
-    let taken = first.is_some() || refined.is_some();
-    if taken {
-        best.prove_loose();
-    }
-    taken
+    best.take_minimum(refined.or(first))
 }
 
 /// The two-ramp profiles (+J to a peak a1, −J to af; or −J to a trough a2, +J to af), both

@@ -179,10 +179,14 @@ impl Best<'_> {
         self.offer_tiered(o, t, Trust::Nothing)
     }
 
-    /// Keeps the tolerable best, taken by [`Best::offer_tier`], as the winner: it is the
-    /// minimum by a bound (see [`Best::proven`]).
-    pub(super) fn prove_loose(&mut self) {
-        self.proven = self.loose;
+    /// Whether a candidate that is the minimum by a bound was taken, given its
+    /// [`Best::offer_tier`]: where merely tolerable, it is kept as the winner (see
+    /// [`Best::proven`]).
+    pub(super) fn take_minimum(&mut self, tier: Option<bool>) -> bool {
+        if tier == Some(false) {
+            self.proven = self.loose;
+        }
+        tier.is_some()
     }
 
     /// [`Best::offer_checked`], with [`Best::offer_tier`]'s answer.
@@ -341,14 +345,19 @@ pub(super) fn plausible(o: &Oriented, t: &[R; 7]) -> bool {
 /// that `Best::offer` would keep).
 pub(super) fn may_reach(o: &Oriented, t: &[R; 7]) -> bool {
     // A segment clearly negative: `Best::offer` rejects it as well.
-    let scale = t.iter().map(|x| abs(*x)).sum::<R>();
-    if t.iter()
-        .any(|&ti| !(ti >= -tolerance::NEGATIVE_DURATION * scale))
-    {
+    if clearly_negative(t) {
         return false;
     }
     let (miss, scale) = end_miss(o, t, true);
     miss <= 2.0 * tolerance::PLAUSIBLE * scale
+}
+
+/// Whether a segment of `t` lies below zero beyond [`tolerance::NEGATIVE_DURATION`] of the
+/// whole (or is NaN): a candidate `Best::offer` rejects.
+pub(super) fn clearly_negative(t: &[R; 7]) -> bool {
+    let scale = t.iter().map(|x| abs(*x)).sum::<R>();
+    t.iter()
+        .any(|&ti| !(ti >= -tolerance::NEGATIVE_DURATION * scale))
 }
 
 /// How far the normalized candidate `t` ends from the target position, and the scale of
